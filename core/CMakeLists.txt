@@ -1,0 +1,10 @@
+# skillbench_core: plain C++20, no Qt. Every .cpp under core/ belongs to it.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(skillbench_core STATIC ${core_sources})
+target_include_directories(skillbench_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(skillbench_core PUBLIC
+    EIGEN_DONT_PARALLELIZE
+    SKILLBENCH_SOURCE_RESOURCE_DIR="${SKILLBENCH_RESOURCE_DIR}"
+    SKILLBENCH_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/skillbench")
+target_link_libraries(skillbench_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fcl
+                                             Threads::Threads)

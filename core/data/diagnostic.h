@@ -1,0 +1,41 @@
+// Errors and warnings about user input, naming the file and the place in it.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sb {
+
+enum class Severity { Warning, Error };
+
+// One problem found in an input file. line and column are 1-based; 0 means "not applicable".
+// field names a JSON field, a CSV column header or an npy header key when that is clearer.
+struct Diagnostic {
+    Severity severity = Severity::Error;
+    std::filesystem::path file;
+    int line = 0;
+    int column = 0;
+    std::string field;
+    std::string message;
+
+    // "file:line:column: error: message (field 'x')" with the parts that apply.
+    std::string text() const;
+};
+
+// Thrown by readers when a file cannot be used; carries the diagnostic.
+class InputError : public std::runtime_error {
+public:
+    explicit InputError(Diagnostic d);
+    const Diagnostic& diagnostic() const { return diagnostic_; }
+
+private:
+    Diagnostic diagnostic_;
+};
+
+// Shorthand for readers: throw an InputError at a place in a file.
+[[noreturn]] void failAt(const std::filesystem::path& file, int line, int column,
+                         const std::string& message, const std::string& field = {});
+
+}  // namespace sb

@@ -1,0 +1,37 @@
+// The project file: a versioned JSON document saved atomically.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "core/data/demonstration.h"
+
+namespace sb {
+
+inline constexpr int kProjectVersion = 1;
+
+// What a project holds. Sections later features fill (models, skills, labels, plans) are kept as
+// JSON so a project written by this version round-trips them untouched.
+struct Project {
+    std::filesystem::path datasetSource;  // absolute in memory; stored relative to the file
+    ImportOptions importOptions;
+    std::filesystem::path groundTruth;    // optional labels file for evaluation only
+    nlohmann::json models = nlohmann::json::array();
+    nlohmann::json skills = nlohmann::json::array();
+    nlohmann::json labels = nlohmann::json::array();
+    nlohmann::json plans = nlohmann::json::array();
+};
+
+// Throws InputError naming the file (and the field) for unreadable, corrupt or newer files.
+Project loadProject(const std::filesystem::path& file);
+
+// Atomic: temp file in the same folder, fsync, previous version kept as FILE.bak, rename.
+// Throws std::runtime_error (with the file name and errno text) when the disk refuses.
+void saveProject(const Project& project, const std::filesystem::path& file);
+
+nlohmann::json projectToJson(const Project& project, const std::filesystem::path& baseDir);
+Project projectFromJson(const nlohmann::json& json, const std::filesystem::path& file);
+
+}  // namespace sb

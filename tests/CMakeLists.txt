@@ -1,0 +1,43 @@
+# Tests mirror core/ and widgets/. Each folder under tests/core becomes one GoogleTest program
+# (test_core_<folder>); files named *_slowtest.cpp go into a separate program labelled `slow`.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SKILLBENCH_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+function(sb_add_gtest name label)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE skillbench_core GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE SKILLBENCH_TEST_DATA="${SKILLBENCH_TEST_DATA}")
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB core_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
+foreach(dir ${core_test_dirs})
+    if(IS_DIRECTORY ${dir})
+        get_filename_component(module ${dir} NAME)
+        file(GLOB fast CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+        file(GLOB slow CONFIGURE_DEPENDS ${dir}/*_slowtest.cpp)
+        if(fast)
+            sb_add_gtest(test_core_${module} unit ${fast})
+        endif()
+        if(slow)
+            sb_add_gtest(test_core_${module}_slow slow ${slow})
+        endif()
+    endif()
+endforeach()
+
+if(NOT SKILLBENCH_SANITIZE)
+    # CLI tests run the real skillbench-cli binary on files on disk.
+    file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+    if(cli_tests)
+        sb_add_gtest(test_cli cli ${cli_tests})
+        target_compile_definitions(test_cli PRIVATE
+            SKILLBENCH_CLI="$<TARGET_FILE:skillbench-cli>")
+        add_dependencies(test_cli skillbench-cli)
+    endif()
+endif()
+
+if(SKILLBENCH_BUILD_GUI)
+    add_subdirectory(widgets)
+endif()
