@@ -20,7 +20,8 @@ struct Diagnostic {
     std::string field;
     std::string message;
 
-    // "file:line:column: error: message (field 'x')" with the parts that apply.
+    // "file:line:column: error: message (field 'x')" with the parts that apply. A field on a
+    // diagnostic with a line is a CSV column and reads "(column 'x')".
     std::string text() const;
 };
 

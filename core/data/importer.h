@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "core/data/demonstration.h"
 
@@ -14,10 +15,17 @@ namespace sb {
 // optional resampling, standardization statistics computed, zero-variance channels warned about.
 ImportResult importDataset(const std::filesystem::path& path, const ImportOptions& options = {});
 
-// Recomputes dataset.stats from its demos (used after import and after edits).
-void computeStandardization(Dataset& dataset);
+// Recomputes dataset.stats from its demos (used after import and after edits): mean and
+// population standard deviation over every sample of every demo, per channel. A channel whose
+// deviation is below 1e-9 * max(1, |mean|) gets scale 1; the returned warnings name each one.
+std::vector<Diagnostic> computeStandardization(Dataset& dataset);
 
-// Linear resampling of one demo to n samples evenly spaced in normalized time.
+// Linear resampling of one demo to n >= 2 samples evenly spaced over its time span (which is
+// [0, 1] once normalized). Throws std::invalid_argument for n < 2 or a demo with < 2 samples.
 void resampleDemonstration(Demonstration& demo, int n);
+
+// Sets startTime and duration from the demo's time (file units) and maps time onto [0, 1].
+// The time must be strictly increasing with at least 2 samples (the readers check this).
+void normalizeTime(Demonstration& demo);
 
 }  // namespace sb

@@ -1,0 +1,14 @@
+// skillbench GUI entry point: creates the application, loads translations, shows the window.
+#include <QApplication>
+
+#include "widgets/app_settings.h"
+#include "widgets/main_window.h"
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    sb::configureApplication();
+    sb::installTranslations(app);
+    sb::MainWindow window;
+    window.show();
+    return QApplication::exec();
+}

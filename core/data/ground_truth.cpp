@@ -1,0 +1,32 @@
+// Reading the evaluation-only labels file: a JSON object demo id -> skill name.
+#include "core/data/ground_truth.h"
+
+#include "core/data/diagnostic.h"
+#include "core/data/text_file.h"
+
+namespace sb {
+
+GroundTruth loadGroundTruth(const std::filesystem::path& file) {
+    const std::string text = readWholeFile(file);
+    const nlohmann::json doc = parseJson(text, file);
+    if (!doc.is_object()) {
+        failAt(file, 0, 0,
+               "expected an object mapping demo ids to skill names, got " + jsonTypeName(doc));
+    }
+    GroundTruth truth;
+    truth.source = file;
+    for (const auto& [id, skill] : doc.items()) {
+        if (id.empty()) failAt(file, 0, 0, "empty demo id", id);
+        if (!skill.is_string()) {
+            failAt(file, 0, 0, "expected a skill name string, got " + jsonTypeName(skill), id);
+        }
+        std::string name = skill.get<std::string>();
+        if (name.find_first_not_of(" \t") == std::string::npos) {
+            failAt(file, 0, 0, "empty skill name", id);
+        }
+        truth.skillOf[id] = std::move(name);
+    }
+    return truth;
+}
+
+}  // namespace sb

@@ -1,0 +1,61 @@
+// Settings of a VQ-CNMP model (its shape and loss) and of one training run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sb {
+
+// What the network looks like and what it minimizes. Defaults follow the paper.
+struct ModelConfig {
+    int latent = 128;                        // size of z (encoder output, codebook vectors)
+    std::vector<int> encoderHidden{128, 128};  // (1 + D) -> hidden... -> latent, ReLU between
+    std::vector<int> decoderHidden{128, 128};  // (latent + 1) -> hidden... -> 2D, ReLU between
+    int codes = 10;                          // K, the size of the skill space
+    double beta = 0.25;                      // weight of the commitment term
+    double sigmaMin = 1e-3;                  // sigma = softplus(raw) + floor, floor >= sigmaMin
+    // Per-channel sigma floor, relative to the channel's spread in the training data (standard
+    // deviation of its standardized values): floor_c = sigmaMin + sigmaFloorRel * spread_c.
+    // Keeps channels that are predictable almost exactly (a quaternion part that moves only in
+    // one skill) from dominating the likelihood. 0 reproduces the paper's sigma_min only.
+    double sigmaFloorRel = 0.05;
+};
+
+// How one training run proceeds. Every field has a usable default.
+struct TrainConfig {
+    int iterations = 10000;      // budget
+    int batch = 8;               // B demonstrations per iteration
+    int maxObservations = 10;    // n ~ U{1..n_max} per demonstration
+    int maxTargets = 10;         // m ~ U{1..m_max} per demonstration
+    double learningRate = 1e-3;  // Adam
+    double adamBeta1 = 0.9;
+    double adamBeta2 = 0.999;
+    double adamEpsilon = 1e-8;
+    double clipNorm = 1.0;       // global gradient-norm clip; <= 0 turns it off
+
+    // Data-dependent codebook init: train `warmup` iterations without quantization, then place
+    // the codes with k-means++ (forced assignment: at each label's mean) on the encodings.
+    bool codebookInit = true;
+    int warmup = 500;
+    // Dead-code restart: a code no batch used during the last `restartInterval` iterations is
+    // moved onto the encoding that its code explains worst in the current batch.
+    bool restartDeadCodes = true;
+    int restartInterval = 250;
+    int restartUntil = -1;       // no restarts after this iteration; -1 = 80 % of the budget
+
+    int progressInterval = 100;  // iterations between progress reports (and plateau checks)
+    // Plateau stop: end when the interval-mean loss has not improved by plateauTolerance
+    // (absolute) for plateauPatience consecutive intervals. 0 = off.
+    int plateauPatience = 0;
+    double plateauTolerance = 1e-3;
+
+    // Forced assignment (self-supervised retraining): code per demonstration, in dataset order.
+    // Empty = nearest code. A value of -1 leaves that demonstration free.
+    std::vector<int> assignment;
+};
+
+// Empty when usable; otherwise a sentence naming the offending field.
+std::string validateModelConfig(const ModelConfig& config);
+std::string validateTrainConfig(const TrainConfig& config, const ModelConfig& model, int demos);
+
+}  // namespace sb

@@ -1,0 +1,86 @@
+// Formatting progress and decoded trajectories, and reading forced-assignment files.
+#include "core/model/model_text.h"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "core/data/diagnostic.h"
+
+namespace sb {
+
+std::string formatProgress(const TrainProgress& p) {
+    char head[200];
+    std::snprintf(head, sizeof head, "iteration %d/%d%s nll=%.4f vq=%.5f loss=%.4f codes=%d/%zu",
+                  p.iteration, p.iterations, p.warmup ? " (warm-up)" : "", p.loss.nll, p.loss.vq,
+                  p.loss.total, p.codesUsed, p.usage.size());
+    std::string line = head;
+    line += " usage=";
+    for (size_t k = 0; k < p.usage.size(); ++k) {
+        if (k > 0) line += ',';
+        line += std::to_string(p.usage[k]);
+    }
+    return line;
+}
+
+std::string decodingToCsv(const VqCnmp& model, const Decoding& d) {
+    std::ostringstream out;
+    out.precision(9);
+    out << 't';
+    for (const std::string& c : model.channels()) out << ',' << c;
+    for (const std::string& c : model.channels()) out << ",sigma_" << c;
+    out << '\n';
+    for (Eigen::Index i = 0; i < d.times.size(); ++i) {
+        out << d.times(i);
+        for (Eigen::Index c = 0; c < d.mean.cols(); ++c) out << ',' << d.mean(i, c);
+        for (Eigen::Index c = 0; c < d.sigma.cols(); ++c) out << ',' << d.sigma(i, c);
+        out << '\n';
+    }
+    return out.str();
+}
+
+std::vector<int> loadAssignment(const std::filesystem::path& file, const Dataset& dataset,
+                                int codes, std::vector<std::string>& warnings) {
+    std::ifstream in(file);
+    if (!in) failAt(file, 0, 0, "cannot open the assignment file");
+    nlohmann::json json;
+    try {
+        json = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+        failAt(file, 0, 0, std::string("not valid JSON: ") + e.what());
+    }
+    if (!json.is_object()) failAt(file, 1, 1, "expected an object {\"demo id\": code, ...}");
+    std::set<std::string> names;
+    for (const auto& [id, value] : json.items()) {
+        if (value.is_string()) names.insert(value.get<std::string>());
+        else if (!value.is_number_integer())
+            failAt(file, 0, 0, "expected an integer code or a label string", id);
+    }
+    std::map<std::string, int> codeOfName;
+    for (const std::string& n : names) codeOfName.emplace(n, int(codeOfName.size()));
+    std::map<std::string, int> byId;
+    for (const auto& [id, value] : json.items()) {
+        const int code = value.is_string() ? codeOfName[value.get<std::string>()]
+                                           : value.get<int>();
+        if (code < 0 || code >= codes)
+            failAt(file, 0, 0,
+                   "code " + std::to_string(code) + " outside 0.." + std::to_string(codes - 1) +
+                       " (raise --codes)",
+                   id);
+        byId[id] = code;
+    }
+    std::vector<int> assignment;
+    for (const Demonstration& d : dataset.demos) {
+        const auto it = byId.find(d.id);
+        assignment.push_back(it == byId.end() ? -1 : it->second);
+        if (it != byId.end()) byId.erase(it);
+    }
+    for (const auto& [id, code] : byId)
+        warnings.push_back(file.string() + ": no demonstration '" + id + "' in the dataset");
+    return assignment;
+}
+
+}  // namespace sb

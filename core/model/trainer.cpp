@@ -1,0 +1,163 @@
+// One VQ-CNMP training run: sampling, optimization, codebook upkeep, reporting.
+#include "core/model/trainer.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "core/model/codebook_init.h"
+
+namespace sb {
+
+namespace {
+
+TrainingData checkedData(const Dataset& dataset, const ModelConfig& model,
+                         const TrainConfig& train) {
+    if (const std::string e = validateModelConfig(model); !e.empty())
+        throw std::invalid_argument("model settings: " + e);
+    if (const std::string e = validateTrainConfig(train, model, int(dataset.demos.size()));
+        !e.empty())
+        throw std::invalid_argument("training settings: " + e);
+    return prepareTrainingData(dataset, model);
+}
+
+// Sampling draws from its own stream so it does not replay the initialization's numbers.
+constexpr std::uint64_t kSamplingStream = 0x9e3779b97f4a7c15ULL;
+
+}  // namespace
+
+Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, std::uint64_t seed)
+    : modelConfig_(std::move(model)),
+      config_(std::move(train)),
+      seed_(seed),
+      data_(checkedData(dataset, modelConfig_, config_)),
+      rng_(seed ^ kSamplingStream),
+      net_(makeNetLayout(modelConfig_, int(data_.channels.size())), modelConfig_.beta,
+           data_.sigmaFloor),
+      params_(initialParameters(net_.layout(), seed)),
+      grad_(params_.size()),
+      adam_(Eigen::Index(params_.size()), config_.learningRate, config_.adamBeta1,
+            config_.adamBeta2, config_.adamEpsilon),
+      usageSinceRestart_(size_t(modelConfig_.codes), 0) {
+    const int channels = int(data_.channels.size());
+    const int b = config_.batch;
+    batch_.reserve(channels, b, b * config_.maxObservations, b * config_.maxTargets);
+    net_.reserve(b, b * config_.maxObservations, b * config_.maxTargets);
+    demoOrder_.resize(data_.demos.size());
+    std::iota(demoOrder_.begin(), demoOrder_.end(), 0);
+    for (const Eigen::MatrixXf& demo : data_.demos) {
+        sampleOrder_.emplace_back(size_t(demo.cols()));
+        std::iota(sampleOrder_.back().begin(), sampleOrder_.back().end(), 0);
+    }
+    if (config_.codebookInit && config_.warmup == 0) initCodebook();
+}
+
+bool Trainer::inWarmup() const { return config_.codebookInit && iteration_ < config_.warmup; }
+
+// Copies `count` distinct samples of a demo, drawn by a partial Fisher-Yates shuffle, into the
+// batch from `column` on. The shuffle continues on the last order, which keeps it uniform.
+void Trainer::pick(int demo, int count, int column, bool targets) {
+    std::vector<int>& order = sampleOrder_[size_t(demo)];
+    const Eigen::MatrixXf& source = data_.demos[size_t(demo)];
+    const int size = int(order.size());
+    for (int i = 0; i < count; ++i) {
+        std::swap(order[size_t(i)], order[size_t(i + rng_.belowInt(size - i))]);
+        const int s = order[size_t(i)];
+        if (targets) {
+            batch_.targetTime(0, column + i) = source(0, s);
+            batch_.targetValue.col(column + i) = source.col(s).tail(source.rows() - 1);
+        } else {
+            batch_.obs.col(column + i) = source.col(s);
+        }
+    }
+}
+
+void Trainer::sampleBatch() {
+    const int demos = int(data_.demos.size()), b = config_.batch;
+    batch_.demos = b;
+    batch_.obsStart.assign(1, 0);
+    batch_.targetStart.assign(1, 0);
+    batch_.forced.clear();
+    for (int i = 0; i < b; ++i) {
+        int d;
+        if (demos >= b) {  // B distinct demos
+            std::swap(demoOrder_[size_t(i)], demoOrder_[size_t(i + rng_.belowInt(demos - i))]);
+            d = demoOrder_[size_t(i)];
+        } else {
+            d = rng_.belowInt(demos);
+        }
+        const int samples = int(data_.demos[size_t(d)].cols());
+        const int n = 1 + rng_.belowInt(std::min(config_.maxObservations, samples));
+        const int m = 1 + rng_.belowInt(std::min(config_.maxTargets, samples));
+        pick(d, n, batch_.obsStart.back(), false);
+        batch_.obsStart.push_back(batch_.obsStart.back() + n);
+        pick(d, m, batch_.targetStart.back(), true);
+        batch_.targetStart.push_back(batch_.targetStart.back() + m);
+        batch_.forced.push_back(config_.assignment.empty() ? -1
+                                                           : config_.assignment[size_t(d)]);
+    }
+    batch_.quantize = !inWarmup();
+}
+
+LossTerms Trainer::step() {
+    sampleBatch();
+    const LossTerms loss = net_.lossAndGradient(params_.data(), batch_, grad_.data());
+    if (config_.clipNorm > 0) {
+        Eigen::Map<Eigen::VectorXf> g(grad_.data(), Eigen::Index(grad_.size()));
+        const float norm = g.norm();
+        if (norm > float(config_.clipNorm)) g *= float(config_.clipNorm) / norm;
+    }
+    adam_.step(params_.data(), grad_.data());
+    ++iteration_;
+    for (int i = 0; i < batch_.demos; ++i) {
+        const int k = lastCodes()[size_t(i)];
+        if (k >= 0) ++usageSinceRestart_[size_t(k)];
+    }
+    if (config_.codebookInit && iteration_ == config_.warmup) initCodebook();
+    const int until = config_.restartUntil >= 0 ? config_.restartUntil
+                                                : int(0.8 * config_.iterations);
+    if (config_.restartDeadCodes && config_.assignment.empty() && !inWarmup() &&
+        iteration_ <= until && iteration_ - lastRestartCheck_ >= config_.restartInterval)
+        restartDeadCodes();
+    return loss;
+}
+
+void Trainer::initCodebook() {
+    const NetLayout& layout = net_.layout();
+    Eigen::MatrixXd z(layout.latent, Eigen::Index(data_.demos.size()));
+    for (size_t d = 0; d < data_.demos.size(); ++d)
+        z.col(Eigen::Index(d)) = net_.encode(params_.data(), data_.demos[d]).cast<double>();
+    const Eigen::MatrixXd centers = seedCodebook(z, layout.codes, config_.assignment, rng_);
+    Eigen::Map<Eigen::MatrixXf>(params_.data() + layout.codebook, layout.latent, layout.codes) =
+        centers.cast<float>();
+    adam_.reset(layout.codebook, Eigen::Index(layout.latent) * layout.codes);
+    std::fill(usageSinceRestart_.begin(), usageSinceRestart_.end(), 0);
+    lastRestartCheck_ = iteration_;
+}
+
+// Moves each code no batch used since the last check onto the batch encoding its own code
+// explains worst, so it starts where the quantization error is largest.
+void Trainer::restartDeadCodes() {
+    const NetWorkspace<float>& ws = net_.workspace();
+    std::vector<int> order(size_t(batch_.demos));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return ws.dist(ws.codes[size_t(a)], a) > ws.dist(ws.codes[size_t(b)], b);
+    });
+    const NetLayout& layout = net_.layout();
+    size_t next = 0;
+    for (int k = 0; k < layout.codes && next < order.size(); ++k) {
+        if (usageSinceRestart_[size_t(k)] > 0) continue;
+        const Eigen::Index at = layout.codebook + Eigen::Index(k) * layout.latent;
+        Eigen::Map<Eigen::VectorXf>(params_.data() + at, layout.latent) = ws.ze.col(order[next++]);
+        adam_.reset(at, layout.latent);
+    }
+    std::fill(usageSinceRestart_.begin(), usageSinceRestart_.end(), 0);
+    lastRestartCheck_ = iteration_;
+}
+
+VqCnmp Trainer::model(const TrainingRecord& record) const {
+    return VqCnmp(modelConfig_, data_.channels, data_.stats, data_.sigmaFloor, params_, record);
+}
+
+}  // namespace sb

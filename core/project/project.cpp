@@ -1,0 +1,240 @@
+// Project file: JSON layout, relative paths, version checks and field-by-field validation.
+#include "core/project/project.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+#include "core/data/diagnostic.h"
+#include "core/project/atomic_file.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* kFormat = "skillbench-project";
+// A path this many folders up from the project (or more) is stored absolute: the two are then
+// unlikely to move together.
+constexpr int kMaxParentSteps = 2;
+
+// Relative when the target is below baseDir or a few folders up, sharing more than the root.
+std::string storedPath(const fs::path& path, const fs::path& baseDir) {
+    if (path.empty()) return {};
+    const fs::path abs = fs::absolute(path).lexically_normal();
+    const fs::path base = fs::absolute(baseDir).lexically_normal();
+    const fs::path rel = abs.lexically_relative(base);
+    const int ups = static_cast<int>(std::count(rel.begin(), rel.end(), fs::path("..")));
+    const bool sharesMoreThanRoot = std::next(abs.begin()) != abs.end() &&
+                                    std::next(base.begin()) != base.end() &&
+                                    *std::next(abs.begin()) == *std::next(base.begin());
+    if (rel.empty() || ups > kMaxParentSteps || (ups > 0 && !sharesMoreThanRoot)) {
+        return abs.generic_string();
+    }
+    return rel.generic_string();
+}
+
+fs::path restoredPath(const std::string& stored, const fs::path& baseDir) {
+    if (stored.empty()) return {};
+    const fs::path p(stored);
+    return p.is_absolute() ? p : (fs::absolute(baseDir) / p).lexically_normal();
+}
+
+const char* typeName(const json& j) { return j.type_name(); }
+
+// Reads the fields of one JSON object, naming the full field path ("dataset.source") on errors.
+class FieldReader {
+public:
+    FieldReader(const fs::path& file, const json& object, std::string path)
+        : file_(file), object_(object), path_(std::move(path)) {}
+
+    FieldReader object(const char* key, bool required) const {
+        static const json kEmpty = json::object();
+        const json* j = find(key, required, json::value_t::object, "an object");
+        return FieldReader(file_, j ? *j : kEmpty, fieldName(key));
+    }
+    std::string string(const char* key, bool required) const {
+        const json* j = find(key, required, json::value_t::string, "a string");
+        return j ? j->get<std::string>() : std::string();
+    }
+    // A missing optional path and a null one both mean "none".
+    std::string optionalPath(const char* key) const {
+        auto it = object_.find(key);
+        if (it == object_.end() || it->is_null()) return {};
+        return string(key, true);
+    }
+    int integer(const char* key, bool required) const {
+        const json* j = find(key, required, json::value_t::number_integer, "an integer");
+        if (!j) return 0;
+        const auto v = j->get<long long>();
+        if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+            fail(key, "is out of range: " + j->dump());
+        }
+        return static_cast<int>(v);
+    }
+    std::vector<std::string> strings(const char* key) const {
+        std::vector<std::string> out;
+        const json* j = find(key, false, json::value_t::array, "an array");
+        if (!j) return out;
+        for (size_t i = 0; i < j->size(); ++i) {
+            const json& item = (*j)[i];
+            const std::string name = std::string(key) + "[" + std::to_string(i) + "]";
+            if (!item.is_string())
+                fail(name, std::string("should be a string, not ") + typeName(item));
+            out.push_back(item.get<std::string>());
+        }
+        return out;
+    }
+    json array(const char* key) const {
+        const json* j = find(key, false, json::value_t::array, "an array");
+        return j ? *j : json::array();
+    }
+
+private:
+    std::string fieldName(const std::string& key) const {
+        return path_.empty() ? key : path_ + "." + key;
+    }
+    [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+        failAt(file_, 0, 0, message, fieldName(key));
+    }
+    const json* find(const char* key, bool required, json::value_t type, const char* what) const {
+        auto it = object_.find(key);
+        if (it == object_.end()) {
+            if (required) fail(key, "required field is missing");
+            return nullptr;
+        }
+        // Unsigned and signed integers are one type to a user.
+        const bool sameType = it->type() == type ||
+                              (type == json::value_t::number_integer && it->is_number_integer());
+        if (!sameType) fail(key, std::string("should be ") + what + ", not " + typeName(*it));
+        return &*it;
+    }
+
+    const fs::path& file_;
+    const json& object_;
+    std::string path_;
+};
+
+void checkFormatAndVersion(const json& doc, const fs::path& file) {
+    const FieldReader top(file, doc, "");
+    if (const std::string format = top.string("format", true); format != kFormat) {
+        failAt(file, 0, 0,
+               "not a skillbench project (format is '" + format + "', expected '" + kFormat + "')",
+               "format");
+    }
+    const int version = top.integer("version", true);
+    if (version > kProjectVersion) {
+        failAt(file, 0, 0,
+               "written by a newer skillbench (version " + std::to_string(version) +
+                   "); this one reads up to " + std::to_string(kProjectVersion),
+               "version");
+    }
+    if (version < 1) failAt(file, 0, 0, "invalid version " + std::to_string(version), "version");
+}
+
+// nlohmann reports a byte offset; users need line and column.
+[[noreturn]] void failParse(const fs::path& file, const std::string& text,
+                            const json::parse_error& e) {
+    const size_t end = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    int line = 1;
+    int column = 1;
+    for (size_t i = 0; i < end; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    std::string message = e.what();
+    // Keep only the reason: "[json.exception.parse_error.101] parse error at ...: REASON".
+    if (const size_t colon = message.find(": "); colon != std::string::npos) {
+        message = message.substr(colon + 2);
+    }
+    failAt(file, line, column, "invalid JSON: " + message);
+}
+
+}  // namespace
+
+json projectToJson(const Project& project, const fs::path& baseDir) {
+    const ImportOptions& o = project.importOptions;
+    json options = {{"channels", o.channels},
+                    {"demoColumn", o.demoColumn},
+                    {"timeColumn", o.timeColumn},
+                    {"timeFile", storedPath(o.timeFile, baseDir)},
+                    {"resample", o.resample}};
+    json j;
+    j["format"] = kFormat;
+    j["version"] = kProjectVersion;
+    j["dataset"] = {{"source", storedPath(project.datasetSource, baseDir)},
+                    {"options", std::move(options)}};
+    j["groundTruth"] = project.groundTruth.empty() ? json(nullptr)
+                                                   : json(storedPath(project.groundTruth, baseDir));
+    j["models"] = project.models;
+    j["skills"] = project.skills;
+    j["labels"] = project.labels;
+    j["plans"] = project.plans;
+    return j;
+}
+
+Project projectFromJson(const json& doc, const fs::path& file) {
+    if (!doc.is_object()) {
+        failAt(file, 0, 0, std::string("a project is a JSON object, not ") + typeName(doc));
+    }
+    checkFormatAndVersion(doc, file);
+    const fs::path baseDir = fs::absolute(file).parent_path();
+    const FieldReader top(file, doc, "");
+    const FieldReader dataset = top.object("dataset", true);
+    const FieldReader options = dataset.object("options", false);
+
+    Project p;
+    p.datasetSource = restoredPath(dataset.string("source", true), baseDir);
+    if (p.datasetSource.empty()) failAt(file, 0, 0, "must not be empty", "dataset.source");
+    p.importOptions.channels = options.strings("channels");
+    p.importOptions.demoColumn = options.string("demoColumn", false);
+    p.importOptions.timeColumn = options.string("timeColumn", false);
+    p.importOptions.timeFile = restoredPath(options.optionalPath("timeFile"), baseDir);
+    p.importOptions.resample = options.integer("resample", false);
+    if (p.importOptions.resample < 0) {
+        failAt(file, 0, 0, "must be 0 (keep) or a sample count", "dataset.options.resample");
+    }
+    p.groundTruth = restoredPath(top.optionalPath("groundTruth"), baseDir);
+    p.models = top.array("models");
+    p.skills = top.array("skills");
+    p.labels = top.array("labels");
+    p.plans = top.array("plans");
+    return p;
+}
+
+Project loadProject(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) failAt(file, 0, 0, std::string("cannot open: ") + std::strerror(errno));
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    if (in.bad()) failAt(file, 0, 0, std::string("cannot read: ") + std::strerror(errno));
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        failParse(file, text, e);
+    }
+    return projectFromJson(j, file);
+}
+
+void saveProject(const Project& project, const fs::path& file) {
+    const fs::path baseDir = fs::absolute(file).parent_path();
+    const json doc = projectToJson(project, baseDir);
+    // nlohmann sorts keys; a reader opening the file should see what it is first.
+    nlohmann::ordered_json out;
+    out["format"] = doc["format"];
+    out["version"] = doc["version"];
+    for (const auto& [key, value] : doc.items()) {
+        if (key != "format" && key != "version") out[key] = value;
+    }
+    writeFileAtomically(file, out.dump(4) + "\n");
+}
+
+}  // namespace sb

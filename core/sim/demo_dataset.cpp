@@ -1,0 +1,46 @@
+// Writing generated demonstrations as a dataset folder: shuffled demo_NNN.csv plus labels.json.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <stdexcept>
+#include <system_error>
+
+#include "core/model/rng.h"
+#include "core/project/atomic_file.h"
+#include "core/sim/demonstrator.h"
+
+namespace sb {
+
+std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
+                                          const std::vector<GeneratedDemo>& demos,
+                                          std::uint64_t seed) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+
+    // Fisher-Yates with our own Rng so the order is the same on every platform.
+    std::vector<std::size_t> order(demos.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    Rng rng(seed ^ 0x5eed5eed5eed5eedULL);
+    for (std::size_t i = order.size(); i > 1; --i) {
+        std::swap(order[i - 1], order[rng.below(i)]);
+    }
+    const int width = demos.size() > 1000 ? static_cast<int>(std::to_string(demos.size() - 1).size()) : 3;
+    std::vector<std::string> ids(demos.size());
+    nlohmann::json labels = nlohmann::json::object();
+    AtomicWriteOptions options;
+    options.keepBackup = false;
+    for (std::size_t n = 0; n < order.size(); ++n) {
+        char name[32];
+        std::snprintf(name, sizeof name, "demo_%0*zu", width, n);
+        const GeneratedDemo& demo = demos[order[n]];
+        ids[order[n]] = name;
+        labels[name] = demo.label;
+        writeFileAtomically(dir / (std::string(name) + ".csv"), trajectoryCsv(demo.trajectory),
+                            options);
+    }
+    writeFileAtomically(dir / "labels.json", labels.dump(2) + "\n", options);
+    return ids;
+}
+
+}  // namespace sb

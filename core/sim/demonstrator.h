@@ -1,0 +1,72 @@
+// The scripted kitchen demonstrator: seeded demonstrations of the ten skills, and writing them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/sim/scene.h"
+#include "core/sim/trajectory.h"
+#include "core/sim/world_state.h"
+
+namespace sb {
+
+enum class SkillAction { Pick, Place, Pour };
+
+// A skill is an action at a region; skills are not object-specific.
+struct SkillSpec {
+    SkillAction action = SkillAction::Pick;
+    int region = -1;
+
+    bool operator==(const SkillSpec&) const = default;
+};
+
+// "pick(left cupboard)", "place(pot)", "pour(pot)".
+std::string skillLabel(const KitchenScene& scene, const SkillSpec& skill);
+// The inverse of skillLabel; nullopt for unknown actions or regions, or pick/pour where the
+// scene cannot do them (pick from the pot, pour anywhere but the pot).
+std::optional<SkillSpec> parseSkillLabel(const KitchenScene& scene, const std::string& label);
+// Pick from and place at every non-container region, then pour into and place into the pot:
+// the paper's ten skills for the default kitchen.
+std::vector<SkillSpec> kitchenSkills(const KitchenScene& scene);
+
+struct DemoOptions {
+    int samples = 200;    // per demonstration
+    double rate = 20.0;   // samples per second
+    double noise = 0.0;   // standard deviation (m) of Gaussian noise added to x, y, z
+};
+
+struct GeneratedDemo {
+    SkillSpec skill;
+    std::string label;
+    int object = -1;         // the object picked, placed or poured
+    Eigen::Vector3d target;  // world: grasp point (pick) or object base position (place, pour)
+    WorldState start;        // the world the demo was generated for
+    EeTrajectory trajectory; // base frame, home to home
+};
+
+// One demonstration; the same (scene, skill, seed, options) always gives the same demo. The
+// object and its position (pick) or the target position (place, pour) are sampled inside the
+// region's demo area. Throws std::invalid_argument for a skill the scene cannot do.
+GeneratedDemo generateDemo(const KitchenScene& scene, const SkillSpec& skill, std::uint64_t seed,
+                           const DemoOptions& options = {});
+
+// perSkill demos of each skill, in skill order. Demo k of a skill depends only on the seed, the
+// skill's label and k, so asking for fewer skills leaves the others' demos unchanged.
+std::vector<GeneratedDemo> generateDemos(const KitchenScene& scene,
+                                         const std::vector<SkillSpec>& skills, int perSkill,
+                                         std::uint64_t seed, const DemoOptions& options = {});
+
+// Writes dir/demo_000.csv ... (demos in an order shuffled by the seed, so names reveal nothing)
+// and dir/labels.json (file stem -> skill label, for evaluation only). Creates dir. Returns the
+// file stem given to each demo, in the order of `demos`. Throws std::runtime_error on disk errors.
+std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
+                                          const std::vector<GeneratedDemo>& demos,
+                                          std::uint64_t seed);
+
+// The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
+Pose canonicalHeldOffset(const KitchenScene& scene, int object);
+
+}  // namespace sb

@@ -1,0 +1,113 @@
+// Model files (issue #3): exact round trip, and clear errors for damaged files.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "core/model/checkpoint.h"
+#include "core/model/trainer.h"
+#include "shapes.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Checkpoint : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("sb_checkpoint_" + std::to_string(std::random_device{}()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    static const VqCnmp& model() {
+        static const VqCnmp m = [] {
+            TrainConfig c;
+            c.iterations = 150;
+            c.warmup = 50;
+            return train(test::threeShapes(2, 20), test::smallModel(3), c, 9).model;
+        }();
+        return m;
+    }
+    std::string bytes() const { return serializeModel(model()); }
+    fs::path write(const std::string& data, const char* name) const {
+        const fs::path p = dir_ / name;
+        std::ofstream(p, std::ios::binary) << data;
+        return p;
+    }
+    static std::string loadError(const fs::path& p) {
+        try {
+            loadModel(p);
+        } catch (const CheckpointError& e) {
+            return e.what();
+        }
+        return "no error";
+    }
+
+    fs::path dir_;
+};
+
+bool same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return a.size() == b.size() &&
+           std::memcmp(a.data(), b.data(), size_t(a.size()) * sizeof(double)) == 0;
+}
+
+TEST_F(Checkpoint, SaveLoadReproducesOutputsBitExactly) {
+    const fs::path file = dir_ / "m.sbmodel";
+    saveModel(model(), file);
+    const VqCnmp loaded = loadModel(file);
+    EXPECT_EQ(loaded.parameters(), model().parameters());
+    EXPECT_EQ(loaded.channels(), model().channels());
+    EXPECT_EQ(loaded.record().seed, 9u);
+    EXPECT_EQ(loaded.record().iterations, 150);
+    EXPECT_EQ(loaded.record().finalLoss.total, model().record().finalLoss.total);
+    const Eigen::VectorXd t = VqCnmp::evenTimes(17);
+    for (int k = 0; k < 3; ++k) {
+        const Decoding a = model().decode(k, t), b = loaded.decode(k, t);
+        EXPECT_TRUE(same(a.mean, b.mean));
+        EXPECT_TRUE(same(a.sigma, b.sigma));
+    }
+    const Demonstration demo = test::threeShapes(1, 25, 77).demos[2];
+    const Encoding a = model().encode(demo), b = loaded.encode(demo);
+    EXPECT_EQ(a.code, b.code);
+    EXPECT_TRUE(same(a.distances, b.distances));
+    EXPECT_FALSE(fs::exists(dir_ / "m.sbmodel.bak"));
+}
+
+TEST_F(Checkpoint, FlippedByteIsReportedAsCorrupt) {
+    std::string data = bytes();
+    data[data.size() / 2] = char(data[data.size() / 2] ^ 0x10);
+    const std::string e = loadError(write(data, "flipped.sbmodel"));
+    EXPECT_NE(e.find("flipped.sbmodel"), std::string::npos) << e;
+    EXPECT_NE(e.find("checksum"), std::string::npos) << e;
+}
+
+TEST_F(Checkpoint, TruncatedFileIsReported) {
+    const std::string data = bytes();
+    for (size_t keep : {size_t(0), size_t(5), size_t(15), size_t(30), data.size() - 1}) {
+        const std::string e = loadError(write(data.substr(0, keep), "cut.sbmodel"));
+        EXPECT_TRUE(e.find("truncated") != std::string::npos ||
+                    e.find("not a skillbench model") != std::string::npos)
+            << keep << ": " << e;
+    }
+}
+
+TEST_F(Checkpoint, WrongVersionAndForeignFilesAreReported) {
+    std::string data = bytes();
+    data[8] = 7;  // version field follows the 8-byte magic
+    const std::string e = loadError(write(data, "v7.sbmodel"));
+    EXPECT_NE(e.find("version 7"), std::string::npos) << e;
+    EXPECT_NE(loadError(write("t,x\n0,1\n", "a.csv")).find("not a skillbench model"),
+              std::string::npos);
+    EXPECT_NE(loadError(dir_ / "missing.sbmodel").find("cannot open"), std::string::npos);
+}
+
+TEST_F(Checkpoint, Crc32MatchesTheStandardCheckValue) {
+    EXPECT_EQ(crc32("123456789"), 0xCBF43926u);
+}
+
+}  // namespace
+}  // namespace sb

@@ -1,0 +1,123 @@
+// Training behaviour of the VQ-CNMP (issue #3): loss goes down, shapes get their own codes,
+// forced assignment, determinism, cancellation, bad input.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <set>
+#include <thread>
+
+#include "core/model/trainer.h"
+#include "shapes.h"
+
+namespace sb {
+namespace {
+
+TrainConfig shortRun(int iterations) {
+    TrainConfig c;
+    c.iterations = iterations;
+    c.warmup = 200;
+    c.restartInterval = 100;
+    c.progressInterval = 100;
+    c.learningRate = 3e-3;
+    return c;
+}
+
+TEST(Trainer, LowersTheLossAndGivesEachShapeItsOwnCode) {
+    const Dataset data = test::threeShapes(4, 40);
+    std::vector<TrainProgress> reports;
+    const TrainResult r = train(data, test::smallModel(3), shortRun(1500), 1,
+                                [&](const TrainProgress& p) { reports.push_back(p); });
+    ASSERT_EQ(reports.size(), 15u);
+    EXPECT_EQ(reports.back().iteration, 1500);
+    EXPECT_LT(reports.back().loss.nll, reports.front().loss.nll - 1.0);
+    ASSERT_EQ(r.assignment.size(), 12u);
+    std::set<int> codes;
+    for (int s = 0; s < 3; ++s) {
+        for (int i = 1; i < 4; ++i)
+            EXPECT_EQ(r.assignment[size_t(4 * s + i)], r.assignment[size_t(4 * s)]) << s;
+        codes.insert(r.assignment[size_t(4 * s)]);
+    }
+    EXPECT_EQ(codes.size(), 3u);
+    EXPECT_EQ(r.model.record().iterations, 1500);
+}
+
+TEST(Trainer, ForcedAssignmentIsHonoured) {
+    const Dataset data = test::threeShapes(3, 30);
+    TrainConfig config = shortRun(600);
+    const std::vector<int> codeOfShape{2, 0, 3};  // code 1 stays unused
+    for (int s = 0; s < 3; ++s)
+        for (int i = 0; i < 3; ++i) config.assignment.push_back(codeOfShape[size_t(s)]);
+    const TrainResult r = train(data, test::smallModel(4), config, 3);
+    for (size_t d = 0; d < data.demos.size(); ++d)
+        EXPECT_EQ(r.assignment[d], config.assignment[d]) << data.demos[d].id;
+    EXPECT_TRUE(r.model.record().forced);
+}
+
+TEST(Trainer, SameSeedGivesBitIdenticalWeights) {
+    const Dataset data = test::threeShapes(2, 30);
+    const TrainConfig config = shortRun(300);
+    const auto a = train(data, test::smallModel(3), config, 42).model.parameters();
+    const auto b = train(data, test::smallModel(3), config, 42).model.parameters();
+    const auto c = train(data, test::smallModel(3), config, 43).model.parameters();
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+    EXPECT_NE(std::memcmp(a.data(), c.data(), a.size() * sizeof(float)), 0);
+}
+
+TEST(Trainer, StopTokenEndsTheRunWithin50ms) {
+    const Dataset data = test::threeShapes(4, 60);
+    TrainConfig config = shortRun(100000000);
+    config.progressInterval = 10;
+    std::atomic<bool> running{false};
+    std::atomic<long long> endedAt{0};
+    std::optional<TrainResult> result;
+    std::jthread worker([&](std::stop_token stop) {
+        result = train(data, ModelConfig{}, config, 1,
+                       [&](const TrainProgress&) { running = true; }, stop);
+        endedAt = std::chrono::steady_clock::now().time_since_epoch().count();
+    });
+    while (!running) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const auto asked = std::chrono::steady_clock::now();
+    worker.request_stop();
+    worker.join();
+    const auto took = std::chrono::steady_clock::duration(endedAt.load()) -
+                      asked.time_since_epoch();
+    EXPECT_LT(std::chrono::duration<double, std::milli>(took).count(), 50.0);
+    ASSERT_TRUE(result);
+    EXPECT_TRUE(result->cancelled);
+    EXPECT_GT(result->model.record().iterations, 0);
+}
+
+TEST(Trainer, PlateauStopEndsEarly) {
+    const Dataset data = test::threeShapes(2, 30);
+    TrainConfig config = shortRun(100000);
+    config.plateauPatience = 2;
+    config.plateauTolerance = 1e6;  // never "improves": stops two intervals after the warm-up
+    const TrainResult r = train(data, test::smallModel(3), config, 1);
+    EXPECT_TRUE(r.plateaued);
+    EXPECT_LE(r.model.record().iterations, 500);
+}
+
+TEST(Trainer, BadInputIsAReadableError) {
+    Dataset data = test::threeShapes(1, 10);
+    data.demos[1].values.resize(0, 2);
+    data.demos[1].time.resize(0);
+    try {
+        train(data, test::smallModel(3), shortRun(10), 1);
+        FAIL() << "no error";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("shape1_0"), std::string::npos) << e.what();
+    }
+    const Dataset good = test::threeShapes(1, 10);
+    TrainConfig config = shortRun(10);
+    config.assignment = {0, 5, 1};
+    EXPECT_THROW(train(good, test::smallModel(3), config, 1), std::invalid_argument);
+    config.assignment.clear();
+    config.batch = 0;
+    EXPECT_THROW(train(good, test::smallModel(3), config, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sb

@@ -1,0 +1,13 @@
+# GUI tests: one QtTest program per tests/widgets/*_test.cpp, labelled `gui`.
+# They need a display: run them under xvfb-run (scripts/test does), or with
+# QT_QPA_PLATFORM=offscreen set by hand for the shell-only tests.
+file(GLOB widget_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${widget_tests})
+    get_filename_component(stem ${source} NAME_WE)
+    set(name test_widgets_${stem})
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE skillbench_widgets Qt6::Test)
+    target_compile_definitions(${name} PRIVATE SKILLBENCH_TEST_DATA="${SKILLBENCH_TEST_DATA}")
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 120)
+endforeach()

@@ -1,0 +1,306 @@
+// GUI test of the main window: import, demo list and filter, channel plot, problem list,
+// project save/load and the unsaved-changes question. Runs under xvfb-run (label gui).
+#include <QChart>
+#include <QDir>
+#include <QFile>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSortFilterProxyModel>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTranslator>
+#include <QValueAxis>
+#include <cmath>
+
+#include "widgets/app_settings.h"
+#include "widgets/channel_plot.h"
+#include "widgets/demo_table_model.h"
+#include "widgets/demonstrations_panel.h"
+#include "widgets/main_window.h"
+#include "widgets/problem_table_model.h"
+#include "widgets/problems_dialog.h"
+
+namespace {
+
+constexpr int kImportTimeoutMs = 30000;
+
+// A smooth demo: t over `seconds`, x/y on a circle, z rising, gripper closing half-way.
+void writeDemo(const QString& file, int samples, double seconds, double phase) {
+    QFile out(file);
+    QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
+    out.write("t,x,y,z,gripper\n");
+    for (int i = 0; i < samples; ++i) {
+        const double s = static_cast<double>(i) / (samples - 1);
+        out.write(QStringLiteral("%1,%2,%3,%4,%5\n")
+                      .arg(s * seconds)
+                      .arg(std::cos(phase + 3 * s))
+                      .arg(std::sin(phase + 3 * s))
+                      .arg(0.2 + 0.1 * s)
+                      .arg(s < 0.5 ? 1.0 : 0.0)
+                      .toUtf8());
+    }
+}
+
+void writeText(const QString& file, const QByteArray& text) {
+    QFile out(file);
+    QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
+    out.write(text);
+}
+
+bool importAndWait(sb::MainWindow& window, const QString& path) {
+    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
+    window.importPath(path);
+    if (!spy.wait(kImportTimeoutMs)) return false;
+    return spy.first().first().toBool();
+}
+
+QStringList seriesNames(const QChart* chart) {
+    QStringList names;
+    for (const QAbstractSeries* series : chart->series()) names << series->name();
+    return names;
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void importsFolderIntoList();
+    void filterHidesRows();
+    void plotShowsSelectedDemosAndChannels();
+    void badFileIsListedWithPlace();
+    void nothingUsableFailsWithProblem();
+    void projectSavesAndLoads();
+    void unsavedChangesAreAsked();
+    void turkishTranslationIsEmbedded();
+
+private:
+    QTemporaryDir temp_;
+    QString good_;
+    QString mixed_;
+    QString bad_;
+    sb::MainWindow* window_ = nullptr;
+};
+
+void MainWindowTest::initTestCase() {
+    QVERIFY(temp_.isValid());
+    // Never read or overwrite the user's real settings (recent files, layout, language).
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
+    sb::configureApplication();
+
+    QDir root(temp_.path());
+    QVERIFY(root.mkdir("good") && root.mkdir("mixed") && root.mkdir("bad"));
+    good_ = root.filePath("good");
+    mixed_ = root.filePath("mixed");
+    bad_ = root.filePath("bad");
+    for (int i = 0; i < 5; ++i) {
+        writeDemo(QStringLiteral("%1/demo_%2.csv").arg(good_).arg(i, 3, 10, QLatin1Char('0')),
+                  40 + 10 * i, 2.0 + i, 0.3 * i);
+    }
+    for (int i = 0; i < 3; ++i) {
+        writeDemo(QStringLiteral("%1/demo_%2.csv").arg(mixed_).arg(i, 3, 10, QLatin1Char('0')),
+                  30, 1.5, 0.5 * i);
+    }
+    // Line 3 has a word where the y value should be.
+    writeText(mixed_ + "/broken.csv", "t,x,y,z,gripper\n0,1,2,3,1\n0.5,1,oops,3,1\n1,1,2,3,0\n");
+    writeText(bad_ + "/only.csv", "t,x\n0,1\n0.5,not-a-number\n");
+}
+
+void MainWindowTest::init() {
+    window_ = new sb::MainWindow;
+    window_->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+}
+
+void MainWindowTest::cleanup() {
+    window_->close();
+    delete window_;
+    window_ = nullptr;
+}
+
+void MainWindowTest::importsFolderIntoList() {
+    QVERIFY(importAndWait(*window_, good_));
+    const sb::DemoTableModel* model = window_->demoModel();
+    QCOMPARE(model->rowCount(), 5);
+    QCOMPARE(model->index(0, sb::DemoTableModel::kIdColumn).data().toString(), "demo_000");
+    QCOMPARE(model->index(4, sb::DemoTableModel::kIdColumn).data().toString(), "demo_004");
+    QCOMPARE(model->index(4, sb::DemoTableModel::kSamplesColumn).data(sb::DemoTableModel::kSortRole)
+                 .toInt(),
+             80);
+    QCOMPARE(window_->dataset()->channelCount(), 4);
+    QCOMPARE(window_->statusBar()->currentMessage(), "Imported 5 demonstrations, 4 channels");
+    QVERIFY(window_->logView()->toPlainText().contains("Imported 5 demonstrations"));
+    QVERIFY(!window_->problemsDialog()->isVisible());
+    QVERIFY(window_->isProjectModified());
+    // The first demo is selected at once so the plot is not empty.
+    QCOMPARE(window_->demonstrationsPanel()->selectedDemos(), std::vector<int>{0});
+}
+
+void MainWindowTest::filterHidesRows() {
+    QVERIFY(importAndWait(*window_, good_));
+    sb::DemonstrationsPanel* panel = window_->demonstrationsPanel();
+    panel->setFilterText("DEMO_003");  // case does not matter
+    QCOMPARE(panel->proxy()->rowCount(), 1);
+    QCOMPARE(panel->proxy()->index(0, 0).data().toString(), "demo_003");
+    panel->setFilterText("demo_00");
+    QCOMPARE(panel->proxy()->rowCount(), 5);
+    panel->setFilterText("nothing-like-this");
+    QCOMPARE(panel->proxy()->rowCount(), 0);
+}
+
+void MainWindowTest::plotShowsSelectedDemosAndChannels() {
+    QVERIFY(importAndWait(*window_, good_));
+    sb::DemonstrationsPanel* panel = window_->demonstrationsPanel();
+    sb::ChannelPlot* plot = window_->channelPlot();
+    QChart* chart = plot->chart();
+
+    panel->selectDemos({1, 3});
+    QCOMPARE(plot->demos(), (std::vector<int>{1, 3}));
+    QCOMPARE(plot->shownChannels(), (std::vector<int>{0, 1, 2}));  // x, y, z by default
+    QCOMPARE(chart->series().size(), 6);
+    // Several channels: the legend names each channel once.
+    int visibleMarkers = 0;
+    for (QLegendMarker* marker : chart->legend()->markers()) visibleMarkers += marker->isVisible();
+    qDebug() << "markers" << chart->legend()->markers().size() << chart->legend()->isVisible();
+    QTest::qWait(50);
+    for (QLegendMarker* marker : chart->legend()->markers()) qDebug() << marker->isVisible() << marker->label();
+    QCOMPARE(visibleMarkers, 3);
+
+    plot->setChannelShown(3, true);
+    QCOMPARE(chart->series().size(), 8);
+    QVERIFY(seriesNames(chart).contains("gripper"));
+
+    // One channel: one line per demo, named after it.
+    for (int c = 0; c < 3; ++c) plot->setChannelShown(c, false);
+    QCOMPARE(seriesNames(chart), (QStringList{"demo_001", "demo_003"}));
+    auto* line = qobject_cast<QLineSeries*>(chart->series().at(1));
+    QVERIFY(line);
+    QCOMPARE(line->count(), 70);           // demo_003 has 70 samples
+    QCOMPARE(line->at(69).x(), 5.0);       // and lasts 5 s
+    QCOMPARE(line->at(0).y(), 1.0);        // gripper open at the start
+
+    plot->setTimeAxis(sb::ChannelPlot::TimeAxis::Normalized);
+    line = qobject_cast<QLineSeries*>(chart->series().at(1));
+    QCOMPARE(line->at(69).x(), 1.0);
+    auto* x = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
+    QVERIFY(x);
+    QCOMPARE(x->max(), 1.0);
+
+    panel->selectDemos({});
+    QCOMPARE(chart->series().size(), 0);
+}
+
+void MainWindowTest::badFileIsListedWithPlace() {
+    QVERIFY(importAndWait(*window_, mixed_));
+    QCOMPARE(window_->demoModel()->rowCount(), 3);
+    sb::ProblemsDialog* dialog = window_->problemsDialog();
+    QVERIFY(dialog->isVisible());
+    QVERIFY(!dialog->isModal());
+    const sb::ProblemTableModel* problems = dialog->model();
+    QCOMPARE(problems->errorCount(), 1);
+    const int row = 0;  // errors are listed first
+    QCOMPARE(problems->index(row, sb::ProblemTableModel::kFileColumn).data().toString(),
+             "broken.csv");
+    QVERIFY(problems->index(row, sb::ProblemTableModel::kPlaceColumn).data().toString()
+                .startsWith("3"));
+    QVERIFY(!problems->index(row, sb::ProblemTableModel::kMessageColumn).data().toString()
+                 .isEmpty());
+    QVERIFY(dialog->summary().contains("3 demonstrations loaded"));
+    QVERIFY(window_->logView()->toPlainText().contains("broken.csv"));
+    if (const QByteArray dir = qgetenv("SKILLBENCH_SCREENSHOT_DIR"); !dir.isEmpty()) {
+        QVERIFY(dialog->grab().save(QString::fromLocal8Bit(dir) + "/problems_dialog.png"));
+    }
+}
+
+void MainWindowTest::nothingUsableFailsWithProblem() {
+    QVERIFY(importAndWait(*window_, good_));
+    QVERIFY(!importAndWait(*window_, bad_));
+    // The data loaded before survives a failed import.
+    QCOMPARE(window_->demoModel()->rowCount(), 5);
+    QVERIFY(window_->problemsDialog()->isVisible());
+    QVERIFY(window_->problemsDialog()->model()->errorCount() >= 1);
+    QVERIFY(window_->statusBar()->currentMessage().contains("Import failed"));
+}
+
+void MainWindowTest::projectSavesAndLoads() {
+    QVERIFY(importAndWait(*window_, good_));
+    const QString file = temp_.filePath("first.sbproj");
+    QVERIFY(window_->saveProjectTo(file));
+    QVERIFY(QFile::exists(file));
+    QVERIFY(!window_->isProjectModified());
+    QVERIFY(window_->windowTitle().startsWith("first.sbproj"));
+
+    window_->newProject();
+    QCOMPARE(window_->demoModel()->rowCount(), 0);
+    QVERIFY(window_->projectFile().isEmpty());
+
+    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
+    QVERIFY(window_->openProject(file));
+    QVERIFY(spy.wait(kImportTimeoutMs));
+    QCOMPARE(spy.first().first().toBool(), true);
+    QCOMPARE(window_->demoModel()->rowCount(), 5);
+    QCOMPARE(window_->projectFile(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(!window_->isProjectModified());  // opening is not a change
+    QVERIFY(QSettings().value("recent/projects").toStringList().contains(
+        QFileInfo(file).absoluteFilePath()));
+
+    // A corrupt project is reported, not thrown.
+    writeText(temp_.filePath("corrupt.sbproj"), "{ not json");
+    QVERIFY(!window_->openProject(temp_.filePath("corrupt.sbproj")));
+    QVERIFY(window_->problemsDialog()->isVisible());
+    QCOMPARE(window_->projectFile(), QFileInfo(file).absoluteFilePath());
+}
+
+void MainWindowTest::unsavedChangesAreAsked() {
+    int asked = 0;
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+    window_->setUnsavedChangesPrompt([&] {
+        ++asked;
+        return answer;
+    });
+    QVERIFY(window_->close());  // nothing changed: no question
+    QCOMPARE(asked, 0);
+    window_->show();
+
+    QVERIFY(importAndWait(*window_, good_));
+    QVERIFY(window_->isProjectModified());
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(!window_->close());  // Cancel keeps the window
+    QCOMPARE(asked, 1);
+    QVERIFY(window_->isVisible());
+
+    const QString file = temp_.filePath("second.sbproj");
+    QVERIFY(window_->saveProjectTo(file));
+    QVERIFY(window_->close());  // saved: no question
+    QCOMPARE(asked, 1);
+    window_->show();
+
+    QVERIFY(importAndWait(*window_, mixed_));
+    answer = QMessageBox::Save;  // has a file: saves there, then closes
+    QVERIFY(window_->close());
+    QCOMPARE(asked, 2);
+    QVERIFY(!window_->isProjectModified());
+    QVERIFY(QFileInfo(file).size() > 0);
+}
+
+void MainWindowTest::turkishTranslationIsEmbedded() {
+    QTranslator translator;
+    QVERIFY(translator.load(QLocale(QLocale::Turkish, QLocale::Turkey), "skillbench", "_",
+                            ":/i18n"));
+    QCOMPARE(translator.translate("sb::MainWindow", "&File"), "&Dosya");
+    QVERIFY(!translator.translate("sb::ChannelPlot", "Normalized time").isEmpty());
+}
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

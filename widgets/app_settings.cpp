@@ -1,0 +1,51 @@
+// Application-wide settings and translations.
+#include "widgets/app_settings.h"
+
+#include <QCoreApplication>
+#include <QLibraryInfo>
+#include <QSettings>
+#include <QTranslator>
+
+namespace sb {
+namespace {
+constexpr char kLanguageKey[] = "ui/language";
+}
+
+QString languageSetting() { return QSettings().value(kLanguageKey).toString(); }
+
+void setLanguageSetting(const QString& code) { QSettings().setValue(kLanguageKey, code); }
+
+QLocale localeForLanguage(const QString& code) {
+    if (code == QLatin1String("tr")) return QLocale(QLocale::Turkish, QLocale::Turkey);
+    if (code == QLatin1String("en")) return QLocale(QLocale::English, QLocale::UnitedStates);
+    return QLocale::system();
+}
+
+void configureApplication() {
+    QCoreApplication::setOrganizationName(QString::fromLatin1(kOrganizationName));
+    QCoreApplication::setApplicationName(QString::fromLatin1(kApplicationName));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SKILLBENCH_VERSION));
+}
+
+QLocale installTranslations(QCoreApplication& app) {
+    const QLocale locale = localeForLanguage(languageSetting());
+    QLocale::setDefault(locale);
+    // English is the source language: there is nothing to load, and a stale skillbench_en.qm
+    // must not be picked up through the system's fallback languages.
+    if (locale.language() == QLocale::English || locale.language() == QLocale::C) return locale;
+
+    auto* ours = new QTranslator(&app);
+    if (ours->load(locale, QStringLiteral("skillbench"), QStringLiteral("_"),
+                   QStringLiteral(":/i18n"))) {
+        QCoreApplication::installTranslator(ours);
+    }
+    // Qt's own strings (Save / Discard / Cancel, file dialogs) in the same language.
+    auto* qt = new QTranslator(&app);
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+        QCoreApplication::installTranslator(qt);
+    }
+    return locale;
+}
+
+}  // namespace sb

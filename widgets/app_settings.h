@@ -1,0 +1,26 @@
+// Application-wide settings (names, language) and loading the translations at start-up.
+#pragma once
+
+#include <QLocale>
+#include <QString>
+
+class QCoreApplication;
+
+namespace sb {
+
+inline constexpr char kOrganizationName[] = "skillbench";
+inline constexpr char kApplicationName[] = "skillbench";
+
+// Language codes stored in the settings: "" follows the system, else "en" or "tr".
+QString languageSetting();
+void setLanguageSetting(const QString& code);
+// The locale the interface uses for a language code ("" = the system's).
+QLocale localeForLanguage(const QString& code);
+
+// Sets organization/application names (so QSettings finds "skillbench/skillbench").
+void configureApplication();
+// Installs skillbench's and Qt's own translations for the chosen language. Returns the locale
+// used. Must run before any window is created: switching takes effect on restart.
+QLocale installTranslations(QCoreApplication& app);
+
+}  // namespace sb

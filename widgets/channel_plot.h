@@ -1,0 +1,66 @@
+// Plot of the chosen channels of the selected demonstrations over time (Qt Charts).
+#pragma once
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "core/data/demonstration.h"
+
+class QChart;
+class QChartView;
+class QComboBox;
+class QLabel;
+class QLineSeries;
+class QListWidget;
+class QStackedWidget;
+
+namespace sb {
+
+class ChannelPlot : public QWidget {
+    Q_OBJECT
+
+public:
+    enum class TimeAxis { Seconds, Normalized };
+    // Beyond this many demos the plot is unreadable and slow; the rest are left out, with a note.
+    static constexpr int kMaxDemos = 16;
+    // Long recordings are thinned to this many points per line; the eye cannot see more.
+    static constexpr int kMaxPointsPerSeries = 2000;
+    // Channels shown when a dataset arrives (the first ones: position for kitchen data).
+    static constexpr int kInitialChannels = 3;
+
+    explicit ChannelPlot(QWidget* parent = nullptr);
+
+    void setDataset(std::shared_ptr<const Dataset> dataset);
+    // Indices into dataset->demos, in the order they should be drawn.
+    void setDemos(std::vector<int> demos);
+    const std::vector<int>& demos() const { return demos_; }
+
+    void setChannelShown(int channel, bool shown);
+    std::vector<int> shownChannels() const;
+    void setTimeAxis(TimeAxis axis);
+    TimeAxis timeAxis() const;
+
+    QChart* chart() const { return chart_; }
+    QChartView* chartView() const { return view_; }
+    QListWidget* channelList() const { return channels_; }
+
+private:
+    void fillChannelList();
+    void rebuild();
+    void showMessage(const QString& text);
+    QLineSeries* makeSeries(const Demonstration& demo, int channel, bool seconds) const;
+    void styleLegend(bool colorByDemo);
+
+    std::shared_ptr<const Dataset> dataset_;
+    std::vector<int> demos_;
+    QListWidget* channels_;
+    QComboBox* timeAxis_;
+    QLabel* note_;
+    QStackedWidget* stack_;
+    QLabel* message_;
+    QChart* chart_;
+    QChartView* view_;
+};
+
+}  // namespace sb

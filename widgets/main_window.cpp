@@ -1,0 +1,260 @@
+// The skillbench main window: docks, import on a worker thread, project open/save.
+#include "widgets/main_window.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QProgressBar>
+#include <QStatusBar>
+
+#include "core/data/diagnostic.h"
+#include "widgets/channel_plot.h"
+#include "widgets/demonstrations_panel.h"
+#include "widgets/placeholder_view.h"
+#include "widgets/problems_dialog.h"
+#include "widgets/qt_text.h"
+
+namespace sb {
+namespace {
+constexpr int kStatusTimeoutMs = 8000;
+}
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), watcher_(new QFutureWatcher<ImportOutcome>(this)) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/skillbench.svg")));
+    setAcceptDrops(true);
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+
+    placeholder_ = new PlaceholderView(this);
+    setCentralWidget(placeholder_);
+    connect(placeholder_, &PlaceholderView::openFolderRequested, this,
+            &MainWindow::openDataFolderWithDialog);
+    connect(placeholder_, &PlaceholderView::openProjectRequested, this,
+            &MainWindow::openProjectWithDialog);
+    problems_ = new ProblemsDialog(this);
+    connect(watcher_, &QFutureWatcher<ImportOutcome>::finished, this, &MainWindow::finishImport);
+
+    createDocks();
+    createMenus();
+    createStatusBar();
+    restoreLayout();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+DemoTableModel* MainWindow::demoModel() const { return demos_->model(); }
+
+ChannelPlot* MainWindow::channelPlot() const { return demos_->plot(); }
+
+void MainWindow::createDocks() {
+    demos_ = new DemonstrationsPanel(this);
+    auto* demoDock = new QDockWidget(tr("Demonstrations"), this);
+    demoDock->setObjectName(QStringLiteral("demonstrationsDock"));
+    demoDock->setWidget(demos_);
+    addDockWidget(Qt::LeftDockWidgetArea, demoDock);
+
+    log_ = new LogView(this);
+    auto* logDock = new QDockWidget(tr("Log"), this);
+    logDock->setObjectName(QStringLiteral("logDock"));
+    logDock->setWidget(log_);
+    addDockWidget(Qt::BottomDockWidgetArea, logDock);
+}
+
+void MainWindow::createStatusBar() {
+    busyLabel_ = new QLabel(this);
+    busyLabel_->setObjectName(QStringLiteral("busyLabel"));
+    busyBar_ = new QProgressBar(this);
+    busyBar_->setObjectName(QStringLiteral("busyIndicator"));
+    busyBar_->setRange(0, 0);  // no total is known: an indeterminate "working" bar
+    busyBar_->setMaximumWidth(140);
+    busyBar_->setMaximumHeight(statusBar()->fontMetrics().height() + 4);
+    statusBar()->addPermanentWidget(busyLabel_);
+    statusBar()->addPermanentWidget(busyBar_);
+    setImporting(false);
+    statusBar()->showMessage(tr("Ready. Open a data folder or drop one onto the window."));
+}
+
+void MainWindow::log(LogView::Level level, const QString& text) { log_->addMessage(level, text); }
+
+void MainWindow::importPath(const QString& path) {
+    beginImport(std::filesystem::absolute(toPath(path)), {}, false);
+}
+
+bool MainWindow::isImporting() const { return watcher_->isRunning(); }
+
+void MainWindow::beginImport(const std::filesystem::path& source, const ImportOptions& options,
+                             bool forProject) {
+    if (isImporting()) {
+        statusBar()->showMessage(tr("An import is already running; wait for it to finish."),
+                                 kStatusTimeoutMs);
+        return;
+    }
+    pendingOptions_ = options;
+    pendingForProject_ = forProject;
+    const QString name = toQString(source.filename());
+    log(LogView::Level::Info, tr("Importing %1 …").arg(toQString(source)));
+    setImporting(true, tr("Importing %1 …").arg(name));
+    watcher_->setFuture(sb::startImport(source, options));
+}
+
+void MainWindow::setImporting(bool importing, const QString& what) {
+    busyLabel_->setText(what);
+    busyLabel_->setVisible(importing);
+    busyBar_->setVisible(importing);
+    for (QAction* action : blockedWhileImporting_) action->setEnabled(!importing);
+}
+
+void MainWindow::finishImport() {
+    const ImportOutcome outcome = watcher_->result();
+    setImporting(false);
+    const int loaded = outcome.ok() ? static_cast<int>(outcome.dataset->demos.size()) : 0;
+    reportProblems(outcome, loaded);
+    if (!outcome.ok()) {
+        log(LogView::Level::Error, tr("Nothing was imported from %1.").arg(toQString(outcome.source)));
+        statusBar()->showMessage(tr("Import failed: see the problem list."), kStatusTimeoutMs);
+        emit importFinished(false);
+        return;
+    }
+    showDataset(outcome.dataset);
+    const int channels = outcome.dataset->channelCount();
+    const QString done = tr("Imported %n demonstration(s)", nullptr, loaded) +
+                         QStringLiteral(", ") + tr("%n channel(s)", nullptr, channels);
+    log(LogView::Level::Info,
+        tr("%1 from %2 in %3 s.").arg(done, toQString(outcome.source)).arg(outcome.seconds, 0, 'f', 2));
+    statusBar()->showMessage(done, kStatusTimeoutMs);
+    if (!pendingForProject_) {
+        recentData_.add(toQString(outcome.source));
+        project_.datasetSource = outcome.source;
+        project_.importOptions = pendingOptions_;
+        setModified(true);
+    }
+    rebuildRecentMenu();
+    emit importFinished(true);
+}
+
+void MainWindow::reportProblems(const ImportOutcome& outcome, int loaded) {
+    int errors = 0;
+    for (const Diagnostic& problem : outcome.problems) {
+        const bool error = problem.severity == Severity::Error;
+        errors += error ? 1 : 0;
+        log(error ? LogView::Level::Error : LogView::Level::Warning, toQString(problem.text()));
+    }
+    problems_->setProblems(outcome.source, loaded, outcome.problems);
+    // Skipped files interrupt: the user must know data is missing. Warnings alone only inform,
+    // and stay one click away (View > Import problems).
+    if (errors > 0) {
+        problems_->show();
+        problems_->raise();
+    } else if (!outcome.problems.empty()) {
+        log(LogView::Level::Info, tr("See View › Import problems for the full list."));
+    }
+}
+
+void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
+    dataset_ = std::move(dataset);
+    demos_->setDataset(dataset_);
+    if (!dataset_) {
+        placeholder_->setDatasetInfo({});
+        return;
+    }
+    QStringList channels;
+    for (const std::string& channel : dataset_->channels) channels << toQString(channel);
+    placeholder_->setDatasetInfo(
+        tr("%n demonstration(s) loaded from %1.", nullptr, static_cast<int>(dataset_->demos.size()))
+            .arg(toQString(dataset_->source)) +
+        QLatin1Char(' ') + tr("Channels: %1.").arg(channels.join(QStringLiteral(", "))));
+}
+
+void MainWindow::newProject() {
+    project_ = Project{};
+    projectFile_.clear();
+    showDataset(nullptr);
+    problems_->setProblems({}, 0, {});
+    setModified(false);
+    log(LogView::Level::Info, tr("New project."));
+}
+
+bool MainWindow::openProject(const QString& file) {
+    Project loaded;
+    try {
+        loaded = loadProject(toPath(file));
+    } catch (const InputError& e) {
+        ImportOutcome failed;
+        failed.source = toPath(file);
+        failed.problems.push_back(e.diagnostic());
+        reportProblems(failed, 0);
+        statusBar()->showMessage(tr("Could not open the project: see the problem list."),
+                                 kStatusTimeoutMs);
+        return false;
+    }
+    project_ = std::move(loaded);
+    projectFile_ = QFileInfo(file).absoluteFilePath();
+    showDataset(nullptr);
+    setModified(false);
+    recentProjects_.add(projectFile_);
+    rebuildRecentMenu();
+    log(LogView::Level::Info, tr("Opened project %1.").arg(projectFile_));
+    if (!project_.datasetSource.empty()) {
+        beginImport(project_.datasetSource, project_.importOptions, true);
+    }
+    return true;
+}
+
+bool MainWindow::saveProjectTo(const QString& file) {
+    if (dataset_) project_.datasetSource = dataset_->source;
+    try {
+        saveProject(project_, toPath(file));
+    } catch (const std::exception& e) {
+        log(LogView::Level::Error, toQString(std::string(e.what())));
+        QMessageBox::warning(this, tr("Save project"),
+                             tr("The project could not be saved:\n%1").arg(e.what()));
+        return false;
+    }
+    projectFile_ = QFileInfo(file).absoluteFilePath();
+    setModified(false);
+    recentProjects_.add(projectFile_);
+    rebuildRecentMenu();
+    log(LogView::Level::Info, tr("Saved project %1.").arg(projectFile_));
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(file).fileName()), kStatusTimeoutMs);
+    return true;
+}
+
+bool MainWindow::confirmDiscardChanges() {
+    if (!modified_) return true;
+    const QMessageBox::StandardButton answer =
+        savePrompt_ ? savePrompt_()
+                    : QMessageBox::question(
+                          this, tr("Unsaved changes"),
+                          tr("The project has changed since it was last saved. Save it first?"),
+                          QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                          QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::setModified(bool modified) {
+    modified_ = modified;
+    updateTitle();
+}
+
+void MainWindow::updateTitle() {
+    const QString name =
+        projectFile_.isEmpty() ? tr("Untitled project") : QFileInfo(projectFile_).fileName();
+    setWindowTitle(tr("%1[*] — skillbench").arg(name));
+    setWindowModified(modified_);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!confirmDiscardChanges()) {
+        event->ignore();
+        return;
+    }
+    saveLayout();
+    problems_->close();
+    event->accept();
+}
+
+}  // namespace sb

@@ -1,0 +1,124 @@
+// The skillbench main window: Demonstrations and Log docks, menus, import and project handling.
+#pragma once
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <QMessageBox>
+#include <functional>
+#include <memory>
+
+#include "core/project/project.h"
+#include "widgets/import_task.h"
+#include "widgets/log_view.h"
+#include "widgets/recent_files.h"
+
+class QLabel;
+class QProgressBar;
+
+namespace sb {
+
+class ChannelPlot;
+class DemoTableModel;
+class DemonstrationsPanel;
+class PlaceholderView;
+class ProblemsDialog;
+
+// File name suffix of project files (without the dot).
+inline constexpr char kProjectSuffix[] = "sbproj";
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    // Asked when unsaved changes would be lost: Save, Discard or Cancel.
+    using SavePrompt = std::function<QMessageBox::StandardButton()>;
+
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Imports a folder or a file on a worker thread; importFinished(ok) follows. The data
+    // becomes the project's dataset.
+    void importPath(const QString& path);
+    bool isImporting() const;
+    // Reads a project file (errors go to the log and the problems dialog) and starts importing
+    // its dataset; importFinished follows when it has one. Does not ask about unsaved changes.
+    bool openProject(const QString& file);
+    // Writes the project atomically; on success the window is no longer modified.
+    bool saveProjectTo(const QString& file);
+    // Empties the window. Does not ask about unsaved changes.
+    void newProject();
+    // Asks (through the prompt) what to do with unsaved changes; true means "go ahead".
+    bool confirmDiscardChanges();
+
+    bool isProjectModified() const { return modified_; }
+    QString projectFile() const { return projectFile_; }
+    const Project& project() const { return project_; }
+    const Dataset* dataset() const { return dataset_.get(); }
+
+    DemonstrationsPanel* demonstrationsPanel() const { return demos_; }
+    DemoTableModel* demoModel() const;
+    ChannelPlot* channelPlot() const;
+    ProblemsDialog* problemsDialog() const { return problems_; }
+    LogView* logView() const { return log_; }
+
+    // Tests answer the unsaved-changes question without a modal box.
+    void setUnsavedChangesPrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
+
+signals:
+    void importFinished(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createDocks();
+    void createMenus();
+    void createFileMenu();
+    void createStatusBar();
+    void rebuildRecentMenu();
+    void restoreLayout();
+    void saveLayout() const;
+
+    void openProjectWithDialog();
+    void openDataFolderWithDialog();
+    void openDataFileWithDialog();
+    void openRecent(const QString& path, bool isProject);
+    bool save();
+    bool saveAs();
+    void showSettings();
+    void showAbout();
+
+    void beginImport(const std::filesystem::path& source, const ImportOptions& options,
+                     bool forProject);
+    void finishImport();
+    void reportProblems(const ImportOutcome& outcome, int loaded);
+    void showDataset(std::shared_ptr<const Dataset> dataset);
+    void setImporting(bool importing, const QString& what = {});
+    void setModified(bool modified);
+    void updateTitle();
+    void log(LogView::Level level, const QString& text);
+
+    Project project_;
+    QString projectFile_;
+    bool modified_ = false;
+    std::shared_ptr<const Dataset> dataset_;
+    ImportOptions pendingOptions_;
+    bool pendingForProject_ = false;
+    SavePrompt savePrompt_;
+    RecentFiles recentProjects_{QStringLiteral("recent/projects")};
+    RecentFiles recentData_{QStringLiteral("recent/data")};
+
+    QFutureWatcher<ImportOutcome>* watcher_;
+    DemonstrationsPanel* demos_ = nullptr;
+    PlaceholderView* placeholder_ = nullptr;
+    LogView* log_ = nullptr;
+    ProblemsDialog* problems_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QLabel* busyLabel_ = nullptr;
+    QProgressBar* busyBar_ = nullptr;
+    QList<QAction*> blockedWhileImporting_;
+};
+
+}  // namespace sb

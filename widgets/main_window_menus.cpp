@@ -1,0 +1,221 @@
+// The main window's menus, file dialogs, recent lists, drag-and-drop and saved layout.
+#include <QApplication>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+
+#include "widgets/main_window.h"
+#include "widgets/problems_dialog.h"
+#include "widgets/settings_dialog.h"
+
+namespace sb {
+namespace {
+
+constexpr char kGeometryKey[] = "window/geometry";
+constexpr char kStateKey[] = "window/state";
+// Bump when docks are added or renamed, so an old saved layout does not hide new docks.
+constexpr int kStateVersion = 1;
+
+QString projectFilter() {
+    return MainWindow::tr("skillbench projects (*.%1);;All files (*)")
+        .arg(QLatin1String(kProjectSuffix));
+}
+
+bool isProjectFile(const QString& path) {
+    return QFileInfo(path).suffix().compare(QLatin1String(kProjectSuffix), Qt::CaseInsensitive) ==
+           0;
+}
+
+}  // namespace
+
+void MainWindow::createMenus() {
+    createFileMenu();
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+    view->addSeparator();
+    QAction* problems = view->addAction(tr("Import &problems…"));
+    problems->setObjectName(QStringLiteral("showProblemsAction"));
+    connect(problems, &QAction::triggered, this, [this] {
+        problems_->show();
+        problems_->raise();
+    });
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    QAction* settings = tools->addAction(tr("&Settings…"), this, &MainWindow::showSettings);
+    settings->setObjectName(QStringLiteral("settingsAction"));
+    settings->setMenuRole(QAction::PreferencesRole);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* about = help->addAction(tr("&About skillbench"), this, &MainWindow::showAbout);
+    about->setMenuRole(QAction::AboutRole);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createFileMenu() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->setObjectName(QStringLiteral("fileMenu"));
+    const auto add = [&](const QString& text, const char* name, QKeySequence keys, auto slot) {
+        QAction* action = file->addAction(text, this, slot);
+        action->setObjectName(QString::fromLatin1(name));
+        action->setShortcut(keys);
+        blockedWhileImporting_ << action;
+        return action;
+    };
+    add(tr("Open data &folder…"), "openDataFolderAction", QKeySequence(tr("Ctrl+Shift+O")),
+        &MainWindow::openDataFolderWithDialog);
+    add(tr("Open data f&ile…"), "openDataFileAction", QKeySequence(tr("Ctrl+Shift+I")),
+        &MainWindow::openDataFileWithDialog);
+    file->addSeparator();
+    add(tr("&New project"), "newProjectAction", QKeySequence::New, [this] {
+        if (confirmDiscardChanges()) newProject();
+    });
+    add(tr("&Open project…"), "openProjectAction", QKeySequence::Open,
+        &MainWindow::openProjectWithDialog);
+    add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, &MainWindow::save);
+    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs,
+        &MainWindow::saveAs);
+    file->addSeparator();
+    recentMenu_ = file->addMenu(tr("&Recent"));
+    recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+    blockedWhileImporting_ << recentMenu_->menuAction();  // its entries come and go
+    rebuildRecentMenu();
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    quit->setMenuRole(QAction::QuitRole);
+}
+
+void MainWindow::rebuildRecentMenu() {
+    if (!recentMenu_) return;
+    recentMenu_->clear();
+    const auto addSection = [this](const QString& title, const QStringList& paths, bool project) {
+        recentMenu_->addSection(title);
+        if (paths.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+        for (const QString& path : paths) {
+            QAction* action = recentMenu_->addAction(QFileInfo(path).fileName());
+            action->setToolTip(path);
+            action->setStatusTip(path);
+            connect(action, &QAction::triggered, this,
+                    [this, path, project] { openRecent(path, project); });
+        }
+    };
+    addSection(tr("Projects"), recentProjects_.entries(), true);
+    addSection(tr("Data"), recentData_.entries(), false);
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("Clear recent"), this, [this] {
+        recentProjects_.clear();
+        recentData_.clear();
+        rebuildRecentMenu();
+    });
+}
+
+void MainWindow::openRecent(const QString& path, bool isProject) {
+    if (!QFileInfo::exists(path)) {
+        log(LogView::Level::Error, tr("%1 no longer exists; removed from the recent list.").arg(path));
+        (isProject ? recentProjects_ : recentData_).remove(path);
+        rebuildRecentMenu();
+        return;
+    }
+    if (!isProject) {
+        importPath(path);
+    } else if (confirmDiscardChanges()) {
+        openProject(path);
+    }
+}
+
+void MainWindow::openProjectWithDialog() {
+    if (!confirmDiscardChanges()) return;
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open project"), {}, projectFilter());
+    if (!file.isEmpty()) openProject(file);
+}
+
+void MainWindow::openDataFolderWithDialog() {
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Open data folder"));
+    if (!folder.isEmpty()) importPath(folder);
+}
+
+void MainWindow::openDataFileWithDialog() {
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Open data file"), {},
+        tr("Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)"));
+    if (!file.isEmpty()) importPath(file);
+}
+
+bool MainWindow::save() { return projectFile_.isEmpty() ? saveAs() : saveProjectTo(projectFile_); }
+
+bool MainWindow::saveAs() {
+    QString file = QFileDialog::getSaveFileName(this, tr("Save project as"), projectFile_,
+                                                projectFilter());
+    if (file.isEmpty()) return false;
+    if (QFileInfo(file).suffix().isEmpty()) file += QLatin1Char('.') + QLatin1String(kProjectSuffix);
+    return saveProjectTo(file);
+}
+
+void MainWindow::showSettings() {
+    SettingsDialog dialog(this);
+    if (dialog.exec() == QDialog::Accepted && dialog.apply()) {
+        statusBar()->showMessage(tr("The new language will be used after a restart."), 10000);
+    }
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(
+        this, tr("About skillbench"),
+        tr("<h3>skillbench %1</h3><p>A workbench for robot learning from demonstration: discover "
+           "the skills in unlabeled demonstrations with VQ-CNMP models, label them, and plan "
+           "with them.</p><p>Built with Qt %2.</p>")
+            .arg(QStringLiteral(SKILLBENCH_VERSION), QLatin1String(qVersion())));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.first().isLocalFile() && !isImporting()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+    const QString path = urls.first().toLocalFile();
+    event->acceptProposedAction();
+    if (urls.size() > 1) {
+        log(LogView::Level::Warning, tr("Several items were dropped; only %1 is imported.").arg(path));
+    }
+    if (!isProjectFile(path)) {
+        importPath(path);
+    } else if (confirmDiscardChanges()) {
+        openProject(path);
+    }
+}
+
+void MainWindow::restoreLayout() {
+    const QSettings settings;
+    if (!restoreGeometry(settings.value(kGeometryKey).toByteArray())) resize(1400, 900);
+    if (!restoreState(settings.value(kStateKey).toByteArray(), kStateVersion)) {
+        const auto docks = findChildren<QDockWidget*>();
+        for (QDockWidget* dock : docks) {
+            if (dock->objectName() == QLatin1String("demonstrationsDock")) {
+                resizeDocks({dock}, {460}, Qt::Horizontal);
+            } else if (dock->objectName() == QLatin1String("logDock")) {
+                resizeDocks({dock}, {170}, Qt::Vertical);
+            }
+        }
+    }
+}
+
+void MainWindow::saveLayout() const {
+    QSettings settings;
+    settings.setValue(kGeometryKey, saveGeometry());
+    settings.setValue(kStateKey, saveState(kStateVersion));
+}
+
+}  // namespace sb
