@@ -5,40 +5,41 @@
     <name>sb::ChannelPlot</name>
     <message>
         <source>Tick the channels to plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Çizilecek kanalları işaretleyin</translation>
     </message>
     <message>
         <source>Time in seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Saniye cinsinden zaman</translation>
     </message>
     <message>
         <source>Normalized time</source>
-        <translation type="unfinished"></translation>
+        <translation>Normalize edilmiş zaman</translation>
     </message>
     <message>
         <source>Channels:</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanallar:</translation>
     </message>
     <message>
         <source>No demonstrations loaded.
 Open a data folder to plot its channels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Yüklü gösterim yok.
+Kanallarını çizmek için bir veri klasörü açın.</translation>
     </message>
     <message>
         <source>Select one or more demonstrations in the list to plot them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Çizmek için listeden bir veya daha fazla gösterim seçin.</translation>
     </message>
     <message>
         <source>Tick at least one channel above to plot it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Çizim için yukarıdan en az bir kanal işaretleyin.</translation>
     </message>
     <message>
         <source>Time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zaman (sn)</translation>
     </message>
     <message>
         <source>Showing the first %1 of %2 selected demonstrations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Seçilen %2 gösterimin ilk %1 tanesi gösteriliyor.</translation>
     </message>
 </context>
 <context>
@@ -46,399 +47,393 @@ Open a data folder to plot its channels.</source>
     <message>
         <source>%1
 from %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1
+kaynak: %2</translation>
     </message>
     <message>
         <source>Demonstration</source>
-        <translation type="unfinished"></translation>
+        <translation>Gösterim</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Örnekler</translation>
     </message>
     <message>
         <source>Duration (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Süre (sn)</translation>
     </message>
 </context>
 <context>
     <name>sb::DemonstrationsPanel</name>
     <message>
         <source>Filter by id…</source>
-        <translation type="unfinished"></translation>
+        <translation>Kimliğe göre filtrele…</translation>
     </message>
     <message numerus="yes">
         <source>%n demo(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n gösterim</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 / %2</translation>
     </message>
 </context>
 <context>
     <name>sb::LogView</name>
     <message>
         <source>Messages from imports and project operations appear here.</source>
-        <translation type="unfinished"></translation>
+        <translation>İçe aktarma ve proje işlemlerinin iletileri burada görünür.</translation>
     </message>
     <message>
         <source>warning: </source>
-        <translation type="unfinished"></translation>
+        <translation>uyarı: </translation>
     </message>
     <message>
         <source>error: </source>
-        <translation type="unfinished"></translation>
+        <translation>hata: </translation>
     </message>
 </context>
 <context>
     <name>sb::MainWindow</name>
     <message>
         <source>Demonstrations</source>
-        <translation type="unfinished"></translation>
+        <translation>Gösterimler</translation>
     </message>
     <message>
         <source>Log</source>
-        <translation type="unfinished"></translation>
+        <translation>Günlük</translation>
     </message>
     <message>
         <source>Ready. Open a data folder or drop one onto the window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hazır. Bir veri klasörü açın ya da pencereye sürükleyip bırakın.</translation>
     </message>
     <message>
         <source>An import is already running; wait for it to finish.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zaten bir içe aktarma sürüyor; bitmesini bekleyin.</translation>
     </message>
     <message>
         <source>Importing %1 …</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 içe aktarılıyor …</translation>
     </message>
     <message>
         <source>Nothing was imported from %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 konumundan hiçbir şey içe aktarılamadı.</translation>
     </message>
     <message>
         <source>Import failed: see the problem list.</source>
-        <translation type="unfinished"></translation>
+        <translation>İçe aktarma başarısız: sorun listesine bakın.</translation>
     </message>
     <message numerus="yes">
         <source>Imported %n demonstration(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n gösterim içe aktarıldı</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n channel(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n kanal</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 from %2 in %3 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (kaynak: %2, %3 sn).</translation>
     </message>
     <message>
         <source>See View › Import problems for the full list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tam liste için Görünüm › İçe aktarma sorunları menüsüne bakın.</translation>
     </message>
     <message numerus="yes">
         <source>%n demonstration(s) loaded from %1.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 konumundan %n gösterim yüklendi.</numerusform>
         </translation>
     </message>
     <message>
         <source>Channels: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanallar: %1.</translation>
     </message>
     <message>
         <source>New project.</source>
-        <translation type="unfinished"></translation>
+        <translation>Yeni proje.</translation>
     </message>
     <message>
         <source>Could not open the project: see the problem list.</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje açılamadı: sorun listesine bakın.</translation>
     </message>
     <message>
         <source>Opened project %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje açıldı: %1.</translation>
     </message>
     <message>
         <source>Save project</source>
-        <translation type="unfinished"></translation>
+        <translation>Projeyi kaydet</translation>
     </message>
     <message>
         <source>The project could not be saved:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje kaydedilemedi:
+%1</translation>
     </message>
     <message>
         <source>Saved project %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje kaydedildi: %1.</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kaydedildi</translation>
     </message>
     <message>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Kaydedilmemiş değişiklikler</translation>
     </message>
     <message>
         <source>The project has changed since it was last saved. Save it first?</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje son kaydedildiğinden beri değişti. Önce kaydedilsin mi?</translation>
     </message>
     <message>
         <source>Untitled project</source>
-        <translation type="unfinished"></translation>
+        <translation>Adsız proje</translation>
     </message>
     <message>
         <source>%1[*] — skillbench</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] — skillbench</translation>
     </message>
     <message>
         <source>skillbench projects (*.%1);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>skillbench projeleri (*.%1);;Tüm dosyalar (*)</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Görünüm</translation>
     </message>
     <message>
         <source>Import &amp;problems…</source>
-        <translation type="unfinished"></translation>
+        <translation>İçe aktarma &amp;sorunları…</translation>
     </message>
     <message>
         <source>&amp;Tools</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Araçlar</translation>
     </message>
     <message>
         <source>&amp;Settings…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ayarlar…</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Yardım</translation>
     </message>
     <message>
         <source>&amp;About skillbench</source>
-        <translation type="unfinished"></translation>
+        <translation>skillbench &amp;hakkında</translation>
     </message>
     <message>
         <source>About &amp;Qt</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Qt hakkında</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dosya</translation>
     </message>
     <message>
         <source>Open data &amp;folder…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+O</source>
-        <translation type="unfinished"></translation>
+        <translation>Veri &amp;klasörü aç…</translation>
     </message>
     <message>
         <source>Open data f&amp;ile…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+I</source>
-        <translation type="unfinished"></translation>
+        <translation>Veri d&amp;osyası aç…</translation>
     </message>
     <message>
         <source>&amp;New project</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Yeni proje</translation>
     </message>
     <message>
         <source>&amp;Open project…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Proje aç…</translation>
     </message>
     <message>
         <source>&amp;Save project</source>
-        <translation type="unfinished"></translation>
+        <translation>Projeyi kayd&amp;et</translation>
     </message>
     <message>
         <source>Save project &amp;as…</source>
-        <translation type="unfinished"></translation>
+        <translation>Projeyi &amp;farklı kaydet…</translation>
     </message>
     <message>
         <source>&amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Son kullanılanlar</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Çıkış</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(yok)</translation>
     </message>
     <message>
         <source>Projects</source>
-        <translation type="unfinished"></translation>
+        <translation>Projeler</translation>
     </message>
     <message>
         <source>Data</source>
-        <translation type="unfinished"></translation>
+        <translation>Veriler</translation>
     </message>
     <message>
         <source>Clear recent</source>
-        <translation type="unfinished"></translation>
+        <translation>Listeyi temizle</translation>
     </message>
     <message>
         <source>%1 no longer exists; removed from the recent list.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 artık yok; son kullanılanlar listesinden çıkarıldı.</translation>
     </message>
     <message>
         <source>Open project</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje aç</translation>
     </message>
     <message>
         <source>Open data folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Veri klasörü aç</translation>
     </message>
     <message>
         <source>Open data file</source>
-        <translation type="unfinished"></translation>
+        <translation>Veri dosyası aç</translation>
     </message>
     <message>
         <source>Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gösterimler (*.csv *.tsv *.txt *.json *.npy);;Tüm dosyalar (*)</translation>
     </message>
     <message>
         <source>Save project as</source>
-        <translation type="unfinished"></translation>
+        <translation>Projeyi farklı kaydet</translation>
     </message>
     <message>
         <source>The new language will be used after a restart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Yeni dil, yeniden başlatıldıktan sonra kullanılacak.</translation>
     </message>
     <message>
         <source>About skillbench</source>
-        <translation type="unfinished"></translation>
+        <translation>skillbench hakkında</translation>
     </message>
     <message>
         <source>&lt;h3&gt;skillbench %1&lt;/h3&gt;&lt;p&gt;A workbench for robot learning from demonstration: discover the skills in unlabeled demonstrations with VQ-CNMP models, label them, and plan with them.&lt;/p&gt;&lt;p&gt;Built with Qt %2.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;skillbench %1&lt;/h3&gt;&lt;p&gt;Gösterimden robot öğrenmesi için bir çalışma ortamı: etiketsiz gösterimlerdeki becerileri VQ-CNMP modelleriyle keşfedin, etiketleyin ve onlarla plan yapın.&lt;/p&gt;&lt;p&gt;Qt %2 ile derlendi.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Several items were dropped; only %1 is imported.</source>
-        <translation type="unfinished"></translation>
+        <translation>Birden çok öğe bırakıldı; yalnızca %1 içe aktarılıyor.</translation>
     </message>
 </context>
 <context>
     <name>sb::PlaceholderView</name>
     <message>
         <source>Open data folder…</source>
-        <translation type="unfinished"></translation>
+        <translation>Veri klasörü aç…</translation>
     </message>
     <message>
         <source>Open project…</source>
-        <translation type="unfinished"></translation>
+        <translation>Proje aç…</translation>
     </message>
     <message>
         <source>3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3B görünüm</translation>
     </message>
     <message>
         <source>The kitchen, the robot and the paths of the demonstrations will be shown here in 3D, with a timeline to play them back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mutfak, robot ve gösterimlerin yolları burada 3B olarak, onları oynatmak için bir zaman çizelgesiyle birlikte gösterilecek.</translation>
     </message>
     <message>
         <source>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;To start, open a folder of demonstrations (&lt;b&gt;File › Open data folder…&lt;/b&gt;), a single data file, or a saved project. You can also drop a folder or a file onto this window.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Supported: CSV/TSV (one demo per file, or a demo-id column), JSON and NumPy .npy.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;Başlamak için bir gösterim klasörü (&lt;b&gt;Dosya › Veri klasörü aç…&lt;/b&gt;), tek bir veri dosyası ya da kayıtlı bir proje açın. Bir klasörü veya dosyayı bu pencereye sürükleyip de bırakabilirsiniz.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Desteklenenler: CSV/TSV (dosya başına bir gösterim ya da bir gösterim kimliği sütunu), JSON ve NumPy .npy.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;%2&lt;/p&gt;&lt;p&gt;Select demonstrations in the list on the left to plot their channels.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;%2&lt;/p&gt;&lt;p&gt;Kanallarını çizmek için soldaki listeden gösterimleri seçin.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>sb::ProblemTableModel</name>
     <message>
         <source>%1 (field &apos;%2&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (alan &apos;%2&apos;)</translation>
     </message>
     <message>
         <source>Error</source>
-        <translation type="unfinished"></translation>
+        <translation>Hata</translation>
     </message>
     <message>
         <source>Warning</source>
-        <translation type="unfinished"></translation>
+        <translation>Uyarı</translation>
     </message>
     <message>
         <source>Kind</source>
-        <translation type="unfinished"></translation>
+        <translation>Tür</translation>
     </message>
     <message>
         <source>File</source>
-        <translation type="unfinished"></translation>
+        <translation>Dosya</translation>
     </message>
     <message>
         <source>Line:column</source>
-        <translation type="unfinished"></translation>
+        <translation>Satır:sütun</translation>
     </message>
     <message>
         <source>Message</source>
-        <translation type="unfinished"></translation>
+        <translation>İleti</translation>
     </message>
 </context>
 <context>
     <name>sb::ProblemsDialog</name>
     <message>
         <source>Import problems</source>
-        <translation type="unfinished"></translation>
+        <translation>İçe aktarma sorunları</translation>
     </message>
     <message>
         <source>Copy all</source>
-        <translation type="unfinished"></translation>
+        <translation>Tümünü kopyala</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n hata</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n warning(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n uyarı</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n demonstration(s) loaded</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n gösterim yüklendi</numerusform>
         </translation>
     </message>
     <message>
-        <source>Importing &lt;b&gt;%1&lt;/b&gt;: %2, %3, %4. A file with an error was skipped as a whole.</source>
-        <translation type="unfinished"></translation>
+        <source>Importing &lt;b&gt;%1&lt;/b&gt;: %2, %3, %4. Each file with an error was skipped entirely.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; içe aktarımı: %2, %3, %4. Hata içeren her dosya bütünüyle atlandı.</translation>
     </message>
 </context>
 <context>
     <name>sb::SettingsDialog</name>
     <message>
         <source>Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Ayarlar</translation>
     </message>
     <message>
         <source>System default (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sistem varsayılanı (%1)</translation>
     </message>
     <message>
         <source>A new language takes effect when skillbench is restarted.</source>
-        <translation type="unfinished"></translation>
+        <translation>Yeni dil, skillbench yeniden başlatıldığında etkinleşir.</translation>
     </message>
     <message>
         <source>&amp;Language:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Dil:</translation>
     </message>
 </context>
 </TS>

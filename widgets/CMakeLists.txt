@@ -18,9 +18,11 @@ qt_add_resources(skillbench_widgets skillbench_icons
     FILES ${SKILLBENCH_RESOURCE_DIR}/icons/skillbench.svg)
 
 # The .ts files are sources: lrelease turns them into .qm at build time, but lupdate only runs
-# when someone builds `update_translations` (never in a normal build).
+# when someone builds `update_translations` (never in a normal build). skillbench_en.ts holds
+# only the English plural forms of "%n ..." strings.
 qt_add_translations(skillbench_widgets
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/skillbench_tr.ts
+             ${PROJECT_SOURCE_DIR}/translations/skillbench_en.ts
     SOURCES ${widgets_sources}
     RESOURCE_PREFIX /i18n
     LUPDATE_OPTIONS -no-obsolete -locations none)

@@ -30,14 +30,18 @@ void configureApplication() {
 QLocale installTranslations(QCoreApplication& app) {
     const QLocale locale = localeForLanguage(languageSetting());
     QLocale::setDefault(locale);
-    // English is the source language: there is nothing to load, and a stale skillbench_en.qm
-    // must not be picked up through the system's fallback languages.
+    // The English file holds only plural forms ("1 demonstration", "2 demonstrations"); it is
+    // installed first so that any other language, installed after it, is searched before it.
+    const QString ours = QStringLiteral(":/i18n");
+    auto* english = new QTranslator(&app);
+    if (english->load(QStringLiteral("skillbench_en"), ours)) {
+        QCoreApplication::installTranslator(english);
+    }
     if (locale.language() == QLocale::English || locale.language() == QLocale::C) return locale;
 
-    auto* ours = new QTranslator(&app);
-    if (ours->load(locale, QStringLiteral("skillbench"), QStringLiteral("_"),
-                   QStringLiteral(":/i18n"))) {
-        QCoreApplication::installTranslator(ours);
+    auto* translation = new QTranslator(&app);
+    if (translation->load(locale, QStringLiteral("skillbench"), QStringLiteral("_"), ours)) {
+        QCoreApplication::installTranslator(translation);
     }
     // Qt's own strings (Save / Discard / Cancel, file dialogs) in the same language.
     auto* qt = new QTranslator(&app);

@@ -25,11 +25,16 @@ namespace {
 
 // Ten colours that stay distinct from each other on white (the "tableau" set).
 QColor paletteColor(int i) {
-    static const QColor kColors[] = {{31, 119, 180},  {255, 127, 14}, {44, 160, 44},
-                                     {214, 39, 40},   {148, 103, 189}, {140, 86, 75},
-                                     {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
-                                     {23, 190, 207}};
+    static const QColor kColors[] = {
+        {31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
+        {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
     return kColors[i % 10];
+}
+
+Qt::PenStyle penStyle(int i) {
+    static const Qt::PenStyle kStyles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine,
+                                           Qt::DashDotLine, Qt::DashDotDotLine};
+    return kStyles[i % 5];
 }
 
 }  // namespace
@@ -75,7 +80,9 @@ ChannelPlot::ChannelPlot(QWidget* parent)
     stack_->addWidget(message_);
     stack_->addWidget(view_);
 
-    auto* controls = new QHBoxLayout;
+    controls_ = new QWidget(this);
+    auto* controls = new QHBoxLayout(controls_);
+    controls->setContentsMargins(0, 0, 0, 0);
     auto* channelsLabel = new QLabel(tr("Channels:"), this);
     channelsLabel->setBuddy(channels_);
     controls->addWidget(channelsLabel);
@@ -84,10 +91,12 @@ ChannelPlot::ChannelPlot(QWidget* parent)
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addLayout(controls);
+    layout->addWidget(controls_);
     layout->addWidget(channels_);
     layout->addWidget(stack_, 1);
     layout->addWidget(note_);
+    controls_->hide();
+    channels_->hide();
     rebuild();
 }
 
@@ -95,6 +104,9 @@ void ChannelPlot::setDataset(std::shared_ptr<const Dataset> dataset) {
     dataset_ = std::move(dataset);
     demos_.clear();
     fillChannelList();
+    // Nothing to pick without data: the empty picker would only look broken.
+    controls_->setVisible(dataset_ != nullptr);
+    channels_->setVisible(dataset_ != nullptr);
     rebuild();
 }
 
@@ -151,7 +163,8 @@ QLineSeries* ChannelPlot::makeSeries(const Demonstration& demo, int channel, boo
     QList<QPointF> points;
     points.reserve(n / step + 2);
     const double scale = seconds ? demo.duration : 1.0;
-    for (int i = 0; i < n; i += step) points.append({demo.time(i) * scale, demo.values(i, channel)});
+    for (int i = 0; i < n; i += step)
+        points.append({demo.time(i) * scale, demo.values(i, channel)});
     if (n > 0 && (n - 1) % step != 0) {
         points.append({demo.time(n - 1) * scale, demo.values(n - 1, channel)});
     }
@@ -207,6 +220,8 @@ void ChannelPlot::rebuild() {
                                         : toQString(dataset_->channels[channels[c]]));
             QPen pen(paletteColor(colorByDemo ? d : channels[c]));
             pen.setWidthF(1.5);
+            // Same colour for a channel in every demo: the dash pattern tells demos apart.
+            if (!colorByDemo) pen.setStyle(penStyle(d));
             series->setPen(pen);
             chart_->addSeries(series);
             series->attachAxis(x);

@@ -54,6 +54,7 @@ private:
 
     std::shared_ptr<const Dataset> dataset_;
     std::vector<int> demos_;
+    QWidget* controls_ = nullptr;
     QListWidget* channels_;
     QComboBox* timeAxis_;
     QLabel* note_;

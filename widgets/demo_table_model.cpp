@@ -31,21 +31,28 @@ QVariant DemoTableModel::data(const QModelIndex& index, int role) const {
     const int column = index.column();
     if (role == Qt::DisplayRole) {
         switch (column) {
-            case kIdColumn: return toQString(demo.id);
-            case kSamplesColumn: return QLocale().toString(demo.samples());
-            case kDurationColumn: return QLocale().toString(demo.duration, 'f', 2);
+            case kIdColumn:
+                return toQString(demo.id);
+            case kSamplesColumn:
+                return QLocale().toString(demo.samples());
+            case kDurationColumn:
+                return QLocale().toString(demo.duration, 'f', 2);
         }
     } else if (role == kSortRole) {
         switch (column) {
-            case kIdColumn: return toQString(demo.id);
-            case kSamplesColumn: return demo.samples();
-            case kDurationColumn: return demo.duration;
+            case kIdColumn:
+                return toQString(demo.id);
+            case kSamplesColumn:
+                return demo.samples();
+            case kDurationColumn:
+                return demo.duration;
         }
     } else if (role == Qt::TextAlignmentRole && column != kIdColumn) {
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
     } else if (role == Qt::ToolTipRole) {
-        return tr("%1\nfrom %2").arg(toQString(summarizeDemonstration(*dataset_, demo)).trimmed(),
-                                     toQString(demo.source));
+        return tr("%1\nfrom %2")
+            .arg(toQString(summarizeDemonstration(*dataset_, demo)).trimmed(),
+                 toQString(demo.source));
     }
     return {};
 }
@@ -55,9 +62,12 @@ QVariant DemoTableModel::headerData(int section, Qt::Orientation orientation, in
         return QAbstractTableModel::headerData(section, orientation, role);
     }
     switch (section) {
-        case kIdColumn: return tr("Demonstration");
-        case kSamplesColumn: return tr("Samples");
-        case kDurationColumn: return tr("Duration (s)");
+        case kIdColumn:
+            return tr("Demonstration");
+        case kSamplesColumn:
+            return tr("Samples");
+        case kDurationColumn:
+            return tr("Duration (s)");
     }
     return {};
 }

@@ -18,7 +18,8 @@ void LogView::addMessage(Level level, const QString& text) {
     QString prefix;
     QString color;
     switch (level) {
-        case Level::Info: break;
+        case Level::Info:
+            break;
         case Level::Warning:
             prefix = tr("warning: ");
             color = QStringLiteral("#9a6700");
@@ -30,8 +31,10 @@ void LogView::addMessage(Level level, const QString& text) {
     }
     const QString stamp = QTime::currentTime().toString(QStringLiteral("HH:mm:ss"));
     QString body = (prefix + text).toHtmlEscaped();
-    if (!color.isEmpty()) body = QStringLiteral("<span style=\"color:%1\">%2</span>").arg(color, body);
-    appendHtml(QStringLiteral("<span style=\"color:#777\">%1</span>&nbsp;&nbsp;%2").arg(stamp, body));
+    if (!color.isEmpty())
+        body = QStringLiteral("<span style=\"color:%1\">%2</span>").arg(color, body);
+    appendHtml(
+        QStringLiteral("<span style=\"color:#777\">%1</span>&nbsp;&nbsp;%2").arg(stamp, body));
     ++count_;
 }
 

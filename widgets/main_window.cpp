@@ -113,7 +113,8 @@ void MainWindow::finishImport() {
     const int loaded = outcome.ok() ? static_cast<int>(outcome.dataset->demos.size()) : 0;
     reportProblems(outcome, loaded);
     if (!outcome.ok()) {
-        log(LogView::Level::Error, tr("Nothing was imported from %1.").arg(toQString(outcome.source)));
+        log(LogView::Level::Error,
+            tr("Nothing was imported from %1.").arg(toQString(outcome.source)));
         statusBar()->showMessage(tr("Import failed: see the problem list."), kStatusTimeoutMs);
         emit importFinished(false);
         return;
@@ -122,8 +123,9 @@ void MainWindow::finishImport() {
     const int channels = outcome.dataset->channelCount();
     const QString done = tr("Imported %n demonstration(s)", nullptr, loaded) +
                          QStringLiteral(", ") + tr("%n channel(s)", nullptr, channels);
-    log(LogView::Level::Info,
-        tr("%1 from %2 in %3 s.").arg(done, toQString(outcome.source)).arg(outcome.seconds, 0, 'f', 2));
+    log(LogView::Level::Info, tr("%1 from %2 in %3 s.")
+                                  .arg(done, toQString(outcome.source))
+                                  .arg(outcome.seconds, 0, 'f', 2));
     statusBar()->showMessage(done, kStatusTimeoutMs);
     if (!pendingForProject_) {
         recentData_.add(toQString(outcome.source));

@@ -39,7 +39,8 @@ void MainWindow::createMenus() {
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
-    for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        view->addAction(dock->toggleViewAction());
     view->addSeparator();
     QAction* problems = view->addAction(tr("Import &problems…"));
     problems->setObjectName(QStringLiteral("showProblemsAction"));
@@ -69,10 +70,10 @@ void MainWindow::createFileMenu() {
         blockedWhileImporting_ << action;
         return action;
     };
-    add(tr("Open data &folder…"), "openDataFolderAction", QKeySequence(tr("Ctrl+Shift+O")),
-        &MainWindow::openDataFolderWithDialog);
-    add(tr("Open data f&ile…"), "openDataFileAction", QKeySequence(tr("Ctrl+Shift+I")),
-        &MainWindow::openDataFileWithDialog);
+    add(tr("Open data &folder…"), "openDataFolderAction",
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), &MainWindow::openDataFolderWithDialog);
+    add(tr("Open data f&ile…"), "openDataFileAction",
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), &MainWindow::openDataFileWithDialog);
     file->addSeparator();
     add(tr("&New project"), "newProjectAction", QKeySequence::New, [this] {
         if (confirmDiscardChanges()) newProject();
@@ -80,8 +81,7 @@ void MainWindow::createFileMenu() {
     add(tr("&Open project…"), "openProjectAction", QKeySequence::Open,
         &MainWindow::openProjectWithDialog);
     add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, &MainWindow::save);
-    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs,
-        &MainWindow::saveAs);
+    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs, &MainWindow::saveAs);
     file->addSeparator();
     recentMenu_ = file->addMenu(tr("&Recent"));
     recentMenu_->setObjectName(QStringLiteral("recentMenu"));
@@ -119,7 +119,8 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::openRecent(const QString& path, bool isProject) {
     if (!QFileInfo::exists(path)) {
-        log(LogView::Level::Error, tr("%1 no longer exists; removed from the recent list.").arg(path));
+        log(LogView::Level::Error,
+            tr("%1 no longer exists; removed from the recent list.").arg(path));
         (isProject ? recentProjects_ : recentData_).remove(path);
         rebuildRecentMenu();
         return;
@@ -133,7 +134,8 @@ void MainWindow::openRecent(const QString& path, bool isProject) {
 
 void MainWindow::openProjectWithDialog() {
     if (!confirmDiscardChanges()) return;
-    const QString file = QFileDialog::getOpenFileName(this, tr("Open project"), {}, projectFilter());
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Open project"), {}, projectFilter());
     if (!file.isEmpty()) openProject(file);
 }
 
@@ -152,10 +154,11 @@ void MainWindow::openDataFileWithDialog() {
 bool MainWindow::save() { return projectFile_.isEmpty() ? saveAs() : saveProjectTo(projectFile_); }
 
 bool MainWindow::saveAs() {
-    QString file = QFileDialog::getSaveFileName(this, tr("Save project as"), projectFile_,
-                                                projectFilter());
+    QString file =
+        QFileDialog::getSaveFileName(this, tr("Save project as"), projectFile_, projectFilter());
     if (file.isEmpty()) return false;
-    if (QFileInfo(file).suffix().isEmpty()) file += QLatin1Char('.') + QLatin1String(kProjectSuffix);
+    if (QFileInfo(file).suffix().isEmpty())
+        file += QLatin1Char('.') + QLatin1String(kProjectSuffix);
     return saveProjectTo(file);
 }
 
@@ -188,7 +191,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
     const QString path = urls.first().toLocalFile();
     event->acceptProposedAction();
     if (urls.size() > 1) {
-        log(LogView::Level::Warning, tr("Several items were dropped; only %1 is imported.").arg(path));
+        log(LogView::Level::Warning,
+            tr("Several items were dropped; only %1 is imported.").arg(path));
     }
     if (!isProjectFile(path)) {
         importPath(path);

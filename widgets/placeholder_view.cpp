@@ -37,7 +37,9 @@ PlaceholderView::PlaceholderView(QWidget* parent)
     body_->setObjectName(QStringLiteral("placeholderBody"));
     body_->setAlignment(Qt::AlignCenter);
     body_->setWordWrap(true);
-    body_->setMaximumWidth(520);
+    // A fixed width inside a row with stretches keeps height-for-width working (an aligned
+    // widget in a box layout gets no height for its wrapped lines and is cut off).
+    body_->setFixedWidth(560);
     body_->setTextFormat(Qt::RichText);
 
     openFolder_->setObjectName(QStringLiteral("placeholderOpenFolder"));
@@ -57,7 +59,11 @@ PlaceholderView::PlaceholderView(QWidget* parent)
     layout->addSpacing(8);
     layout->addWidget(title_);
     layout->addSpacing(8);
-    layout->addWidget(body_, 0, Qt::AlignHCenter);
+    auto* bodyRow = new QHBoxLayout;
+    bodyRow->addStretch(1);
+    bodyRow->addWidget(body_);
+    bodyRow->addStretch(1);
+    layout->addLayout(bodyRow);
     layout->addSpacing(16);
     layout->addLayout(buttons);
     layout->addStretch(2);
@@ -65,8 +71,9 @@ PlaceholderView::PlaceholderView(QWidget* parent)
 }
 
 void PlaceholderView::setDatasetInfo(const QString& info) {
-    const QString future = tr("The kitchen, the robot and the paths of the demonstrations will be "
-                              "shown here in 3D, with a timeline to play them back.");
+    const QString future =
+        tr("The kitchen, the robot and the paths of the demonstrations will be "
+           "shown here in 3D, with a timeline to play them back.");
     if (info.isEmpty()) {
         body_->setText(tr("<p>%1</p><p>To start, open a folder of demonstrations "
                           "(<b>File › Open data folder…</b>), a single data file, or a saved "

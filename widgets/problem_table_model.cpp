@@ -68,10 +68,14 @@ QVariant ProblemTableModel::data(const QModelIndex& index, int role) const {
     const bool error = problem.severity == Severity::Error;
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
-            case kKindColumn: return error ? tr("Error") : tr("Warning");
-            case kFileColumn: return fileText(problem);
-            case kPlaceColumn: return placeText(problem);
-            case kMessageColumn: return messageText(problem);
+            case kKindColumn:
+                return error ? tr("Error") : tr("Warning");
+            case kFileColumn:
+                return fileText(problem);
+            case kPlaceColumn:
+                return placeText(problem);
+            case kMessageColumn:
+                return messageText(problem);
         }
     } else if (role == Qt::DecorationRole && index.column() == kKindColumn) {
         return QApplication::style()->standardIcon(error ? QStyle::SP_MessageBoxCritical
@@ -87,10 +91,14 @@ QVariant ProblemTableModel::headerData(int section, Qt::Orientation orientation,
         return QAbstractTableModel::headerData(section, orientation, role);
     }
     switch (section) {
-        case kKindColumn: return tr("Kind");
-        case kFileColumn: return tr("File");
-        case kPlaceColumn: return tr("Line:column");
-        case kMessageColumn: return tr("Message");
+        case kKindColumn:
+            return tr("Kind");
+        case kFileColumn:
+            return tr("File");
+        case kPlaceColumn:
+            return tr("Line:column");
+        case kMessageColumn:
+            return tr("Message");
     }
     return {};
 }

@@ -58,8 +58,9 @@ void ProblemsDialog::setProblems(const std::filesystem::path& source, int loaded
     const QString skipped = tr("%n error(s)", nullptr, model_->errorCount());
     const QString warned = tr("%n warning(s)", nullptr, model_->warningCount());
     const QString kept = tr("%n demonstration(s) loaded", nullptr, loaded);
-    summary_->setText(tr("Importing <b>%1</b>: %2, %3, %4. A file with an error was skipped as a whole.")
-                          .arg(toQString(source).toHtmlEscaped(), kept, skipped, warned));
+    summary_->setText(
+        tr("Importing <b>%1</b>: %2, %3, %4. Each file with an error was skipped entirely.")
+            .arg(toQString(source).toHtmlEscaped(), kept, skipped, warned));
     table_->resizeColumnToContents(ProblemTableModel::kKindColumn);
     table_->resizeColumnToContents(ProblemTableModel::kFileColumn);
     table_->resizeColumnToContents(ProblemTableModel::kPlaceColumn);

@@ -6,11 +6,21 @@ namespace sb::cli {
 
 int runImport(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
+int runTrain(const std::vector<std::string>& args);
+int runEncode(const std::vector<std::string>& args);
+int runDecode(const std::vector<std::string>& args);
+int runGenerate(const std::vector<std::string>& args);
+int runSimulate(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
         {"import", "read demonstrations and save them as a project", runImport},
         {"info", "print one line per demonstration of a dataset or project", runInfo},
+        {"train", "train a VQ-CNMP model on a dataset and save it", runTrain},
+        {"encode", "print the skill code a model gives each demonstration", runEncode},
+        {"decode", "print the trajectory of one skill code as CSV", runDecode},
+        {"generate", "write scripted kitchen demonstrations and their labels", runGenerate},
+        {"simulate", "execute trajectories in the kitchen and print the trace", runSimulate},
     };
     return table;
 }

@@ -34,8 +34,9 @@ Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, s
       rng_(seed ^ kSamplingStream),
       net_(makeNetLayout(modelConfig_, int(data_.channels.size())), modelConfig_.beta,
            data_.sigmaFloor),
-      params_(initialParameters(net_.layout(), seed)),
-      grad_(params_.size()),
+      params_(Eigen::Map<const Eigen::VectorXf>(initialParameters(net_.layout(), seed).data(),
+                                                net_.layout().size)),
+      grad_(Eigen::VectorXf::Zero(params_.size())),
       adam_(Eigen::Index(params_.size()), config_.learningRate, config_.adamBeta1,
             config_.adamBeta2, config_.adamEpsilon),
       usageSinceRestart_(size_t(modelConfig_.codes), 0) {
@@ -103,9 +104,8 @@ LossTerms Trainer::step() {
     sampleBatch();
     const LossTerms loss = net_.lossAndGradient(params_.data(), batch_, grad_.data());
     if (config_.clipNorm > 0) {
-        Eigen::Map<Eigen::VectorXf> g(grad_.data(), Eigen::Index(grad_.size()));
-        const float norm = g.norm();
-        if (norm > float(config_.clipNorm)) g *= float(config_.clipNorm) / norm;
+        const float norm = grad_.norm();
+        if (norm > float(config_.clipNorm)) grad_ *= float(config_.clipNorm) / norm;
     }
     adam_.step(params_.data(), grad_.data());
     ++iteration_;
@@ -157,7 +157,8 @@ void Trainer::restartDeadCodes() {
 }
 
 VqCnmp Trainer::model(const TrainingRecord& record) const {
-    return VqCnmp(modelConfig_, data_.channels, data_.stats, data_.sigmaFloor, params_, record);
+    return VqCnmp(modelConfig_, data_.channels, data_.stats, data_.sigmaFloor,
+                  std::vector<float>(params_.begin(), params_.end()), record);
 }
 
 }  // namespace sb

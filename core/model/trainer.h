@@ -50,7 +50,7 @@ public:
     // Code chosen for each element of the last batch (-1 in the warm-up).
     const std::vector<int>& lastCodes() const { return net_.workspace().codes; }
     int lastBatchSize() const { return batch_.demos; }
-    const std::vector<float>& parameters() const { return params_; }
+    const Eigen::VectorXf& parameters() const { return params_; }
     VqCnmp model(const TrainingRecord& record) const;
 
 private:
@@ -65,7 +65,9 @@ private:
     TrainingData data_;
     Rng rng_;
     VqCnmpNet<float> net_;
-    std::vector<float> params_, grad_;
+    // Eigen-owned so every run sees the same alignment: vectorized reductions sum in an order
+    // that depends on it, and bit-identical runs need the same order.
+    Eigen::VectorXf params_, grad_;
     Adam adam_;
     NetBatch<float> batch_;
     std::vector<int> demoOrder_;

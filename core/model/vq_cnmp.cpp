@@ -12,7 +12,8 @@ VqCnmp::VqCnmp(ModelConfig config, std::vector<std::string> channels, Standardiz
       stats_(std::move(stats)),
       floor_(std::move(sigmaFloor)),
       params_(std::move(parameters)),
-      exact_(params_.begin(), params_.end()),
+      exact_(Eigen::Map<const Eigen::VectorXf>(params_.data(), Eigen::Index(params_.size()))
+                 .cast<double>()),
       record_(record),
       net_(makeNetLayout(config_, int(channels_.size())), config_.beta, floor_) {
     const Eigen::Index d = Eigen::Index(channels_.size());

@@ -79,7 +79,7 @@ private:
     Standardization stats_;
     Eigen::VectorXd floor_;
     std::vector<float> params_;   // the trained float32 weights, as checkpointed
-    std::vector<double> exact_;   // the same values in double, used for inference
+    Eigen::VectorXd exact_;       // the same values in double (Eigen-aligned), for inference
     TrainingRecord record_;
     VqCnmpNet<double> net_;
 };

@@ -230,8 +230,10 @@ LossTerms VqCnmpNet<S>::lossAndGradient(const S* params, const NetBatch<S>& batc
     const S nllValue = nll(batch.targetValue, batch.targetCount(), ws_);
     backwardDecoder(params, batch.targetTime, batch.targetStart, demos, ws_, grad);
 
-    // ||sg(z_e) - z_q||^2 moves the code, beta ||z_e - sg(z_q)||^2 the encoder; the decoder's
-    // gradient at z_q is passed straight through to z_e.
+    // ||sg(z_e) - z_q||^2 moves the code, beta ||z_e - sg(z_q)||^2 the encoder. With the nearest
+    // code the decoder's gradient at z_q is passed straight through to z_e. With a forced code
+    // z_q does not depend on z_e at all, so the exact gradient applies: the decoder's gradient
+    // goes to the code itself and the encoder only commits to it.
     Eigen::Map<Matrix> gCodes(grad + layout_.codebook, layout_.latent, layout_.codes);
     gCodes.setZero();
     const S scale = S(2) / S(layout_.latent * demos);
@@ -243,8 +245,14 @@ LossTerms VqCnmpNet<S>::lossAndGradient(const S* params, const NetBatch<S>& batc
             continue;
         }
         vq += (ws_.ze.col(b) - ws_.zq.col(b)).squaredNorm();
-        ws_.dze.col(b) = ws_.dzq.col(b) + beta_ * scale * (ws_.ze.col(b) - ws_.zq.col(b));
-        gCodes.col(k) -= scale * (ws_.ze.col(b) - ws_.zq.col(b));
+        const bool forced = !batch.forced.empty() && batch.forced[size_t(b)] >= 0;
+        if (forced) {
+            ws_.dze.col(b) = beta_ * scale * (ws_.ze.col(b) - ws_.zq.col(b));
+            gCodes.col(k) += ws_.dzq.col(b) - scale * (ws_.ze.col(b) - ws_.zq.col(b));
+        } else {
+            ws_.dze.col(b) = ws_.dzq.col(b) + beta_ * scale * (ws_.ze.col(b) - ws_.zq.col(b));
+            gCodes.col(k) -= scale * (ws_.ze.col(b) - ws_.zq.col(b));
+        }
     }
     vq /= S(layout_.latent * demos);
     backwardEncoder(params, batch.obs, batch.obsStart, demos, ws_, grad);

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr const char* kFormat = "skillbench-project";
-// A path this many folders up from the project (or more) is stored absolute: the two are then
+// A path more folders up from the project than this is stored absolute: the two are then
 // unlikely to move together.
 constexpr int kMaxParentSteps = 2;
 

@@ -101,8 +101,8 @@ CollisionWorld::CollisionWorld(const KitchenScene& scene) : impl_(std::make_uniq
     for (std::size_t i = 0; i < nf; ++i) {
         const Fixture& f = scene.fixtures[i];
         m.fixtureTags[i] = {Tag::Kind::Fixture, static_cast<int>(i)};
-        auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(f.shape, 0.0),
-                                                           f.pose.isometry());
+        auto obj =
+            std::make_unique<fcl::CollisionObjectd>(makeGeometry(f.shape, 0.0), f.pose.isometry());
         obj->setUserData(&m.fixtureTags[i]);
         obj->computeAABB();
         initial.push_back(obj.get());

@@ -25,7 +25,8 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
     for (std::size_t i = order.size(); i > 1; --i) {
         std::swap(order[i - 1], order[rng.below(i)]);
     }
-    const int width = demos.size() > 1000 ? static_cast<int>(std::to_string(demos.size() - 1).size()) : 3;
+    const int width =
+        demos.size() > 1000 ? static_cast<int>(std::to_string(demos.size() - 1).size()) : 3;
     std::vector<std::string> ids(demos.size());
     nlohmann::json labels = nlohmann::json::object();
     AtomicWriteOptions options;

@@ -10,18 +10,21 @@
 namespace sb {
 namespace {
 
-constexpr double kAboveClearance = 0.15;   // m above the grasp/release point for top approaches
-constexpr double kFrontClearance = 0.03;   // m between fingertips and the cupboard opening
-constexpr double kReleaseHeight = 0.02;    // m an object is let go above its support
-constexpr double kPotClearance = 0.03;     // m between a held object's bottom and the pot rim
+constexpr double kAboveClearance = 0.15;  // m above the grasp/release point for top approaches
+constexpr double kFrontClearance = 0.03;  // m between fingertips and the cupboard opening
+constexpr double kReleaseHeight = 0.02;   // m an object is let go above its support
+constexpr double kPotClearance = 0.03;    // m between a held object's bottom and the pot rim
 constexpr double kPourDegreesMin = 100.0;
 constexpr double kPourDegreesMax = 115.0;
 
 const char* actionName(SkillAction a) {
     switch (a) {
-        case SkillAction::Pick: return "pick";
-        case SkillAction::Place: return "place";
-        case SkillAction::Pour: return "pour";
+        case SkillAction::Pick:
+            return "pick";
+        case SkillAction::Place:
+            return "place";
+        case SkillAction::Pour:
+            return "pour";
     }
     return "?";
 }
@@ -58,7 +61,8 @@ double potRim(const KitchenScene& scene, const Region& pot) {
 // Objects of the scene that a demo of this skill may handle.
 std::vector<int> candidates(const KitchenScene& scene, const SkillSpec& skill) {
     std::vector<int> out;
-    const bool intoPot = skill.action == SkillAction::Place && scene.regions[skill.region].container;
+    const bool intoPot =
+        skill.action == SkillAction::Place && scene.regions[skill.region].container;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& o = scene.objects[i];
         if (skill.action == SkillAction::Pour && !o.has("pourable")) continue;
@@ -93,8 +97,8 @@ Eigen::Vector3d frontOf(const KitchenScene& scene, const Region& r, const Eigen:
     const Eigen::Vector2d d = r.inward;
     const double halfDepth = 0.5 * (std::abs(d.x()) * r.size.x() + std::abs(d.y()) * r.size.y());
     const double opening = r.center.dot(d) - halfDepth;
-    const double back = p.head<2>().dot(d) - opening + 0.5 * scene.gripper.finger.z() +
-                        kFrontClearance;
+    const double back =
+        p.head<2>().dot(d) - opening + 0.5 * scene.gripper.finger.z() + kFrontClearance;
     return p - back * Eigen::Vector3d(d.x(), d.y(), 0.0);
 }
 
@@ -136,14 +140,21 @@ std::vector<MotionKey> reachMotion(const KitchenScene& scene, const Region& r,
     return k.keys;
 }
 
-std::vector<MotionKey> pourMotion(const KitchenScene& scene, const Eigen::Vector3d& tcp,
-                                  double degrees) {
+// Home, to `tcp` (the upright object's grasp point over the pot), tilt about the approach axis,
+// hold, back upright, home. The tool shifts so the object's mouth ends over the sampled point,
+// and rises a little so the tilted object clears the rim.
+std::vector<MotionKey> pourMotion(const KitchenScene& scene, const SceneObject& obj,
+                                  Eigen::Vector3d tcp, double degrees) {
     const Eigen::Quaterniond home = scene.robot.home.orientation;
-    const Eigen::Vector3d axis = home * Eigen::Vector3d::UnitZ();  // roll about the approach
-    const Eigen::Quaterniond tilted = Eigen::AngleAxisd(degrees * M_PI / 180.0, axis) * home;
+    const Eigen::AngleAxisd tilt(degrees * M_PI / 180.0, home * Eigen::Vector3d::UnitZ());
+    const Eigen::Quaterniond tilted = Eigen::Quaterniond(tilt) * home;
+    const Eigen::Vector3d mouth =
+        tilt * Eigen::Vector3d(0.0, 0.0, obj.shape.height() - obj.grasp.z());
+    tcp.head<2>() -= mouth.head<2>();
+    tcp.z() += 0.01;
     const Eigen::Vector3d h = scene.robot.home.position;
-    return {{h, home, 0.0, 0.0},         {tcp, home, 0.0, 3.5},   {tcp, tilted, 0.0, 1.5},
-            {tcp, tilted, 0.0, 1.0},     {tcp, home, 0.0, 1.5},   {h, home, 0.0, 2.45}};
+    return {{h, home, 0.0, 0.0},     {tcp, home, 0.0, 3.5}, {tcp, tilted, 0.0, 1.5},
+            {tcp, tilted, 0.0, 1.0}, {tcp, home, 0.0, 1.5}, {h, home, 0.0, 2.45}};
 }
 
 void addNoise(EeTrajectory& traj, double sigma, Rng& rng) {
@@ -200,6 +211,22 @@ std::vector<SkillSpec> kitchenSkills(const KitchenScene& scene) {
     return out;
 }
 
+std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill, int object) {
+    const int pot = scene.potRegion();
+    switch (skill.action) {
+        case SkillAction::Pick:
+            return {{Predicate::Holding, object, -1}};
+        case SkillAction::Pour:
+            return {{Predicate::Holding, object, -1}, {Predicate::Poured, object, pot}};
+        case SkillAction::Place:
+            if (skill.region == pot) {
+                return {{Predicate::In, object, pot}, {Predicate::HandEmpty, -1, -1}};
+            }
+            return {{Predicate::At, object, skill.region}, {Predicate::HandEmpty, -1, -1}};
+    }
+    return {};
+}
+
 Pose canonicalHeldOffset(const KitchenScene& scene, int object) {
     const Eigen::Isometry3d home = scene.robot.home.isometry();
     Eigen::Isometry3d obj = Eigen::Isometry3d::Identity();
@@ -244,17 +271,7 @@ GeneratedDemo generateDemo(const KitchenScene& scene, const SkillSpec& skill, st
         if (skill.action == SkillAction::Place) {
             keys = reachMotion(scene, r, tcp, false);
         } else {
-            // Tilt about the approach axis; shift the tool so the object's mouth ends over the
-            // sampled point, and raise it a little more so the tilted object clears the rim.
-            const double degrees = rng.uniform(kPourDegreesMin, kPourDegreesMax);
-            const Eigen::Vector3d axis =
-                scene.robot.home.orientation * Eigen::Vector3d::UnitZ();
-            const Eigen::Vector3d mouth =
-                Eigen::AngleAxisd(degrees * M_PI / 180.0, axis) *
-                Eigen::Vector3d(0.0, 0.0, obj.shape.height() - obj.grasp.z());
-            tcp.head<2>() -= mouth.head<2>();
-            tcp.z() += 0.01;
-            keys = pourMotion(scene, tcp, degrees);
+            keys = pourMotion(scene, obj, tcp, rng.uniform(kPourDegreesMin, kPourDegreesMax));
         }
     }
     demo.trajectory = sampleMotion(keys, options.samples, options.rate);
@@ -275,8 +292,8 @@ std::vector<GeneratedDemo> generateDemos(const KitchenScene& scene,
     for (const SkillSpec& skill : skills) {
         const std::uint64_t base = mix(seed ^ hashText(skillLabel(scene, skill)));
         for (int k = 0; k < perSkill; ++k) {
-            out.push_back(generateDemo(scene, skill, mix(base + static_cast<std::uint64_t>(k)),
-                                       options));
+            out.push_back(
+                generateDemo(scene, skill, mix(base + static_cast<std::uint64_t>(k)), options));
         }
     }
     return out;

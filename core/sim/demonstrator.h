@@ -33,18 +33,18 @@ std::optional<SkillSpec> parseSkillLabel(const KitchenScene& scene, const std::s
 std::vector<SkillSpec> kitchenSkills(const KitchenScene& scene);
 
 struct DemoOptions {
-    int samples = 200;    // per demonstration
-    double rate = 20.0;   // samples per second
-    double noise = 0.0;   // standard deviation (m) of Gaussian noise added to x, y, z
+    int samples = 200;   // per demonstration
+    double rate = 20.0;  // samples per second
+    double noise = 0.0;  // standard deviation (m) of Gaussian noise added to x, y, z
 };
 
 struct GeneratedDemo {
     SkillSpec skill;
     std::string label;
-    int object = -1;         // the object picked, placed or poured
-    Eigen::Vector3d target;  // world: grasp point (pick) or object base position (place, pour)
-    WorldState start;        // the world the demo was generated for
-    EeTrajectory trajectory; // base frame, home to home
+    int object = -1;          // the object picked, placed or poured
+    Eigen::Vector3d target;   // world: grasp point (pick) or object base position (place, pour)
+    WorldState start;         // the world the demo was generated for
+    EeTrajectory trajectory;  // base frame, home to home
 };
 
 // One demonstration; the same (scene, skill, seed, options) always gives the same demo. The
@@ -65,6 +65,10 @@ std::vector<GeneratedDemo> generateDemos(const KitchenScene& scene,
 std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
                                           const std::vector<GeneratedDemo>& demos,
                                           std::uint64_t seed);
+
+// Facts that must hold after a skill ran on `object`: pick -> holding; place -> at the region
+// (in the pot for the container) and hand-empty; pour -> poured and still holding.
+std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill, int object);
 
 // The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
 Pose canonicalHeldOffset(const KitchenScene& scene, int object);

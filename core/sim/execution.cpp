@@ -130,7 +130,8 @@ void Execution::grasp(const EeSample& s, const Eigen::Isometry3d& tcp) {
     }
     if (best < 0 || bestDist > options_.graspTolerance) {
         std::string text = "gripper closed on nothing";
-        if (best >= 0) text += " (nearest: " + scene_.objects[best].name + ", " + metres(bestDist) + ")";
+        if (best >= 0)
+            text += " (nearest: " + scene_.objects[best].name + ", " + metres(bestDist) + ")";
         event(s, EventKind::GraspMiss, -1, "", text);
         return;
     }
@@ -157,8 +158,8 @@ void Execution::release(const EeSample& s) {
     if (pot >= 0) {
         const Region& r = scene_.regions[pot];
         const int fi = scene_.findFixture(r.fixture);
-        const double rim = scene_.fixtures[fi].pose.position.z() +
-                           0.5 * scene_.fixtures[fi].shape.height();
+        const double rim =
+            scene_.fixtures[fi].pose.position.z() + 0.5 * scene_.fixtures[fi].shape.height();
         if (overContainer(scene_, r, o.pose.position.head<2>(), 0.5 * spec.footprintRadius()) &&
             bottom >= rim - 0.01) {
             landing.position.z() = r.support;
@@ -172,7 +173,8 @@ void Execution::release(const EeSample& s) {
         supportBelow(scene_, o.pose.position.head<2>(), bottom, 0.01);
     o.status = ObjectStatus::Placed;
     if (!support || bottom - *support > options_.maxDrop) {
-        const std::string what = support ? "falls " + metres(bottom - *support) : "has no support below";
+        const std::string what =
+            support ? "falls " + metres(bottom - *support) : "has no support below";
         o.pose.position.z() = support.value_or(0.0);
         o.pose.orientation = landing.orientation;
         fail(s, EventKind::Fall, i, "", "released " + spec.name + " " + what);
@@ -205,8 +207,8 @@ void Execution::checkPour(const EeSample& s) {
     if (pot >= 0) {
         const Region& r = scene_.regions[pot];
         const int fi = scene_.findFixture(r.fixture);
-        const double rim = scene_.fixtures[fi].pose.position.z() +
-                           0.5 * scene_.fixtures[fi].shape.height();
+        const double rim =
+            scene_.fixtures[fi].pose.position.z() + 0.5 * scene_.fixtures[fi].shape.height();
         if (overContainer(scene_, r, mouth.head<2>()) && mouth.z() > rim - 0.02) {
             o.poured = true;
             event(s, EventKind::Pour, i, r.name, "pour " + spec.name + " into " + r.name);
@@ -242,13 +244,20 @@ ExecutionTrace execute(const KitchenScene& scene, const WorldState& start,
 
 const char* eventKindName(EventKind kind) {
     switch (kind) {
-        case EventKind::Grasp: return "grasp";
-        case EventKind::GraspMiss: return "grasp-miss";
-        case EventKind::Release: return "release";
-        case EventKind::Pour: return "pour";
-        case EventKind::Spill: return "spill";
-        case EventKind::Collision: return "collision";
-        case EventKind::Fall: return "fall";
+        case EventKind::Grasp:
+            return "grasp";
+        case EventKind::GraspMiss:
+            return "grasp-miss";
+        case EventKind::Release:
+            return "release";
+        case EventKind::Pour:
+            return "pour";
+        case EventKind::Spill:
+            return "spill";
+        case EventKind::Collision:
+            return "collision";
+        case EventKind::Fall:
+            return "fall";
     }
     return "?";
 }
@@ -256,8 +265,8 @@ const char* eventKindName(EventKind kind) {
 std::string traceText(const KitchenScene& scene, const ExecutionTrace& trace) {
     std::string out;
     for (const ExecutionEvent& e : trace.events) {
-        out += timeText(e.time) + " step " + std::to_string(e.step) + " " +
-               eventKindName(e.kind) + ": " + e.text + "\n";
+        out += timeText(e.time) + " step " + std::to_string(e.step) + " " + eventKindName(e.kind) +
+               ": " + e.text + "\n";
     }
     out += trace.success ? "result: success\n" : "result: FAILED at " + trace.failure + "\n";
     out += "change:\n" + diffText(scene, trace.diff);

@@ -12,8 +12,8 @@
 namespace sb {
 
 struct ExecutionOptions {
-    double graspTolerance = 0.02;  // m between the TCP and an object's grasp point (the paper's)
-    double closedBelow = 0.5;      // gripper values below this count as closed
+    double graspTolerance = 0.02;   // m between the TCP and an object's grasp point (the paper's)
+    double closedBelow = 0.5;       // gripper values below this count as closed
     double pourTiltDegrees = 60.0;  // tilt of a held pourable object's axis from vertical
     double maxDrop = 0.05;          // m an object may fall when released onto a support
     bool checkCollisions = true;

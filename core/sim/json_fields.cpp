@@ -139,7 +139,8 @@ Pose JsonFields::pose() const {
     p.position = vec3("position");
     if (has("orientation")) {
         const std::vector<double> q = numbers("orientation", 4);
-        if (std::abs(q[0]) + std::abs(q[1]) + std::abs(q[2]) + std::abs(q[3]) < 1e-9) fail("orientation", "quaternion [x, y, z, w] must not be zero");
+        if (std::abs(q[0]) + std::abs(q[1]) + std::abs(q[2]) + std::abs(q[3]) < 1e-9)
+            fail("orientation", "quaternion [x, y, z, w] must not be zero");
         p.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
     } else {
         p.orientation = yawRotation(numberOr("yaw", 0.0));

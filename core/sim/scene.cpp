@@ -78,7 +78,8 @@ template <typename T>
 void requireUniqueName(const JsonFields& f, const std::vector<T>& seen, const std::string& name,
                        const char* what) {
     if (name.empty()) f.fail("name", "must not be empty");
-    if (indexByName(seen, name) >= 0) f.fail("name", std::string("duplicate ") + what + " '" + name + "'");
+    if (indexByName(seen, name) >= 0)
+        f.fail("name", std::string("duplicate ") + what + " '" + name + "'");
 }
 
 void readRobot(const JsonFields& f, KitchenScene& scene) {
@@ -209,7 +210,8 @@ Placement readPlacement(const JsonFields& f, const KitchenScene& scene) {
     if (f.has("slot")) {
         const std::string slot = f.text("slot");
         const auto it = r.slots.find(slot);
-        if (it == r.slots.end()) f.fail("slot", "region '" + r.name + "' has no slot '" + slot + "'");
+        if (it == r.slots.end())
+            f.fail("slot", "region '" + r.name + "' has no slot '" + slot + "'");
         xy = it->second;
     } else {
         xy = f.vec2("position");
@@ -233,15 +235,12 @@ KitchenScene parseScene(std::string_view text, const std::filesystem::path& file
     scene.name = root.text("name");
     readRobot(root.child("robot"), scene);
     if (root.has("gripper")) readGripper(root.child("gripper"), scene);
-    root.forEach("fixtures", [&](const JsonFields& f) {
-        scene.fixtures.push_back(readFixture(f, scene));
-    });
-    root.forEach("regions", [&](const JsonFields& f) {
-        scene.regions.push_back(readRegion(f, scene));
-    });
-    root.forEach("objects", [&](const JsonFields& f) {
-        scene.objects.push_back(readObject(f, scene));
-    });
+    root.forEach("fixtures",
+                 [&](const JsonFields& f) { scene.fixtures.push_back(readFixture(f, scene)); });
+    root.forEach("regions",
+                 [&](const JsonFields& f) { scene.regions.push_back(readRegion(f, scene)); });
+    root.forEach("objects",
+                 [&](const JsonFields& f) { scene.objects.push_back(readObject(f, scene)); });
     std::vector<Placement> placed(scene.objects.size());
     root.forEach("placement", [&](const JsonFields& f) {
         Placement p = readPlacement(f, scene);

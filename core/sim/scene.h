@@ -102,7 +102,7 @@ struct RobotSpec {
 // point (TCP) is between the fingers, halfway along them. Fingers are modelled open: closing
 // fingers stop at the object they hold.
 struct GripperSpec {
-    double opening = 0.10;            // inner distance between the open fingers
+    double opening = 0.10;                      // inner distance between the open fingers
     Eigen::Vector3d finger{0.015, 0.03, 0.06};  // x thickness, y width, z length
     Eigen::Vector3d palm{0.14, 0.04, 0.04};     // box right behind the fingers
 };

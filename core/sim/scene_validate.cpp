@@ -38,15 +38,16 @@ void checkWorkspace(const KitchenScene& scene, const std::string& field, const s
                     const Eigen::Vector3d& world, bool checkReach) {
     const Eigen::Vector3d p = scene.baseToWorld().inverse() * world;
     const RobotSpec& r = scene.robot;
-    const bool inBox = (p.array() >= r.workspaceMin.array()).all() &&
-                       (p.array() <= r.workspaceMax.array()).all();
+    const bool inBox =
+        (p.array() >= r.workspaceMin.array()).all() && (p.array() <= r.workspaceMax.array()).all();
     if (!inBox) {
         fail(scene, field,
              what + " lies outside the robot workspace box: " + vecText(p) + " in the base frame");
     }
     if (checkReach && p.norm() > r.reach) {
-        fail(scene, field, what + " is out of the robot's reach: " + vecText(p) + " is " +
-                               std::to_string(p.norm()) + " m from the base");
+        fail(scene, field,
+             what + " is out of the robot's reach: " + vecText(p) + " is " +
+                 std::to_string(p.norm()) + " m from the base");
     }
 }
 
@@ -85,13 +86,15 @@ void checkObjectShapes(const KitchenScene& scene) {
         const SceneObject& o = scene.objects[i];
         const std::string field = "objects[" + std::to_string(i) + "]";
         const Eigen::Vector3d half = 0.5 * o.shape.size;
-        const bool inside = std::abs(o.grasp.x()) <= half.x() && std::abs(o.grasp.y()) <= half.y() &&
-                            o.grasp.z() > 0.0 && o.grasp.z() < o.shape.height();
+        const bool inside = std::abs(o.grasp.x()) <= half.x() &&
+                            std::abs(o.grasp.y()) <= half.y() && o.grasp.z() > 0.0 &&
+                            o.grasp.z() < o.shape.height();
         if (!inside) fail(scene, field + ".grasp", "grasp point lies outside '" + o.name + "'");
         const double width = std::min(o.shape.size.x(), o.shape.size.y());
         if (width > scene.gripper.opening - 0.01) {
-            fail(scene, field, "'" + o.name + "' is too wide for the open gripper (" +
-                                   std::to_string(width) + " m)");
+            fail(scene, field,
+                 "'" + o.name + "' is too wide for the open gripper (" + std::to_string(width) +
+                     " m)");
         }
         // The palm sits behind the fingers: an object deeper than half the finger length
         // would touch it before its grasp point reaches the tool point.
@@ -101,8 +104,8 @@ void checkObjectShapes(const KitchenScene& scene) {
             fail(scene, field, "'" + o.name + "' is too deep for the gripper fingers");
         }
         if (o.grasp.z() < 0.5 * scene.gripper.palm.y() + 0.005) {
-            fail(scene, field + ".grasp", "grasp point of '" + o.name +
-                                              "' is too low: the palm would touch the support");
+            fail(scene, field + ".grasp",
+                 "grasp point of '" + o.name + "' is too low: the palm would touch the support");
         }
     }
 }
@@ -120,10 +123,11 @@ void checkPlacements(const KitchenScene& scene) {
             fail(scene, field, "stands on no support at " + vecText(at));
         }
         if (auto hit = world.objectHit(p.object, p.pose.isometry())) {
-            fail(scene, field, "overlaps " + std::string(hit->kind == CollisionHit::Kind::Object
-                                                              ? "object '"
-                                                              : "fixture '") +
-                                   hit->name + "'");
+            fail(scene, field,
+                 "overlaps " +
+                     std::string(hit->kind == CollisionHit::Kind::Object ? "object '"
+                                                                         : "fixture '") +
+                     hit->name + "'");
         }
         world.setObject(p.object, &p.pose);
     }

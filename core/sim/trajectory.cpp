@@ -48,9 +48,12 @@ std::vector<std::string_view> splitLine(std::string_view line) {
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = line.find(',', start);
-        std::string_view cell = line.substr(start, comma == std::string_view::npos ? comma : comma - start);
-        while (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t')) cell.remove_prefix(1);
-        while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\t' || cell.back() == '\r')) {
+        std::string_view cell =
+            line.substr(start, comma == std::string_view::npos ? comma : comma - start);
+        while (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t'))
+            cell.remove_prefix(1);
+        while (!cell.empty() &&
+               (cell.back() == ' ' || cell.back() == '\t' || cell.back() == '\r')) {
             cell.remove_suffix(1);
         }
         cells.push_back(cell);
@@ -104,7 +107,8 @@ EeTrajectory parseTrajectoryCsv(std::string_view text, const std::filesystem::pa
             const std::string_view cell = cells[col];
             const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v[c]);
             if (r.ec != std::errc() || r.ptr != cell.data() + cell.size() || !std::isfinite(v[c])) {
-                failAt(file, lineNo, col + 1, "not a number: '" + std::string(cell) + "'", names[c]);
+                failAt(file, lineNo, col + 1, "not a number: '" + std::string(cell) + "'",
+                       names[c]);
             }
         }
         EeSample s = sampleFrom(v);
@@ -133,7 +137,8 @@ EeTrajectory trajectoryFromMatrix(const Eigen::VectorXd& time, const Eigen::Matr
         if (it == channels.end()) throw std::invalid_argument("missing channel '" + names[c] + "'");
         columnOf[c] = static_cast<int>(it - channels.begin());
     }
-    if (time.size() != values.rows()) throw std::invalid_argument("time and values differ in length");
+    if (time.size() != values.rows())
+        throw std::invalid_argument("time and values differ in length");
     EeTrajectory traj;
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
         std::array<double, 9> v{};

@@ -114,12 +114,18 @@ std::string factText(const KitchenScene& scene, const Fact& f) {
     const std::string obj = f.object >= 0 ? scene.objects[f.object].name : "?";
     const std::string reg = f.region >= 0 ? scene.regions[f.region].name : "pot";
     switch (f.predicate) {
-        case Predicate::At: return "at(" + obj + ", " + reg + ")";
-        case Predicate::Holding: return "holding(" + obj + ")";
-        case Predicate::In: return "in(" + obj + ", " + reg + ")";
-        case Predicate::Poured: return "poured(" + obj + ", " + reg + ")";
-        case Predicate::Blocked: return "blocked(" + obj + ")";
-        case Predicate::HandEmpty: return "hand-empty";
+        case Predicate::At:
+            return "at(" + obj + ", " + reg + ")";
+        case Predicate::Holding:
+            return "holding(" + obj + ")";
+        case Predicate::In:
+            return "in(" + obj + ", " + reg + ")";
+        case Predicate::Poured:
+            return "poured(" + obj + ", " + reg + ")";
+        case Predicate::Blocked:
+            return "blocked(" + obj + ")";
+        case Predicate::HandEmpty:
+            return "hand-empty";
     }
     return "?";
 }
@@ -142,10 +148,14 @@ namespace {
 
 const char* statusName(ObjectStatus s) {
     switch (s) {
-        case ObjectStatus::Placed: return "placed";
-        case ObjectStatus::Held: return "held";
-        case ObjectStatus::InPot: return "in pot";
-        case ObjectStatus::Absent: return "absent";
+        case ObjectStatus::Placed:
+            return "placed";
+        case ObjectStatus::Held:
+            return "held";
+        case ObjectStatus::InPot:
+            return "in pot";
+        case ObjectStatus::Absent:
+            return "absent";
     }
     return "?";
 }

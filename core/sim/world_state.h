@@ -26,8 +26,8 @@ struct ObjectState {
 // scene.objects. Meaningful only together with the scene it was made from.
 struct WorldState {
     std::vector<ObjectState> objects;
-    int held = -1;     // index of the held object, -1 = hand empty
-    Pose heldOffset;   // pose of the held object in the tool (TCP) frame
+    int held = -1;    // index of the held object, -1 = hand empty
+    Pose heldOffset;  // pose of the held object in the tool (TCP) frame
 
     bool handEmpty() const { return held < 0; }
 };

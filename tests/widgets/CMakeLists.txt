@@ -4,6 +4,7 @@
 file(GLOB widget_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${widget_tests})
     get_filename_component(stem ${source} NAME_WE)
+    string(REGEX REPLACE "_test$" "" stem ${stem})
     set(name test_widgets_${stem})
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE skillbench_widgets Qt6::Test)

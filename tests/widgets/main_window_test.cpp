@@ -82,6 +82,7 @@ private slots:
     void projectSavesAndLoads();
     void unsavedChangesAreAsked();
     void turkishTranslationIsEmbedded();
+    void screenshot();
 
 private:
     QTemporaryDir temp_;
@@ -97,6 +98,9 @@ void MainWindowTest::initTestCase() {
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
     sb::configureApplication();
+    // English plural forms ("5 demonstrations") come from the English translation file.
+    sb::setLanguageSetting("en");
+    sb::installTranslations(*QCoreApplication::instance());
 
     QDir root(temp_.path());
     QVERIFY(root.mkdir("good") && root.mkdir("mixed") && root.mkdir("bad"));
@@ -108,8 +112,8 @@ void MainWindowTest::initTestCase() {
                   40 + 10 * i, 2.0 + i, 0.3 * i);
     }
     for (int i = 0; i < 3; ++i) {
-        writeDemo(QStringLiteral("%1/demo_%2.csv").arg(mixed_).arg(i, 3, 10, QLatin1Char('0')),
-                  30, 1.5, 0.5 * i);
+        writeDemo(QStringLiteral("%1/demo_%2.csv").arg(mixed_).arg(i, 3, 10, QLatin1Char('0')), 30,
+                  1.5, 0.5 * i);
     }
     // Line 3 has a word where the y value should be.
     writeText(mixed_ + "/broken.csv", "t,x,y,z,gripper\n0,1,2,3,1\n0.5,1,oops,3,1\n1,1,2,3,0\n");
@@ -135,7 +139,8 @@ void MainWindowTest::importsFolderIntoList() {
     QCOMPARE(model->rowCount(), 5);
     QCOMPARE(model->index(0, sb::DemoTableModel::kIdColumn).data().toString(), "demo_000");
     QCOMPARE(model->index(4, sb::DemoTableModel::kIdColumn).data().toString(), "demo_004");
-    QCOMPARE(model->index(4, sb::DemoTableModel::kSamplesColumn).data(sb::DemoTableModel::kSortRole)
+    QCOMPARE(model->index(4, sb::DemoTableModel::kSamplesColumn)
+                 .data(sb::DemoTableModel::kSortRole)
                  .toInt(),
              80);
     QCOMPARE(window_->dataset()->channelCount(), 4);
@@ -170,12 +175,15 @@ void MainWindowTest::plotShowsSelectedDemosAndChannels() {
     QCOMPARE(plot->shownChannels(), (std::vector<int>{0, 1, 2}));  // x, y, z by default
     QCOMPARE(chart->series().size(), 6);
     // Several channels: the legend names each channel once.
-    int visibleMarkers = 0;
-    for (QLegendMarker* marker : chart->legend()->markers()) visibleMarkers += marker->isVisible();
-    qDebug() << "markers" << chart->legend()->markers().size() << chart->legend()->isVisible();
-    QTest::qWait(50);
-    for (QLegendMarker* marker : chart->legend()->markers()) qDebug() << marker->isVisible() << marker->label();
-    QCOMPARE(visibleMarkers, 3);
+    // (The legend lays its markers out on the next event loop pass, hence QTRY.)
+    const auto visibleMarkers = [chart] {
+        QStringList labels;
+        for (QLegendMarker* marker : chart->legend()->markers()) {
+            if (marker->isVisible()) labels << marker->label();
+        }
+        return labels;
+    };
+    QTRY_COMPARE(visibleMarkers(), (QStringList{"x", "y", "z"}));
 
     plot->setChannelShown(3, true);
     QCOMPARE(chart->series().size(), 8);
@@ -186,9 +194,9 @@ void MainWindowTest::plotShowsSelectedDemosAndChannels() {
     QCOMPARE(seriesNames(chart), (QStringList{"demo_001", "demo_003"}));
     auto* line = qobject_cast<QLineSeries*>(chart->series().at(1));
     QVERIFY(line);
-    QCOMPARE(line->count(), 70);           // demo_003 has 70 samples
-    QCOMPARE(line->at(69).x(), 5.0);       // and lasts 5 s
-    QCOMPARE(line->at(0).y(), 1.0);        // gripper open at the start
+    QCOMPARE(line->count(), 70);      // demo_003 has 70 samples
+    QCOMPARE(line->at(69).x(), 5.0);  // and lasts 5 s
+    QCOMPARE(line->at(0).y(), 1.0);   // gripper open at the start
 
     plot->setTimeAxis(sb::ChannelPlot::TimeAxis::Normalized);
     line = qobject_cast<QLineSeries*>(chart->series().at(1));
@@ -212,10 +220,12 @@ void MainWindowTest::badFileIsListedWithPlace() {
     const int row = 0;  // errors are listed first
     QCOMPARE(problems->index(row, sb::ProblemTableModel::kFileColumn).data().toString(),
              "broken.csv");
-    QVERIFY(problems->index(row, sb::ProblemTableModel::kPlaceColumn).data().toString()
+    QVERIFY(problems->index(row, sb::ProblemTableModel::kPlaceColumn)
+                .data()
+                .toString()
                 .startsWith("3"));
-    QVERIFY(!problems->index(row, sb::ProblemTableModel::kMessageColumn).data().toString()
-                 .isEmpty());
+    QVERIFY(
+        !problems->index(row, sb::ProblemTableModel::kMessageColumn).data().toString().isEmpty());
     QVERIFY(dialog->summary().contains("3 demonstrations loaded"));
     QVERIFY(window_->logView()->toPlainText().contains("broken.csv"));
     if (const QByteArray dir = qgetenv("SKILLBENCH_SCREENSHOT_DIR"); !dir.isEmpty()) {
@@ -252,8 +262,10 @@ void MainWindowTest::projectSavesAndLoads() {
     QCOMPARE(window_->demoModel()->rowCount(), 5);
     QCOMPARE(window_->projectFile(), QFileInfo(file).absoluteFilePath());
     QVERIFY(!window_->isProjectModified());  // opening is not a change
-    QVERIFY(QSettings().value("recent/projects").toStringList().contains(
-        QFileInfo(file).absoluteFilePath()));
+    QVERIFY(QSettings()
+                .value("recent/projects")
+                .toStringList()
+                .contains(QFileInfo(file).absoluteFilePath()));
 
     // A corrupt project is reported, not thrown.
     writeText(temp_.filePath("corrupt.sbproj"), "{ not json");
@@ -296,10 +308,24 @@ void MainWindowTest::unsavedChangesAreAsked() {
 
 void MainWindowTest::turkishTranslationIsEmbedded() {
     QTranslator translator;
-    QVERIFY(translator.load(QLocale(QLocale::Turkish, QLocale::Turkey), "skillbench", "_",
-                            ":/i18n"));
+    QVERIFY(
+        translator.load(QLocale(QLocale::Turkish, QLocale::Turkey), "skillbench", "_", ":/i18n"));
     QCOMPARE(translator.translate("sb::MainWindow", "&File"), "&Dosya");
     QVERIFY(!translator.translate("sb::ChannelPlot", "Normalized time").isEmpty());
+}
+
+// Not a check: with SKILLBENCH_SCREENSHOT_DIR set, saves what the window looks like with data.
+void MainWindowTest::screenshot() {
+    const QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
+    if (dir.isEmpty()) QSKIP("set SKILLBENCH_SCREENSHOT_DIR to save screenshots");
+    window_->resize(1500, 950);
+    QVERIFY(importAndWait(*window_, good_));
+    window_->demonstrationsPanel()->selectDemos({0, 2, 4});
+    QTest::qWait(300);
+    QVERIFY(window_->grab().save(dir + "/main_window.png"));
+    window_->newProject();
+    QTest::qWait(100);
+    QVERIFY(window_->grab().save(dir + "/main_window_empty.png"));
 }
 
 QTEST_MAIN(MainWindowTest)

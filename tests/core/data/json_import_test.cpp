@@ -67,7 +67,8 @@ TEST_F(JsonErrors, WrongTypeNamesFieldPath) {
     // demonstrations[3] has 18 samples and values[17][2] is a string.
     std::string three, time, values;
     for (int i = 0; i < 3; ++i) three += R"({"time": [0, 1], "values": [[0,0,0], [1,1,1]]},)";
-    for (int i = 0; i < 18; ++i) time += (i ? "," : "") + std::to_string(i);
+    for (int i = 0; i < 18; ++i) time += std::to_string(i) + ",";
+    time.pop_back();
     for (int i = 0; i < 17; ++i) values += "[0, 0, 0],";
     const std::string bad = R"({"channels": ["x", "y", "z"], "demonstrations": [)" + three +
                             R"({"time": [)" + time + R"(], "values": [)" + values +

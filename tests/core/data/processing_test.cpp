@@ -11,7 +11,7 @@ namespace {
 
 Demonstration makeDemo(std::vector<double> time, std::vector<double> x) {
     Demonstration d;
-    d.id = "d";
+    d.id = std::string("demo");
     d.time = Eigen::Map<Eigen::VectorXd>(time.data(), static_cast<Eigen::Index>(time.size()));
     d.values = Eigen::Map<Eigen::MatrixXd>(x.data(), static_cast<Eigen::Index>(x.size()), 1);
     return d;

@@ -10,7 +10,7 @@ namespace {
 const VqCnmp& trained() {
     static const VqCnmp m = [] {
         Dataset data = test::threeShapes(2, 20);
-        for (Demonstration& d : data.demos) d.values.col(1) = d.values.col(1) * 100.0 + 50.0;
+        for (Demonstration& d : data.demos) d.values.col(1) = (d.values.col(1).array() * 100.0 + 50.0).matrix();
         TrainConfig c;
         c.iterations = 100;
         c.warmup = 50;

@@ -1,6 +1,7 @@
 // Finite-difference checks (double) of the hand-written VQ-CNMP gradients (issue #3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "core/model/rng.h"
@@ -139,32 +140,61 @@ TEST(NetGradient, NllMatchesGaussianWithSoftplusSigma) {
 
 TEST(NetGradient, DecoderInputGradientIsWhatStraightThroughPasses) {
     Fixture fx;
-    fx.batch.forced = {2, 0, 2};  // code 2 is shared by two demos
     fx.gradient();
     const auto& ws = fx.net.workspace();
     const Eigen::MatrixXd dzq = ws.dzq.leftCols(3);
+    const std::vector<int> codes(ws.codes.begin(), ws.codes.begin() + 3);
     // The straight-through relation itself.
     const double scale = 2.0 / (16 * 3);
     const Eigen::MatrixXd want = dzq + 0.25 * scale * (ws.ze.leftCols(3) - ws.zq.leftCols(3));
     EXPECT_LT((ws.dze.leftCols(3) - want).norm(), 1e-14);
-    const Eigen::VectorXd expected = dzq.col(0) + dzq.col(2);
-    const Eigen::Index code2 = fx.layout.codebook + 2 * fx.layout.latent;
-    const auto num = numeric(fx.params, code2, fx.layout.latent, [&] { return fx.loss().nll; });
+    // dzq is the decoder's gradient at its input: d(nll)/d(code) sums it over the users.
+    const int k = codes[0];
+    Eigen::VectorXd expected = Eigen::VectorXd::Zero(16);
+    for (int b = 0; b < 3; ++b)
+        if (codes[size_t(b)] == k) expected += dzq.col(b);
+    const Eigen::Index at = fx.layout.codebook + k * fx.layout.latent;
+    const auto num = numeric(fx.params, at, fx.layout.latent, [&] { return fx.loss().nll; });
     const std::vector<double> ana(expected.data(), expected.data() + expected.size());
     EXPECT_LT(relativeError(ana, 0, num), kTolerance);
 }
 
 TEST(NetGradient, CodebookTermMovesOnlyTheChosenCodes) {
     Fixture fx;
-    fx.batch.forced = {2, 0, 2};
     const std::vector<double> g = fx.gradient();
+    const std::vector<int> codes(fx.net.workspace().codes.begin(),
+                                 fx.net.workspace().codes.begin() + 3);
     const Eigen::Index n = Eigen::Index(fx.layout.latent) * fx.layout.codes;
     // z_e does not depend on the codebook, so d(vq)/d(codebook) is the codebook term's gradient.
     const auto num = numeric(fx.params, fx.layout.codebook, n, [&] { return fx.loss().vq; });
     EXPECT_LT(relativeError(g, fx.layout.codebook, num), kTolerance);
-    for (Eigen::Index i = 0; i < fx.layout.latent; ++i) {
-        EXPECT_EQ(g[size_t(fx.layout.codebook + fx.layout.latent + i)], 0.0);  // code 1 unused
-        EXPECT_EQ(g[size_t(fx.layout.codebook + 3 * fx.layout.latent + i)], 0.0);
+    int unused = 0;
+    for (int k = 0; k < fx.layout.codes; ++k) {
+        if (std::find(codes.begin(), codes.end(), k) != codes.end()) continue;
+        ++unused;
+        for (Eigen::Index i = 0; i < fx.layout.latent; ++i)
+            EXPECT_EQ(g[size_t(fx.layout.codebook + k * fx.layout.latent + i)], 0.0);
+    }
+    EXPECT_GT(unused, 0);
+}
+
+TEST(NetGradient, ForcedCodesGetTheExactGradient) {
+    Fixture fx;
+    fx.batch.forced = {2, 0, 2};  // code 2 is shared by two demos
+    const std::vector<double> g = fx.gradient();
+    // With the code fixed, z_q = code: the code gets d(nll + ||sg(z_e) - code||^2) ...
+    const Eigen::Index n = Eigen::Index(fx.layout.latent) * fx.layout.codes;
+    const auto num = numeric(fx.params, fx.layout.codebook, n, [&] {
+        const LossTerms l = fx.loss();
+        return l.nll + l.vq;
+    });
+    EXPECT_LT(relativeError(g, fx.layout.codebook, num), kTolerance);
+    // ... and the encoder only beta * d||z_e - sg(code)||^2.
+    for (const DenseLayout& layer : fx.layout.encoder) {
+        const Eigen::Index count = Eigen::Index(layer.in + 1) * layer.out;
+        const auto enc =
+            numeric(fx.params, layer.weight, count, [&] { return 0.25 * fx.loss().vq; });
+        EXPECT_LT(relativeError(g, layer.weight, enc), kTolerance);
     }
 }
 

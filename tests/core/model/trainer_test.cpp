@@ -51,7 +51,8 @@ TEST(Trainer, ForcedAssignmentIsHonoured) {
         for (int i = 0; i < 3; ++i) config.assignment.push_back(codeOfShape[size_t(s)]);
     const TrainResult r = train(data, test::smallModel(4), config, 3);
     for (size_t d = 0; d < data.demos.size(); ++d)
-        EXPECT_EQ(r.assignment[d], config.assignment[d]) << data.demos[d].id;
+        EXPECT_EQ(r.assignment[d], config.assignment[d])
+            << data.demos[d].id << " " << r.model.encode(data.demos[d]).distances.transpose();
     EXPECT_TRUE(r.model.record().forced);
 }
 
@@ -84,7 +85,8 @@ TEST(Trainer, StopTokenEndsTheRunWithin50ms) {
     worker.join();
     const auto took = std::chrono::steady_clock::duration(endedAt.load()) -
                       asked.time_since_epoch();
-    EXPECT_LT(std::chrono::duration<double, std::milli>(took).count(), 50.0);
+    const double ms = std::chrono::duration<double, std::milli>(took).count();
+    EXPECT_LT(ms, 50.0);
     ASSERT_TRUE(result);
     EXPECT_TRUE(result->cancelled);
     EXPECT_GT(result->model.record().iterations, 0);

@@ -31,11 +31,16 @@ protected:
 TEST_F(DemonstratorTest, TheTenSkillsOfThePaper) {
     std::vector<std::string> labels;
     for (const SkillSpec& s : skills) labels.push_back(skillLabel(scene, s));
-    const std::vector<std::string> expected = {
-        "pick(left cupboard)",  "pick(right cupboard)",  "pick(left of stove)",
-        "pick(right of stove)", "place(left cupboard)",  "place(right cupboard)",
-        "place(left of stove)", "place(right of stove)", "pour(pot)",
-        "place(pot)"};
+    const std::vector<std::string> expected = {"pick(left cupboard)",
+                                               "pick(right cupboard)",
+                                               "pick(left of stove)",
+                                               "pick(right of stove)",
+                                               "place(left cupboard)",
+                                               "place(right cupboard)",
+                                               "place(left of stove)",
+                                               "place(right of stove)",
+                                               "pour(pot)",
+                                               "place(pot)"};
     EXPECT_EQ(labels, expected);
     for (const SkillSpec& s : skills) {
         const auto parsed = parseSkillLabel(scene, skillLabel(scene, s));
@@ -75,7 +80,7 @@ TEST_F(DemonstratorTest, EveryPositionStaysWellInsideTheRobotsReach) {
     for (const GeneratedDemo& d : generateDemos(scene, skills, 5, 3)) {
         for (const EeSample& s : d.trajectory.samples) {
             EXPECT_LT(s.position.norm(), 1.0) << d.label;
-            EXPECT_GT(s.position.z(), 0.0) << d.label;  // never below the base
+            EXPECT_GT(s.position.z(), 0.0) << d.label;               // never below the base
             EXPECT_GT(s.position.head<2>().norm(), 0.3) << d.label;  // clear of the base column
         }
     }
@@ -118,7 +123,8 @@ TEST_F(DemonstratorTest, NoiseIsOptionalAndSeeded) {
     EXPECT_EQ(trajectoryCsv(a.trajectory), trajectoryCsv(b.trajectory));
     double sq = 0.0;
     for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
-        sq += (a.trajectory.samples[i].position - clean.trajectory.samples[i].position).squaredNorm();
+        sq +=
+            (a.trajectory.samples[i].position - clean.trajectory.samples[i].position).squaredNorm();
     }
     const double sigma = std::sqrt(sq / (3.0 * a.trajectory.size()));
     EXPECT_NEAR(sigma, 0.002, 0.0005);
@@ -135,7 +141,8 @@ TEST_F(DemonstratorTest, WritesShuffledFilesAndLabels) {
     for (std::size_t i = 0; i < demos.size(); ++i) {
         EXPECT_TRUE(fs::exists(dir / (ids[i] + ".csv")));
         EXPECT_EQ(labels.at(ids[i]), demos[i].label);
-        shuffled = shuffled || ids[i] != "demo_" + std::string(i < 10 ? "00" : "0") + std::to_string(i);
+        shuffled =
+            shuffled || ids[i] != "demo_" + std::string(i < 10 ? "00" : "0") + std::to_string(i);
         const EeTrajectory back = loadTrajectoryCsv(dir / (ids[i] + ".csv"));
         ASSERT_EQ(back.size(), demos[i].trajectory.size());
         EXPECT_NEAR((back.samples[77].position - demos[i].trajectory.samples[77].position).norm(),
@@ -160,19 +167,7 @@ TEST_F(DemonstratorTest, WritesShuffledFilesAndLabels) {
                                     const ExecutionTrace& t) {
     if (!t.success) return ::testing::AssertionFailure() << t.failure;
     const SymbolicState after = symbolicState(scene, t.after);
-    const int pot = scene.potRegion();
-    std::vector<Fact> need;
-    switch (d.skill.action) {
-        case SkillAction::Pick: need = {{Predicate::Holding, d.object, -1}}; break;
-        case SkillAction::Pour:
-            need = {{Predicate::Holding, d.object, -1}, {Predicate::Poured, d.object, pot}};
-            break;
-        case SkillAction::Place:
-            need = {{Predicate::HandEmpty, -1, -1},
-                    d.skill.region == pot ? Fact{Predicate::In, d.object, pot}
-                                          : Fact{Predicate::At, d.object, d.skill.region}};
-            break;
-    }
+    const std::vector<Fact> need = skillEffect(scene, d.skill, d.object);
     for (const Fact& f : need) {
         if (!after.holds(f)) {
             return ::testing::AssertionFailure() << "missing " << factText(scene, f) << "\n"
@@ -218,7 +213,8 @@ TEST_F(DemonstratorTest, SkillsChainFromTheInitialKitchen) {
     ASSERT_TRUE(t1.success) << traceText(scene, t1);
     ASSERT_TRUE(holding(t1.after, tomato));
     const ExecutionTrace t2 =
-        execute(scene, t1.after, generateDemo(scene, {SkillAction::Place, scene.potRegion()}, 2).trajectory);
+        execute(scene, t1.after,
+                generateDemo(scene, {SkillAction::Place, scene.potRegion()}, 2).trajectory);
     ASSERT_TRUE(t2.success) << traceText(scene, t2);
     EXPECT_TRUE(inPot(t2.after, tomato));
 }

@@ -40,9 +40,9 @@ protected:
     // Home, in front of a cupboard at p's height, in to p, gripper to g, lift, out, home.
     EeTrajectory fromFront(const Vector3d& p, double g0, double g1) const {
         const Vector3d front(0.40, p.y(), p.z()), lift(0, 0, 0.02);
-        return test::worldMotion(scene, {key(home, g0, 0), key(front, g0, 3), key(p, g0, 1.5),
-                                         key(p, g1, 0.8), key(p + lift, g1, 0.5),
-                                         key(front + lift, g1, 1.5), key(home, g1, 2.6)});
+        return test::worldMotion(
+            scene, {key(home, g0, 0), key(front, g0, 3), key(p, g0, 1.5), key(p, g1, 0.8),
+                    key(p + lift, g1, 0.5), key(front + lift, g1, 1.5), key(home, g1, 2.6)});
     }
 };
 
@@ -56,9 +56,9 @@ TEST_F(ExecutionTest, ClosingAtTheGraspPointPicksTheObject) {
     EXPECT_LT(t.events[0].time, 6.0);
     EXPECT_TRUE(holding(t.after, obj("tomato")));
     // The tomato came along: it ends under the tool at home.
-    EXPECT_NEAR((t.after.objects[obj("tomato")].pose.position - (home - Vector3d(0, 0, 0.035)))
-                    .norm(),
-                0.0, 1e-6);
+    EXPECT_NEAR(
+        (t.after.objects[obj("tomato")].pose.position - (home - Vector3d(0, 0, 0.035))).norm(), 0.0,
+        1e-6);
     const std::string diff = diffText(scene, t.diff);
     EXPECT_NE(diff.find("+ holding(tomato)"), std::string::npos) << diff;
     EXPECT_NE(diff.find("- at(tomato, left of stove)"), std::string::npos) << diff;
@@ -66,8 +66,8 @@ TEST_F(ExecutionTest, ClosingAtTheGraspPointPicksTheObject) {
 }
 
 TEST_F(ExecutionTest, GraspToleranceIsTwoCentimetres) {
-    EXPECT_TRUE(holding(execute(scene, start, topDown({0.545, 0.27, 0.950}, 1, 0)).after,
-                        obj("tomato")));
+    EXPECT_TRUE(
+        holding(execute(scene, start, topDown({0.545, 0.27, 0.950}, 1, 0)).after, obj("tomato")));
     const ExecutionTrace miss = execute(scene, start, topDown({0.545, 0.27, 0.960}, 1, 0));
     ASSERT_TRUE(miss.success) << miss.failure;
     ASSERT_EQ(miss.events.size(), 1U);
@@ -107,8 +107,8 @@ TEST_F(ExecutionTest, OpeningAboveThePotDropsTheObjectIn) {
 
 TEST_F(ExecutionTest, OpeningHighAboveTheCounterFails) {
     holdAtHome("tomato");
-    const ExecutionTrace t = execute(
-        scene, start, test::worldMotion(scene, {key(home, 0, 0), key(home, 1, 2)}, 40));
+    const ExecutionTrace t =
+        execute(scene, start, test::worldMotion(scene, {key(home, 0, 0), key(home, 1, 2)}, 40));
     EXPECT_FALSE(t.success);
     ASSERT_FALSE(t.events.empty());
     EXPECT_EQ(t.events.back().kind, EventKind::Fall);
@@ -118,12 +118,13 @@ TEST_F(ExecutionTest, OpeningHighAboveTheCounterFails) {
 TEST_F(ExecutionTest, TiltingAPourableObjectOverThePotPours) {
     holdAtHome("oil bottle");
     const Eigen::Quaterniond q = scene.robot.home.orientation;
-    const Eigen::Quaterniond tilted = Eigen::AngleAxisd(110.0 * M_PI / 180.0, Vector3d::UnitX()) * q;
+    const Eigen::Quaterniond tilted =
+        Eigen::AngleAxisd(110.0 * M_PI / 180.0, Vector3d::UnitX()) * q;
     const Vector3d p(0.62, 0.103, 1.18);
-    const ExecutionTrace t = execute(
-        scene, start,
-        test::worldMotion(scene, {key(home, 0, 0), key(p, 0, 3), key(p, 0, 1.5, tilted),
-                                  key(p, 0, 1, tilted), key(p, 0, 1.5), key(home, 0, 3)}));
+    const ExecutionTrace t =
+        execute(scene, start,
+                test::worldMotion(scene, {key(home, 0, 0), key(p, 0, 3), key(p, 0, 1.5, tilted),
+                                          key(p, 0, 1, tilted), key(p, 0, 1.5), key(home, 0, 3)}));
     ASSERT_TRUE(t.success) << t.failure;
     ASSERT_EQ(t.events.size(), 1U);
     EXPECT_EQ(t.events[0].kind, EventKind::Pour);
@@ -159,8 +160,9 @@ TEST_F(ExecutionTest, GripperThroughAFixtureFailsAtThatStep) {
 
 TEST_F(ExecutionTest, HeldObjectThroughAFixtureFails) {
     holdAtHome("oil bottle");
-    const ExecutionTrace t = execute(
-        scene, start, test::worldMotion(scene, {key(home, 0, 0), key({0.62, 0.0, 1.10}, 0, 3)}, 60));
+    const ExecutionTrace t =
+        execute(scene, start,
+                test::worldMotion(scene, {key(home, 0, 0), key({0.62, 0.0, 1.10}, 0, 3)}, 60));
     EXPECT_FALSE(t.success);
     ASSERT_FALSE(t.events.empty());
     EXPECT_EQ(t.events.back().kind, EventKind::Collision);
@@ -215,9 +217,9 @@ TEST_F(ExecutionTest, TraceTextNamesEventsAndChange) {
 TEST_F(ExecutionTest, CollisionsCanBeSwitchedOff) {
     ExecutionOptions o;
     o.checkCollisions = false;
-    const ExecutionTrace t = execute(
-        scene, start, test::worldMotion(scene, {key(home, 1, 0), key({0.62, 0.0, 1.0}, 1, 3)}, 60),
-        o);
+    const ExecutionTrace t =
+        execute(scene, start,
+                test::worldMotion(scene, {key(home, 1, 0), key({0.62, 0.0, 1.0}, 1, 3)}, 60), o);
     EXPECT_TRUE(t.success);
 }
 

@@ -25,15 +25,16 @@ Diagnostic errorFor(const json& doc) {
 TEST(Scene, DefaultKitchenHasThePapersContents) {
     const KitchenScene& s = test::kitchen();
     EXPECT_EQ(s.name, "kitchen");
-    for (const char* o : {"tomato", "potato", "lemon", "pepper", "salt", "oil bottle", "bean can",
-                          "milk"}) {
+    for (const char* o :
+         {"tomato", "potato", "lemon", "pepper", "salt", "oil bottle", "bean can", "milk"}) {
         EXPECT_GE(s.findObject(o), 0) << o;
     }
-    for (const char* r : {"left cupboard", "right cupboard", "left of stove", "right of stove",
-                          "pot"}) {
+    for (const char* r :
+         {"left cupboard", "right cupboard", "left of stove", "right of stove", "pot"}) {
         EXPECT_GE(s.findRegion(r), 0) << r;
     }
-    for (const char* f : {"counter", "stove", "pot", "left cupboard shelf", "right cupboard back"}) {
+    for (const char* f :
+         {"counter", "stove", "pot", "left cupboard shelf", "right cupboard back"}) {
         EXPECT_GE(s.findFixture(f), 0) << f;
     }
     EXPECT_EQ(s.regions[s.potRegion()].name, "pot");
@@ -147,8 +148,10 @@ TEST(Scene, RegionOutsideTheWorkspaceIsAnError) {
     doc["regions"][2]["center"] = {1.5, 0.27};
     doc["regions"][2].erase("slots");
     doc["regions"][2].erase("demoArea");
-    doc["placement"][4] = {{"object", "tomato"}, {"region", "right of stove"}, {"position", {0.6, -0.32}}};
-    doc["placement"][5] = {{"object", "lemon"}, {"region", "right of stove"}, {"position", {0.6, -0.22}}};
+    doc["placement"][4] = {
+        {"object", "tomato"}, {"region", "right of stove"}, {"position", {0.6, -0.32}}};
+    doc["placement"][5] = {
+        {"object", "lemon"}, {"region", "right of stove"}, {"position", {0.6, -0.22}}};
     const Diagnostic d = errorFor(doc);
     EXPECT_EQ(d.field, "regions[2]");
     EXPECT_NE(d.message.find("outside the robot workspace"), std::string::npos) << d.message;
