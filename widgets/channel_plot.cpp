@@ -11,6 +11,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QResizeEvent>
 #include <QStackedWidget>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -56,7 +57,6 @@ ChannelPlot::ChannelPlot(QWidget* parent)
     channels_->setWrapping(true);
     channels_->setResizeMode(QListView::Adjust);
     channels_->setSpacing(2);
-    channels_->setFixedHeight(2 * channels_->fontMetrics().height() + 24);
     connect(channels_, &QListWidget::itemChanged, this, &ChannelPlot::rebuild);
 
     timeAxis_->setObjectName(QStringLiteral("timeAxisCombo"));
@@ -107,6 +107,7 @@ void ChannelPlot::setDataset(std::shared_ptr<const Dataset> dataset) {
     // Nothing to pick without data: the empty picker would only look broken.
     controls_->setVisible(dataset_ != nullptr);
     channels_->setVisible(dataset_ != nullptr);
+    fitChannelList();
     rebuild();
 }
 
@@ -147,6 +148,32 @@ void ChannelPlot::fillChannelList() {
         item->setCheckState(i < kInitialChannels ? Qt::Checked : Qt::Unchecked);
         channels_->addItem(item);
     }
+}
+
+void ChannelPlot::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    fitChannelList();
+}
+
+void ChannelPlot::fitChannelList() {
+    // As many rows as the ticks need at this width, and not one more: the plot gets the rest.
+    const int spacing = channels_->spacing();
+    const int width =
+        channels_->viewport()->width() > 0 ? channels_->viewport()->width() : channels_->width();
+    int rows = 1;
+    int x = 0;
+    int rowHeight = channels_->fontMetrics().height() + 2 * spacing;
+    for (int i = 0; i < channels_->count(); ++i) {
+        const QSize size = channels_->sizeHintForIndex(channels_->model()->index(i, 0));
+        rowHeight = std::max(rowHeight, size.height() + 2 * spacing);
+        const int w = size.width() + 2 * spacing;
+        if (x > 0 && x + w > width) {
+            ++rows;
+            x = 0;
+        }
+        x += w;
+    }
+    channels_->setFixedHeight(rows * rowHeight + 2 * channels_->frameWidth() + spacing);
 }
 
 void ChannelPlot::showMessage(const QString& text) {
@@ -200,8 +227,20 @@ void ChannelPlot::rebuild() {
         showMessage(tr("Tick at least one channel above to plot it."));
         return;
     }
-    const bool seconds = timeAxis() == TimeAxis::Seconds;
     const int demoCount = std::min<int>(static_cast<int>(demos_.size()), kMaxDemos);
+    addLines(channels, demoCount);
+    stack_->setCurrentWidget(view_);
+
+    const int hidden = static_cast<int>(demos_.size()) - demoCount;
+    note_->setText(hidden > 0 ? tr("Showing the first %1 of %2 selected demonstrations.")
+                                    .arg(demoCount)
+                                    .arg(demos_.size())
+                              : QString());
+    note_->setVisible(hidden > 0);
+}
+
+void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
+    const bool seconds = timeAxis() == TimeAxis::Seconds;
     // One channel: colours tell demos apart. Several: colours tell channels apart, and the
     // legend lists each channel once (hover a line to see its demo).
     const bool colorByDemo = channels.size() == 1;
@@ -240,14 +279,6 @@ void ChannelPlot::rebuild() {
     x->applyNiceNumbers();
     y->applyNiceNumbers();
     styleLegend(colorByDemo);
-    stack_->setCurrentWidget(view_);
-
-    const int hidden = static_cast<int>(demos_.size()) - demoCount;
-    note_->setText(hidden > 0 ? tr("Showing the first %1 of %2 selected demonstrations.")
-                                    .arg(demoCount)
-                                    .arg(demos_.size())
-                              : QString());
-    note_->setVisible(hidden > 0);
 }
 
 void ChannelPlot::styleLegend(bool colorByDemo) {

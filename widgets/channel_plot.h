@@ -45,9 +45,15 @@ public:
     QChartView* chartView() const { return view_; }
     QListWidget* channelList() const { return channels_; }
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
+    void fitChannelList();
     void fillChannelList();
     void rebuild();
+    // Adds one line per (demo, channel) for the first demoCount selected demos, with axes.
+    void addLines(const std::vector<int>& channels, int demoCount);
     void showMessage(const QString& text);
     QLineSeries* makeSeries(const Demonstration& demo, int channel, bool seconds) const;
     void styleLegend(bool colorByDemo);

@@ -12,6 +12,7 @@
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/placeholder_view.h"
+#include "widgets/problem_table_model.h"
 #include "widgets/problems_dialog.h"
 #include "widgets/qt_text.h"
 
@@ -127,6 +128,9 @@ void MainWindow::finishImport() {
                                   .arg(done, toQString(outcome.source))
                                   .arg(outcome.seconds, 0, 'f', 2));
     statusBar()->showMessage(done, kStatusTimeoutMs);
+    if (!outcome.problems.empty() && !problems_->isVisible()) {
+        log(LogView::Level::Info, tr("See View › Import problems for the full list."));
+    }
     if (!pendingForProject_) {
         recentData_.add(toQString(outcome.source));
         project_.datasetSource = outcome.source;
@@ -142,7 +146,9 @@ void MainWindow::reportProblems(const ImportOutcome& outcome, int loaded) {
     for (const Diagnostic& problem : outcome.problems) {
         const bool error = problem.severity == Severity::Error;
         errors += error ? 1 : 0;
-        log(error ? LogView::Level::Error : LogView::Level::Warning, toQString(problem.text()));
+        // The level prefix says error/warning; Diagnostic::text() would say it twice.
+        log(error ? LogView::Level::Error : LogView::Level::Warning,
+            ProblemTableModel::lineText(problem));
     }
     problems_->setProblems(outcome.source, loaded, outcome.problems);
     // Skipped files interrupt: the user must know data is missing. Warnings alone only inform,
@@ -150,8 +156,6 @@ void MainWindow::reportProblems(const ImportOutcome& outcome, int loaded) {
     if (errors > 0) {
         problems_->show();
         problems_->raise();
-    } else if (!outcome.problems.empty()) {
-        log(LogView::Level::Info, tr("See View › Import problems for the full list."));
     }
 }
 

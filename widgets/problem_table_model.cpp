@@ -45,6 +45,14 @@ QString ProblemTableModel::messageText(const Diagnostic& problem) {
     return tr("%1 (field '%2')").arg(message, toQString(problem.field));
 }
 
+QString ProblemTableModel::lineText(const Diagnostic& problem) {
+    QString where = toQString(problem.file);
+    const QString place = placeText(problem);
+    if (!place.isEmpty()) where += QLatin1Char(':') + place;
+    return where.isEmpty() ? messageText(problem)
+                           : where + QStringLiteral(": ") + messageText(problem);
+}
+
 QString ProblemTableModel::fileText(const Diagnostic& problem) const {
     if (problem.file.empty()) return {};
     if (!root_.empty() && problem.file != root_) {

@@ -27,6 +27,8 @@ public:
     static QString placeText(const Diagnostic& problem);
     // The message with the field it concerns, as the table shows it.
     static QString messageText(const Diagnostic& problem);
+    // "file:line:column: message (field 'x')" without the severity, for the log.
+    static QString lineText(const Diagnostic& problem);
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

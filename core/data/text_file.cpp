@@ -10,6 +10,16 @@
 #include "core/data/diagnostic.h"
 
 namespace sb {
+namespace {
+
+// nlohmann messages start with "[json.exception.parse_error.101] ", which users need not read.
+std::string withoutPrefix(const std::string& what) {
+    if (what.rfind("[json.exception.", 0) != 0) return what;
+    const auto end = what.find("] ");
+    return end == std::string::npos ? what : what.substr(end + 2);
+}
+
+}  // namespace
 
 std::string readWholeFile(const std::filesystem::path& file) {
     // stdio rather than iostreams: it reliably leaves errno set for the message.
@@ -50,13 +60,23 @@ nlohmann::json parseJson(std::string_view text, const std::filesystem::path& fil
     } catch (const nlohmann::json::parse_error& e) {
         // e.byte is 1-based and points at the offending character (or one past the end).
         const TextPosition pos = positionAt(text, e.byte > 0 ? e.byte - 1 : 0);
-        std::string what = e.what();
-        // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: "
-        // prefix: we give the position in our own format.
+        // Drop nlohmann's "parse error at line 1, column 2: ": we give the position our way.
+        std::string what = withoutPrefix(e.what());
         if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         failAt(file, pos.line, pos.column, "invalid JSON: " + what);
     } catch (const nlohmann::json::exception& e) {
-        failAt(file, 0, 0, std::string("invalid JSON: ") + e.what());
+        // Number overflow (406) carries no position; find the number it quotes instead.
+        std::string what = withoutPrefix(e.what());
+        const std::string marker = "parsing '";
+        if (auto at = what.find(marker); at != std::string::npos) {
+            const std::string number = what.substr(at + marker.size(), what.rfind('\'') -
+                                                                          at - marker.size());
+            if (auto where = text.find(number); !number.empty() && where != text.npos) {
+                const TextPosition pos = positionAt(text, where);
+                failAt(file, pos.line, pos.column, "invalid JSON: " + what);
+            }
+        }
+        failAt(file, 0, 0, "invalid JSON: " + what);
     }
 }
 

@@ -39,9 +39,10 @@ void lloyd(const Eigen::MatrixXd& z, Eigen::MatrixXd& centers, int iterations) {
 
 }  // namespace
 
-Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, int codes, const std::vector<int>& labels,
-                             Rng& rng, int lloydIterations) {
+Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, const Eigen::MatrixXd& current,
+                             const std::vector<int>& labels, Rng& rng, int lloydIterations) {
     const Eigen::Index n = z.cols();
+    const int codes = int(current.cols());
     Eigen::MatrixXd centers = Eigen::MatrixXd::Zero(z.rows(), codes);
     std::vector<bool> placed(size_t(codes), false);
     Eigen::VectorXd d2 = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
@@ -62,11 +63,21 @@ Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, int codes, const std::vec
         if (count > 0) place(k, sum / count);
     }
     bool anyPlaced = std::find(placed.begin(), placed.end(), true) != placed.end();
+    // Codes no label names are only for free demos: never seed them on a labelled encoding,
+    // where they would take that demo's nearest-code encoding from its own code.
+    Eigen::VectorXd candidate = Eigen::VectorXd::Ones(n);
+    for (Eigen::Index i = 0; i < n && !labels.empty(); ++i)
+        if (labels[size_t(i)] >= 0) candidate(i) = 0;
     for (int k = 0; k < codes; ++k) {
         if (placed[size_t(k)]) continue;
-        const Eigen::VectorXd weight = anyPlaced ? d2 : Eigen::VectorXd::Zero(n);
+        if (!(candidate.sum() > 0)) {
+            centers.col(k) = current.col(k);
+            continue;
+        }
+        const Eigen::VectorXd weight =
+            anyPlaced ? Eigen::VectorXd(d2.cwiseProduct(candidate)) : candidate;
         const bool duplicate = anyPlaced && !(weight.sum() > 0);
-        Eigen::VectorXd c = z.col(sampleWeighted(weight, rng));
+        Eigen::VectorXd c = z.col(sampleWeighted(duplicate ? candidate : weight, rng));
         // More codes than distinct encodings: a tiny offset keeps the copies apart.
         if (duplicate)
             for (Eigen::Index j = 0; j < c.size(); ++j) c(j) += 1e-3 * (rng.uniform() - 0.5);

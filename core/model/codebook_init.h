@@ -10,10 +10,12 @@
 
 namespace sb {
 
-// Places `codes` vectors among the encodings z (latent x demos). A code that `labels` (one per
-// demo, -1 = free; may be empty) names goes to the mean of its demos' encodings; the others are
-// seeded by k-means++ (D^2 sampling) and, without labels, refined by Lloyd iterations.
-Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, int codes, const std::vector<int>& labels,
-                             Rng& rng, int lloydIterations = 10);
+// Places the codebook (latent x codes; `current` holds its present values) among the encodings
+// z (latent x demos). A code that `labels` (one per demo, -1 = free; may be empty) names goes to
+// the mean of its demos' encodings; the others are seeded by k-means++ (D^2 sampling) on the
+// free demos and, without labels, refined by Lloyd iterations. With every demo labelled, the
+// codes no label names keep their current values.
+Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, const Eigen::MatrixXd& current,
+                             const std::vector<int>& labels, Rng& rng, int lloydIterations = 10);
 
 }  // namespace sb

@@ -31,10 +31,16 @@ struct TrainConfig {
     double adamBeta1 = 0.9;
     double adamBeta2 = 0.999;
     double adamEpsilon = 1e-8;
-    double clipNorm = 1.0;       // global gradient-norm clip; <= 0 turns it off
+    // Global gradient-norm clipping against the explosions the paper saw at larger beta. The
+    // limit is clipFactor times the running mean of earlier norms (adapts to the scale of the
+    // NLL, whose gradients are large when sigma is small), and at most clipNorm. A fixed limit
+    // of 1 clipped nearly every step and slowed training; <= 0 turns either part off.
+    double clipFactor = 5.0;
+    double clipNorm = 0.0;
 
-    // Data-dependent codebook init: train `warmup` iterations without quantization, then place
-    // the codes with k-means++ (forced assignment: at each label's mean) on the encodings.
+    // Data-dependent codebook init: train `warmup` iterations (at most a quarter of the budget)
+    // without quantization, then place the codes with k-means++ on the encodings (forced
+    // assignment: each code at the mean encoding of its demos).
     bool codebookInit = true;
     int warmup = 500;
     // Dead-code restart: a code no batch used during the last `restartInterval` iterations is

@@ -2,6 +2,7 @@
 #include "core/model/trainer.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -39,7 +40,8 @@ Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, s
       grad_(Eigen::VectorXf::Zero(params_.size())),
       adam_(Eigen::Index(params_.size()), config_.learningRate, config_.adamBeta1,
             config_.adamBeta2, config_.adamEpsilon),
-      usageSinceRestart_(size_t(modelConfig_.codes), 0) {
+      usageSinceRestart_(size_t(modelConfig_.codes), 0),
+      warmup_(std::min(config_.warmup, config_.iterations / 4)) {
     const int channels = int(data_.channels.size());
     const int b = config_.batch;
     batch_.reserve(channels, b, b * config_.maxObservations, b * config_.maxTargets);
@@ -50,10 +52,10 @@ Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, s
         sampleOrder_.emplace_back(size_t(demo.cols()));
         std::iota(sampleOrder_.back().begin(), sampleOrder_.back().end(), 0);
     }
-    if (config_.codebookInit && config_.warmup == 0) initCodebook();
+    if (config_.codebookInit && warmup_ == 0) initCodebook();
 }
 
-bool Trainer::inWarmup() const { return config_.codebookInit && iteration_ < config_.warmup; }
+bool Trainer::inWarmup() const { return config_.codebookInit && iteration_ < warmup_; }
 
 // Copies `count` distinct samples of a demo, drawn by a partial Fisher-Yates shuffle, into the
 // batch from `column` on. The shuffle continues on the last order, which keeps it uniform.
@@ -103,17 +105,14 @@ void Trainer::sampleBatch() {
 LossTerms Trainer::step() {
     sampleBatch();
     const LossTerms loss = net_.lossAndGradient(params_.data(), batch_, grad_.data());
-    if (config_.clipNorm > 0) {
-        const float norm = grad_.norm();
-        if (norm > float(config_.clipNorm)) grad_ *= float(config_.clipNorm) / norm;
-    }
+    clipGradient();
     adam_.step(params_.data(), grad_.data());
     ++iteration_;
     for (int i = 0; i < batch_.demos; ++i) {
         const int k = lastCodes()[size_t(i)];
         if (k >= 0) ++usageSinceRestart_[size_t(k)];
     }
-    if (config_.codebookInit && iteration_ == config_.warmup) initCodebook();
+    if (config_.codebookInit && iteration_ == warmup_) initCodebook();
     const int until = config_.restartUntil >= 0 ? config_.restartUntil
                                                 : int(0.8 * config_.iterations);
     if (config_.restartDeadCodes && config_.assignment.empty() && !inWarmup() &&
@@ -122,14 +121,27 @@ LossTerms Trainer::step() {
     return loss;
 }
 
+void Trainer::clipGradient() {
+    if (config_.clipFactor <= 0 && config_.clipNorm <= 0) return;
+    const float norm = grad_.norm();
+    float limit = std::numeric_limits<float>::infinity();
+    if (config_.clipNorm > 0) limit = float(config_.clipNorm);
+    if (config_.clipFactor > 0 && normAverage_ > 0)
+        limit = std::min(limit, float(config_.clipFactor) * normAverage_);
+    if (norm > limit) grad_ *= limit / norm;
+    const float kept = std::min(norm, limit);
+    normAverage_ = normAverage_ > 0 ? 0.99f * normAverage_ + 0.01f * kept : kept;
+}
+
 void Trainer::initCodebook() {
     const NetLayout& layout = net_.layout();
     Eigen::MatrixXd z(layout.latent, Eigen::Index(data_.demos.size()));
     for (size_t d = 0; d < data_.demos.size(); ++d)
         z.col(Eigen::Index(d)) = net_.encode(params_.data(), data_.demos[d]).cast<double>();
-    const Eigen::MatrixXd centers = seedCodebook(z, layout.codes, config_.assignment, rng_);
-    Eigen::Map<Eigen::MatrixXf>(params_.data() + layout.codebook, layout.latent, layout.codes) =
-        centers.cast<float>();
+    Eigen::Map<Eigen::MatrixXf> codebook(params_.data() + layout.codebook, layout.latent,
+                                         layout.codes);
+    const Eigen::MatrixXd current = codebook.cast<double>();
+    codebook = seedCodebook(z, current, config_.assignment, rng_).cast<float>();
     adam_.reset(layout.codebook, Eigen::Index(layout.latent) * layout.codes);
     std::fill(usageSinceRestart_.begin(), usageSinceRestart_.end(), 0);
     lastRestartCheck_ = iteration_;

@@ -56,6 +56,7 @@ public:
 private:
     void sampleBatch();
     void pick(int demo, int count, int column, bool targets);
+    void clipGradient();
     void initCodebook();
     void restartDeadCodes();
 
@@ -73,8 +74,10 @@ private:
     std::vector<int> demoOrder_;
     std::vector<std::vector<int>> sampleOrder_;
     std::vector<int> usageSinceRestart_;
+    int warmup_ = 0;  // the configured warm-up, at most a quarter of the budget
     int iteration_ = 0;
     int lastRestartCheck_ = 0;
+    float normAverage_ = 0.0f;  // running mean of (clipped) gradient norms
 };
 
 // Runs the whole budget (or until a plateau or stop). progress is called every

@@ -54,7 +54,8 @@ struct CollisionWorld::Impl {
     const KitchenScene& scene;
     std::vector<Tag> fixtureTags, objectTags;
     Tag queryTag{Tag::Kind::Query, -1};
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> fixtures, objects, objectQueries;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> fixtures, objects, objectQueries,
+        heldQueries;
     std::vector<bool> inTree;
     struct Part {
         std::unique_ptr<fcl::CollisionObjectd> object;
@@ -80,6 +81,13 @@ struct CollisionWorld::Impl {
             hit.name = scene.objects[hit.index].name;
         }
         return hit;
+    }
+
+    std::optional<CollisionHit> probe(fcl::CollisionObjectd& q, int i,
+                                      const Eigen::Isometry3d& pose) const {
+        q.setTransform(objectCenter(pose, scene.objects[i].shape));
+        q.computeAABB();
+        return query(q, &objectTags[i]);
     }
 
     void addGripperPart(const Eigen::Vector3d& size, const Eigen::Vector3d& center) {
@@ -115,6 +123,9 @@ CollisionWorld::CollisionWorld(const KitchenScene& scene) : impl_(std::make_uniq
         m.objects.back()->setUserData(&m.objectTags[i]);
         m.objectQueries.push_back(std::make_unique<fcl::CollisionObjectd>(g));
         m.objectQueries.back()->setUserData(&m.queryTag);
+        m.heldQueries.push_back(std::make_unique<fcl::CollisionObjectd>(
+            makeGeometry(scene.objects[i].shape, kHeldContactTolerance)));
+        m.heldQueries.back()->setUserData(&m.queryTag);
     }
     m.inTree.assign(no, false);
     m.manager.registerObjects(initial);
@@ -161,10 +172,12 @@ std::optional<CollisionHit> CollisionWorld::gripperHit(const Eigen::Isometry3d& 
 }
 
 std::optional<CollisionHit> CollisionWorld::objectHit(int i, const Eigen::Isometry3d& pose) const {
-    fcl::CollisionObjectd& probe = *impl_->objectQueries[i];
-    probe.setTransform(objectCenter(pose, impl_->scene.objects[i].shape));
-    probe.computeAABB();
-    return impl_->query(probe, &impl_->objectTags[i]);
+    return impl_->probe(*impl_->objectQueries[i], i, pose);
+}
+
+std::optional<CollisionHit> CollisionWorld::heldObjectHit(int i,
+                                                          const Eigen::Isometry3d& pose) const {
+    return impl_->probe(*impl_->heldQueries[i], i, pose);
 }
 
 }  // namespace sb

@@ -21,6 +21,9 @@ struct CollisionHit {
 // Objects are shrunk by this much on every side so that an object resting on a shelf, or two
 // objects standing side by side, do not count as touching.
 inline constexpr double kCollisionSkin = 0.001;
+// A held object may press this far into something before it counts as a collision: a grasp
+// closes on an object standing on a shelf, and the hand's small tremor must not fail it.
+inline constexpr double kHeldContactTolerance = 0.005;
 
 // The fixtures of a scene plus the objects currently standing in it, in an FCL broad-phase
 // tree. Objects that are held, in the pot or absent are not in the tree. Built once per scene,
@@ -41,6 +44,8 @@ public:
     std::optional<CollisionHit> gripperHit(const Eigen::Isometry3d& tcp) const;
     // What object i at this pose would touch, itself excluded.
     std::optional<CollisionHit> objectHit(int i, const Eigen::Isometry3d& pose) const;
+    // The same for object i held in the gripper, with kHeldContactTolerance.
+    std::optional<CollisionHit> heldObjectHit(int i, const Eigen::Isometry3d& pose) const;
 
 private:
     struct Impl;

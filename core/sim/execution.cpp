@@ -98,7 +98,7 @@ bool Execution::step(const EeSample& s) {
             return false;
         }
         if (held >= 0) {
-            if (auto hit = world_.objectHit(held, state_.objects[held].pose.isometry())) {
+            if (auto hit = world_.heldObjectHit(held, state_.objects[held].pose.isometry())) {
                 const std::string& name = scene_.objects[held].name;
                 fail(s, EventKind::Collision, held, hit->name,
                      "held " + name + " collides with " + hit->name);

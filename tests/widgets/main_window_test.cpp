@@ -46,6 +46,32 @@ void writeDemo(const QString& file, int samples, double seconds, double phase) {
     }
 }
 
+// Kitchen-demonstrator-like: reach, grasp, lift and carry, with a wrist turn for some skills.
+void writeKitchenDemo(const QString& folder, int index) {
+    QFile out(QStringLiteral("%1/demo_%2.csv").arg(folder).arg(index, 3, 10, QLatin1Char('0')));
+    QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
+    out.write("t,x,y,z,qx,qy,qz,qw,gripper\n");
+    const int skill = index % 10;
+    const int samples = 100 + 7 * skill;
+    const double seconds = 3.0 + 0.25 * skill;
+    const double targetX = 0.3 + 0.05 * (skill % 4), targetY = -0.3 + 0.15 * (skill % 5);
+    for (int i = 0; i < samples; ++i) {
+        const double s = static_cast<double>(i) / (samples - 1);
+        const double ease = s * s * (3 - 2 * s);
+        const double turn = skill >= 8 ? 0.6 * std::sin(3.14159 * s) : 0.0;
+        out.write(QStringLiteral("%1,%2,%3,%4,%5,%6,0,%7,%8\n")
+                      .arg(s * seconds)
+                      .arg(0.1 + (targetX - 0.1) * ease + 0.01 * (index / 10))
+                      .arg(targetY * ease)
+                      .arg(0.45 - 0.2 * std::sin(3.14159 * s) * (skill % 2 ? 1 : 0.5))
+                      .arg(std::sin(turn / 2))
+                      .arg(0.02 * std::sin(6.28 * s))
+                      .arg(std::cos(turn / 2))
+                      .arg(skill % 2 == 0 ? (s < 0.55 ? 1.0 : 0.0) : (s < 0.55 ? 0.0 : 1.0))
+                      .toUtf8());
+    }
+}
+
 void writeText(const QString& file, const QByteArray& text) {
     QFile out(file);
     QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
@@ -314,18 +340,37 @@ void MainWindowTest::turkishTranslationIsEmbedded() {
     QVERIFY(!translator.translate("sb::ChannelPlot", "Normalized time").isEmpty());
 }
 
-// Not a check: with SKILLBENCH_SCREENSHOT_DIR set, saves what the window looks like with data.
+// Not a check: with SKILLBENCH_SCREENSHOT_DIR set, saves what the window looks like with
+// kitchen-like data (40 demos, position + quaternion + gripper), in English and in Turkish.
 void MainWindowTest::screenshot() {
     const QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
     if (dir.isEmpty()) QSKIP("set SKILLBENCH_SCREENSHOT_DIR to save screenshots");
+    QDir root(temp_.path());
+    QVERIFY(root.mkpath("kitchen"));
+    for (int i = 0; i < 40; ++i) writeKitchenDemo(root.filePath("kitchen"), i);
+
     window_->resize(1500, 950);
-    QVERIFY(importAndWait(*window_, good_));
-    window_->demonstrationsPanel()->selectDemos({0, 2, 4});
+    QVERIFY(importAndWait(*window_, root.filePath("kitchen")));
+    window_->demonstrationsPanel()->selectDemos({0, 1, 2});
+    window_->channelPlot()->setChannelShown(7, true);
     QTest::qWait(300);
     QVERIFY(window_->grab().save(dir + "/main_window.png"));
     window_->newProject();
     QTest::qWait(100);
     QVERIFY(window_->grab().save(dir + "/main_window_empty.png"));
+
+    QTranslator turkish;
+    QVERIFY(turkish.load("skillbench_tr", ":/i18n"));
+    QCoreApplication::installTranslator(&turkish);
+    sb::MainWindow translated;
+    translated.resize(1500, 950);
+    translated.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&translated));
+    QVERIFY(importAndWait(translated, root.filePath("kitchen")));
+    QTest::qWait(300);
+    QVERIFY(translated.grab().save(dir + "/main_window_tr.png"));
+    translated.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    QCoreApplication::removeTranslator(&turkish);
 }
 
 QTEST_MAIN(MainWindowTest)

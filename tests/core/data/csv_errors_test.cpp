@@ -14,13 +14,13 @@ class CsvErrors : public ::testing::Test {
 protected:
     // Imports one CSV file with `text` and returns the error text.
     std::string errorFor(const std::string& text, const ImportOptions& options = {}) {
-        file_ = dir_.write("demo_3.csv", text);
+        dir_.write("demo_3.csv", text);
         return errorText([&] { importDataset(file_, options); });
     }
     std::string at(const std::string& rest) const { return file_.string() + rest; }
 
     TempDir dir_;
-    std::filesystem::path file_;
+    std::filesystem::path file_ = dir_ / "demo_3.csv";
 };
 
 TEST_F(CsvErrors, NonNumericCell) {

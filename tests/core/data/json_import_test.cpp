@@ -49,18 +49,19 @@ TEST(JsonImport, SingleDemonstrationObjectAndChannelSelection) {
 class JsonErrors : public ::testing::Test {
 protected:
     std::string errorFor(const std::string& text, const ImportOptions& options = {}) {
-        file_ = dir_.write("bad.json", text);
+        dir_.write("bad.json", text);
         return errorText([&] { importDataset(file_, options); });
     }
     std::string at(const std::string& rest) const { return file_.string() + rest; }
 
     TempDir dir_;
-    std::filesystem::path file_;
+    std::filesystem::path file_ = dir_ / "bad.json";
 };
 
 TEST_F(JsonErrors, SyntaxErrorGivesLineAndColumn) {
+    // nlohmann stops on the 'a' of "nan": the position is that of the last byte it read.
     const std::string text = errorFor("{\n  \"channels\": [\"x\"],\n  \"time\": [0, nan]\n}");
-    EXPECT_EQ(text.rfind(at(":3:15: error: invalid JSON: "), 0), 0u) << text;
+    EXPECT_EQ(text.rfind(at(":3:16: error: invalid JSON: "), 0), 0u) << text;
 }
 
 TEST_F(JsonErrors, WrongTypeNamesFieldPath) {
@@ -118,8 +119,7 @@ TEST_F(JsonErrors, MissingRequestedChannel) {
 TEST_F(JsonErrors, HugeNumberIsRejected) {
     const std::string text =
         errorFor(R"({"channels": ["x"], "time": [0, 1], "values": [[0], [1e999]]})");
-    EXPECT_NE(text.find(file_.string()), std::string::npos) << text;
-    EXPECT_NE(text.find("error:"), std::string::npos) << text;
+    EXPECT_EQ(text, at(":1:54: error: invalid JSON: number overflow parsing '1e999'"));
 }
 
 }  // namespace

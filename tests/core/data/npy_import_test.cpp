@@ -106,13 +106,13 @@ TEST(NpyImport, ChannelSelectionByChName) {
 class NpyErrors : public ::testing::Test {
 protected:
     std::string errorFor(const std::string& bytes, const ImportOptions& options = {}) {
-        file_ = dir_.write("bad.npy", bytes);
+        dir_.write("bad.npy", bytes);
         return errorText([&] { importDataset(file_, options); });
     }
     std::string at(const std::string& rest) const { return file_.string() + rest; }
 
     TempDir dir_;
-    std::filesystem::path file_;
+    std::filesystem::path file_ = dir_ / "bad.npy";
 };
 
 TEST_F(NpyErrors, MagicAndVersion) {

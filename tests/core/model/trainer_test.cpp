@@ -20,7 +20,6 @@ TrainConfig shortRun(int iterations) {
     c.warmup = 200;
     c.restartInterval = 100;
     c.progressInterval = 100;
-    c.learningRate = 3e-3;
     return c;
 }
 
@@ -31,7 +30,9 @@ TEST(Trainer, LowersTheLossAndGivesEachShapeItsOwnCode) {
                                 [&](const TrainProgress& p) { reports.push_back(p); });
     ASSERT_EQ(reports.size(), 15u);
     EXPECT_EQ(reports.back().iteration, 1500);
-    EXPECT_LT(reports.back().loss.nll, reports.front().loss.nll - 1.0);
+    // The NLL is noisy per interval (few targets per batch): compare the last three reports.
+    const double end = (reports[12].loss.nll + reports[13].loss.nll + reports[14].loss.nll) / 3;
+    EXPECT_LT(end, reports.front().loss.nll - 1.0);
     ASSERT_EQ(r.assignment.size(), 12u);
     std::set<int> codes;
     for (int s = 0; s < 3; ++s) {
@@ -46,7 +47,7 @@ TEST(Trainer, LowersTheLossAndGivesEachShapeItsOwnCode) {
 TEST(Trainer, ForcedAssignmentIsHonoured) {
     const Dataset data = test::threeShapes(3, 30);
     TrainConfig config = shortRun(600);
-    const std::vector<int> codeOfShape{2, 0, 3};  // code 1 stays unused
+    const std::vector<int> codeOfShape{2, 0, 3};  // code 1 stays unused: no demo is free
     for (int s = 0; s < 3; ++s)
         for (int i = 0; i < 3; ++i) config.assignment.push_back(codeOfShape[size_t(s)]);
     const TrainResult r = train(data, test::smallModel(4), config, 3);

@@ -158,6 +158,22 @@ TEST_F(ExecutionTest, GripperThroughAFixtureFailsAtThatStep) {
     EXPECT_NE(t.failure.find("gripper collides with pot"), std::string::npos) << t.failure;
 }
 
+TEST_F(ExecutionTest, HeldObjectMayPressLightlyOnItsSupport) {
+    const Vector3d g(0.545, 0.27, 0.935), up(0, 0, 0.15);
+    auto pressing = [&](double depth) {
+        const Vector3d down = g - Vector3d(0, 0, depth);
+        return test::worldMotion(
+            scene, {key(home, 1, 0), key(g + up, 1, 3), key(g, 1, 1.5), key(g, 0, 0.8),
+                    key(down, 0, 0.5), key(g + up, 0, 1.5), key(home, 0, 2.7)});
+    };
+    const ExecutionTrace light = execute(scene, start, pressing(0.003));
+    EXPECT_TRUE(light.success) << light.failure;
+    const ExecutionTrace hard = execute(scene, start, pressing(0.012));
+    EXPECT_FALSE(hard.success);
+    EXPECT_NE(hard.failure.find("held tomato collides with counter"), std::string::npos)
+        << hard.failure;
+}
+
 TEST_F(ExecutionTest, HeldObjectThroughAFixtureFails) {
     holdAtHome("oil bottle");
     const ExecutionTrace t =
