@@ -20,6 +20,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false positives inside Eigen's vectorized kernels and libstdc++'s string code.
+add_compile_options(-Wno-maybe-uninitialized -Wno-restrict)
 if(DEFINED ENV{CI})
     add_compile_options(-Werror)
 endif()

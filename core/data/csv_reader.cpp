@@ -152,15 +152,15 @@ inline double cellNumber(const CsvCell& cell, int line, const std::string& colum
     return v;
 }
 
-void checkRowWidth(const std::vector<CsvCell>& cells, const CsvLine& line,
-                   const CsvHeader& header, const fs::path& file) {
+void checkRowWidth(const std::vector<CsvCell>& cells, const CsvLine& line, const CsvHeader& header,
+                   const fs::path& file) {
     const std::size_t want = header.names.size();
     if (cells.size() == want) return;
     const std::string counts = "row has " + std::to_string(cells.size()) +
                                " cells, the header has " + std::to_string(want);
     if (cells.size() < want) {
-        failAt(file, line.number, static_cast<int>(line.text.size()) + 1,
-               counts + " (too few)", header.names[cells.size()]);
+        failAt(file, line.number, static_cast<int>(line.text.size()) + 1, counts + " (too few)",
+               header.names[cells.size()]);
     }
     failAt(file, line.number, cells[want].column, counts + " (too many)");
 }
@@ -177,7 +177,7 @@ std::vector<DemoRows> readRows(const std::vector<CsvLine>& lines, const CsvHeade
         const CsvLine& line = lines[r];
         splitCsvCells(line.text, header.delimiter, cells);
         checkRowWidth(cells, line, header, file);
-        DemoRows* demo = &demos.front();
+        DemoRows* demo = layout.id < 0 ? &demos.front() : nullptr;
         if (layout.id >= 0) {
             std::string id = csvCellText(cells[layout.id].raw);
             if (id.empty()) {

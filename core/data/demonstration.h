@@ -12,12 +12,12 @@ namespace sb {
 
 // One recorded movement: samples of named channels over time.
 struct Demonstration {
-    std::string id;                 // file stem, or the value of the demo-id column
-    std::filesystem::path source;   // file it came from
-    Eigen::VectorXd time;           // normalized to [0, 1] after import
-    Eigen::MatrixXd values;         // samples x channels, original units
-    double startTime = 0.0;         // original time of the first sample (e.g. a Unix stamp)
-    double duration = 0.0;          // original time span in seconds (or the file's unit)
+    std::string id;                // file stem, or the value of the demo-id column
+    std::filesystem::path source;  // file it came from
+    Eigen::VectorXd time;          // normalized to [0, 1] after import
+    Eigen::MatrixXd values;        // samples x channels, original units
+    double startTime = 0.0;        // original time of the first sample (e.g. a Unix stamp)
+    double duration = 0.0;         // original time span in seconds (or the file's unit)
 
     int samples() const { return static_cast<int>(values.rows()); }
 };
@@ -38,7 +38,7 @@ struct Standardization {
 };
 
 struct Dataset {
-    std::filesystem::path source;   // the folder or file given to the importer
+    std::filesystem::path source;  // the folder or file given to the importer
     ImportOptions options;
     std::vector<std::string> channels;  // the same for every demonstration
     std::vector<Demonstration> demos;

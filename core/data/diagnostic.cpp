@@ -24,8 +24,7 @@ std::string Diagnostic::text() const {
     return out;
 }
 
-InputError::InputError(Diagnostic d)
-    : std::runtime_error(d.text()), diagnostic_(std::move(d)) {}
+InputError::InputError(Diagnostic d) : std::runtime_error(d.text()), diagnostic_(std::move(d)) {}
 
 void failAt(const std::filesystem::path& file, int line, int column, const std::string& message,
             const std::string& field) {

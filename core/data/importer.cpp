@@ -19,6 +19,13 @@ std::string extensionOf(const fs::path& file) {
     return ext;
 }
 
+Diagnostic errorIn(const fs::path& file, std::string message) {
+    Diagnostic d;
+    d.file = file;
+    d.message = std::move(message);
+    return d;
+}
+
 FileContents readAnyFile(const fs::path& file, const ImportOptions& options) {
     const std::string ext = extensionOf(file);
     if (ext == ".csv" || ext == ".tsv" || ext == ".txt") return readCsvFile(file, options);
@@ -85,7 +92,7 @@ public:
             result_.problems.push_back(e.diagnostic());
             return;
         } catch (const std::exception& e) {  // a reader bug must not take the import down
-            result_.problems.push_back({Severity::Error, file, 0, 0, {}, e.what()});
+            result_.problems.push_back(errorIn(file, e.what()));
             return;
         }
         append(result_.problems, contents.problems);
@@ -120,12 +127,12 @@ private:
             if (std::find(want.begin(), want.end(), n) == want.end()) extra.push_back(n);
         }
         if (!missing.empty() || !extra.empty()) {
-            std::string what = "channels differ from the first file " +
-                               firstFile_.filename().string() + ":";
+            std::string what =
+                "channels differ from the first file " + firstFile_.filename().string() + ":";
             if (!missing.empty()) what += " missing " + joinNames(missing) + ";";
             if (!extra.empty()) what += " extra " + joinNames(extra) + ";";
             what.pop_back();
-            result_.problems.push_back({Severity::Error, file, 0, 0, {}, what});
+            result_.problems.push_back(errorIn(file, what));
             return false;
         }
         if (contents.channels == want) return true;
@@ -136,7 +143,9 @@ private:
         }
         for (Demonstration& demo : contents.demos) {
             Eigen::MatrixXd values(demo.values.rows(), demo.values.cols());
-            for (std::size_t c = 0; c < order.size(); ++c) values.col(c) = demo.values.col(order[c]);
+            for (std::size_t c = 0; c < order.size(); ++c) {
+                values.col(c) = demo.values.col(order[c]);
+            }
             demo.values = std::move(values);
         }
         return true;
@@ -145,9 +154,9 @@ private:
     void addDemo(Demonstration demo) {
         auto [it, added] = sources_.try_emplace(demo.id, demo.source);
         if (!added) {
-            result_.problems.push_back({Severity::Error, demo.source, 0, 0, {},
-                                        "duplicate demo id '" + demo.id + "' (first in " +
-                                            it->second.string() + "); this one is skipped"});
+            result_.problems.push_back(
+                errorIn(demo.source, "duplicate demo id '" + demo.id + "' (first in " +
+                                         it->second.string() + "); this one is skipped"));
             return;
         }
         normalizeTime(demo);

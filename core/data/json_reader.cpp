@@ -19,8 +19,8 @@ std::string member(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
 }
 
-[[noreturn]] void wrongType(const json& value, const std::string& expected,
-                            const std::string& path, const fs::path& file) {
+[[noreturn]] void wrongType(const json& value, const std::string& expected, const std::string& path,
+                            const fs::path& file) {
     failAt(file, 0, 0, "expected " + expected + ", got " + jsonTypeName(value), path);
 }
 

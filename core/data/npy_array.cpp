@@ -46,8 +46,9 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what, const std::string& key = "header") const {
-        failAt(file_, 0, 0, "malformed .npy header: " + what + " at offset " +
-                                std::to_string(pos_) + " in \"" + std::string(text_) + "\"",
+        failAt(file_, 0, 0,
+               "malformed .npy header: " + what + " at offset " + std::to_string(pos_) + " in \"" +
+                   std::string(text_) + "\"",
                key);
     }
     void skipSpace() {
@@ -175,7 +176,8 @@ Bits loadLittle(const char* p) {
 
 double element(const char* p, const Dtype& t) {
     switch (t.size) {
-        case 1: return t.kind == 'u' ? double(uint8_t(p[0])) : double(int8_t(p[0]));
+        case 1:
+            return t.kind == 'u' ? double(uint8_t(p[0])) : double(int8_t(p[0]));
         case 4:
             if (t.kind == 'f') return std::bit_cast<float>(loadLittle<uint32_t>(p));
             return std::bit_cast<int32_t>(loadLittle<uint32_t>(p));
@@ -199,9 +201,8 @@ std::size_t neededBytes(const std::vector<std::size_t>& shape, std::size_t itemS
     return n;
 }
 
-const HeaderValue& headerKey(const std::map<std::string, HeaderValue>& dict,
-                             const std::string& key, HeaderValue::Kind kind,
-                             const fs::path& file) {
+const HeaderValue& headerKey(const std::map<std::string, HeaderValue>& dict, const std::string& key,
+                             HeaderValue::Kind kind, const fs::path& file) {
     auto it = dict.find(key);
     if (it == dict.end()) failAt(file, 0, 0, "the .npy header has no '" + key + "'", key);
     if (it->second.kind != kind) failAt(file, 0, 0, "unexpected value type in .npy header", key);

@@ -45,8 +45,8 @@ Eigen::MatrixXd loadTime(const fs::path& timeFile, std::size_t demos, std::size_
     if (!shared && !(s.size() == 2 && s[0] == demos && s[1] == samples)) {
         failAt(timeFile, 0, 0,
                "time shape " + shapeText(s) + " does not fit data " + dataFile.filename().string() +
-                   ": expected (" + std::to_string(samples) + ",) or (" +
-                   std::to_string(demos) + ", " + std::to_string(samples) + ")",
+                   ": expected (" + std::to_string(samples) + ",) or (" + std::to_string(demos) +
+                   ", " + std::to_string(samples) + ")",
                "shape");
     }
     requireFinite(array, timeFile);
@@ -65,8 +65,7 @@ FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
     const auto& s = array.shape;
     if (s.size() != 2 && s.size() != 3) {
         failAt(file, 0, 0,
-               "expected shape (N, T, D) or (T, D) (demos, samples, channels), got " +
-                   shapeText(s),
+               "expected shape (N, T, D) or (T, D) (demos, samples, channels), got " + shapeText(s),
                "shape");
     }
     const bool single = s.size() == 2;

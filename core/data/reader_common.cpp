@@ -24,9 +24,8 @@ bool checkDemoTime(const Demonstration& demo, const std::function<void(int, Diag
         const int k = static_cast<int>(i);
         where(k, d);
         d.message = std::string(t[i] == t[i - 1] ? "repeated time " : "time goes backwards: ") +
-                    formatNumber(t[i]) + " at " + describe(k) + " after " +
-                    formatNumber(t[i - 1]) + " at " + describe(k - 1) + " in demonstration '" +
-                    demo.id + "'";
+                    formatNumber(t[i]) + " at " + describe(k) + " after " + formatNumber(t[i - 1]) +
+                    " at " + describe(k - 1) + " in demonstration '" + demo.id + "'";
         problems.push_back(std::move(d));
         return false;
     }
@@ -41,8 +40,7 @@ std::vector<int> selectChannels(const std::vector<std::string>& available,
         auto it = std::find(available.begin(), available.end(), name);
         if (it == available.end()) {
             failAt(file, 0, 0,
-                   "requested channel '" + name + "' not found; available: " +
-                       joinNames(available),
+                   "requested channel '" + name + "' not found; available: " + joinNames(available),
                    field);
         }
         if (std::count(wanted.begin(), wanted.end(), name) > 1) {

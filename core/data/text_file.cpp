@@ -24,8 +24,7 @@ std::string withoutPrefix(const std::string& what) {
 std::string readWholeFile(const std::filesystem::path& file) {
     // stdio rather than iostreams: it reliably leaves errno set for the message.
     errno = 0;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"),
-                                                      &std::fclose);
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
     if (!f) failAt(file, 0, 0, std::string("cannot open file: ") + std::strerror(errno));
     std::string data;
     char buffer[1 << 16];
@@ -69,8 +68,8 @@ nlohmann::json parseJson(std::string_view text, const std::filesystem::path& fil
         std::string what = withoutPrefix(e.what());
         const std::string marker = "parsing '";
         if (auto at = what.find(marker); at != std::string::npos) {
-            const std::string number = what.substr(at + marker.size(), what.rfind('\'') -
-                                                                          at - marker.size());
+            const std::string number =
+                what.substr(at + marker.size(), what.rfind('\'') - at - marker.size());
             if (auto where = text.find(number); !number.empty() && where != text.npos) {
                 const TextPosition pos = positionAt(text, where);
                 failAt(file, pos.line, pos.column, "invalid JSON: " + what);

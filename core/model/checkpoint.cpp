@@ -209,8 +209,7 @@ VqCnmp deserializeModel(std::string_view bytes, const std::string& name) {
     const std::uint32_t version = header.u32("version");
     if (version != kCheckpointVersion)
         throw CheckpointError(name + ": model file version " + std::to_string(version) +
-                              ", this build reads version " +
-                              std::to_string(kCheckpointVersion));
+                              ", this build reads version " + std::to_string(kCheckpointVersion));
     const std::uint64_t size = header.u64("payload size");
     const std::uint32_t crc = header.u32("checksum");
     const std::string_view payload = bytes.substr(std::min(bytes.size(), kHeaderSize));

@@ -32,7 +32,8 @@ std::string validateTrainConfig(const TrainConfig& c, const ModelConfig& model, 
     for (const auto& e :
          {positive("iterations", c.iterations), positive("batch", c.batch),
           positive("maxObservations", c.maxObservations), positive("maxTargets", c.maxTargets),
-          positive("learningRate", c.learningRate), positive("progressInterval", c.progressInterval),
+          positive("learningRate", c.learningRate),
+          positive("progressInterval", c.progressInterval),
           positive("restartInterval", c.restartInterval)}) {
         if (!e.empty()) return e;
     }
@@ -40,8 +41,8 @@ std::string validateTrainConfig(const TrainConfig& c, const ModelConfig& model, 
     if (c.plateauPatience < 0) return "plateauPatience must not be negative";
     if (!c.assignment.empty()) {
         if (int(c.assignment.size()) != demos)
-            return "assignment has " + std::to_string(c.assignment.size()) +
-                   " entries for " + std::to_string(demos) + " demonstrations";
+            return "assignment has " + std::to_string(c.assignment.size()) + " entries for " +
+                   std::to_string(demos) + " demonstrations";
         for (size_t i = 0; i < c.assignment.size(); ++i) {
             if (c.assignment[i] < -1 || c.assignment[i] >= model.codes)
                 return "assignment of demonstration " + std::to_string(i) + " is " +

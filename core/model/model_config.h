@@ -8,12 +8,12 @@ namespace sb {
 
 // What the network looks like and what it minimizes. Defaults follow the paper.
 struct ModelConfig {
-    int latent = 128;                        // size of z (encoder output, codebook vectors)
+    int latent = 128;                          // size of z (encoder output, codebook vectors)
     std::vector<int> encoderHidden{128, 128};  // (1 + D) -> hidden... -> latent, ReLU between
     std::vector<int> decoderHidden{128, 128};  // (latent + 1) -> hidden... -> 2D, ReLU between
-    int codes = 10;                          // K, the size of the skill space
-    double beta = 0.25;                      // weight of the commitment term
-    double sigmaMin = 1e-3;                  // sigma = softplus(raw) + floor, floor >= sigmaMin
+    int codes = 10;                            // K, the size of the skill space
+    double beta = 0.25;                        // weight of the commitment term
+    double sigmaMin = 1e-3;                    // sigma = softplus(raw) + floor, floor >= sigmaMin
     // Per-channel sigma floor, relative to the channel's spread in the training data (standard
     // deviation of its standardized values): floor_c = sigmaMin + sigmaFloorRel * spread_c.
     // Keeps channels that are predictable almost exactly (a quaternion part that moves only in
@@ -47,7 +47,7 @@ struct TrainConfig {
     // moved onto the encoding that its code explains worst in the current batch.
     bool restartDeadCodes = true;
     int restartInterval = 250;
-    int restartUntil = -1;       // no restarts after this iteration; -1 = 80 % of the budget
+    int restartUntil = -1;  // no restarts after this iteration; -1 = 80 % of the budget
 
     int progressInterval = 100;  // iterations between progress reports (and plateau checks)
     // Plateau stop: end when the interval-mean loss has not improved by plateauTolerance

@@ -55,7 +55,8 @@ std::vector<int> loadAssignment(const std::filesystem::path& file, const Dataset
     if (!json.is_object()) failAt(file, 1, 1, "expected an object {\"demo id\": code, ...}");
     std::set<std::string> names;
     for (const auto& [id, value] : json.items()) {
-        if (value.is_string()) names.insert(value.get<std::string>());
+        if (value.is_string())
+            names.insert(value.get<std::string>());
         else if (!value.is_number_integer())
             failAt(file, 0, 0, "expected an integer code or a label string", id);
     }
@@ -63,8 +64,8 @@ std::vector<int> loadAssignment(const std::filesystem::path& file, const Dataset
     for (const std::string& n : names) codeOfName.emplace(n, int(codeOfName.size()));
     std::map<std::string, int> byId;
     for (const auto& [id, value] : json.items()) {
-        const int code = value.is_string() ? codeOfName[value.get<std::string>()]
-                                           : value.get<int>();
+        const int code =
+            value.is_string() ? codeOfName[value.get<std::string>()] : value.get<int>();
         if (code < 0 || code >= codes)
             failAt(file, 0, 0,
                    "code " + std::to_string(code) + " outside 0.." + std::to_string(codes - 1) +

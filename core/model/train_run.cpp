@@ -67,8 +67,8 @@ TrainResult train(const Dataset& dataset, const ModelConfig& model, const TrainC
             p.warmup = warmup;
             p.loss = last;
             p.usage = interval.usage;
-            p.codesUsed = int(std::count_if(p.usage.begin(), p.usage.end(),
-                                            [](int u) { return u > 0; }));
+            p.codesUsed =
+                int(std::count_if(p.usage.begin(), p.usage.end(), [](int u) { return u > 0; }));
             p.seconds = seconds();
             progress(p);
         }

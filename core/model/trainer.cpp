@@ -96,8 +96,7 @@ void Trainer::sampleBatch() {
         batch_.obsStart.push_back(batch_.obsStart.back() + n);
         pick(d, m, batch_.targetStart.back(), true);
         batch_.targetStart.push_back(batch_.targetStart.back() + m);
-        batch_.forced.push_back(config_.assignment.empty() ? -1
-                                                           : config_.assignment[size_t(d)]);
+        batch_.forced.push_back(config_.assignment.empty() ? -1 : config_.assignment[size_t(d)]);
     }
     batch_.quantize = !inWarmup();
 }
@@ -113,8 +112,8 @@ LossTerms Trainer::step() {
         if (k >= 0) ++usageSinceRestart_[size_t(k)];
     }
     if (config_.codebookInit && iteration_ == warmup_) initCodebook();
-    const int until = config_.restartUntil >= 0 ? config_.restartUntil
-                                                : int(0.8 * config_.iterations);
+    const int until =
+        config_.restartUntil >= 0 ? config_.restartUntil : int(0.8 * config_.iterations);
     if (config_.restartDeadCodes && config_.assignment.empty() && !inWarmup() &&
         iteration_ <= until && iteration_ - lastRestartCheck_ >= config_.restartInterval)
         restartDeadCodes();

@@ -20,10 +20,10 @@
 namespace sb {
 
 struct TrainProgress {
-    int iteration = 0;     // iterations done
-    int iterations = 0;    // the budget
-    bool warmup = false;   // still training without quantization
-    LossTerms loss;        // mean over the iterations since the last report
+    int iteration = 0;       // iterations done
+    int iterations = 0;      // the budget
+    bool warmup = false;     // still training without quantization
+    LossTerms loss;          // mean over the iterations since the last report
     std::vector<int> usage;  // batch elements per code since the last report
     int codesUsed = 0;
     double seconds = 0.0;

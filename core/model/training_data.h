@@ -15,8 +15,8 @@ namespace sb {
 struct TrainingData {
     std::vector<std::string> channels;
     std::vector<std::string> ids;
-    Standardization stats;        // the dataset's, or computed here when it has none
-    Eigen::VectorXd sigmaFloor;   // per channel, standardized units
+    Standardization stats;               // the dataset's, or computed here when it has none
+    Eigen::VectorXd sigmaFloor;          // per channel, standardized units
     std::vector<Eigen::MatrixXf> demos;  // (1 + D) x samples: [t; standardized values]
 };
 

@@ -51,9 +51,7 @@ Eigen::MatrixXd VqCnmp::observations(const Eigen::VectorXd& times,
     return obs;
 }
 
-Encoding VqCnmp::encode(const Demonstration& demo) const {
-    return encode(demo.time, demo.values);
-}
+Encoding VqCnmp::encode(const Demonstration& demo) const { return encode(demo.time, demo.values); }
 
 Encoding VqCnmp::encode(const Eigen::VectorXd& times, const Eigen::MatrixXd& values) const {
     Encoding e;

@@ -18,7 +18,7 @@ namespace sb {
 // What a training run was and where it ended; stored in the checkpoint.
 struct TrainingRecord {
     std::uint64_t seed = 0;
-    int iterations = 0;   // iterations actually run
+    int iterations = 0;  // iterations actually run
     double seconds = 0.0;
     int batch = 0;
     double learningRate = 0.0;
@@ -27,9 +27,9 @@ struct TrainingRecord {
 };
 
 struct Encoding {
-    int code = -1;                // nearest codebook vector
-    Eigen::VectorXd distances;    // Euclidean distance from z_e to every code
-    Eigen::VectorXd latent;       // z_e itself
+    int code = -1;              // nearest codebook vector
+    Eigen::VectorXd distances;  // Euclidean distance from z_e to every code
+    Eigen::VectorXd latent;     // z_e itself
 };
 
 struct Decoding {
@@ -78,8 +78,8 @@ private:
     std::vector<std::string> channels_;
     Standardization stats_;
     Eigen::VectorXd floor_;
-    std::vector<float> params_;   // the trained float32 weights, as checkpointed
-    Eigen::VectorXd exact_;       // the same values in double (Eigen-aligned), for inference
+    std::vector<float> params_;  // the trained float32 weights, as checkpointed
+    Eigen::VectorXd exact_;      // the same values in double (Eigen-aligned), for inference
     TrainingRecord record_;
     VqCnmpNet<double> net_;
 };

@@ -87,9 +87,8 @@ VqCnmpNet<S>::VqCnmpNet(NetLayout layout, double beta, const Eigen::VectorXd& si
     : layout_(std::move(layout)), beta_(S(beta)), floor_(sigmaFloor.cast<S>()) {}
 
 template <typename S>
-void VqCnmpNet<S>::forwardEncoder(const S* params, const Matrix& obs,
-                                  const std::vector<int>& start, int demos,
-                                  NetWorkspace<S>& ws) const {
+void VqCnmpNet<S>::forwardEncoder(const S* params, const Matrix& obs, const std::vector<int>& start,
+                                  int demos, NetWorkspace<S>& ws) const {
     const int n = start[size_t(demos)];
     const auto& enc = layout_.encoder;
     const size_t hidden = enc.size() - 1;
@@ -170,8 +169,8 @@ S VqCnmpNet<S>::nll(const Matrix& values, int m, NetWorkspace<S>& ws) const {
 
 template <typename S>
 void VqCnmpNet<S>::backwardDecoder(const S* params, const Matrix& times,
-                                   const std::vector<int>& start, int demos,
-                                   NetWorkspace<S>& ws, S* grad) const {
+                                   const std::vector<int>& start, int demos, NetWorkspace<S>& ws,
+                                   S* grad) const {
     const auto& dec = layout_.decoder;
     const int m = start[size_t(demos)];
     for (size_t l = dec.size() - 1; l >= 1; --l) {
@@ -196,8 +195,8 @@ void VqCnmpNet<S>::backwardDecoder(const S* params, const Matrix& times,
 
 template <typename S>
 void VqCnmpNet<S>::backwardEncoder(const S* params, const Matrix& obs,
-                                   const std::vector<int>& start, int demos,
-                                   NetWorkspace<S>& ws, S* grad) const {
+                                   const std::vector<int>& start, int demos, NetWorkspace<S>& ws,
+                                   S* grad) const {
     const int n = start[size_t(demos)];
     const auto& enc = layout_.encoder;
     const size_t hidden = enc.size() - 1;
@@ -215,8 +214,8 @@ void VqCnmpNet<S>::backwardEncoder(const S* params, const Matrix& obs,
     }
     for (size_t l = hidden - 1; l >= 1; --l) {
         denseGrad(enc[l], ws.encDelta[l].leftCols(n), ws.encAct[l - 1].leftCols(n), grad);
-        backRelu(params, enc[l], ws.encDelta[l].leftCols(n), ws.encAct[l - 1],
-                 ws.encDelta[l - 1], n);
+        backRelu(params, enc[l], ws.encDelta[l].leftCols(n), ws.encAct[l - 1], ws.encDelta[l - 1],
+                 n);
     }
     denseGrad(enc[0], ws.encDelta[0].leftCols(n), obs.leftCols(n), grad);
 }

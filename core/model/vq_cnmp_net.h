@@ -70,7 +70,9 @@ public:
     const NetLayout& layout() const { return layout_; }
 
     // Makes room for batches up to these sizes (training calls this once).
-    void reserve(int demos, int points, int targets) { ws_.reserve(layout_, demos, points, targets); }
+    void reserve(int demos, int points, int targets) {
+        ws_.reserve(layout_, demos, points, targets);
+    }
 
     // Loss of the batch; grad (layout().size entries) is overwritten with its gradient.
     LossTerms lossAndGradient(const S* params, const NetBatch<S>& batch, S* grad);
@@ -85,8 +87,8 @@ public:
     // L = sum over times and chosen channels of (scale_c * mean_c(t) + offset_c - target)^2 and
     // dL/dz. targets: channels.size() x T in the units scale/offset map to.
     S meanLossGradient(const S* params, const Vector& z, const Vector& times,
-                       const std::vector<int>& channels, const Matrix& targets,
-                       const Vector& scale, const Vector& offset, Vector& grad) const;
+                       const std::vector<int>& channels, const Matrix& targets, const Vector& scale,
+                       const Vector& offset, Vector& grad) const;
 
 private:
     void forwardEncoder(const S* params, const Matrix& obs, const std::vector<int>& start,

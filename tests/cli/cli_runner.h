@@ -25,8 +25,9 @@ class TempDir {
 public:
     TempDir() {
         static std::atomic<int> counter{0};
-        path_ = std::filesystem::temp_directory_path() /
-                ("sb-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+        std::string name = "sb-cli-test-";
+        name += std::to_string(::getpid()) + "-" + std::to_string(counter++);
+        path_ = std::filesystem::temp_directory_path() / name;
         std::filesystem::remove_all(path_);
         std::filesystem::create_directories(path_);
     }
@@ -63,20 +64,26 @@ inline std::string shellQuote(const std::string& arg) {
 
 inline CliResult runCli(const std::vector<std::string>& args) {
     static std::atomic<int> counter{0};
-    const auto base =
-        std::filesystem::temp_directory_path() /
-        ("sb-cli-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    // Appends, not "literal" + std::string: gcc 12 gives a false -Wrestrict on the latter.
+    std::string name = "sb-cli-run-";
+    name += std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    const std::string base = (std::filesystem::temp_directory_path() / name).string();
     std::string command = shellQuote(SKILLBENCH_CLI);
-    for (const std::string& a : args) command += " " + shellQuote(a);
-    command +=
-        " >" + shellQuote(base.string() + ".out") + " 2>" + shellQuote(base.string() + ".err");
+    for (const std::string& a : args) {
+        command += ' ';
+        command += shellQuote(a);
+    }
+    command += " >";
+    command += shellQuote(base + ".out");
+    command += " 2>";
+    command += shellQuote(base + ".err");
     const int status = std::system(command.c_str());
     CliResult r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = readFile(base.string() + ".out");
-    r.err = readFile(base.string() + ".err");
-    std::filesystem::remove(base.string() + ".out");
-    std::filesystem::remove(base.string() + ".err");
+    r.out = readFile(base + ".out");
+    r.err = readFile(base + ".err");
+    std::filesystem::remove(base + ".out");
+    std::filesystem::remove(base + ".err");
     return r;
 }
 

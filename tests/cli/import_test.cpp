@@ -110,20 +110,20 @@ TEST(CliImport, UnwritableOutputFailsNamingTheFile) {
 TEST(CliImport, GroundTruthIsCheckedAndStored) {
     TempDir dir;
     writeSmallDemos(dir / "demos");
-    writeFile(dir / "labels.json", R"({"a": "pick(left cupboard)", "b": "pour"
-})");
-    const CliResult ok = runCli({"import", "--data", (dir / "demos").string(), "--truth",
-                                 (dir / "labels.json").string(), "--out",
-                                 (dir / "p.sbproj").string()});
-EXPECT_EQ(ok.exitCode, 0) << ok.err;
-EXPECT_TRUE(contains(readFile(dir / "p.sbproj"), "\"groundTruth\": \"labels.json\""));
+    writeFile(dir / "labels.json", "{\"a\": \"pick(left cupboard)\", \"b\": \"pour\"}");
+    const CliResult ok =
+        runCli({"import", "--data", (dir / "demos").string(), "--truth",
+                (dir / "labels.json").string(), "--out", (dir / "p.sbproj").string()});
+    EXPECT_EQ(ok.exitCode, 0) << ok.err;
+    EXPECT_TRUE(contains(readFile(dir / "p.sbproj"), "\"groundTruth\": \"labels.json\""));
 
-writeFile(dir / "bad.json", R"({"a": 3})");
-const CliResult bad = runCli({"import", "--data", (dir / "demos").string(), "--truth",
-                              (dir / "bad.json").string(), "--out", (dir / "q.sbproj").string()});
-EXPECT_EQ(bad.exitCode, 1);
-EXPECT_TRUE(contains(bad.err, (dir / "bad.json").string())) << bad.err;
-EXPECT_FALSE(fs::exists(dir / "q.sbproj"));
+    writeFile(dir / "bad.json", R"({"a": 3})");
+    const CliResult bad =
+        runCli({"import", "--data", (dir / "demos").string(), "--truth",
+                (dir / "bad.json").string(), "--out", (dir / "q.sbproj").string()});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_TRUE(contains(bad.err, (dir / "bad.json").string())) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "q.sbproj"));
 }
 
 }  // namespace

@@ -75,12 +75,13 @@ TEST(CliInfo, NeedsExactlyOneOfDataOrProject) {
     EXPECT_EQ(runCli({"info", "--project", "p.sbproj", "--resample", "10"}).exitCode, 2);
 }
 
+// nlohmann points at the last character of the offending token (the closing quote).
 TEST(CliInfo, CorruptProjectGivesLineAndColumn) {
     TempDir dir;
     writeFile(dir / "p.sbproj", "{\n  \"format\": \"skillbench-project\"\n  \"version\": 1\n}\n");
     const CliResult r = runCli({"info", "--project", (dir / "p.sbproj").string()});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(contains(r.err, (dir / "p.sbproj").string() + ":3:3: error: invalid JSON"))
+    EXPECT_TRUE(contains(r.err, (dir / "p.sbproj").string() + ":3:11: error: invalid JSON"))
         << r.err;
 }
 

@@ -130,14 +130,16 @@ TEST(CsvImport, DemoColumnDropsOnlyTheShortDemo) {
     ASSERT_EQ(r.dataset.demos.size(), 1u);
     ASSERT_EQ(r.problems.size(), 1u);
     EXPECT_EQ(r.problems[0].text(),
-              file.string() + ":4:7: error: demonstration 'short' has 1 sample(s); at least 2 "
-                              "are needed (column 't')");
+              file.string() +
+                  ":4:7: error: demonstration 'short' has 1 sample(s); at least 2 "
+                  "are needed (column 't')");
 }
 
 TEST(CsvImport, FullDoublePrecisionOfAbsoluteStamps) {
     TempDir dir;
-    const auto file = dir.write("d.csv", "t,x\n1700148724.640,0\n1700148724.650,1\n"
-                                         "1700148724.660,2\n");
+    const auto file = dir.write("d.csv",
+                                "t,x\n1700148724.640,0\n1700148724.650,1\n"
+                                "1700148724.660,2\n");
     const ImportResult r = importDataset(file);
     const Demonstration& d = r.dataset.demos[0];
     EXPECT_DOUBLE_EQ(d.startTime, 1700148724.640);

@@ -52,8 +52,9 @@ private:
 // Bytes of a .npy file: magic, version, padded header dict, then `data` as given.
 inline std::string npyBytes(const std::string& descr, const std::string& shape,
                             const std::string& data, int major = 1, bool fortran = false) {
-    std::string header = "{'descr': '" + descr + "', 'fortran_order': " +
-                         (fortran ? "True" : "False") + ", 'shape': " + shape + ", }";
+    std::string header = "{'descr': '" + descr +
+                         "', 'fortran_order': " + (fortran ? "True" : "False") +
+                         ", 'shape': " + shape + ", }";
     const std::size_t prefix = major == 1 ? 10 : 12;
     while ((prefix + header.size() + 1) % 64 != 0) header += ' ';
     header += '\n';

@@ -12,7 +12,11 @@ TEST(Diagnostic, CsvCellErrorNamesFileLineColumnAndColumnHeader) {
 }
 
 TEST(Diagnostic, JsonFieldWithoutLineReadsAsField) {
-    Diagnostic d{Severity::Error, "d.json", 0, 0, "demonstrations[3].values[17][2]",
+    Diagnostic d{Severity::Error,
+                 "d.json",
+                 0,
+                 0,
+                 "demonstrations[3].values[17][2]",
                  "expected a number, got string"};
     EXPECT_EQ(d.text(),
               "d.json: error: expected a number, got string "

@@ -37,8 +37,9 @@ TEST(GroundTruth, ErrorsNameFileAndField) {
               f + ": error: expected an object mapping demo ids to skill names, got array");
     const std::string syntax = errorFor("{\n  \"demo_000\": \"pick\"\n  \"demo_001\": \"x\"\n}");
     EXPECT_EQ(syntax.rfind(f + ":3:12: error: invalid JSON: ", 0), 0u) << syntax;
-    EXPECT_EQ(errorText([&] { loadGroundTruth(dir / "none.json"); }),
-              (dir / "none.json").string() + ": error: cannot open file: No such file or directory");
+    EXPECT_EQ(
+        errorText([&] { loadGroundTruth(dir / "none.json"); }),
+        (dir / "none.json").string() + ": error: cannot open file: No such file or directory");
 }
 
 }  // namespace

@@ -87,9 +87,8 @@ TEST(ImportFolder, FirstGoodFileFixesChannels) {
 TEST(ImportFolder, DuplicateIdIsAnErrorForTheLaterOne) {
     TempDir dir;
     dir.write("a.csv", kGood);
-    const auto json = dir.write(
-        "b.json",
-        R"({"channels": ["x", "y"], "demonstrations": [
+    const auto json = dir.write("b.json",
+                                R"({"channels": ["x", "y"], "demonstrations": [
             {"id": "a", "time": [0, 1], "values": [[0, 0], [1, 1]]},
             {"id": "b2", "time": [0, 1], "values": [[0, 0], [1, 1]]}]})");
     const ImportResult r = importDataset(dir.path());
@@ -110,8 +109,7 @@ TEST(ImportFolder, NothingUsableSummarizesEveryFile) {
     EXPECT_NE(text.find("no usable demonstration in 2 file(s):"), std::string::npos) << text;
     EXPECT_NE(text.find((dir / "a.csv").string() + ":3:3: error: empty cell"), std::string::npos)
         << text;
-    EXPECT_NE(text.find((dir / "b.csv").string() + ":3:1: error: repeated time"),
-              std::string::npos)
+    EXPECT_NE(text.find((dir / "b.csv").string() + ":3:1: error: repeated time"), std::string::npos)
         << text;
 }
 

@@ -34,8 +34,9 @@ TEST(JsonImport, ManyDemonstrations) {
 
 TEST(JsonImport, SingleDemonstrationObjectAndChannelSelection) {
     TempDir dir;
-    const auto file = dir.write(
-        "one.json", R"({"channels": ["a", "b", "c"], "time": [1, 2], "values": [[1,2,3],[4,5,6]]})");
+    const auto file =
+        dir.write("one.json",
+                  R"({"channels": ["a", "b", "c"], "time": [1, 2], "values": [[1,2,3],[4,5,6]]})");
     ImportOptions o;
     o.channels = {"c", "a"};
     const ImportResult r = importDataset(file, o);

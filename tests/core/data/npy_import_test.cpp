@@ -55,15 +55,16 @@ TEST(NpyImport, IntegerDtypesAndVersion3) {
     expectSampleDataset(importDataset(i4), "i4");
     expectSampleDataset(importDataset(i8), "i8");
     expectSampleDataset(importDataset(u1), "u1");
-    const auto i1 = dir.write("i1.npy", npyOf("|i1", "(2, 2)", std::vector<int8_t>{-5, 1, 3, -128}));
+    const auto i1 =
+        dir.write("i1.npy", npyOf("|i1", "(2, 2)", std::vector<int8_t>{-5, 1, 3, -128}));
     const ImportResult r = importDataset(i1);
     EXPECT_DOUBLE_EQ(r.dataset.demos[0].values(1, 1), -128.0);
 }
 
 TEST(NpyImport, SingleDemoTDUsesStemAsId) {
     TempDir dir;
-    const auto file = dir.write("reach.npy", npyOf("<f8", "(3, 2)", std::vector<double>{
-                                                                       0, 1, 2, 3, 4, 5}));
+    const auto file =
+        dir.write("reach.npy", npyOf("<f8", "(3, 2)", std::vector<double>{0, 1, 2, 3, 4, 5}));
     const ImportResult r = importDataset(file);
     ASSERT_EQ(r.dataset.demos.size(), 1u);
     EXPECT_EQ(r.dataset.demos[0].id, "reach");
@@ -73,8 +74,8 @@ TEST(NpyImport, SingleDemoTDUsesStemAsId) {
 TEST(NpyImport, SharedAndPerDemoTimeFiles) {
     TempDir dir;
     const auto data = dir.write("d.npy", npyOf("<f8", "(2, 3, 2)", sampleValues<double>()));
-    dir.write("t.npy", npyOf("<f8", "(3,)", std::vector<double>{1700000000.5, 1700000001.0,
-                                                                1700000002.5}));
+    dir.write("t.npy",
+              npyOf("<f8", "(3,)", std::vector<double>{1700000000.5, 1700000001.0, 1700000002.5}));
     dir.write("tn.npy", npyOf("<f4", "(2, 3)", std::vector<float>{0, 1, 2, 5, 6, 9}));
     ImportOptions o;
     o.timeFile = "t.npy";  // relative: found beside the data file
@@ -190,8 +191,9 @@ TEST_F(NpyErrors, TimeFileProblems) {
     ImportOptions o;
     o.timeFile = badShape;
     EXPECT_EQ(errorFor(values, o),
-              badShape.string() + ": error: time shape (5,) does not fit data bad.npy: expected "
-                                  "(3,) or (2, 3) (field 'shape')");
+              badShape.string() +
+                  ": error: time shape (5,) does not fit data bad.npy: expected "
+                  "(3,) or (2, 3) (field 'shape')");
     const auto repeated =
         dir_.write("tr.npy", npyOf("<f8", "(2, 3)", std::vector<double>{0, 1, 2, 0, 1, 1}));
     o.timeFile = repeated;
@@ -200,8 +202,9 @@ TEST_F(NpyErrors, TimeFileProblems) {
     ASSERT_EQ(r.dataset.demos.size(), 1u);  // the good demo stays
     ASSERT_EQ(r.problems.size(), 1u);
     EXPECT_EQ(r.problems[0].text(),
-              repeated.string() + ": error: repeated time 1 at sample 2 after 1 at sample 1 in "
-                                  "demonstration 'bad_001'");
+              repeated.string() +
+                  ": error: repeated time 1 at sample 2 after 1 at sample 1 in "
+                  "demonstration 'bad_001'");
     o.timeFile = dir_ / "missing.npy";
     const std::string t = errorFor(values, o);
     EXPECT_EQ(t, (dir_ / "missing.npy").string() +

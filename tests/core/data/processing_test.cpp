@@ -85,8 +85,9 @@ TEST(Processing, ZeroVarianceChannelWarnsAndGetsScaleOne) {
     ASSERT_EQ(r.problems.size(), 1u);
     EXPECT_EQ(r.problems[0].severity, Severity::Warning);
     EXPECT_EQ(r.problems[0].text(),
-              dir.path().string() + ": warning: zero-variance channel qz (constant 0.5 in every "
-                                    "demonstration; its scale is set to 1)");
+              dir.path().string() +
+                  ": warning: zero-variance channel qz (constant 0.5 in every "
+                  "demonstration; its scale is set to 1)");
     EXPECT_DOUBLE_EQ(r.dataset.stats.scale[1], 1.0);
     EXPECT_DOUBLE_EQ(r.dataset.stats.mean[1], 0.5);
     EXPECT_DOUBLE_EQ(r.dataset.stats.mean[0], 2.5);

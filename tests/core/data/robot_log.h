@@ -12,8 +12,8 @@
 
 namespace sb::test {
 
-inline const std::vector<std::string> kRobotChannels = {
-    "p_x", "p_y", "p_z", "q_x", "q_y", "q_z", "q_w", "gripper_position"};
+inline const std::vector<std::string> kRobotChannels = {"p_x", "p_y", "p_z", "q_x",
+                                                        "q_y", "q_z", "q_w", "gripper_position"};
 
 // What one written log holds, as the importer should read it back.
 struct RobotLog {
@@ -24,10 +24,8 @@ struct RobotLog {
 };
 
 // Writes `name`.csv with `rows` samples at 100 Hz starting at `start` (Unix seconds).
-inline RobotLog writeRobotLog(const TempDir& dir, const std::string& name, int rows,
-                              double start) {
-    RobotLog log{name, rows, start,
-                 std::vector<double>(8, std::numeric_limits<double>::infinity()),
+inline RobotLog writeRobotLog(const TempDir& dir, const std::string& name, int rows, double start) {
+    RobotLog log{name, rows, start, std::vector<double>(8, std::numeric_limits<double>::infinity()),
                  std::vector<double>(8, -std::numeric_limits<double>::infinity())};
     std::string text =
         "Time,ROS secs,ROS nsecs,p_x,p_y,p_z,q_x,q_y,q_z,q_w,gripper_position,gripper_force,"

@@ -69,8 +69,8 @@ TEST(RobotLog, DefaultChannelsLeaveOutFrameIdButKeepRosColumns) {
     const ImportResult r = importDataset(dir.path());
     ASSERT_EQ(r.dataset.demos.size(), 1u);
     const std::vector<std::string> want = {
-        "ROS secs", "ROS nsecs", "p_x", "p_y", "p_z", "q_x", "q_y", "q_z", "q_w",
-        "gripper_position", "gripper_force"};
+        "ROS secs", "ROS nsecs",        "p_x",          "p_y", "p_z", "q_x", "q_y", "q_z",
+        "q_w",      "gripper_position", "gripper_force"};
     EXPECT_EQ(r.dataset.channels, want);
 }
 

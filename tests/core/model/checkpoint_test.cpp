@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 class Checkpoint : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("sb_checkpoint_" + std::to_string(std::random_device{}()));
+        dir_ =
+            fs::temp_directory_path() / ("sb_checkpoint_" + std::to_string(std::random_device{}()));
         fs::create_directories(dir_);
     }
     void TearDown() override { fs::remove_all(dir_); }

@@ -10,7 +10,8 @@ namespace {
 const VqCnmp& trained() {
     static const VqCnmp m = [] {
         Dataset data = test::threeShapes(2, 20);
-        for (Demonstration& d : data.demos) d.values.col(1) = (d.values.col(1).array() * 100.0 + 50.0).matrix();
+        for (Demonstration& d : data.demos)
+            d.values.col(1) = (d.values.col(1).array() * 100.0 + 50.0).matrix();
         TrainConfig c;
         c.iterations = 100;
         c.warmup = 50;
@@ -45,8 +46,7 @@ TEST(Model, EncodeGivesDistanceToEveryCode) {
     ASSERT_EQ(e.distances.size(), 3);
     EXPECT_EQ(e.distances.minCoeff(), e.distances(e.code));
     EXPECT_NEAR(e.distances(e.code), (trained().code(e.code) - e.latent).norm(), 1e-12);
-    EXPECT_THROW(trained().encode(demo.time, Eigen::MatrixXd::Zero(20, 3)),
-                 std::invalid_argument);
+    EXPECT_THROW(trained().encode(demo.time, Eigen::MatrixXd::Zero(20, 3)), std::invalid_argument);
 }
 
 TEST(Model, MeanLossGradientInOriginalUnits) {

@@ -121,7 +121,8 @@ TEST(NetGradient, NllMatchesGaussianWithSoftplusSigma) {
     const auto& ws = fx.net.workspace();
     double sum = 0;
     for (int b = 0; b < 3; ++b) {
-        Eigen::VectorXd times(fx.batch.targetStart[size_t(b) + 1] - fx.batch.targetStart[size_t(b)]);
+        Eigen::VectorXd times(fx.batch.targetStart[size_t(b) + 1] -
+                              fx.batch.targetStart[size_t(b)]);
         for (Eigen::Index j = 0; j < times.size(); ++j)
             times(j) = fx.batch.targetTime(0, fx.batch.targetStart[size_t(b)] + j);
         Eigen::MatrixXd mean, sigma;
@@ -230,8 +231,8 @@ TEST(NetGradient, MeanLossGradientWrtZ) {
     const Eigen::MatrixXd targets = Eigen::MatrixXd::Random(2, 3);
     const Eigen::Vector3d scale(2.0, 0.5, 3.0), offset(1.0, -1.0, 0.5);
     Eigen::VectorXd grad;
-    const double loss = fx.net.meanLossGradient(fx.params.data(), z, times, channels, targets,
-                                                scale, offset, grad);
+    const double loss =
+        fx.net.meanLossGradient(fx.params.data(), z, times, channels, targets, scale, offset, grad);
     EXPECT_GT(loss, 0.0);
     std::vector<double> zv(z.data(), z.data() + z.size());
     auto f = [&] {

@@ -76,16 +76,16 @@ TEST(Trainer, StopTokenEndsTheRunWithin50ms) {
     std::atomic<long long> endedAt{0};
     std::optional<TrainResult> result;
     std::jthread worker([&](std::stop_token stop) {
-        result = train(data, ModelConfig{}, config, 1,
-                       [&](const TrainProgress&) { running = true; }, stop);
+        result = train(
+            data, ModelConfig{}, config, 1, [&](const TrainProgress&) { running = true; }, stop);
         endedAt = std::chrono::steady_clock::now().time_since_epoch().count();
     });
     while (!running) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     const auto asked = std::chrono::steady_clock::now();
     worker.request_stop();
     worker.join();
-    const auto took = std::chrono::steady_clock::duration(endedAt.load()) -
-                      asked.time_since_epoch();
+    const auto took =
+        std::chrono::steady_clock::duration(endedAt.load()) - asked.time_since_epoch();
     const double ms = std::chrono::duration<double, std::milli>(took).count();
     EXPECT_LT(ms, 50.0);
     ASSERT_TRUE(result);
