@@ -5,9 +5,6 @@
 
 #include "app/cli/commands.h"
 
-#ifndef SKILLBENCH_VERSION
-#define SKILLBENCH_VERSION "0.1.0"  // the build normally passes PROJECT_VERSION
-#endif
 
 namespace {
 
