@@ -18,11 +18,27 @@ qt_add_resources(skillbench_widgets skillbench_icons
     FILES ${SKILLBENCH_RESOURCE_DIR}/icons/skillbench.svg)
 
 # The .ts files are sources: lrelease turns them into .qm at build time, but lupdate only runs
-# when someone builds `update_translations` (never in a normal build). skillbench_en.ts holds
-# only the English plural forms of "%n ..." strings.
+# when someone builds `update_translations` (never in a normal build).
+set(lupdate_options -no-obsolete -locations none)
 qt_add_translations(skillbench_widgets
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/skillbench_tr.ts
-             ${PROJECT_SOURCE_DIR}/translations/skillbench_en.ts
     SOURCES ${widgets_sources}
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS -no-obsolete -locations none)
+    LUPDATE_OPTIONS ${lupdate_options})
+
+# English is the source language, but "%n demonstration(s)" still needs its English plural
+# forms: skillbench_en.ts holds only those (lupdate -pluralonly), so it gets its own targets.
+set(plural_ts ${PROJECT_SOURCE_DIR}/translations/skillbench_en.ts)
+add_custom_target(skillbench_plurals)
+qt_add_lupdate(skillbench_plurals
+    TS_FILES ${plural_ts}
+    SOURCES ${widgets_sources}
+    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+    OPTIONS -pluralonly ${lupdate_options})
+qt_add_lrelease(skillbench_plurals TS_FILES ${plural_ts} QM_FILES_OUTPUT_VARIABLE plural_qm)
+add_dependencies(skillbench_widgets skillbench_plurals)
+qt_add_resources(skillbench_widgets skillbench_plurals_qm
+    PREFIX /i18n
+    BASE ${CMAKE_CURRENT_BINARY_DIR}
+    FILES ${plural_qm})

@@ -5,7 +5,6 @@
 
 #include "app/cli/commands.h"
 
-
 namespace {
 
 void printUsage(std::ostream& out) {
