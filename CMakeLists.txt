@@ -22,7 +22,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false positives inside Eigen's vectorized kernels and libstdc++'s string code.
 add_compile_options(-Wno-maybe-uninitialized -Wno-restrict)
+# Cached so that a later automatic re-run of cmake (outside CI) keeps the choice.
+set(_werror_default OFF)
 if(DEFINED ENV{CI})
+    set(_werror_default ON)
+endif()
+option(SKILLBENCH_WERROR "Treat warnings as errors (default ON when CI is set)" ${_werror_default})
+if(SKILLBENCH_WERROR)
     add_compile_options(-Werror)
 endif()
 if(SKILLBENCH_NATIVE)

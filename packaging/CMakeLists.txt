@@ -35,12 +35,12 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${PROJECT_HOMEPAGE_URL}")
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "Workbench for robot learning from demonstration
- skillbench loads unlabeled robot demonstrations, discovers the skills in them
- with VQ-CNMP models trained in background threads, lets the user label each
- skill and assembles plans from the labeled skills. It ships the Qt desktop
- application skillbench and the command-line tool skillbench-cli.")
+# Debian's long description; CPack puts the summary above it as the synopsis and indents it.
+set(CPACK_PACKAGE_DESCRIPTION
+    "skillbench loads unlabeled robot demonstrations, discovers the skills in them
+with VQ-CNMP models trained in background threads, lets the user label each
+skill and assembles plans from the labeled skills. It ships the Qt desktop
+application skillbench and the command-line tool skillbench-cli.")
 # Library dependencies come from dpkg-shlibdeps; the SVG plugin is loaded at run time (icons),
 # so no linker dependency reveals it.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -70,6 +70,8 @@ std::vector<fs::path> demoFilesIn(const fs::path& folder) {
         const std::string name = entry.path().filename().string();
         if (name.empty() || name[0] == '.') continue;
         if (ext != ".csv" && ext != ".tsv" && ext != ".json") continue;
+        // The ground-truth file the kitchen demonstrator writes beside its demos is not a demo.
+        if (name == "labels.json") continue;
         if (entry.is_directory(ec)) continue;  // a dangling link stays in and is reported
         files.push_back(entry.path());
     }

@@ -121,6 +121,23 @@ TEST(CsvImport, DemoColumnSplitsKeepingFirstAppearanceAndFileOrder) {
     EXPECT_DOUBLE_EQ(r.dataset.demos[1].values(1, 0), 11.0);
 }
 
+TEST(CsvImport, QuotedCellsMayHoldTheDelimiterAndQuotes) {
+    TempDir dir;
+    const auto file = dir.write("all.csv",
+                                "skill,t,x\n"
+                                "\"pick, left\",0,1\n"
+                                "\"say \"\"hi\"\"\",0,5\n"
+                                "\"pick, left\",1,2\n"
+                                "\"say \"\"hi\"\"\",1,6\n");
+    ImportOptions o;
+    o.demoColumn = "skill";
+    const ImportResult r = importDataset(file, o);
+    ASSERT_EQ(r.dataset.demos.size(), 2u);
+    EXPECT_EQ(r.dataset.demos[0].id, "pick, left");
+    EXPECT_EQ(r.dataset.demos[1].id, "say \"hi\"");
+    EXPECT_DOUBLE_EQ(r.dataset.demos[1].values(1, 0), 6.0);
+}
+
 TEST(CsvImport, DemoColumnDropsOnlyTheShortDemo) {
     TempDir dir;
     const auto file = dir.write("all.csv", "id,t,x\nok,0,1\nok,1,2\nshort,0,1\n");

@@ -41,6 +41,16 @@ TEST(ImportFolder, BadFilesAreSkippedAndReported) {
     EXPECT_EQ(r.problems[1].line, 1);
 }
 
+// The kitchen demonstrator writes labels.json (ground truth) beside its demos (issue #4).
+TEST(ImportFolder, GroundTruthFileBesideDemosIsNotADemo) {
+    TempDir dir;
+    dir.write("demo_000.csv", kGood);
+    dir.write("labels.json", R"({"demo_000": "pick(left cupboard)"})");
+    const ImportResult r = importDataset(dir.path());
+    ASSERT_EQ(r.dataset.demos.size(), 1u);
+    EXPECT_TRUE(r.problems.empty());
+}
+
 TEST(ImportFolder, UnreadableFileGivesErrnoText) {
     TempDir dir;
     dir.write("a.csv", kGood);
