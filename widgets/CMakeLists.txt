@@ -5,9 +5,7 @@ file(GLOB widgets_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(skillbench_widgets STATIC ${widgets_sources})
 target_include_directories(skillbench_widgets PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(skillbench_widgets PRIVATE
-    SKILLBENCH_VERSION="${PROJECT_VERSION}"
-    SKILLBENCH_HOMEPAGE="${PROJECT_HOMEPAGE_URL}")
+target_compile_definitions(skillbench_widgets PRIVATE SKILLBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skillbench_widgets PUBLIC
     skillbench_core Qt6::Widgets Qt6::Charts Qt6::Concurrent)
 

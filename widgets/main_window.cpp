@@ -180,6 +180,7 @@ void MainWindow::newProject() {
     showDataset(nullptr);
     problems_->setProblems({}, 0, {});
     setModified(false);
+    statusBar()->clearMessage();
     log(LogView::Level::Info, tr("New project."));
 }
 

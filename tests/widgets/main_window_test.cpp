@@ -2,6 +2,7 @@
 // project save/load and the unsaved-changes question. Runs under xvfb-run (label gui).
 #include <QChart>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLegend>
 #include <QLegendMarker>
@@ -13,6 +14,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTranslator>
 #include <QValueAxis>
 #include <cmath>
@@ -47,12 +49,12 @@ void writeDemo(const QString& file, int samples, double seconds, double phase) {
 }
 
 // Kitchen-demonstrator-like: reach, grasp, lift and carry, with a wrist turn for some skills.
-void writeKitchenDemo(const QString& folder, int index) {
+void writeKitchenDemo(const QString& folder, int index, int baseSamples = 100) {
     QFile out(QStringLiteral("%1/demo_%2.csv").arg(folder).arg(index, 3, 10, QLatin1Char('0')));
     QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
     out.write("t,x,y,z,qx,qy,qz,qw,gripper\n");
     const int skill = index % 10;
-    const int samples = 100 + 7 * skill;
+    const int samples = baseSamples + 7 * skill;
     const double seconds = 3.0 + 0.25 * skill;
     const double targetX = 0.3 + 0.05 * (skill % 4), targetY = -0.3 + 0.15 * (skill % 5);
     for (int i = 0; i < samples; ++i) {
@@ -107,6 +109,7 @@ private slots:
     void nothingUsableFailsWithProblem();
     void projectSavesAndLoads();
     void unsavedChangesAreAsked();
+    void importDoesNotBlockTheWindow();
     void turkishTranslationIsEmbedded();
     void screenshot();
 
@@ -330,6 +333,41 @@ void MainWindowTest::unsavedChangesAreAsked() {
     QCOMPARE(asked, 2);
     QVERIFY(!window_->isProjectModified());
     QVERIFY(QFileInfo(file).size() > 0);
+}
+
+void MainWindowTest::importDoesNotBlockTheWindow() {
+    QDir root(temp_.path());
+    QVERIFY(root.mkpath("large"));
+    for (int i = 0; i < 200; ++i) writeKitchenDemo(root.filePath("large"), i, 1000);
+
+    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
+    QElapsedTimer clock;
+    clock.start();
+    window_->importPath(root.filePath("large"));
+    const qint64 returnedAfter = clock.elapsed();
+    // The busy indicator is hidden only by the finished signal, which needs the event loop.
+    auto* busy = window_->findChild<QWidget*>("busyIndicator");
+    QVERIFY(busy && busy->isVisible());
+    QVERIFY(!window_->findChild<QAction*>("openDataFolderAction")->isEnabled());
+
+    // Measure how long the event loop ever waited while the import ran.
+    qint64 last = clock.elapsed(), worstGap = 0;
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, this, [&] {
+        worstGap = std::max(worstGap, clock.elapsed() - last);
+        last = clock.elapsed();
+    });
+    tick.start(5);
+    QVERIFY(spy.wait(kImportTimeoutMs));
+    QVERIFY(spy.first().first().toBool());
+    QCOMPARE(window_->demoModel()->rowCount(), 200);
+    qInfo(
+        "import of 200 demos x 1000 samples: importPath returned after %lld ms, took %lld ms, "
+        "longest event-loop gap %lld ms",
+        returnedAfter, clock.elapsed(), worstGap);
+    QVERIFY(returnedAfter < 200);
+    QVERIFY(!busy->isVisible());
+    QVERIFY(window_->findChild<QAction*>("openDataFolderAction")->isEnabled());
 }
 
 void MainWindowTest::turkishTranslationIsEmbedded() {
