@@ -1,4 +1,5 @@
-# Install layout of the data files and CPack's Debian package (`cpack` in the build folder).
+# Install layout of the data files and CPack's Debian package. Build, then run `cpack` in the
+# build folder (or `cmake --build . --target package`, which builds first).
 # For a package meant for other machines configure with
 #   -DCMAKE_INSTALL_PREFIX=/usr -DSKILLBENCH_NATIVE=OFF
 # so the binaries look for resources in /usr/share/skillbench and run on any x86-64 CPU.
