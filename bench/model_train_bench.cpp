@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 #include "core/model/trainer.h"
 
 namespace {

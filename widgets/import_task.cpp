@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "core/data/importer.h"
+#include "core/sim/demonstrator.h"
 
 namespace sb {
 
@@ -29,6 +30,23 @@ ImportOutcome runImport(const std::filesystem::path& source, const ImportOptions
     outcome.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return outcome;
+}
+
+QFuture<ImportOutcome> startKitchenImport(const std::filesystem::path& dir, int perSkill,
+                                          std::uint64_t seed) {
+    return QtConcurrent::run([dir, perSkill, seed] {
+        try {
+            writeKitchenDataset(dir, perSkill, seed);
+        } catch (const std::exception& e) {
+            ImportOutcome failed;
+            failed.source = dir;
+            failed.problems.push_back(Diagnostic{Severity::Error, dir, 0, 0, {}, e.what()});
+            return failed;
+        }
+        ImportOutcome outcome = runImport(dir, {});
+        outcome.groundTruth = dir / "labels.json";
+        return outcome;
+    });
 }
 
 QFuture<ImportOutcome> startImport(const std::filesystem::path& source,

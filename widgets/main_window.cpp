@@ -19,6 +19,9 @@
 namespace sb {
 namespace {
 constexpr int kStatusTimeoutMs = 8000;
+// The built-in dataset: the paper's ten kitchen skills, four demonstrations each.
+constexpr int kKitchenDemosPerSkill = 4;
+constexpr std::uint64_t kKitchenSeed = 1;
 }
 
 MainWindow::MainWindow(QWidget* parent)
@@ -84,10 +87,16 @@ void MainWindow::importPath(const QString& path) {
     beginImport(std::filesystem::absolute(toPath(path)), {}, false);
 }
 
+void MainWindow::newFromKitchen(const QString& dir) {
+    const std::filesystem::path target = std::filesystem::absolute(toPath(dir));
+    newProject();
+    beginImport(target, {}, false, startKitchenImport(target, kKitchenDemosPerSkill, kKitchenSeed));
+}
+
 bool MainWindow::isImporting() const { return watcher_->isRunning(); }
 
 void MainWindow::beginImport(const std::filesystem::path& source, const ImportOptions& options,
-                             bool forProject) {
+                             bool forProject, QFuture<ImportOutcome> future) {
     if (isImporting()) {
         statusBar()->showMessage(tr("An import is already running; wait for it to finish."),
                                  kStatusTimeoutMs);
@@ -98,7 +107,7 @@ void MainWindow::beginImport(const std::filesystem::path& source, const ImportOp
     const QString name = toQString(source.filename());
     log(LogView::Level::Info, tr("Importing %1 …").arg(toQString(source)));
     setImporting(true, tr("Importing %1 …").arg(name));
-    watcher_->setFuture(sb::startImport(source, options));
+    watcher_->setFuture(future.isValid() ? future : sb::startImport(source, options));
 }
 
 void MainWindow::setImporting(bool importing, const QString& what) {
@@ -135,6 +144,7 @@ void MainWindow::finishImport() {
         recentData_.add(toQString(outcome.source));
         project_.datasetSource = outcome.source;
         project_.importOptions = pendingOptions_;
+        project_.groundTruth = outcome.groundTruth;
         setModified(true);
     }
     rebuildRecentMenu();

@@ -23,8 +23,6 @@ class DemonstrationsPanel;
 class PlaceholderView;
 class ProblemsDialog;
 
-// File name suffix of project files (without the dot).
-inline constexpr char kProjectSuffix[] = "sbproj";
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -39,6 +37,8 @@ public:
     // Imports a folder or a file on a worker thread; importFinished(ok) follows. The data
     // becomes the project's dataset.
     void importPath(const QString& path);
+    // File > New from built-in kitchen: writes 10 skills x 4 demos to dir and imports them.
+    void newFromKitchen(const QString& dir);
     bool isImporting() const;
     // Reads a project file (errors go to the log and the problems dialog) and starts importing
     // its dataset; importFinished follows when it has one. Does not ask about unsaved changes.
@@ -91,7 +91,7 @@ private:
     void showAbout();
 
     void beginImport(const std::filesystem::path& source, const ImportOptions& options,
-                     bool forProject);
+                     bool forProject, QFuture<ImportOutcome> future = {});
     void finishImport();
     void reportProblems(const ImportOutcome& outcome, int loaded);
     void showDataset(std::shared_ptr<const Dataset> dataset);

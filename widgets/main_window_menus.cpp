@@ -8,6 +8,7 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 
 #include "widgets/main_window.h"
@@ -74,6 +75,11 @@ void MainWindow::createFileMenu() {
         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), &MainWindow::openDataFolderWithDialog);
     add(tr("Open data f&ile…"), "openDataFileAction",
         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), &MainWindow::openDataFileWithDialog);
+    add(tr("New from built-in &kitchen"), "newFromKitchenAction", QKeySequence(), [this] {
+        if (!confirmDiscardChanges()) return;
+        const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+        newFromKitchen(base + QStringLiteral("/kitchen-demos"));
+    });
     file->addSeparator();
     add(tr("&New project"), "newProjectAction", QKeySequence::New, [this] {
         if (confirmDiscardChanges()) newProject();

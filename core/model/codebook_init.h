@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 
 namespace sb {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 
 namespace sb {
 

@@ -11,6 +11,8 @@
 namespace sb {
 
 inline constexpr int kProjectVersion = 1;
+// File name suffix of project files (without the dot).
+inline constexpr char kProjectSuffix[] = "sbproj";
 
 // What a project holds. Sections later features fill (models, skills, labels, plans) are kept as
 // JSON so a project written by this version round-trips them untouched.

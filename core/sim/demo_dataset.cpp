@@ -5,9 +5,10 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 #include "core/project/atomic_file.h"
 #include "core/sim/demonstrator.h"
+#include "core/sim/scene.h"
 
 namespace sb {
 
@@ -42,6 +43,11 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
     }
     writeFileAtomically(dir / "labels.json", labels.dump(2) + "\n", options);
     return ids;
+}
+
+void writeKitchenDataset(const std::filesystem::path& dir, int perSkill, std::uint64_t seed) {
+    const KitchenScene scene = loadDefaultScene();
+    writeDemoDataset(dir, generateDemos(scene, kitchenSkills(scene), perSkill, seed), seed);
 }
 
 }  // namespace sb

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 #include "core/sim/motion.h"
 
 namespace sb {

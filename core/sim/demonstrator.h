@@ -66,6 +66,10 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
                                           const std::vector<GeneratedDemo>& demos,
                                           std::uint64_t seed);
 
+// The built-in dataset a new user starts from: perSkill demos of each skill of the default
+// kitchen, written by writeDemoDataset. Throws InputError (bad scene) or std::runtime_error.
+void writeKitchenDataset(const std::filesystem::path& dir, int perSkill, std::uint64_t seed);
+
 // Facts that must hold after a skill ran on `object`: pick -> holding; place -> at the region
 // (in the pot for the container) and hand-empty; pour -> poured and still holding.
 std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill, int object);

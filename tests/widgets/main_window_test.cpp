@@ -9,6 +9,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QSettings>
+#include <QImage>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
@@ -111,6 +112,7 @@ private slots:
     void unsavedChangesAreAsked();
     void importDoesNotBlockTheWindow();
     void turkishTranslationIsEmbedded();
+    void newFromBuiltInKitchen();
     void screenshot();
 
 private:
@@ -380,9 +382,25 @@ void MainWindowTest::turkishTranslationIsEmbedded() {
 
 // Not a check: with SKILLBENCH_SCREENSHOT_DIR set, saves what the window looks like with
 // kitchen-like data (40 demos, position + quaternion + gripper), in English and in Turkish.
+// File > New from built-in kitchen: one click gives a new user 40 demonstrations (issue #4).
+void MainWindowTest::newFromBuiltInKitchen() {
+    const QString dir = QDir(temp_.path()).filePath("builtin-kitchen");
+    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
+    window_->newFromKitchen(dir);
+    QVERIFY(spy.wait(kImportTimeoutMs));
+    QVERIFY(spy.first().first().toBool());
+    QCOMPARE(window_->demoModel()->rowCount(), 40);
+    QCOMPARE(window_->dataset()->channelCount(), 9 - 1);  // t is time, 8 channels remain
+    QCOMPARE(window_->project().groundTruth,
+             std::filesystem::path(dir.toStdString()) / "labels.json");
+    QVERIFY(QFileInfo::exists(dir + "/labels.json"));
+    QVERIFY(window_->isProjectModified());
+}
+
+// Renders the main window the way a user sees it; SKILLBENCH_SCREENSHOT_DIR keeps the PNGs.
 void MainWindowTest::screenshot() {
-    const QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
-    if (dir.isEmpty()) QSKIP("set SKILLBENCH_SCREENSHOT_DIR to save screenshots");
+    QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
+    if (dir.isEmpty()) dir = temp_.path();
     QDir root(temp_.path());
     QVERIFY(root.mkpath("kitchen"));
     for (int i = 0; i < 40; ++i) writeKitchenDemo(root.filePath("kitchen"), i);
@@ -393,6 +411,8 @@ void MainWindowTest::screenshot() {
     window_->channelPlot()->setChannelShown(7, true);
     QTest::qWait(300);
     QVERIFY(window_->grab().save(dir + "/main_window.png"));
+    const QImage shot(dir + "/main_window.png");
+    QCOMPARE(shot.width(), window_->width());
     window_->newProject();
     QTest::qWait(100);
     QVERIFY(window_->grab().save(dir + "/main_window_empty.png"));

@@ -45,7 +45,7 @@ TEST(ImportFolder, BadFilesAreSkippedAndReported) {
 TEST(ImportFolder, GroundTruthFileBesideDemosIsNotADemo) {
     TempDir dir;
     dir.write("demo_000.csv", kGood);
-    dir.write("labels.json", R"({"demo_000": "pick(left cupboard)"})");
+    dir.write("labels.json", R"js({"demo_000": "pick(left cupboard)"})js");
     const ImportResult r = importDataset(dir.path());
     ASSERT_EQ(r.dataset.demos.size(), 1u);
     EXPECT_TRUE(r.problems.empty());

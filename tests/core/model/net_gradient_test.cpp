@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <functional>
 
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 #include "core/model/vq_cnmp_net.h"
 
 namespace sb {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/data/demonstration.h"
-#include "core/model/rng.h"
+#include "core/util/rng.h"
 
 namespace sb::test {
 
