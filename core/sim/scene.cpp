@@ -144,13 +144,13 @@ Region readRegion(const JsonFields& f, const KitchenScene& scene) {
         }
     }
     if (f.has("slots")) {
-        const json& slots = f.at("slots");
-        if (!slots.is_object()) f.fail("slots", "expected an object of name: [x, y]");
-        const JsonFields sf(slots, f.where("slots"), f.file());
-        for (const auto& item : slots.items()) {
+        const json& slotsJson = f.at("slots");
+        if (!slotsJson.is_object()) f.fail("slots", "expected an object of name: [x, y]");
+        const JsonFields sf(slotsJson, f.where("slots"), f.file());
+        for (const auto& item : slotsJson.items()) {
             const Eigen::Vector2d p = sf.vec2(item.key());
             if (!r.containsXy(p)) sf.fail(item.key(), "slot lies outside the region");
-            r.slots[item.key()] = p;
+            r.slotPositions[item.key()] = p;
         }
     }
     r.demoCenter = r.center;
@@ -209,8 +209,8 @@ Placement readPlacement(const JsonFields& f, const KitchenScene& scene) {
     Eigen::Vector2d xy;
     if (f.has("slot")) {
         const std::string slot = f.text("slot");
-        const auto it = r.slots.find(slot);
-        if (it == r.slots.end())
+        const auto it = r.slotPositions.find(slot);
+        if (it == r.slotPositions.end())
             f.fail("slot", "region '" + r.name + "' has no slot '" + slot + "'");
         xy = it->second;
     } else {

@@ -44,8 +44,8 @@ TEST(Scene, DefaultKitchenHasThePapersContents) {
     EXPECT_FALSE(s.objects[s.findObject("tomato")].has("pourable"));
     const Region& left = s.regions[s.findRegion("left cupboard")];
     EXPECT_EQ(left.approach, Approach::Front);
-    EXPECT_EQ(left.slots.count("front"), 1U);
-    EXPECT_EQ(left.slots.count("back"), 1U);
+    EXPECT_EQ(left.slotPositions.count("front"), 1U);
+    EXPECT_EQ(left.slotPositions.count("back"), 1U);
     EXPECT_NEAR(s.robot.base.position.z(), 0.90, 1e-12);
     EXPECT_NEAR(s.robot.home.orientation.norm(), 1.0, 1e-12);
 }
