@@ -402,11 +402,10 @@ void MainWindowTest::screenshot() {
     QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
     if (dir.isEmpty()) dir = temp_.path();
     QDir root(temp_.path());
-    QVERIFY(root.mkpath("kitchen"));
-    for (int i = 0; i < 40; ++i) writeKitchenDemo(root.filePath("kitchen"), i);
-
     window_->resize(1500, 950);
-    QVERIFY(importAndWait(*window_, root.filePath("kitchen")));
+    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
+    window_->newFromKitchen(root.filePath("kitchen"));
+    QVERIFY(spy.wait(kImportTimeoutMs));
     window_->demonstrationsPanel()->selectDemos({0, 1, 2});
     window_->channelPlot()->setChannelShown(7, true);
     QTest::qWait(300);
