@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/util/rng.h"
 #include "core/model/trainer.h"
+#include "core/util/rng.h"
 
 namespace {
 

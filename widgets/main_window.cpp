@@ -22,7 +22,7 @@ constexpr int kStatusTimeoutMs = 8000;
 // The built-in dataset: the paper's ten kitchen skills, four demonstrations each.
 constexpr int kKitchenDemosPerSkill = 4;
 constexpr std::uint64_t kKitchenSeed = 1;
-}
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), watcher_(new QFutureWatcher<ImportOutcome>(this)) {

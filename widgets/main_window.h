@@ -23,7 +23,6 @@ class DemonstrationsPanel;
 class PlaceholderView;
 class ProblemsDialog;
 
-
 class MainWindow : public QMainWindow {
     Q_OBJECT
 

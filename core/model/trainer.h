@@ -12,10 +12,10 @@
 #include "core/data/demonstration.h"
 #include "core/model/adam.h"
 #include "core/model/model_config.h"
-#include "core/util/rng.h"
 #include "core/model/training_data.h"
 #include "core/model/vq_cnmp.h"
 #include "core/model/vq_cnmp_net.h"
+#include "core/util/rng.h"
 
 namespace sb {
 

@@ -19,7 +19,7 @@ inline constexpr char kProjectSuffix[] = "sbproj";
 struct Project {
     std::filesystem::path datasetSource;  // absolute in memory; stored relative to the file
     ImportOptions importOptions;
-    std::filesystem::path groundTruth;    // optional labels file for evaluation only
+    std::filesystem::path groundTruth;  // optional labels file for evaluation only
     nlohmann::json models = nlohmann::json::array();
     nlohmann::json skills = nlohmann::json::array();
     nlohmann::json labels = nlohmann::json::array();

@@ -5,10 +5,10 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "core/util/rng.h"
 #include "core/project/atomic_file.h"
 #include "core/sim/demonstrator.h"
 #include "core/sim/scene.h"
+#include "core/util/rng.h"
 
 namespace sb {
 

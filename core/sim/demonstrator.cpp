@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/util/rng.h"
 #include "core/sim/motion.h"
+#include "core/util/rng.h"
 
 namespace sb {
 namespace {

@@ -59,7 +59,8 @@ struct Region {
     Eigen::Vector2d inward{1.0, 0.0};  // unit, only meaningful for Approach::Front
     bool container = false;
     std::string fixture;  // container only: the fixture it is the inside of ("pot")
-    std::map<std::string, Eigen::Vector2d> slotPositions;  // named object positions, e.g. front/back
+    std::map<std::string, Eigen::Vector2d>
+        slotPositions;  // named object positions, e.g. front/back
     Eigen::Vector2d demoCenter = Eigen::Vector2d::Zero();  // where the demonstrator samples
     Eigen::Vector2d demoSize = Eigen::Vector2d::Zero();
 

@@ -4,12 +4,12 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QSettings>
-#include <QImage>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QStatusBar>

@@ -14,8 +14,8 @@ const std::filesystem::path kData = std::filesystem::path(SKILLBENCH_TEST_DATA) 
 TEST(Fixture, ThreeKitchenDemosAndTheirLabels) {
     const ImportResult r = importDataset(kData / "three_demos");
     ASSERT_EQ(r.dataset.demos.size(), 3u);
-    EXPECT_EQ(r.dataset.channels, (std::vector<std::string>{"x", "y", "z", "qx", "qy", "qz",
-                                                            "qw", "gripper"}));
+    EXPECT_EQ(r.dataset.channels,
+              (std::vector<std::string>{"x", "y", "z", "qx", "qy", "qz", "qw", "gripper"}));
     // qx, qy, qz, qw are constant in this fixture: four warnings, no errors.
     EXPECT_FALSE(r.hasErrors());
     EXPECT_EQ(r.problems.size(), 4u);

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <functional>
 
-#include "core/util/rng.h"
 #include "core/model/vq_cnmp_net.h"
+#include "core/util/rng.h"
 
 namespace sb {
 namespace {
