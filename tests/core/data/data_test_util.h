@@ -14,40 +14,9 @@
 #include <vector>
 
 #include "core/data/diagnostic.h"
+#include "tests/support/temp_dir.h"
 
 namespace sb::test {
-
-// A fresh folder under the system temp folder, removed with everything in it at scope exit.
-class TempDir {
-public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        const auto tick = std::chrono::steady_clock::now().time_since_epoch().count();
-        path_ = std::filesystem::temp_directory_path() /
-                ("sb_data_test_" + std::to_string(tick) + "_" + std::to_string(counter++));
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-    // Writes `text` to name (binary, so \r\n survives) and returns the full path.
-    std::filesystem::path write(const std::string& name, const std::string& text) const {
-        const auto file = path_ / name;
-        std::filesystem::create_directories(file.parent_path());
-        std::ofstream(file, std::ios::binary) << text;
-        return file;
-    }
-
-private:
-    std::filesystem::path path_;
-};
 
 // Bytes of a .npy file: magic, version, padded header dict, then `data` as given.
 inline std::string npyBytes(const std::string& descr, const std::string& shape,
