@@ -14,8 +14,8 @@ struct ModelConfig {
     int codes = 10;                            // K, the size of the skill space
     double beta = 0.25;                        // weight of the commitment term
     double sigmaMin = 1e-3;                    // sigma = softplus(raw) + floor, floor >= sigmaMin
-    // Per-channel sigma floor, relative to the channel's spread in the training data (standard
-    // deviation of its standardized values): floor_c = sigmaMin + sigmaFloorRel * spread_c.
+    // Per-channel sigma floor, relative to the channel's range in the training data (in
+    // standardized units): floor_c = sigmaMin + sigmaFloorRel * range_c.
     // Keeps channels that are predictable almost exactly (a quaternion part that moves only in
     // one skill) from dominating the likelihood. 0 reproduces the paper's sigma_min only.
     double sigmaFloorRel = 0.05;
@@ -48,6 +48,22 @@ struct TrainConfig {
     bool restartDeadCodes = true;
     int restartInterval = 250;
     int restartUntil = -1;  // no restarts after this iteration; -1 = 80 % of the budget
+
+    // Decoder-fit assignment (hard EM over whole demos, see fit_assignment.h): at the end of the
+    // warm-up the demos are clustered by k-means (fitRestarts restarts) on their decoded
+    // trajectories, and training uses that assignment; fitDelay iterations later (once the
+    // decoder has learnt the skills' shapes: judged by an untrained decoder, demos move at
+    // random) and then every fitInterval iterations until fitUntil, each demo moves to the code
+    // whose decoding explains it best, and a code left empty takes half of the worst-fitting
+    // one. Replaces dead-code restart. Off = plain nearest-code VQ. Ignored with a forced
+    // assignment.
+    bool fitAssignment = true;
+    int fitDelay = 2500;
+    int fitInterval = 1000;
+    int fitUntil = -1;  // no reassignment after this iteration; -1 = 60 % of the budget
+    int fitRestarts = 10;
+    int fitSamples = 50;         // grid points per demo for the fit
+    double fitTolerance = 0.1;  // differences below this fraction of a channel's range are noise
 
     int progressInterval = 100;  // iterations between progress reports (and plateau checks)
     // Plateau stop: end when the interval-mean loss has not improved by plateauTolerance

@@ -53,7 +53,14 @@ Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, s
         std::iota(sampleOrder_.back().begin(), sampleOrder_.back().end(), 0);
     }
     if (config_.codebookInit && warmup_ == 0) initCodebook();
+    if (fitting()) {
+        fitGrid_ = makeFitGrid(data_.demos, config_.fitSamples, float(config_.fitTolerance));
+        fitFeatures_ = gridFeatures(fitGrid_);
+        if (fitStart() == 0) startFit();
+    }
 }
+
+int Trainer::fitStart() const { return config_.codebookInit ? warmup_ : 0; }
 
 bool Trainer::inWarmup() const { return config_.codebookInit && iteration_ < warmup_; }
 
@@ -96,7 +103,8 @@ void Trainer::sampleBatch() {
         batch_.obsStart.push_back(batch_.obsStart.back() + n);
         pick(d, m, batch_.targetStart.back(), true);
         batch_.targetStart.push_back(batch_.targetStart.back() + m);
-        batch_.forced.push_back(config_.assignment.empty() ? -1 : config_.assignment[size_t(d)]);
+        const std::vector<int>& forced = config_.assignment.empty() ? fitted_ : config_.assignment;
+        batch_.forced.push_back(forced.empty() ? -1 : forced[size_t(d)]);
     }
     batch_.quantize = !inWarmup();
 }
@@ -112,6 +120,14 @@ LossTerms Trainer::step() {
         if (k >= 0) ++usageSinceRestart_[size_t(k)];
     }
     if (config_.codebookInit && iteration_ == warmup_) initCodebook();
+    if (fitting()) {
+        const int fitUntil = config_.fitUntil >= 0 ? config_.fitUntil : int(0.6 * config_.iterations);
+        const int since = iteration_ - fitStart() - config_.fitDelay;
+        if (iteration_ == fitStart()) startFit();
+        else if (since >= 0 && iteration_ <= fitUntil && since % config_.fitInterval == 0)
+            refit();
+        return loss;
+    }
     const int until =
         config_.restartUntil >= 0 ? config_.restartUntil : int(0.8 * config_.iterations);
     if (config_.restartDeadCodes && config_.assignment.empty() && !inWarmup() &&
@@ -132,11 +148,16 @@ void Trainer::clipGradient() {
     normAverage_ = normAverage_ > 0 ? 0.99f * normAverage_ + 0.01f * kept : kept;
 }
 
-void Trainer::initCodebook() {
-    const NetLayout& layout = net_.layout();
-    Eigen::MatrixXd z(layout.latent, Eigen::Index(data_.demos.size()));
+Eigen::MatrixXd Trainer::encodings() const {
+    Eigen::MatrixXd z(net_.layout().latent, Eigen::Index(data_.demos.size()));
     for (size_t d = 0; d < data_.demos.size(); ++d)
         z.col(Eigen::Index(d)) = net_.encode(params_.data(), data_.demos[d]).cast<double>();
+    return z;
+}
+
+void Trainer::initCodebook() {
+    const NetLayout& layout = net_.layout();
+    const Eigen::MatrixXd z = encodings();
     Eigen::Map<Eigen::MatrixXf> codebook(params_.data() + layout.codebook, layout.latent,
                                          layout.codes);
     const Eigen::MatrixXd current = codebook.cast<double>();
@@ -165,6 +186,42 @@ void Trainer::restartDeadCodes() {
     }
     std::fill(usageSinceRestart_.begin(), usageSinceRestart_.end(), 0);
     lastRestartCheck_ = iteration_;
+}
+
+// The first assignment: k-means on the demos' trajectories, then every code at the mean
+// encoding of its demos.
+void Trainer::startFit() {
+    const NetLayout& layout = net_.layout();
+    fitted_ = kMeansLabels(fitFeatures_, layout.codes, config_.fitRestarts, rng_);
+    Eigen::Map<Eigen::MatrixXf> codebook(params_.data() + layout.codebook, layout.latent,
+                                         layout.codes);
+    codebook = seedCodebook(encodings(), codebook.cast<double>(), fitted_, rng_).cast<float>();
+    adam_.reset(layout.codebook, Eigen::Index(layout.latent) * layout.codes);
+}
+
+// The EM step. A code that keeps none of its demos (it was emptied, then took half of another
+// code) starts from its new demos' mean encoding, so its decoding can move away from the code
+// it split from.
+void Trainer::refit() {
+    const NetLayout& layout = net_.layout();
+    const Eigen::MatrixXd fit = codeFit(net_, params_.data(), fitGrid_);
+    const std::vector<int> before = fitted_;
+    fitted_ = refitAssignment(fit, fitFeatures_, rng_);
+    std::vector<bool> kept(size_t(layout.codes), false);
+    for (size_t d = 0; d < fitted_.size(); ++d)
+        if (before[d] == fitted_[d]) kept[size_t(fitted_[d])] = true;
+    const Eigen::MatrixXd z = encodings();
+    for (int k = 0; k < layout.codes; ++k) {
+        if (kept[size_t(k)]) continue;
+        Eigen::VectorXd sum = Eigen::VectorXd::Zero(layout.latent);
+        int count = 0;
+        for (size_t d = 0; d < fitted_.size(); ++d)
+            if (fitted_[d] == k) sum += z.col(Eigen::Index(d)), ++count;
+        if (count == 0) continue;
+        const Eigen::Index at = layout.codebook + Eigen::Index(k) * layout.latent;
+        Eigen::Map<Eigen::VectorXf>(params_.data() + at, layout.latent) = (sum / count).cast<float>();
+        adam_.reset(at, layout.latent);
+    }
 }
 
 VqCnmp Trainer::model(const TrainingRecord& record) const {

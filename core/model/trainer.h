@@ -11,6 +11,7 @@
 
 #include "core/data/demonstration.h"
 #include "core/model/adam.h"
+#include "core/model/fit_assignment.h"
 #include "core/model/model_config.h"
 #include "core/model/training_data.h"
 #include "core/model/vq_cnmp.h"
@@ -50,6 +51,8 @@ public:
     // Code chosen for each element of the last batch (-1 in the warm-up).
     const std::vector<int>& lastCodes() const { return net_.workspace().codes; }
     int lastBatchSize() const { return batch_.demos; }
+    // The decoder-fit assignment (dataset order); empty when not fitting.
+    const std::vector<int>& fitted() const { return fitted_; }
     const Eigen::VectorXf& parameters() const { return params_; }
     VqCnmp model(const TrainingRecord& record) const;
 
@@ -59,6 +62,11 @@ private:
     void clipGradient();
     void initCodebook();
     void restartDeadCodes();
+    int fitStart() const;  // the iteration the decoder-fit assignment starts at
+    bool fitting() const { return config_.fitAssignment && config_.assignment.empty(); }
+    Eigen::MatrixXd encodings() const;  // latent x demos
+    void startFit();
+    void refit();
 
     ModelConfig modelConfig_;
     TrainConfig config_;
@@ -74,6 +82,9 @@ private:
     std::vector<int> demoOrder_;
     std::vector<std::vector<int>> sampleOrder_;
     std::vector<int> usageSinceRestart_;
+    FitGrid fitGrid_;
+    Eigen::MatrixXd fitFeatures_;
+    std::vector<int> fitted_;  // the decoder-fit assignment; empty before it starts
     int warmup_ = 0;  // the configured warm-up, at most a quarter of the budget
     int iteration_ = 0;
     int lastRestartCheck_ = 0;

@@ -62,8 +62,6 @@ TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& conf
     for (const Demonstration& demo : dataset.demos) check(demo, channels);
     data.stats = usable(dataset.stats, channels) ? dataset.stats
                                                  : standardizationOf(dataset.demos, channels);
-    Eigen::VectorXd sq = Eigen::VectorXd::Zero(channels);
-    double n = 0;
     for (const Demonstration& demo : dataset.demos) {
         Eigen::MatrixXd standardized =
             (demo.values.rowwise() - data.stats.mean.transpose()).array().rowwise() /
@@ -73,12 +71,17 @@ TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& conf
         columns.bottomRows(channels) = standardized.transpose().cast<float>();
         data.demos.push_back(std::move(columns));
         data.ids.push_back(demo.id);
-        sq += standardized.colwise().squaredNorm().transpose();
-        n += double(demo.values.rows());
     }
-    // Spread around the standardized mean (0 by construction when stats came from this data).
-    const Eigen::VectorXd spread = (sq / n).cwiseSqrt();
-    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * spread.array();
+    // The floor follows each channel's range: a channel that moves in one skill only (a
+    // quaternion part while pouring) has a small standard deviation but a wide range, and a
+    // floor that small lets the likelihood reward predicting its flat stretches almost exactly,
+    // whose gradients then drown the other channels for thousands of iterations.
+    Eigen::VectorXd lo = Eigen::VectorXd::Constant(channels, INFINITY), hi = -lo;
+    for (const Eigen::MatrixXf& demo : data.demos) {
+        lo = lo.cwiseMin(demo.bottomRows(channels).rowwise().minCoeff().cast<double>());
+        hi = hi.cwiseMax(demo.bottomRows(channels).rowwise().maxCoeff().cast<double>());
+    }
+    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * (hi - lo).array();
     return data;
 }
 
