@@ -11,6 +11,7 @@ int runEncode(const std::vector<std::string>& args);
 int runDecode(const std::vector<std::string>& args);
 int runGenerate(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
+int runDiscover(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
@@ -21,6 +22,7 @@ const std::vector<Command>& commands() {
         {"decode", "print the trajectory of one skill code as CSV", runDecode},
         {"generate", "write scripted kitchen demonstrations and their labels", runGenerate},
         {"simulate", "execute trajectories in the kitchen and print the trace", runSimulate},
+        {"discover", "find the skills in unlabeled demonstrations, retrain on them", runDiscover},
     };
     return table;
 }

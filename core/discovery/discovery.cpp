@@ -1,0 +1,281 @@
+// The discovery pipeline: fold (resumable), skill count, selection, discovered skills,
+// self-supervised retraining and metrics, with report.json kept current on disk.
+#include "core/discovery/discovery.h"
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <type_traits>
+
+#include "core/data/diagnostic.h"
+#include "core/model/checkpoint.h"
+#include "core/project/atomic_file.h"
+
+namespace sb {
+
+std::filesystem::path DiscoveryFiles::run(int size, std::uint64_t seed) const {
+    return dir / "runs" / ("k" + std::to_string(size) + "_s" + std::to_string(seed) + ".model");
+}
+
+std::vector<DiscoveredSkill> discoveredSkills(const VqCnmp& model, const Dataset& dataset,
+                                              const std::vector<int>& assignment) {
+    if (assignment.size() != dataset.demos.size())
+        throw std::invalid_argument("discovered skills: " + std::to_string(assignment.size()) +
+                                    " codes for " + std::to_string(dataset.demos.size()) +
+                                    " demonstrations");
+    std::vector<DiscoveredSkill> skills;
+    std::map<int, size_t> skillOfCode;
+    for (size_t d = 0; d < assignment.size(); ++d) {
+        const int code = assignment[d];
+        if (code < 0) continue;
+        const auto [it, isNew] = skillOfCode.emplace(code, skills.size());
+        if (isNew) skills.push_back({int(skills.size()), code, {}, {}});
+        skills[it->second].members.push_back(dataset.demos[d].id);
+    }
+    const Eigen::VectorXd times = VqCnmp::evenTimes(100);
+    for (DiscoveredSkill& s : skills) s.decoded = model.decode(s.code, times);
+    return skills;
+}
+
+namespace {
+
+void writeReport(const DiscoveryReport& report, const std::filesystem::path& file) {
+    writeFileAtomically(file, reportToJson(report).dump(1) + "\n");
+}
+
+// Truth label index per demo (dataset order). A demo without a label cannot be scored.
+std::vector<int> truthLabels(const GroundTruth& truth, const Dataset& dataset) {
+    std::map<std::string, int> indexOf;
+    std::vector<int> labels;
+    for (const Demonstration& demo : dataset.demos) {
+        const auto it = truth.skillOf.find(demo.id);
+        if (it == truth.skillOf.end())
+            failAt(truth.source, 0, 0, "no label for demonstration '" + demo.id + "'", demo.id);
+        labels.push_back(indexOf.emplace(it->second, int(indexOf.size())).first->second);
+    }
+    return labels;
+}
+
+template <typename T>
+std::string joined(const std::vector<T>& items) {
+    std::string out;
+    for (const T& item : items) {
+        if (!out.empty()) out += ',';
+        if constexpr (std::is_same_v<T, std::string>)
+            out += item;
+        else
+            out += std::to_string(item);
+    }
+    return out;
+}
+
+// A folder's runs can only be reused by a fold that would train them the same way.
+void checkResumable(const DiscoveryReport& old, const DiscoveryReport& now,
+                    const std::filesystem::path& file) {
+    auto same = [&](const std::string& field, const std::string& was, const std::string& is) {
+        if (was != is)
+            failAt(file, 0, 0,
+                   "cannot resume: the folder's discovery has " + was + ", this one " + is +
+                       " (use the same data and settings, or a new folder)",
+                   field);
+    };
+    if (old.demoIds != now.demoIds) {
+        size_t d = 0;
+        while (d < old.demoIds.size() && d < now.demoIds.size() && old.demoIds[d] == now.demoIds[d])
+            ++d;
+        auto describe = [d](const std::vector<std::string>& ids) {
+            return std::to_string(ids.size()) + " demonstrations" +
+                   (d < ids.size() ? " ('" + ids[d] + "' at position " + std::to_string(d) + ")"
+                                   : "");
+        };
+        same("demoIds", describe(old.demoIds), describe(now.demoIds));
+    }
+    same("channels", joined(old.channels), joined(now.channels));
+    const FoldSettings &a = old.settings, &b = now.settings;
+    same("settings.sizes", joined(a.sizes), joined(b.sizes));
+    same("settings.seeds", std::to_string(a.seeds), std::to_string(b.seeds));
+    same("settings.firstSeed", std::to_string(a.firstSeed), std::to_string(b.firstSeed));
+    same("settings.iterations", std::to_string(a.train.iterations),
+         std::to_string(b.train.iterations));
+    same("settings.batch", std::to_string(a.train.batch), std::to_string(b.train.batch));
+    same("settings.learningRate", std::to_string(a.train.learningRate),
+         std::to_string(b.train.learningRate));
+    same("settings.latent", std::to_string(a.model.latent), std::to_string(b.model.latent));
+    same("settings.encoderHidden", joined(a.model.encoderHidden), joined(b.model.encoderHidden));
+    same("settings.decoderHidden", joined(a.model.decoderHidden), joined(b.model.decoderHidden));
+    same("settings.beta", std::to_string(a.model.beta), std::to_string(b.model.beta));
+}
+
+std::vector<SizeMetrics> metricsOf(const std::vector<RunResult>& runs,
+                                   const std::vector<SizeEvidence>& sizes,
+                                   const std::vector<int>& truth) {
+    std::vector<SizeMetrics> out;
+    for (const SizeEvidence& e : sizes) {
+        SizeMetrics m;
+        m.size = e.size;
+        for (const RunResult& r : runs) {
+            if (r.size != e.size) continue;
+            const ClusteringScore score = scoreClustering(r.assignment, truth);
+            ++m.runs;
+            m.perfect += score.perfect ? 1 : 0;
+            m.meanAccuracy += score.accuracy;
+            m.meanAri += score.ari;
+        }
+        if (m.runs > 0) {
+            m.meanAccuracy /= m.runs;
+            m.meanAri /= m.runs;
+        }
+        auto perfect = [&](SelectionRule rule) {
+            const Selection s = selectRun(runs, e.size, rule);
+            return s.run >= 0 && samePartition(runs[size_t(s.run)].assignment, truth);
+        };
+        m.selectedPerfect = perfect(SelectionRule::Consensus);
+        m.lowestLossPerfect = perfect(SelectionRule::LowestLoss);
+        out.push_back(m);
+    }
+    return out;
+}
+
+// The selected run of a report as (size, seed), to tell whether skills.model still matches.
+std::optional<RunKey> selectedKey(const DiscoveryReport& report) {
+    if (report.selection.run < 0 || size_t(report.selection.run) >= report.runs.size())
+        return std::nullopt;
+    const RunResult& r = report.runs[size_t(report.selection.run)];
+    return RunKey{r.size, r.seed};
+}
+
+void say(const DiscoveryCallbacks& callbacks, const std::string& message) {
+    if (callbacks.log) callbacks.log(message);
+}
+
+// Loads the folder's report for a resume, checks it fits, and keeps its finished runs whose
+// model file is still there. Returns the old report (nullopt when there is none).
+std::optional<DiscoveryReport> resumeInto(DiscoveryReport& report, const DiscoveryFiles& files,
+                                          const DiscoveryCallbacks& callbacks) {
+    if (!std::filesystem::exists(files.report())) {
+        say(callbacks, "no " + files.report().string() + " yet: starting a new discovery");
+        return std::nullopt;
+    }
+    DiscoveryReport previous = loadReport(files.report());
+    checkResumable(previous, report, files.report());
+    for (const RunResult& r : previous.runs) {
+        if (std::filesystem::exists(files.run(r.size, r.seed)))
+            report.runs.push_back(r);
+        else
+            say(callbacks, "run K=" + std::to_string(r.size) + " seed=" + std::to_string(r.seed) +
+                               " has no model file and is trained again");
+    }
+    say(callbacks, "resuming: " + std::to_string(report.runs.size()) + " of " +
+                       std::to_string(foldRuns(report.settings).size()) + " runs already finished");
+    return previous;
+}
+
+// Runs the rest of the fold; every finished run's model is saved and report.json rewritten.
+void foldInto(DiscoveryReport& report, const Dataset& dataset, const DiscoveryFiles& files,
+              const DiscoveryCallbacks& callbacks, std::stop_token stop) {
+    const std::vector<RunKey> keys = foldRuns(report.settings);
+    auto foldIndex = [&](const RunResult& r) {
+        return std::find(keys.begin(), keys.end(), RunKey{r.size, r.seed}) - keys.begin();
+    };
+    std::mutex reportMutex;
+    FoldCallbacks fold = callbacks.fold;
+    fold.finished = [&](int run, const RunResult& r, const VqCnmp& model) {
+        saveModel(model, files.run(r.size, r.seed));
+        {
+            const std::lock_guard lock(reportMutex);
+            auto at = report.runs.begin();
+            while (at != report.runs.end() && foldIndex(*at) < foldIndex(r)) ++at;
+            report.runs.insert(at, r);
+            writeReport(report, files.report());
+        }
+        if (callbacks.fold.finished) callbacks.fold.finished(run, r, model);
+    };
+    const std::vector<RunResult> done = report.runs;  // runFold's workers insert into report
+    report.runs = runFold(dataset, report.settings, done, fold, stop);
+}
+
+// A fresh model with one code per discovered skill, trained with each demo forced onto its
+// skill's code, saved as skills.model. False when stopped first.
+bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::uint64_t seed,
+                   const DiscoveryFiles& files, const DiscoveryCallbacks& callbacks,
+                   std::stop_token stop) {
+    ModelConfig model = report.settings.model;
+    model.codes = int(report.skills.size());
+    TrainConfig train = report.settings.train;
+    std::map<std::string, int> skillOfDemo;
+    for (const DiscoveredSkill& s : report.skills)
+        for (const std::string& m : s.members) skillOfDemo[m] = s.id;
+    for (const Demonstration& demo : dataset.demos)
+        train.assignment.push_back(skillOfDemo[demo.id]);
+    say(callbacks, "retraining self-supervised with " + std::to_string(model.codes) + " skills");
+    const TrainResult retrained =
+        sb::train(dataset, model, train, seed, callbacks.retrainProgress, stop);
+    if (retrained.cancelled) return false;
+    saveModel(retrained.model, files.skills());
+    return true;
+}
+
+}  // namespace
+
+DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& settings,
+                             const std::filesystem::path& dir, bool resume,
+                             const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
+                             std::stop_token stop) {
+    if (const std::string e = validateFoldSettings(settings, int(dataset.demos.size())); !e.empty())
+        throw std::invalid_argument("discovery settings: " + e);
+    // Checked before any training so a bad labels file does not cost a whole fold.
+    const std::vector<int> truthOf = truth ? truthLabels(*truth, dataset) : std::vector<int>{};
+    const DiscoveryFiles files{dir};
+    std::error_code ec;
+    std::filesystem::create_directories(dir / "runs", ec);
+    if (ec)
+        throw std::runtime_error("cannot create " + (dir / "runs").string() + ": " + ec.message());
+
+    DiscoveryReport report;
+    for (const Demonstration& demo : dataset.demos) report.demoIds.push_back(demo.id);
+    report.channels = dataset.channels;
+    report.settings = settings;
+    const std::optional<DiscoveryReport> previous =
+        resume ? resumeInto(report, files, callbacks) : std::nullopt;
+    writeReport(report, files.report());
+    foldInto(report, dataset, files, callbacks, stop);
+    const size_t total = foldRuns(settings).size();
+    if (report.runs.size() < total || stop.stop_requested()) {
+        say(callbacks, "stopped with " + std::to_string(report.runs.size()) + " of " +
+                           std::to_string(total) + " runs finished");
+        return report;
+    }
+
+    report.count = estimateSkillCount(report.runs);
+    report.selection = selectRun(report.runs, report.count.size, SelectionRule::Consensus);
+    report.lowestLoss = selectRun(report.runs, report.count.size, SelectionRule::LowestLoss);
+    const RunResult& chosen = report.runs[size_t(report.selection.run)];
+    const VqCnmp selected = loadModel(files.run(chosen.size, chosen.seed));
+    saveModel(selected, files.selected());
+    report.skills = discoveredSkills(selected, dataset, chosen.assignment);
+    if (truth) {
+        report.metrics = metricsOf(report.runs, report.count.evidence, truthOf);
+        report.truth = truth->source;
+    }
+    if (previous && previous->retrained &&
+        selectedKey(*previous) == RunKey{chosen.size, chosen.seed} &&
+        std::filesystem::exists(files.skills())) {
+        say(callbacks, "skills.model already matches the selected run: not retrained");
+        report.retrained = true;
+    } else {
+        writeReport(report, files.report());  // the selection survives an interrupted retrain
+        if (!retrainSkills(report, dataset, chosen.seed, files, callbacks, stop)) {
+            say(callbacks, "stopped during the self-supervised retraining");
+            return report;
+        }
+        report.retrained = true;
+    }
+    writeReport(report, files.report());
+    return report;
+}
+
+}  // namespace sb

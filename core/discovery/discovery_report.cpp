@@ -1,0 +1,373 @@
+// The discovery report as JSON (report.json, version 1) and the paper-shaped metrics table.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "core/data/diagnostic.h"
+#include "core/data/text_file.h"
+#include "core/discovery/discovery.h"
+
+namespace sb {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr int kReportVersion = 1;
+
+// Typed access to one JSON object; every failure names the file and the full field path.
+class Fields {
+public:
+    Fields(const json& obj, std::string path, const std::filesystem::path& file)
+        : obj_(obj), path_(std::move(path)), file_(file) {
+        if (!obj_.is_object())
+            failAt(file_, 0, 0, "expected an object, found " + jsonTypeName(obj_), path_);
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+        failAt(file_, 0, 0, message, where(key));
+    }
+    std::string where(const std::string& key) const {
+        return path_.empty() ? key : path_ + "." + key;
+    }
+    bool has(const std::string& key) const { return obj_.contains(key); }
+    const json& at(const std::string& key) const {
+        if (!obj_.contains(key)) fail(key, "missing field");
+        return obj_.at(key);
+    }
+    Fields child(const std::string& key) const { return Fields(at(key), where(key), file_); }
+
+    long long integer(const std::string& key, long long min, long long max) const {
+        const json& v = at(key);
+        if (!v.is_number_integer()) fail(key, "expected an integer, found " + jsonTypeName(v));
+        if (v.is_number_unsigned() &&
+            v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<long long>::max()))
+            fail(key, "is too large");
+        const long long n = v.get<long long>();
+        if (n < min || n > max)
+            fail(key, std::to_string(n) + " is outside " + std::to_string(min) + ".." +
+                          std::to_string(max));
+        return n;
+    }
+    int count(const std::string& key) const {
+        return int(integer(key, 0, std::numeric_limits<int>::max()));
+    }
+    // null stands for a loss that was not finite (JSON has no NaN).
+    double number(const std::string& key) const {
+        const json& v = at(key);
+        if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+        if (!v.is_number()) fail(key, "expected a number, found " + jsonTypeName(v));
+        return v.get<double>();
+    }
+    bool flag(const std::string& key) const {
+        const json& v = at(key);
+        if (!v.is_boolean()) fail(key, "expected true or false, found " + jsonTypeName(v));
+        return v.get<bool>();
+    }
+    std::string text(const std::string& key) const {
+        const json& v = at(key);
+        if (!v.is_string()) fail(key, "expected a string, found " + jsonTypeName(v));
+        return v.get<std::string>();
+    }
+    const json& array(const std::string& key) const {
+        const json& v = at(key);
+        if (!v.is_array()) fail(key, "expected an array, found " + jsonTypeName(v));
+        return v;
+    }
+    std::vector<int> ints(const std::string& key, int min) const {
+        std::vector<int> out;
+        const json& v = array(key);
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (!v[i].is_number_integer() || v[i].get<long long>() < min ||
+                v[i].get<long long>() > std::numeric_limits<int>::max())
+                fail(key,
+                     "item " + std::to_string(i) + " is not an integer >= " + std::to_string(min));
+            out.push_back(v[i].get<int>());
+        }
+        return out;
+    }
+    std::vector<std::string> texts(const std::string& key) const {
+        std::vector<std::string> out;
+        const json& v = array(key);
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (!v[i].is_string()) fail(key, "item " + std::to_string(i) + " is not a string");
+            out.push_back(v[i].get<std::string>());
+        }
+        return out;
+    }
+    template <typename Fn>
+    void forEach(const std::string& key, Fn fn) const {
+        const json& v = array(key);
+        for (size_t i = 0; i < v.size(); ++i)
+            fn(Fields(v[i], where(key) + "[" + std::to_string(i) + "]", file_));
+    }
+    const std::filesystem::path& file() const { return file_; }
+
+private:
+    const json& obj_;
+    std::string path_;
+    const std::filesystem::path& file_;
+};
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json lossJson(const LossTerms& l) {
+    return {{"nll", number(l.nll)}, {"vq", number(l.vq)}, {"total", number(l.total)}};
+}
+
+json settingsJson(const FoldSettings& s) {
+    return {{"sizes", s.sizes},
+            {"seeds", s.seeds},
+            {"firstSeed", s.firstSeed},
+            {"iterations", s.train.iterations},
+            {"batch", s.train.batch},
+            {"learningRate", s.train.learningRate},
+            {"maxObservations", s.train.maxObservations},
+            {"maxTargets", s.train.maxTargets},
+            {"warmup", s.train.warmup},
+            {"latent", s.model.latent},
+            {"encoderHidden", s.model.encoderHidden},
+            {"decoderHidden", s.model.decoderHidden},
+            {"beta", s.model.beta},
+            {"sigmaMin", s.model.sigmaMin},
+            {"sigmaFloorRel", s.model.sigmaFloorRel}};
+}
+
+FoldSettings settingsFrom(const Fields& f) {
+    FoldSettings s;
+    s.sizes = f.ints("sizes", 1);
+    s.seeds = f.count("seeds");
+    s.firstSeed = std::uint64_t(f.integer("firstSeed", 0, std::numeric_limits<long long>::max()));
+    s.train.iterations = f.count("iterations");
+    s.train.batch = f.count("batch");
+    s.train.learningRate = f.number("learningRate");
+    s.train.maxObservations = f.count("maxObservations");
+    s.train.maxTargets = f.count("maxTargets");
+    s.train.warmup = f.count("warmup");
+    s.model.latent = f.count("latent");
+    s.model.encoderHidden = f.ints("encoderHidden", 1);
+    s.model.decoderHidden = f.ints("decoderHidden", 1);
+    s.model.beta = f.number("beta");
+    s.model.sigmaMin = f.number("sigmaMin");
+    s.model.sigmaFloorRel = f.number("sigmaFloorRel");
+    return s;
+}
+
+json runJson(const RunResult& r, const std::vector<std::string>& demoIds) {
+    json assignment = json::object();
+    for (size_t d = 0; d < demoIds.size() && d < r.assignment.size(); ++d)
+        assignment[demoIds[d]] = r.assignment[d];
+    return {{"size", r.size},
+            {"seed", r.seed},
+            {"loss", lossJson(r.loss)},
+            {"commitment", number(r.commitment)},
+            {"iterations", r.iterations},
+            {"seconds", r.seconds},
+            {"codesUsed", r.codesUsed},
+            {"usage", r.usage},
+            {"assignment", assignment}};
+}
+
+RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
+    RunResult r;
+    r.size = int(f.integer("size", 1, std::numeric_limits<int>::max()));
+    r.seed = std::uint64_t(f.integer("seed", 0, std::numeric_limits<long long>::max()));
+    const Fields loss = f.child("loss");
+    r.loss = {loss.number("nll"), loss.number("vq"), loss.number("total")};
+    r.commitment = f.number("commitment");
+    r.iterations = f.count("iterations");
+    r.seconds = f.number("seconds");
+    r.codesUsed = f.count("codesUsed");
+    r.usage = f.ints("usage", 0);
+    if (int(r.usage.size()) != r.size)
+        f.fail("usage", "has " + std::to_string(r.usage.size()) +
+                            " entries for K=" + std::to_string(r.size));
+    const Fields assignment = f.child("assignment");
+    for (const std::string& id : demoIds)
+        r.assignment.push_back(int(assignment.integer(id, 0, r.size - 1)));
+    if (f.at("assignment").size() != demoIds.size())
+        f.fail("assignment", "names demonstrations that are not in demoIds");
+    return r;
+}
+
+json selectionJson(const Selection& s, const std::vector<RunResult>& runs) {
+    json j = {{"rule", selectionRuleName(s.rule)},
+              {"run", s.run},
+              {"agreement", number(s.agreement)},
+              {"reason", s.reason}};
+    if (s.run >= 0 && size_t(s.run) < runs.size()) {
+        j["size"] = runs[size_t(s.run)].size;
+        j["seed"] = runs[size_t(s.run)].seed;
+    }
+    return j;
+}
+
+Selection selectionFrom(const Fields& f, int runs) {
+    Selection s;
+    const std::string rule = f.text("rule");
+    if (rule == selectionRuleName(SelectionRule::LowestLoss))
+        s.rule = SelectionRule::LowestLoss;
+    else if (rule == selectionRuleName(SelectionRule::Consensus))
+        s.rule = SelectionRule::Consensus;
+    else
+        f.fail("rule", "unknown rule '" + rule + "' (expected lowest-loss or consensus)");
+    s.run = int(f.integer("run", -1, runs - 1));
+    s.agreement = f.number("agreement");
+    s.reason = f.text("reason");
+    return s;
+}
+
+json countJson(const SkillCountEstimate& c) {
+    json evidence = json::array();
+    for (const SizeEvidence& e : c.evidence)
+        evidence.push_back({{"size", e.size},
+                            {"runs", e.runs},
+                            {"meanTotal", number(e.meanTotal)},
+                            {"meanNll", number(e.meanNll)},
+                            {"meanVq", number(e.meanVq)},
+                            {"meanCodesUsed", e.meanCodesUsed},
+                            {"agreement", number(e.agreement)}});
+    return {{"skills", c.skills},
+            {"size", c.size},
+            {"paperSkills", c.paperSkills},
+            {"reason", c.reason},
+            {"evidence", evidence}};
+}
+
+SkillCountEstimate countFrom(const Fields& f) {
+    SkillCountEstimate c;
+    c.skills = f.count("skills");
+    c.size = f.count("size");
+    c.paperSkills = f.count("paperSkills");
+    c.reason = f.text("reason");
+    f.forEach("evidence", [&](const Fields& e) {
+        c.evidence.push_back({e.count("size"), e.count("runs"), e.number("meanTotal"),
+                              e.number("meanNll"), e.number("meanVq"), e.number("meanCodesUsed"),
+                              e.number("agreement")});
+    });
+    return c;
+}
+
+json metricsJson(const SizeMetrics& m) {
+    return {{"size", m.size},
+            {"runs", m.runs},
+            {"perfect", m.perfect},
+            {"meanAccuracy", m.meanAccuracy},
+            {"meanAri", m.meanAri},
+            {"selectedPerfect", m.selectedPerfect},
+            {"lowestLossPerfect", m.lowestLossPerfect}};
+}
+
+SizeMetrics metricsFrom(const Fields& f) {
+    return {f.count("size"),
+            f.count("runs"),
+            f.count("perfect"),
+            f.number("meanAccuracy"),
+            f.number("meanAri"),
+            f.flag("selectedPerfect"),
+            f.flag("lowestLossPerfect")};
+}
+
+}  // namespace
+
+nlohmann::json reportToJson(const DiscoveryReport& report) {
+    json runs = json::array();
+    for (const RunResult& r : report.runs) runs.push_back(runJson(r, report.demoIds));
+    json j = {{"version", kReportVersion},
+              {"demoIds", report.demoIds},
+              {"channels", report.channels},
+              {"settings", settingsJson(report.settings)},
+              {"runs", runs},
+              {"retrained", report.retrained}};
+    // Written once the fold is complete and a run was selected; a partial report has no count.
+    if (report.selection.run >= 0) {
+        j["count"] = countJson(report.count);
+        j["selection"] = selectionJson(report.selection, report.runs);
+        j["lowestLoss"] = selectionJson(report.lowestLoss, report.runs);
+        json skills = json::array();
+        for (const DiscoveredSkill& s : report.skills)
+            skills.push_back({{"id", s.id}, {"code", s.code}, {"members", s.members}});
+        j["skills"] = skills;
+    }
+    if (!report.metrics.empty()) {
+        json metrics = json::array();
+        for (const SizeMetrics& m : report.metrics) metrics.push_back(metricsJson(m));
+        j["metrics"] = metrics;
+        j["truth"] = report.truth.string();
+    }
+    return j;
+}
+
+DiscoveryReport reportFromJson(const nlohmann::json& doc, const std::filesystem::path& file) {
+    const Fields f(doc, "", file);
+    const long long version = f.integer("version", 0, std::numeric_limits<int>::max());
+    if (version != kReportVersion)
+        f.fail("version", "version " + std::to_string(version) + " is not supported (expected " +
+                              std::to_string(kReportVersion) + ")");
+    DiscoveryReport r;
+    r.demoIds = f.texts("demoIds");
+    r.channels = f.texts("channels");
+    r.settings = settingsFrom(f.child("settings"));
+    f.forEach("runs", [&](const Fields& run) { r.runs.push_back(runFrom(run, r.demoIds)); });
+    r.retrained = f.flag("retrained");
+    if (f.has("selection")) {
+        r.count = countFrom(f.child("count"));
+        r.selection = selectionFrom(f.child("selection"), int(r.runs.size()));
+        r.lowestLoss = selectionFrom(f.child("lowestLoss"), int(r.runs.size()));
+        f.forEach("skills", [&](const Fields& s) {
+            DiscoveredSkill skill;
+            skill.id = s.count("id");
+            skill.code = s.count("code");
+            skill.members = s.texts("members");
+            r.skills.push_back(std::move(skill));
+        });
+    }
+    if (f.has("metrics")) {
+        f.forEach("metrics", [&](const Fields& m) { r.metrics.push_back(metricsFrom(m)); });
+        r.truth = f.text("truth");
+    }
+    return r;
+}
+
+DiscoveryReport loadReport(const std::filesystem::path& file) {
+    return reportFromJson(parseJson(readWholeFile(file), file), file);
+}
+
+std::string formatMetricsTable(const std::vector<SizeMetrics>& metrics) {
+    auto fixed = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4f", v);
+        return std::string(buf);
+    };
+    std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
+        {"", {}},    {"perfect clustering", {}},     {"accuracy", {}},
+        {"ARI", {}}, {"consensus pick perfect", {}}, {"lowest-loss pick perfect", {}}};
+    for (const SizeMetrics& m : metrics) {
+        rows[0].second.push_back("K=" + std::to_string(m.size));
+        rows[1].second.push_back(std::to_string(m.perfect) + "/" + std::to_string(m.runs));
+        rows[2].second.push_back(fixed(m.meanAccuracy));
+        rows[3].second.push_back(fixed(m.meanAri));
+        rows[4].second.push_back(m.selectedPerfect ? "yes" : "no");
+        rows[5].second.push_back(m.lowestLossPerfect ? "yes" : "no");
+    }
+    size_t labelWidth = 0;
+    for (const auto& row : rows) labelWidth = std::max(labelWidth, row.first.size());
+    std::vector<size_t> widths(metrics.size(), 0);
+    for (const auto& row : rows)
+        for (size_t c = 0; c < row.second.size(); ++c)
+            widths[c] = std::max(widths[c], row.second[c].size());
+    std::string out;
+    for (const auto& row : rows) {
+        out += row.first + std::string(labelWidth - row.first.size(), ' ');
+        for (size_t c = 0; c < row.second.size(); ++c)
+            out += "  " + std::string(widths[c] - row.second[c].size(), ' ') + row.second[c];
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace sb

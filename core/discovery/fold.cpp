@@ -1,0 +1,130 @@
+// Running a fold: independent training runs pulled one by one by a pool of worker threads.
+#include "core/discovery/fold.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace sb {
+
+std::vector<RunKey> foldRuns(const FoldSettings& settings) {
+    std::vector<RunKey> keys;
+    for (int size : settings.sizes) {
+        for (int s = 0; s < settings.seeds; ++s)
+            keys.push_back({size, settings.firstSeed + std::uint64_t(s)});
+    }
+    return keys;
+}
+
+std::string validateFoldSettings(const FoldSettings& settings, int demos) {
+    if (settings.sizes.empty()) return "sizes: give at least one skill-space size";
+    std::set<int> seen;
+    for (int size : settings.sizes) {
+        if (size < 1) return "sizes: " + std::to_string(size) + " is not a positive size";
+        if (!seen.insert(size).second) return "sizes: " + std::to_string(size) + " is given twice";
+    }
+    if (settings.seeds < 1)
+        return "seeds must be at least 1 (got " + std::to_string(settings.seeds) + ")";
+    if (settings.jobs < 0)
+        return "jobs must not be negative (got " + std::to_string(settings.jobs) + ")";
+    if (!settings.train.assignment.empty())
+        return "train.assignment must be empty: the fold is what finds the assignment";
+    if (demos < 1) return "the dataset has no demonstrations";
+    ModelConfig model = settings.model;
+    model.codes = *std::max_element(settings.sizes.begin(), settings.sizes.end());
+    if (const std::string e = validateModelConfig(model); !e.empty()) return "model: " + e;
+    if (const std::string e = validateTrainConfig(settings.train, model, demos); !e.empty())
+        return "training: " + e;
+    return {};
+}
+
+namespace {
+
+RunResult resultOf(const RunKey& key, const TrainResult& trained) {
+    RunResult r;
+    r.size = key.size;
+    r.seed = key.seed;
+    const TrainingRecord& record = trained.model.record();
+    r.loss = record.finalLoss;
+    r.commitment = trained.model.config().beta * record.finalLoss.vq;
+    r.assignment = trained.assignment;
+    r.usage.assign(size_t(key.size), 0);
+    for (int code : r.assignment) {
+        if (code >= 0 && code < key.size) ++r.usage[size_t(code)];
+    }
+    r.codesUsed = int(std::count_if(r.usage.begin(), r.usage.end(), [](int u) { return u > 0; }));
+    r.iterations = record.iterations;
+    r.seconds = record.seconds;
+    return r;
+}
+
+}  // namespace
+
+std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
+                               const std::vector<RunResult>& done, const FoldCallbacks& callbacks,
+                               std::stop_token stop) {
+    // Validating here keeps the trainer's invalid_argument out of the worker threads.
+    if (const std::string e = validateFoldSettings(settings, int(dataset.demos.size())); !e.empty())
+        throw std::invalid_argument("fold settings: " + e);
+    const std::vector<RunKey> keys = foldRuns(settings);
+    std::vector<std::optional<RunResult>> results(keys.size());
+    for (const RunResult& r : done) {
+        const auto it = std::find(keys.begin(), keys.end(), RunKey{r.size, r.seed});
+        if (it != keys.end()) results[size_t(it - keys.begin())] = r;
+    }
+    std::vector<size_t> todo;
+    for (size_t i = 0; i < keys.size(); ++i)
+        if (!results[i]) todo.push_back(i);
+
+    // One source stops every worker, whether the caller asked or a run failed.
+    std::stop_source halt;
+    const std::stop_callback forward(stop, [&halt] { halt.request_stop(); });
+    std::atomic<size_t> next{0};
+    std::mutex errorMutex;
+    std::exception_ptr error;
+    auto work = [&] {
+        while (!halt.stop_requested()) {
+            const size_t n = next.fetch_add(1);
+            if (n >= todo.size()) return;
+            const size_t i = todo[n];
+            try {
+                ModelConfig model = settings.model;
+                model.codes = keys[i].size;
+                TrainProgressFn progress;
+                if (callbacks.progress)
+                    progress = [&, i](const TrainProgress& p) { callbacks.progress(int(i), p); };
+                const TrainResult trained =
+                    train(dataset, model, settings.train, keys[i].seed, progress, halt.get_token());
+                if (trained.cancelled) return;
+                results[i] = resultOf(keys[i], trained);
+                if (callbacks.finished) callbacks.finished(int(i), *results[i], trained.model);
+            } catch (...) {
+                const std::lock_guard lock(errorMutex);
+                if (!error) error = std::current_exception();
+                halt.request_stop();
+                return;
+            }
+        }
+    };
+    const unsigned wanted = settings.jobs > 0 ? unsigned(settings.jobs)
+                                              : std::max(1u, std::thread::hardware_concurrency());
+    const size_t workers = std::min<size_t>(wanted, todo.size());
+    {
+        std::vector<std::jthread> pool;
+        for (size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+    }  // joins
+    if (error) std::rethrow_exception(error);
+
+    std::vector<RunResult> runs;
+    for (std::optional<RunResult>& r : results)
+        if (r) runs.push_back(std::move(*r));
+    return runs;
+}
+
+}  // namespace sb

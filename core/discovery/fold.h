@@ -1,0 +1,66 @@
+// A fold: S seeds x a list of skill-space sizes K, each run one VQ-CNMP training, run side by
+// side on a pool of worker threads. Results are independent of the number of workers.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stop_token>
+#include <vector>
+
+#include "core/data/demonstration.h"
+#include "core/model/model_config.h"
+#include "core/model/trainer.h"
+
+namespace sb {
+
+struct FoldSettings {
+    std::vector<int> sizes{10};  // skill-space sizes K to try
+    int seeds = 10;              // runs per size, seeds firstSeed, firstSeed + 1, ...
+    std::uint64_t firstSeed = 1;
+    ModelConfig model;  // `codes` is replaced by each size
+    TrainConfig train;  // `assignment` must be empty
+    int jobs = 0;       // worker threads; 0 = std::thread::hardware_concurrency()
+};
+
+// One finished run.
+struct RunResult {
+    int size = 0;
+    std::uint64_t seed = 0;
+    LossTerms loss;               // final losses (mean over the last progress interval)
+    double commitment = 0.0;      // beta * vq, the commitment part of the loss
+    std::vector<int> assignment;  // code per demonstration, dataset order
+    std::vector<int> usage;       // demonstrations per code (size entries)
+    int codesUsed = 0;
+    int iterations = 0;
+    double seconds = 0.0;
+};
+
+// The runs of a fold in a fixed order: size-major, then seed.
+struct RunKey {
+    int size = 0;
+    std::uint64_t seed = 0;
+    bool operator==(const RunKey&) const = default;
+};
+std::vector<RunKey> foldRuns(const FoldSettings& settings);
+
+// Called from worker threads (never two calls at once for the same run; calls for different
+// runs may be concurrent: the callee synchronizes). `run` indexes foldRuns(settings).
+struct FoldCallbacks {
+    std::function<void(int run, const TrainProgress&)> progress;
+    // A run finished (not called for cancelled runs). The model is the run's trained model.
+    std::function<void(int run, const RunResult&, const VqCnmp& model)> finished;
+};
+
+// Trains every run of foldRuns(settings) except those already in `done` (matched by size and
+// seed; used to resume; done runs that are not part of the fold are dropped). Returns done + the
+// new runs, in foldRuns order. A stop request ends the running trainings within one iteration
+// each; finished runs are kept, cancelled ones dropped. Throws std::invalid_argument for unusable
+// settings (before any run starts); an exception in a run stops the others and is rethrown here.
+std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
+                               const std::vector<RunResult>& done, const FoldCallbacks& callbacks,
+                               std::stop_token stop = {});
+
+// The empty string when usable; otherwise a sentence naming the field.
+std::string validateFoldSettings(const FoldSettings& settings, int demos);
+
+}  // namespace sb

@@ -1,0 +1,171 @@
+// Model selection (lowest loss, consensus) and the skill-count estimate from agreement.
+#include "core/discovery/selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "core/discovery/metrics.h"
+
+namespace sb {
+
+namespace {
+
+// Runs whose agreement reaches this are taken to have found the same structure.
+constexpr double kStableAgreement = 0.9;
+// The paper's rule reads the count off the VQ losses; "stops dropping much" made concrete.
+constexpr double kVqTolerance = 0.10;
+
+std::vector<int> runsOfSize(const std::vector<RunResult>& runs, int size) {
+    std::vector<int> out;
+    for (size_t i = 0; i < runs.size(); ++i)
+        if (runs[i].size == size) out.push_back(int(i));
+    return out;
+}
+
+// Mean ARI of run `i` against every other run in `group`; 1 when it is alone.
+double agreementOf(const std::vector<RunResult>& runs, const std::vector<int>& group, int i) {
+    if (group.size() < 2) return 1.0;
+    double sum = 0;
+    for (int j : group)
+        if (j != i)
+            sum += adjustedRandIndex(runs[size_t(i)].assignment, runs[size_t(j)].assignment);
+    return sum / double(group.size() - 1);
+}
+
+std::string fmt(const char* format, double value) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, value);
+    return buf;
+}
+
+std::string runName(const std::vector<RunResult>& runs, int i) {
+    return "run " + std::to_string(i) + " (K=" + std::to_string(runs[size_t(i)].size) + ", seed " +
+           std::to_string(runs[size_t(i)].seed) + ")";
+}
+
+}  // namespace
+
+const char* selectionRuleName(SelectionRule rule) {
+    return rule == SelectionRule::LowestLoss ? "lowest-loss" : "consensus";
+}
+
+Selection selectRun(const std::vector<RunResult>& runs, int size, SelectionRule rule) {
+    Selection s;
+    s.rule = rule;
+    const std::vector<int> group = runsOfSize(runs, size);
+    if (group.empty()) {
+        s.reason = "no runs of K=" + std::to_string(size) + " to select from";
+        return s;
+    }
+    if (rule == SelectionRule::LowestLoss) {
+        s.run = *std::min_element(group.begin(), group.end(), [&](int a, int b) {
+            return runs[size_t(a)].loss.total < runs[size_t(b)].loss.total;
+        });
+        s.agreement = agreementOf(runs, group, s.run);
+        s.reason = runName(runs, s.run) + " has the lowest total loss of the " +
+                   std::to_string(group.size()) + " runs of K=" + std::to_string(size) + ": " +
+                   fmt("%.4g", runs[size_t(s.run)].loss.total);
+        return s;
+    }
+    for (int i : group) {
+        const double a = agreementOf(runs, group, i);
+        // Agreements are means of the same pairwise values, so exact ties are real ties.
+        if (s.run < 0 || a > s.agreement ||
+            (a == s.agreement && runs[size_t(i)].loss.total < runs[size_t(s.run)].loss.total)) {
+            s.run = i;
+            s.agreement = a;
+        }
+    }
+    const std::string loss = "total loss " + fmt("%.4g", runs[size_t(s.run)].loss.total);
+    if (group.size() == 1)
+        s.reason =
+            runName(runs, s.run) + " is the only run of K=" + std::to_string(size) + ", " + loss;
+    else
+        s.reason = runName(runs, s.run) + " agrees best with the " +
+                   (group.size() == 2 ? std::string("other run")
+                                      : "other " + std::to_string(group.size() - 1) + " runs") +
+                   " of K=" + std::to_string(size) + ": mean ARI " + fmt("%.3f", s.agreement) +
+                   ", " + loss;
+    return s;
+}
+
+SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
+    SkillCountEstimate est;
+    std::set<int> sizes;
+    for (const RunResult& r : runs) sizes.insert(r.size);
+    if (sizes.empty()) {
+        est.reason = "no runs to estimate the skill count from";
+        return est;
+    }
+    for (int size : sizes) {
+        const std::vector<int> group = runsOfSize(runs, size);
+        SizeEvidence e;
+        e.size = size;
+        e.runs = int(group.size());
+        for (int i : group) {
+            const RunResult& r = runs[size_t(i)];
+            e.meanTotal += r.loss.total / e.runs;
+            e.meanNll += r.loss.nll / e.runs;
+            e.meanVq += r.loss.vq / e.runs;
+            e.meanCodesUsed += double(r.codesUsed) / e.runs;
+        }
+        // The mean over runs of each run's agreement with the others is the mean pairwise ARI.
+        for (int i : group) e.agreement += agreementOf(runs, group, i) / e.runs;
+        est.evidence.push_back(e);
+    }
+
+    const SizeEvidence* chosen = nullptr;
+    for (const SizeEvidence& e : est.evidence)
+        if (e.agreement >= kStableAgreement) chosen = &e;  // ascending: the largest stable one
+    const bool stable = chosen != nullptr;
+    if (!stable) {
+        for (const SizeEvidence& e : est.evidence)
+            if (!chosen || e.agreement > chosen->agreement) chosen = &e;
+    }
+    est.size = chosen->size;
+    std::map<int, int> codesCount;
+    for (int i : runsOfSize(runs, est.size)) ++codesCount[runs[size_t(i)].codesUsed];
+    // The most common number of used codes. A tie goes to the count of the run that agrees best
+    // with the others (the consensus selection), otherwise to the smaller count.
+    int mostRuns = 0;
+    for (const auto& c : codesCount) mostRuns = std::max(mostRuns, c.second);
+    const int consensus =
+        runs[size_t(selectRun(runs, est.size, SelectionRule::Consensus).run)].codesUsed;
+    est.skills = consensus;
+    if (codesCount[consensus] != mostRuns) {
+        for (auto c = codesCount.rbegin(); c != codesCount.rend(); ++c)
+            if (c->second == mostRuns) est.skills = c->first;
+    }
+
+    double minVq = INFINITY;  // a diverged size (NaN loss) takes no part
+    for (const SizeEvidence& e : est.evidence)
+        if (std::isfinite(e.meanVq)) minVq = std::min(minVq, e.meanVq);
+    for (const SizeEvidence& e : est.evidence) {
+        if (e.meanVq <= minVq + kVqTolerance * std::abs(minVq)) {
+            est.paperSkills = e.size;
+            break;
+        }
+    }
+
+    std::string sizesText;
+    for (const SizeEvidence& e : est.evidence) {
+        if (!sizesText.empty()) sizesText += ", ";
+        sizesText += "K=" + std::to_string(e.size) + " " + fmt("%.2f", e.agreement);
+    }
+    est.reason =
+        std::to_string(est.skills) + " skills: " +
+        (stable ? "K=" + std::to_string(est.size) +
+                      " is the largest size whose runs agree (mean pairwise ARI >= 0.9)"
+                : "no size reaches a mean pairwise ARI of 0.9, K=" + std::to_string(est.size) +
+                      " agrees best") +
+        " (" + sizesText + ") and its runs most often use " + std::to_string(est.skills) +
+        " codes; the paper's rule (the smallest K whose " +
+        "mean VQ loss is within 10% of the lowest, " + fmt("%.4g", minVq) + ") says " +
+        std::to_string(est.paperSkills);
+    return est;
+}
+
+}  // namespace sb
