@@ -34,6 +34,13 @@
             <numerusform>%n demonstrations loaded from %1.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Loaded %n discovered skill(s) from %1.</source>
+        <translation>
+            <numerusform>Loaded %n discovered skill from %1.</numerusform>
+            <numerusform>Loaded %n discovered skills from %1.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemsDialog</name>
@@ -56,6 +63,47 @@
         <translation>
             <numerusform>%n demonstration loaded</numerusform>
             <numerusform>%n demonstrations loaded</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::SkillsPanel</name>
+    <message numerus="yes">
+        <source>%n skill(s) from K = %1, seed %2 (%3 %4)</source>
+        <translation>
+            <numerusform>%n skill from K = %1, seed %2 (%3 %4)</numerusform>
+            <numerusform>%n skills from K = %1, seed %2 (%3 %4)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n skill(s)</source>
+        <translation>
+            <numerusform>%n skill</numerusform>
+            <numerusform>%n skills</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::TrainingPanel</name>
+    <message numerus="yes">
+        <source>Press Start to discover the skills in the %n demonstration(s).</source>
+        <translation>
+            <numerusform>Press Start to discover the skills in the %n demonstration.</numerusform>
+            <numerusform>Press Start to discover the skills in the %n demonstrations.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Discovering skills: %n run(s), results in %1.</source>
+        <translation>
+            <numerusform>Discovering skills: %n run, results in %1.</numerusform>
+            <numerusform>Discovering skills: %n runs, results in %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Found %n skill(s); results in %1.</source>
+        <translation>
+            <numerusform>Found %n skill; results in %1.</numerusform>
+            <numerusform>Found %n skills; results in %1.</numerusform>
         </translation>
     </message>
 </context>

@@ -41,6 +41,14 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
         <source>Showing the first %1 of %2 selected demonstrations.</source>
         <translation>Seçilen %2 gösterimin ilk %1 tanesi gösteriliyor.</translation>
     </message>
+    <message>
+        <source>%1 ± σ</source>
+        <translation>%1 ± σ</translation>
+    </message>
+    <message>
+        <source>%1 mean</source>
+        <translation>%1 ortalaması</translation>
+    </message>
 </context>
 <context>
     <name>sb::DemoTableModel</name>
@@ -93,6 +101,25 @@ kaynak: %2</translation>
     <message>
         <source>error: </source>
         <translation>hata: </translation>
+    </message>
+</context>
+<context>
+    <name>sb::LossChart</name>
+    <message>
+        <source>Total loss</source>
+        <translation>Toplam kayıp</translation>
+    </message>
+    <message>
+        <source>VQ loss</source>
+        <translation>VQ kaybı</translation>
+    </message>
+    <message>
+        <source>Coloured: running (as the job rows) · black: selected · grey: finished</source>
+        <translation>Renkli: çalışıyor (iş satırlarındaki gibi) · siyah: seçilen · gri: bitti</translation>
+    </message>
+    <message>
+        <source>Iteration</source>
+        <translation>Yineleme</translation>
     </message>
 </context>
 <context>
@@ -325,6 +352,56 @@ kaynak: %2</translation>
         <source>Several items were dropped; only %1 is imported.</source>
         <translation>Birden çok öğe bırakıldı; yalnızca %1 içe aktarılıyor.</translation>
     </message>
+    <message>
+        <source>A discovery is running; cancel it before loading other data.</source>
+        <translation>Bir keşif çalışıyor; başka veri yüklemeden önce iptal edin.</translation>
+    </message>
+    <message>
+        <source>Skills</source>
+        <translation>Beceriler</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>Eğitim</translation>
+    </message>
+    <message>
+        <source>Discovery is running</source>
+        <translation>Keşif çalışıyor</translation>
+    </message>
+    <message>
+        <source>Discovery is running — stop it?
+Finished runs are kept; Start continues from them.</source>
+        <translation>Keşif çalışıyor — durdurulsun mu?
+Biten koşular saklanır; Başlat onlardan devam eder.</translation>
+    </message>
+    <message>
+        <source>Discovery stopped after %1 ms; %2 finished runs are kept in %3.</source>
+        <translation>Keşif %1 ms içinde durduruldu; biten %2 koşu %3 içinde saklanıyor.</translation>
+    </message>
+    <message>
+        <source>Clustering against %1:
+%2</source>
+        <translation>%1 ile kümeleme karşılaştırması:
+%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loaded %n discovered skill(s) from %1.</source>
+        <translation>
+            <numerusform>%1 konumundan keşfedilen %n beceri yüklendi.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The discovered skills were not loaded: %1</source>
+        <translation>Keşfedilen beceriler yüklenemedi: %1</translation>
+    </message>
+    <message>
+        <source>Skill %1</source>
+        <translation>Beceri %1</translation>
+    </message>
+    <message>
+        <source>New from built-in &amp;kitchen</source>
+        <translation>Yerleşik &amp;mutfaktan yeni</translation>
+    </message>
 </context>
 <context>
     <name>sb::PlaceholderView</name>
@@ -434,6 +511,250 @@ kaynak: %2</translation>
     <message>
         <source>&amp;Language:</source>
         <translation>&amp;Dil:</translation>
+    </message>
+</context>
+<context>
+    <name>sb::SkillTableModel</name>
+    <message>
+        <source>Skill %1 (code %2 of the selected model)
+%3</source>
+        <translation>Beceri %1 (seçilen modelin %2 numaralı kodu)
+%3</translation>
+    </message>
+    <message>
+        <source>Skill</source>
+        <translation>Beceri</translation>
+    </message>
+    <message>
+        <source>Demos</source>
+        <translation>Gösterimler</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Etiket</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Kaynak</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Güven</translation>
+    </message>
+</context>
+<context>
+    <name>sb::SkillsPanel</name>
+    <message numerus="yes">
+        <source>%n skill(s) from K = %1, seed %2 (%3 %4)</source>
+        <translation>
+            <numerusform>K = %1, tohum %2 ile %n beceri (%3 %4)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n skill(s)</source>
+        <translation>
+            <numerusform>%n beceri</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No skills yet: run a discovery in the Training panel.</source>
+        <translation>Henüz beceri yok: Eğitim panelinde bir keşif çalıştırın.</translation>
+    </message>
+</context>
+<context>
+    <name>sb::TrainingPanel</name>
+    <message>
+        <source>Load demonstrations, then press Start to discover their skills.</source>
+        <translation>Gösterimleri yükleyin, ardından becerilerini keşfetmek için Başlat&apos;a basın.</translation>
+    </message>
+    <message>
+        <source>The channels the models learn from</source>
+        <translation>Modellerin öğrendiği kanallar</translation>
+    </message>
+    <message>
+        <source>Skill-space sizes K to try, separated by commas. Discovery estimates the number of skills from the runs of all sizes.</source>
+        <translation>Denenecek beceri uzayı boyutları K, virgülle ayrılmış. Keşif, beceri sayısını tüm boyutların koşularından tahmin eder.</translation>
+    </message>
+    <message>
+        <source>Training runs per size, each from a different random start</source>
+        <translation>Boyut başına eğitim koşusu, her biri farklı bir rastgele başlangıçtan</translation>
+    </message>
+    <message>
+        <source>all cores</source>
+        <translation>tüm çekirdekler</translation>
+    </message>
+    <message>
+        <source>Runs trained side by side, one per worker thread</source>
+        <translation>Yan yana eğitilen koşular, iş parçacığı başına bir tane</translation>
+    </message>
+    <message>
+        <source>Jobs:</source>
+        <translation>İşler:</translation>
+    </message>
+    <message>
+        <source>Batch:</source>
+        <translation>Yığın:</translation>
+    </message>
+    <message>
+        <source>Learning rate:</source>
+        <translation>Öğrenme oranı:</translation>
+    </message>
+    <message>
+        <source>Latent size:</source>
+        <translation>Gizli boyut:</translation>
+    </message>
+    <message>
+        <source>First seed:</source>
+        <translation>İlk tohum:</translation>
+    </message>
+    <message>
+        <source>Advanced</source>
+        <translation>Gelişmiş</translation>
+    </message>
+    <message>
+        <source>Channels:</source>
+        <translation>Kanallar:</translation>
+    </message>
+    <message>
+        <source>Sizes (K):</source>
+        <translation>Boyutlar (K):</translation>
+    </message>
+    <message>
+        <source>Seeds:</source>
+        <translation>Tohumlar:</translation>
+    </message>
+    <message>
+        <source>Iterations:</source>
+        <translation>Yinelemeler:</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Başlat</translation>
+    </message>
+    <message>
+        <source>Train the runs and select the model that found the skills</source>
+        <translation>Koşuları eğit ve becerileri bulan modeli seç</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>İptal</translation>
+    </message>
+    <message>
+        <source>Stop; finished runs are kept, and Start continues from them</source>
+        <translation>Durdur; biten koşular saklanır ve Başlat onlardan devam eder</translation>
+    </message>
+    <message numerus="yes">
+        <source>Press Start to discover the skills in the %n demonstration(s).</source>
+        <translation>
+            <numerusform>%n gösterimdeki becerileri keşfetmek için Başlat&apos;a basın.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Sizes: give whole numbers separated by commas, e.g. 3,5,10,20.</source>
+        <translation>Boyutlar: virgülle ayrılmış tam sayılar girin, ör. 3,5,10,20.</translation>
+    </message>
+    <message>
+        <source>Sizes: &apos;%1&apos; is not a positive whole number.</source>
+        <translation>Boyutlar: &apos;%1&apos; pozitif bir tam sayı değil.</translation>
+    </message>
+    <message>
+        <source>Tick at least one channel.</source>
+        <translation>En az bir kanal işaretleyin.</translation>
+    </message>
+    <message>
+        <source>Settings: %1.</source>
+        <translation>Ayarlar: %1.</translation>
+    </message>
+    <message>
+        <source>No clustering metrics: %1</source>
+        <translation>Kümeleme ölçütleri yok: %1</translation>
+    </message>
+    <message>
+        <source>There is no folder to write the discovery to.</source>
+        <translation>Keşfin yazılacağı bir klasör yok.</translation>
+    </message>
+    <message>
+        <source>Continuing the discovery in %1: %2 of %3 runs are done.</source>
+        <translation>%1 içindeki keşfe devam ediliyor: %3 koşudan %2 tanesi bitti.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Discovering skills: %n run(s), results in %1.</source>
+        <translation>
+            <numerusform>Beceriler keşfediliyor: %n koşu, sonuçlar %1 içinde.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Training in %1</source>
+        <translation>Eğitim sürüyor: %1</translation>
+    </message>
+    <message>
+        <source>Run K = %1, seed %2: total loss %3, %4 of %1 codes used (%5 s).</source>
+        <translation>Koşu K = %1, tohum %2: toplam kayıp %3, %1 koddan %4 tanesi kullanıldı (%5 sn).</translation>
+    </message>
+    <message>
+        <source>Stopping …</source>
+        <translation>Durduruluyor …</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Durduruldu</translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation>Başarısız</translation>
+    </message>
+    <message>
+        <source>Discovery failed: %1</source>
+        <translation>Keşif başarısız: %1</translation>
+    </message>
+    <message>
+        <source>Stopped: %1 of %2 runs finished, kept in %3. Start continues from them.</source>
+        <translation>Durduruldu: %2 koşudan %1 tanesi bitti, %3 içinde saklanıyor. Başlat onlardan devam eder.</translation>
+    </message>
+    <message>
+        <source>Done in %1</source>
+        <translation>%1 içinde bitti</translation>
+    </message>
+    <message numerus="yes">
+        <source>Found %n skill(s); results in %1.</source>
+        <translation>
+            <numerusform>%n beceri bulundu; sonuçlar %1 içinde.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::TrainingProgress</name>
+    <message>
+        <source>Idle</source>
+        <translation>Boşta</translation>
+    </message>
+    <message>
+        <source>Progress:</source>
+        <translation>İlerleme:</translation>
+    </message>
+    <message>
+        <source>Job %1: waiting</source>
+        <translation>İş %1: bekliyor</translation>
+    </message>
+    <message>
+        <source>Job %1: K = %2, seed %3</source>
+        <translation>İş %1: K = %2, tohum %3</translation>
+    </message>
+    <message>
+        <source>Self-supervised model</source>
+        <translation>Öz denetimli model</translation>
+    </message>
+    <message>
+        <source>Job %1: done</source>
+        <translation>İş %1: bitti</translation>
+    </message>
+    <message>
+        <source>Self-supervised retraining · ETA %1</source>
+        <translation>Öz denetimli yeniden eğitim · kalan süre %1</translation>
+    </message>
+    <message>
+        <source>Run %1/%2 · ETA %3</source>
+        <translation>Koşu %1/%2 · kalan süre %3</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,7 @@
 // Plot of the chosen channels of the selected demonstrations.
 #include "widgets/channel_plot.h"
 
+#include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -103,6 +104,7 @@ ChannelPlot::ChannelPlot(QWidget* parent)
 void ChannelPlot::setDataset(std::shared_ptr<const Dataset> dataset) {
     dataset_ = std::move(dataset);
     demos_.clear();
+    band_.reset();
     fillChannelList();
     // Nothing to pick without data: the empty picker would only look broken.
     controls_->setVisible(dataset_ != nullptr);
@@ -113,6 +115,11 @@ void ChannelPlot::setDataset(std::shared_ptr<const Dataset> dataset) {
 
 void ChannelPlot::setDemos(std::vector<int> demos) {
     demos_ = std::move(demos);
+    rebuild();
+}
+
+void ChannelPlot::setBand(std::optional<PlotBand> band) {
+    band_ = std::move(band);
     rebuild();
 }
 
@@ -257,8 +264,11 @@ void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
             QLineSeries* series = makeSeries(demo, channels[c], seconds);
             series->setName(colorByDemo ? toQString(demo.id)
                                         : toQString(dataset_->channels[channels[c]]));
-            QPen pen(paletteColor(colorByDemo ? d : channels[c]));
-            pen.setWidthF(1.5);
+            QColor color = paletteColor(colorByDemo ? d : channels[c]);
+            // Under a band the demos are context: lighter, so the band reads first.
+            if (band_) color.setAlpha(150);
+            QPen pen(color);
+            pen.setWidthF(band_ ? 1.0 : 1.5);
             // Same colour for a channel in every demo: the dash pattern tells demos apart.
             if (!colorByDemo) pen.setStyle(penStyle(d));
             series->setPen(pen);
@@ -273,12 +283,64 @@ void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
             first = false;
         }
     }
+    if (band_) {
+        // Decoded in normalized time; the demos that formed the skill say how long it lasts.
+        double duration = 0.0;
+        for (int d = 0; d < demoCount; ++d)
+            duration += dataset_->demos[static_cast<size_t>(demos_[d])].duration;
+        const double scale = seconds && demoCount > 0 ? duration / demoCount : 1.0;
+        for (int channel : channels) {
+            const QColor color =
+                colorByDemo ? QColor(40, 40, 40) : paletteColor(channel).darker(130);
+            addBand(channel, scale, color, yMin, yMax);
+        }
+        for (QAbstractSeries* series : chart_->series()) {
+            if (series->attachedAxes().isEmpty()) {
+                series->attachAxis(x);
+                series->attachAxis(y);
+            }
+        }
+    }
     const double pad = yMax > yMin ? 0.05 * (yMax - yMin) : 0.5;
     x->setRange(0.0, xMax > 0.0 ? xMax : 1.0);
     y->setRange(yMin - pad, yMax + pad);
     x->applyNiceNumbers();
     y->applyNiceNumbers();
     styleLegend(colorByDemo);
+}
+
+void ChannelPlot::addBand(int channel, double timeScale, QColor color, double& yMin, double& yMax) {
+    const std::string& name = dataset_->channels[static_cast<size_t>(channel)];
+    const auto found = std::find(band_->channels.begin(), band_->channels.end(), name);
+    if (found == band_->channels.end()) return;
+    const auto j = static_cast<Eigen::Index>(found - band_->channels.begin());
+    const Decoding& decoded = band_->decoded;
+    auto* area = new QAreaSeries;
+    auto* upper = new QLineSeries(area);
+    auto* lower = new QLineSeries(area);
+    auto* mean = new QLineSeries;
+    for (Eigen::Index t = 0; t < decoded.times.size(); ++t) {
+        const double x = decoded.times(t) * timeScale;
+        const double m = decoded.mean(t, j), s = decoded.sigma(t, j);
+        upper->append(x, m + s);
+        lower->append(x, m - s);
+        mean->append(x, m);
+        yMin = std::min(yMin, m - s);
+        yMax = std::max(yMax, m + s);
+    }
+    area->setUpperSeries(upper);
+    area->setLowerSeries(lower);
+    QColor fill = color;
+    fill.setAlpha(55);
+    area->setBrush(fill);
+    area->setPen(Qt::NoPen);
+    area->setName(tr("%1 ± σ").arg(band_->name));
+    QPen pen(color);
+    pen.setWidthF(2.5);
+    mean->setPen(pen);
+    mean->setName(tr("%1 mean").arg(band_->name));
+    chart_->addSeries(area);
+    chart_->addSeries(mean);
 }
 
 void ChannelPlot::styleLegend(bool colorByDemo) {

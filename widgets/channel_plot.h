@@ -3,10 +3,14 @@
 
 #include <QWidget>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/data/demonstration.h"
+#include "core/model/vq_cnmp.h"
 
+class QAreaSeries;
 class QChart;
 class QChartView;
 class QComboBox;
@@ -16,6 +20,14 @@ class QListWidget;
 class QStackedWidget;
 
 namespace sb {
+
+// A decoded skill drawn over the demonstrations that formed it: per channel, its mean and a
+// mean ± sigma band.
+struct PlotBand {
+    QString name;                       // legend text, e.g. "Skill 3"
+    std::vector<std::string> channels;  // the decoding's channels (matched to the plot by name)
+    Decoding decoded;                   // normalized time; stretched to the demos' mean duration
+};
 
 class ChannelPlot : public QWidget {
     Q_OBJECT
@@ -35,6 +47,9 @@ public:
     // Indices into dataset->demos, in the order they should be drawn.
     void setDemos(std::vector<int> demos);
     const std::vector<int>& demos() const { return demos_; }
+    // Drawn with the demos until replaced or cleared (nullopt).
+    void setBand(std::optional<PlotBand> band);
+    const std::optional<PlotBand>& band() const { return band_; }
 
     void setChannelShown(int channel, bool shown);
     std::vector<int> shownChannels() const;
@@ -56,10 +71,13 @@ private:
     void addLines(const std::vector<int>& channels, int demoCount);
     void showMessage(const QString& text);
     QLineSeries* makeSeries(const Demonstration& demo, int channel, bool seconds) const;
+    // The band's area and mean line for one plot channel; widens [yMin, yMax] to hold them.
+    void addBand(int channel, double timeScale, QColor color, double& yMin, double& yMax);
     void styleLegend(bool colorByDemo);
 
     std::shared_ptr<const Dataset> dataset_;
     std::vector<int> demos_;
+    std::optional<PlotBand> band_;
     QWidget* controls_ = nullptr;
     QListWidget* channels_;
     QComboBox* timeAxis_;

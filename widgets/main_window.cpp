@@ -15,6 +15,8 @@
 #include "widgets/problem_table_model.h"
 #include "widgets/problems_dialog.h"
 #include "widgets/qt_text.h"
+#include "widgets/skills_panel.h"
+#include "widgets/training_panel.h"
 
 namespace sb {
 namespace {
@@ -65,6 +67,7 @@ void MainWindow::createDocks() {
     logDock->setObjectName(QStringLiteral("logDock"));
     logDock->setWidget(log_);
     addDockWidget(Qt::BottomDockWidgetArea, logDock);
+    createDiscoveryDocks(logDock);
 }
 
 void MainWindow::createStatusBar() {
@@ -99,6 +102,12 @@ void MainWindow::beginImport(const std::filesystem::path& source, const ImportOp
                              bool forProject, QFuture<ImportOutcome> future) {
     if (isImporting()) {
         statusBar()->showMessage(tr("An import is already running; wait for it to finish."),
+                                 kStatusTimeoutMs);
+        return;
+    }
+    // The discovery would finish for data the window no longer shows.
+    if (training_->isRunning()) {
+        statusBar()->showMessage(tr("A discovery is running; cancel it before loading other data."),
                                  kStatusTimeoutMs);
         return;
     }
@@ -145,8 +154,13 @@ void MainWindow::finishImport() {
         project_.datasetSource = outcome.source;
         project_.importOptions = pendingOptions_;
         project_.groundTruth = outcome.groundTruth;
+        // Skills found in other data do not describe these demonstrations.
+        project_.discoveryDir.clear();
+        training_->forgetFolder();
         setModified(true);
     }
+    training_->setGroundTruth(project_.groundTruth);
+    if (pendingForProject_) loadDiscovery();
     rebuildRecentMenu();
     emit importFinished(true);
 }
@@ -172,6 +186,8 @@ void MainWindow::reportProblems(const ImportOutcome& outcome, int loaded) {
 void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
     dataset_ = std::move(dataset);
     demos_->setDataset(dataset_);
+    training_->setDataset(dataset_);
+    skills_->clear();
     if (!dataset_) {
         placeholder_->setDatasetInfo({});
         return;
@@ -185,6 +201,7 @@ void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
 }
 
 void MainWindow::newProject() {
+    stopDiscoveryForNewProject();
     project_ = Project{};
     projectFile_.clear();
     showDataset(nullptr);
@@ -207,6 +224,7 @@ bool MainWindow::openProject(const QString& file) {
                                  kStatusTimeoutMs);
         return false;
     }
+    stopDiscoveryForNewProject();
     project_ = std::move(loaded);
     projectFile_ = QFileInfo(file).absoluteFilePath();
     showDataset(nullptr);
@@ -240,6 +258,7 @@ bool MainWindow::saveProjectTo(const QString& file) {
 }
 
 bool MainWindow::confirmDiscardChanges() {
+    if (!confirmStopDiscovery()) return false;
     if (!modified_) return true;
     const QMessageBox::StandardButton answer =
         savePrompt_ ? savePrompt_()

@@ -1,4 +1,5 @@
-// The skillbench main window: Demonstrations and Log docks, menus, import and project handling.
+// The skillbench main window: Demonstrations, Skills, Training and Log docks, menus, import,
+// skill discovery and project handling.
 #pragma once
 
 #include <QFutureWatcher>
@@ -12,6 +13,7 @@
 #include "widgets/log_view.h"
 #include "widgets/recent_files.h"
 
+class QDockWidget;
 class QLabel;
 class QProgressBar;
 
@@ -22,6 +24,9 @@ class DemoTableModel;
 class DemonstrationsPanel;
 class PlaceholderView;
 class ProblemsDialog;
+class SkillsPanel;
+class TrainingPanel;
+struct DiscoveryOutcome;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -29,6 +34,8 @@ class MainWindow : public QMainWindow {
 public:
     // Asked when unsaved changes would be lost: Save, Discard or Cancel.
     using SavePrompt = std::function<QMessageBox::StandardButton()>;
+    // Asked when a running discovery would be stopped: true means "stop it".
+    using StopPrompt = std::function<bool()>;
 
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
@@ -46,7 +53,8 @@ public:
     bool saveProjectTo(const QString& file);
     // Empties the window. Does not ask about unsaved changes.
     void newProject();
-    // Asks (through the prompt) what to do with unsaved changes; true means "go ahead".
+    // Asks (through the prompts) whether to stop a running discovery, then what to do with
+    // unsaved changes; true means "go ahead".
     bool confirmDiscardChanges();
 
     bool isProjectModified() const { return modified_; }
@@ -59,9 +67,12 @@ public:
     ChannelPlot* channelPlot() const;
     ProblemsDialog* problemsDialog() const { return problems_; }
     LogView* logView() const { return log_; }
+    TrainingPanel* trainingPanel() const { return training_; }
+    SkillsPanel* skillsPanel() const { return skills_; }
 
     // Tests answer the unsaved-changes question without a modal box.
     void setUnsavedChangesPrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
+    void setStopDiscoveryPrompt(StopPrompt prompt) { stopPrompt_ = std::move(prompt); }
 
 signals:
     void importFinished(bool ok);
@@ -99,6 +110,16 @@ private:
     void updateTitle();
     void log(LogView::Level level, const QString& text);
 
+    // Skill discovery (main_window_discovery.cpp).
+    void createDiscoveryDocks(QDockWidget* logDock);
+    std::filesystem::path discoveryBase() const;
+    bool confirmStopDiscovery();
+    void stopDiscoveryForNewProject();
+    void finishDiscovery(const DiscoveryOutcome& outcome);
+    void loadDiscovery();
+    void showSkill(int row);
+    void onDemoSelectionChanged(const std::vector<int>& demos);
+
     Project project_;
     QString projectFile_;
     bool modified_ = false;
@@ -106,12 +127,16 @@ private:
     ImportOptions pendingOptions_;
     bool pendingForProject_ = false;
     SavePrompt savePrompt_;
+    StopPrompt stopPrompt_;
     RecentFiles recentProjects_{QStringLiteral("recent/projects")};
     RecentFiles recentData_{QStringLiteral("recent/data")};
 
     QFutureWatcher<ImportOutcome>* watcher_;
     DemonstrationsPanel* demos_ = nullptr;
     PlaceholderView* placeholder_ = nullptr;
+    TrainingPanel* training_ = nullptr;
+    SkillsPanel* skills_ = nullptr;
+    std::vector<int> skillDemos_;  // the demos selected for the skill whose band is shown
     LogView* log_ = nullptr;
     ProblemsDialog* problems_ = nullptr;
     QMenu* recentMenu_ = nullptr;

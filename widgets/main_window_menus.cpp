@@ -21,7 +21,7 @@ namespace {
 constexpr char kGeometryKey[] = "window/geometry";
 constexpr char kStateKey[] = "window/state";
 // Bump when docks are added or renamed, so an old saved layout does not hide new docks.
-constexpr int kStateVersion = 1;
+constexpr int kStateVersion = 2;
 
 QString projectFilter() {
     return MainWindow::tr("skillbench projects (*.%1);;All files (*)")
@@ -215,8 +215,10 @@ void MainWindow::restoreLayout() {
         for (QDockWidget* dock : docks) {
             if (dock->objectName() == QLatin1String("demonstrationsDock")) {
                 resizeDocks({dock}, {460}, Qt::Horizontal);
-            } else if (dock->objectName() == QLatin1String("logDock")) {
-                resizeDocks({dock}, {170}, Qt::Vertical);
+            } else if (dock->objectName() == QLatin1String("trainingDock")) {
+                resizeDocks({dock}, {300}, Qt::Vertical);  // tabbed with the Log
+            } else if (dock->objectName() == QLatin1String("skillsDock")) {
+                resizeDocks({dock}, {340}, Qt::Horizontal);
             }
         }
     }

@@ -174,6 +174,8 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                     {"options", std::move(options)}};
     j["groundTruth"] = project.groundTruth.empty() ? json(nullptr)
                                                    : json(storedPath(project.groundTruth, baseDir));
+    j["discovery"] = project.discoveryDir.empty() ? json(nullptr)
+                                                  : json(storedPath(project.discoveryDir, baseDir));
     j["models"] = project.models;
     j["skills"] = project.skills;
     j["labels"] = project.labels;
@@ -203,6 +205,7 @@ Project projectFromJson(const json& doc, const fs::path& file) {
         failAt(file, 0, 0, "must be 0 (keep) or a sample count", "dataset.options.resample");
     }
     p.groundTruth = restoredPath(top.optionalPath("groundTruth"), baseDir);
+    p.discoveryDir = restoredPath(top.optionalPath("discovery"), baseDir);
     p.models = top.array("models");
     p.skills = top.array("skills");
     p.labels = top.array("labels");

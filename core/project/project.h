@@ -20,6 +20,9 @@ struct Project {
     std::filesystem::path datasetSource;  // absolute in memory; stored relative to the file
     ImportOptions importOptions;
     std::filesystem::path groundTruth;  // optional labels file for evaluation only
+    // The folder of the last finished skill discovery (report.json, selected.model, ...);
+    // empty when none. Stored relative to the file like datasetSource.
+    std::filesystem::path discoveryDir;
     nlohmann::json models = nlohmann::json::array();
     nlohmann::json skills = nlohmann::json::array();
     nlohmann::json labels = nlohmann::json::array();

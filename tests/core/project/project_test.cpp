@@ -68,6 +68,30 @@ TEST(Project, RoundTripStoresSourceRelative) {
     EXPECT_EQ(back.skills, json::array());
 }
 
+// Issue #5: the project remembers its discovery folder, relative to the file, and moves with it.
+TEST(Project, DiscoveryFolderRoundTripsRelative) {
+    TestFolder dir;
+    fs::create_directories(dir / "work");
+    Project p = sampleProject(dir / "work" / "demos");
+    p.discoveryDir = dir / "work" / "p.discovery";
+    saveProject(p, dir / "work" / "p.sbproj");
+    EXPECT_EQ(json::parse(readText(dir / "work" / "p.sbproj"))["discovery"], "p.discovery");
+    EXPECT_EQ(loadProject(dir / "work" / "p.sbproj").discoveryDir, dir / "work" / "p.discovery");
+
+    fs::rename(dir / "work", dir / "moved");
+    EXPECT_EQ(loadProject(dir / "moved" / "p.sbproj").discoveryDir, dir / "moved" / "p.discovery");
+
+    // None is stored as null and read back as none; a number is named as the bad field.
+    p.discoveryDir.clear();
+    saveProject(p, dir / "q.sbproj");
+    EXPECT_TRUE(json::parse(readText(dir / "q.sbproj"))["discovery"].is_null());
+    EXPECT_TRUE(loadProject(dir / "q.sbproj").discoveryDir.empty());
+    json doc = json::parse(validDocument());
+    doc["discovery"] = 3;
+    writeText(dir / "bad.sbproj", doc.dump());
+    EXPECT_EQ(rejection(dir / "bad.sbproj").field, "discovery");
+}
+
 TEST(Project, RestoresRelativeSourceAfterTheFolderMoves) {
     TestFolder dir;
     fs::create_directories(dir / "work");
@@ -188,6 +212,7 @@ TEST(Project, MinimalDocumentLoadsWithDefaults) {
     EXPECT_TRUE(p.importOptions.channels.empty());
     EXPECT_EQ(p.importOptions.resample, 0);
     EXPECT_TRUE(p.groundTruth.empty());
+    EXPECT_TRUE(p.discoveryDir.empty());
 }
 
 TEST(Project, SaveIntoUnwritableFolderThrowsAndWritesNothing) {

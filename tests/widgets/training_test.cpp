@@ -1,0 +1,362 @@
+// GUI test of skill discovery (issue #5): the Training panel starts a tiny fold, shows progress,
+// cancels, resumes and finishes; the Skills dock fills, a skill highlights its demos and draws
+// its band; the project reopens with its skills and without training. Runs under xvfb-run.
+#include <QAreaSeries>
+#include <QChart>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <filesystem>
+#include <fstream>
+
+#include "core/discovery/discovery.h"
+#include "core/sim/demonstrator.h"
+#include "widgets/app_settings.h"
+#include "widgets/channel_plot.h"
+#include "widgets/demo_table_model.h"
+#include "widgets/demonstrations_panel.h"
+#include "widgets/discovery_task.h"
+#include "widgets/loss_chart.h"
+#include "widgets/main_window.h"
+#include "widgets/skill_table_model.h"
+#include "widgets/skills_panel.h"
+#include "widgets/training_panel.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kImportTimeoutMs = 30000;
+constexpr int kDiscoveryTimeoutMs = 60000;
+
+bool importAndWait(sb::MainWindow& window, const QString& path) {
+    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
+    window.importPath(path);
+    return spy.wait(kImportTimeoutMs) && spy.first().first().toBool();
+}
+
+bool openAndWait(sb::MainWindow& window, const QString& file) {
+    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
+    return window.openProject(file) && spy.wait(kImportTimeoutMs) && spy.first().first().toBool();
+}
+
+// Small enough to finish in a few seconds on a shared 2-core machine, big enough that a run
+// lasts long enough to cancel between runs: 2 sizes x 2 seeds, one job.
+void setTinySettings(sb::TrainingPanel& panel, int iterations) {
+    panel.sizesEdit()->setText("2,3");
+    panel.seedsSpin()->setValue(2);
+    panel.iterationsSpin()->setValue(iterations);
+    panel.latentSpin()->setValue(16);
+    panel.jobsSpin()->setValue(1);
+}
+
+QString saveShot(QWidget& widget, const QString& name, const QString& fallbackDir) {
+    QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
+    if (dir.isEmpty()) dir = fallbackDir;
+    const QString file = QDir(dir).filePath(name);
+    return widget.grab().save(file) ? file : QString();
+}
+
+}  // namespace
+
+class TrainingTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void selectChannelsKeepsColumnsAndStats();
+    void badSettingsAreNamed();
+    void discoversCancelsResumesAndReopens();
+    void uncheckedChannelsAreLeftOut();
+    void closingDuringDiscoveryAsksAndStops();
+    void missingDiscoveryFolderIsAWarning();
+
+private:
+    void startAndFinish(sb::TrainingPanel& panel);
+
+    QTemporaryDir temp_;
+    QString data_;
+    sb::MainWindow* window_ = nullptr;
+};
+
+void TrainingTest::initTestCase() {
+    QVERIFY(temp_.isValid());
+    QStandardPaths::setTestModeEnabled(true);  // unsaved projects discover into a test folder
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
+    sb::configureApplication();
+    sb::setLanguageSetting("en");
+    sb::installTranslations(*QCoreApplication::instance());
+    data_ = temp_.filePath("kitchen");
+    sb::writeKitchenDataset(data_.toStdString(), 2, 1);  // 10 skills x 2 demos
+}
+
+void TrainingTest::init() {
+    window_ = new sb::MainWindow;
+    window_->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window_->setStopDiscoveryPrompt([] { return true; });
+    window_->resize(1500, 950);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    QVERIFY(importAndWait(*window_, data_));
+}
+
+void TrainingTest::cleanup() {
+    window_->close();
+    delete window_;
+    window_ = nullptr;
+}
+
+void TrainingTest::startAndFinish(sb::TrainingPanel& panel) {
+    QVERIFY(panel.start());
+    QVERIFY(panel.isRunning());
+    QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), kDiscoveryTimeoutMs);
+    QVERIFY2(panel.statusText().startsWith("Found"), qPrintable(panel.statusText()));
+}
+
+void TrainingTest::selectChannelsKeepsColumnsAndStats() {
+    const sb::Dataset& full = *window_->dataset();
+    const sb::Dataset some = sb::selectChannels(full, {"gripper", "x"});
+    QCOMPARE(some.channels, (std::vector<std::string>{"gripper", "x"}));
+    QCOMPARE(some.demos.size(), full.demos.size());
+    const sb::Demonstration& a = full.demos[3];
+    const sb::Demonstration& b = some.demos[3];
+    QCOMPARE(b.values.cols(), 2);
+    QCOMPARE(b.values(5, 0), a.values(5, 7));  // gripper is the kitchen's 8th channel
+    QCOMPARE(b.values(5, 1), a.values(5, 0));
+    // Statistics are per channel, so the selected ones keep theirs.
+    QCOMPARE(some.stats.mean(0), full.stats.mean(7));
+    QCOMPARE(some.stats.scale(1), full.stats.scale(0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sb::selectChannels(full, {"nope"}));
+}
+
+void TrainingTest::badSettingsAreNamed() {
+    sb::TrainingPanel* panel = window_->trainingPanel();
+    auto* start = panel->findChild<QWidget*>("startDiscoveryButton");
+    QVERIFY(start && start->isEnabled());
+
+    panel->sizesEdit()->setText("2,,3");
+    QVERIFY(!start->isEnabled());
+    QVERIFY(panel->statusText().startsWith("Sizes:"));
+    QVERIFY(!panel->start());
+
+    panel->sizesEdit()->setText("3,3");  // the fold's own check: named, not started
+    QVERIFY(!panel->start());
+    QVERIFY2(panel->statusText().contains("given twice"), qPrintable(panel->statusText()));
+
+    panel->sizesEdit()->setText("3");
+    for (int i = 0; i < panel->channelList()->count(); ++i)
+        panel->channelList()->item(i)->setCheckState(Qt::Unchecked);
+    QVERIFY(!panel->start());
+    QVERIFY(panel->statusText().contains("channel"));
+    QVERIFY(!panel->isRunning());
+}
+
+void TrainingTest::discoversCancelsResumesAndReopens() {
+    const QString projectFile = temp_.filePath("cancel.sbproj");
+    QVERIFY(window_->saveProjectTo(projectFile));
+    sb::TrainingPanel* panel = window_->trainingPanel();
+    setTinySettings(*panel, 1500);
+
+    QVERIFY(panel->start());
+    const fs::path folder = temp_.filePath("cancel.discovery").toStdString();
+    QCOMPARE(panel->folder(), folder);
+    // Progress appears: the overall bar moves, a job row names its run, the chart gets points.
+    QTRY_VERIFY_WITH_TIMEOUT(panel->overallBar()->value() > 0, kDiscoveryTimeoutMs);
+    QCOMPARE(panel->jobBars().size(), size_t(1));
+    QTRY_VERIFY(panel->lossChart()->pointCount(0, sb::LossChart::Kind::Total) > 0);
+    QVERIFY(panel->overallBar()->format().contains("ETA"));
+    const QString runningShot = saveShot(*window_, "training_running.png", temp_.path());
+    QVERIFY(!runningShot.isEmpty());
+
+    // Cancel once a run is finished: idle within a second, the finished runs on disk.
+    QTRY_VERIFY_WITH_TIMEOUT(panel->finishedRuns() >= 1, kDiscoveryTimeoutMs);
+    QElapsedTimer clock;
+    clock.start();
+    panel->cancel();
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning(), 1000);
+    qInfo("cancel: idle after %lld ms", clock.elapsed());
+    QVERIFY(clock.elapsed() < 1000);
+    const sb::DiscoveryReport partial = sb::loadReport(folder / "report.json");
+    const auto kept = partial.runs.size();
+    QVERIFY2(kept >= 1 && kept < 4, qPrintable(QString::number(kept)));
+    QVERIFY(panel->statusText().startsWith("Stopped"));
+    QCOMPARE(window_->skillsPanel()->model()->rowCount(), 0);
+    QVERIFY(!window_->isProjectModified());  // nothing was discovered yet
+
+    // Start again: same folder, continued, and finished.
+    startAndFinish(*panel);
+    QCOMPARE(panel->folder(), folder);
+    QVERIFY(window_->logView()->toPlainText().contains(
+        QStringLiteral("Continuing the discovery in %1: %2 of 4 runs are done")
+            .arg(QString::fromStdString(folder.string()))
+            .arg(kept)));
+    const sb::DiscoveryReport done = sb::loadReport(folder / "report.json");
+    QCOMPARE(done.runs.size(), size_t(4));
+    for (size_t i = 0; i < kept; ++i) {  // the kept runs were not trained again
+        QCOMPARE(done.runs[i].seed, partial.runs[i].seed);
+        QCOMPARE(done.runs[i].seconds, partial.runs[i].seconds);
+    }
+    QVERIFY(fs::exists(folder / "skills.model"));
+    QCOMPARE(window_->project().discoveryDir, folder);
+    QVERIFY(window_->isProjectModified());
+
+    // The Skills dock: one row per skill, the summary names the selected run.
+    sb::SkillsPanel* skills = window_->skillsPanel();
+    const int rows = skills->model()->rowCount();
+    QCOMPARE(rows, static_cast<int>(done.skills.size()));
+    QVERIFY(rows >= 2 && rows <= 3);
+    QVERIFY2(skills->summary().contains("from K = "), qPrintable(skills->summary()));
+    QCOMPARE(skills->model()->index(0, sb::SkillTableModel::kDemosColumn).data().toInt(),
+             static_cast<int>(done.skills[0].members.size()));
+
+    // Selecting a skill selects its demos and draws its band over them.
+    skills->selectSkill(0);
+    std::vector<int> members;
+    for (const std::string& id : done.skills[0].members)
+        members.push_back(
+            static_cast<int>(window_->dataset()->find(id) - window_->dataset()->demos.data()));
+    std::sort(members.begin(), members.end());
+    QCOMPARE(window_->demonstrationsPanel()->selectedDemos(), members);
+    sb::ChannelPlot* plot = window_->channelPlot();
+    QVERIFY(plot->band().has_value());
+    int areas = 0;
+    for (QAbstractSeries* series : plot->chart()->series())
+        areas += qobject_cast<QAreaSeries*>(series) ? 1 : 0;
+    QCOMPARE(areas, static_cast<int>(plot->shownChannels().size()));
+    QVERIFY(!saveShot(*window_, "skills_selected.png", temp_.path()).isEmpty());
+
+    // Picking other demos leaves the skill.
+    const int other = members.front() == 0 ? 1 : 0;
+    window_->demonstrationsPanel()->selectDemos({other});
+    QVERIFY(!plot->band().has_value());
+    QCOMPARE(skills->selectedSkill(), -1);
+
+    // Saved and reopened: the skills come back from the folder, nothing trains.
+    QVERIFY(window_->saveProjectTo(projectFile));
+    const auto written = fs::last_write_time(folder / "report.json");
+    sb::MainWindow reopened;
+    reopened.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    reopened.show();
+    QVERIFY(openAndWait(reopened, projectFile));
+    QCOMPARE(reopened.project().discoveryDir, folder);
+    QCOMPARE(reopened.skillsPanel()->model()->rowCount(), rows);
+    QCOMPARE(reopened.skillsPanel()->summary(), skills->summary());
+    QVERIFY(!reopened.trainingPanel()->isRunning());
+    QVERIFY(!reopened.isProjectModified());
+    QCOMPARE(fs::last_write_time(folder / "report.json"), written);
+    reopened.skillsPanel()->selectSkill(rows - 1);
+    QVERIFY(reopened.channelPlot()->band().has_value());
+
+    // A corrupt model: a warning naming the file, the demos still load.
+    std::ofstream(folder / "selected.model", std::ios::binary) << "not a model";
+    sb::MainWindow broken;
+    broken.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    QVERIFY(openAndWait(broken, projectFile));
+    QCOMPARE(broken.demoModel()->rowCount(), 20);
+    QCOMPARE(broken.skillsPanel()->model()->rowCount(), 0);
+    QVERIFY(broken.logView()->toPlainText().contains("selected.model"));
+}
+
+void TrainingTest::uncheckedChannelsAreLeftOut() {
+    sb::TrainingPanel* panel = window_->trainingPanel();
+    setTinySettings(*panel, 300);
+    panel->sizesEdit()->setText("3");
+    panel->seedsSpin()->setValue(1);
+    for (int i = 3; i < panel->channelList()->count(); ++i)  // keep x, y, z
+        panel->channelList()->item(i)->setCheckState(Qt::Unchecked);
+    startAndFinish(*panel);
+    // Not saved: the folder is a fresh one under the application's data folder.
+    const QString appData = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QVERIFY(QString::fromStdString(panel->folder().string()).startsWith(appData + "/discovery/"));
+    const sb::DiscoveryReport report = sb::loadReport(panel->folder() / "report.json");
+    QCOMPARE(report.channels, (std::vector<std::string>{"x", "y", "z"}));
+    QVERIFY(window_->skillsPanel()->model()->rowCount() > 0);
+    window_->skillsPanel()->selectSkill(0);
+    QCOMPARE(window_->channelPlot()->band()->channels, report.channels);
+    fs::remove_all(panel->folder());
+}
+
+void TrainingTest::closingDuringDiscoveryAsksAndStops() {
+    QVERIFY(window_->saveProjectTo(temp_.filePath("close.sbproj")));
+    sb::TrainingPanel* panel = window_->trainingPanel();
+    setTinySettings(*panel, 200000);  // far longer than the test: it must be stopped
+    panel->jobsSpin()->setValue(2);
+    QVERIFY(panel->start());
+    QTRY_VERIFY_WITH_TIMEOUT(panel->overallBar()->value() > 0, kDiscoveryTimeoutMs);
+    QCOMPARE(panel->jobBars().size(), size_t(2));
+
+    // Two trainers on two cores, and the event loop still runs: progress is throttled and queued.
+    QElapsedTimer loop;
+    loop.start();
+    qint64 last = 0, worstGap = 0;
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, this, [&] {
+        worstGap = std::max(worstGap, loop.elapsed() - last);
+        last = loop.elapsed();
+    });
+    tick.start(5);
+    QTest::qWait(1000);
+    tick.stop();
+    qInfo("discovery with 2 jobs: longest event-loop gap over 1 s: %lld ms", worstGap);
+    QVERIFY(worstGap < 500);
+    QVERIFY(panel->isRunning());
+
+    int asked = 0;
+    bool answer = false;
+    window_->setStopDiscoveryPrompt([&] {
+        ++asked;
+        return answer;
+    });
+    QVERIFY(!window_->close());  // "no": keeps running, the window stays
+    QCOMPARE(asked, 1);
+    QVERIFY(panel->isRunning());
+
+    answer = true;
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(window_->close());
+    qInfo("closing during discovery: stopped and joined in %lld ms", clock.elapsed());
+    QVERIFY(clock.elapsed() < 1000);
+    QCOMPARE(asked, 2);
+    QVERIFY(!panel->isRunning());
+    QVERIFY(fs::exists(panel->folder() / "report.json"));
+    QVERIFY(window_->logView()->toPlainText().contains("Discovery stopped after"));
+}
+
+void TrainingTest::missingDiscoveryFolderIsAWarning() {
+    const QString file = temp_.filePath("missing.sbproj");
+    QVERIFY(window_->saveProjectTo(file));
+    QFile in(file);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QByteArray text = in.readAll();
+    in.close();
+    text.replace("\"discovery\": null", "\"discovery\": \"gone.discovery\"");
+    QFile out(file);
+    QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    out.write(text);
+    out.close();
+
+    QVERIFY(openAndWait(*window_, file));
+    QCOMPARE(window_->demoModel()->rowCount(), 20);
+    QCOMPARE(window_->skillsPanel()->model()->rowCount(), 0);
+    const QString log = window_->logView()->toPlainText();
+    QVERIFY2(log.contains("gone.discovery/report.json"), qPrintable(log));
+}
+
+QTEST_MAIN(TrainingTest)
+#include "training_test.moc"

@@ -1,0 +1,196 @@
+// Runs sb::runDiscovery on a worker thread; channel selection and the discovery folder.
+#include "widgets/discovery_task.h"
+
+#include <QMetaObject>
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+
+#include "core/data/diagnostic.h"
+#include "core/model/checkpoint.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> demoIds(const Dataset& dataset) {
+    std::vector<std::string> ids;
+    ids.reserve(dataset.demos.size());
+    for (const Demonstration& demo : dataset.demos) ids.push_back(demo.id);
+    return ids;
+}
+
+// The settings as the report stores them. The worker count does not change any result, so a
+// fold continued with more or fewer jobs is still the same fold.
+nlohmann::json comparableSettings(const FoldSettings& settings) {
+    DiscoveryReport report;
+    report.settings = settings;
+    nlohmann::json json = reportToJson(report).value("settings", nlohmann::json::object());
+    json.erase("jobs");
+    return json;
+}
+
+bool sameFold(const DiscoveryReport& report, const Dataset& dataset, const FoldSettings& settings) {
+    return report.demoIds == demoIds(dataset) && report.channels == dataset.channels &&
+           comparableSettings(report.settings) == comparableSettings(settings);
+}
+
+// A report that cannot be read is not resumed, and not overwritten either.
+bool resumable(const fs::path& report, const Dataset& dataset, const FoldSettings& settings,
+               int& finishedRuns) {
+    try {
+        const DiscoveryReport old = loadReport(report);
+        finishedRuns = static_cast<int>(old.runs.size());
+        return sameFold(old, dataset, settings);
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+// Only worth a report when it says something new: the first and last report of a run always
+// pass, the rest at most kMaxUpdatesPerSecond times a second.
+bool due(Clock::time_point& last, const TrainProgress& progress) {
+    const auto now = Clock::now();
+    const auto gap = std::chrono::milliseconds(1000 / DiscoveryTask::kMaxUpdatesPerSecond);
+    const bool edge = progress.iteration >= progress.iterations || last == Clock::time_point{};
+    if (!edge && now - last < gap) return false;
+    last = now;
+    return true;
+}
+
+}  // namespace
+
+Dataset selectChannels(const Dataset& dataset, const std::vector<std::string>& channels) {
+    std::vector<int> columns;
+    for (const std::string& name : channels) {
+        const auto it = std::find(dataset.channels.begin(), dataset.channels.end(), name);
+        if (it == dataset.channels.end()) {
+            throw std::invalid_argument("the dataset has no channel '" + name + "'");
+        }
+        columns.push_back(static_cast<int>(it - dataset.channels.begin()));
+    }
+    Dataset out;
+    out.source = dataset.source;
+    out.options = dataset.options;
+    out.channels = channels;
+    const auto n = static_cast<Eigen::Index>(columns.size());
+    const bool hasStats = dataset.stats.mean.size() == dataset.channelCount();
+    if (hasStats) {
+        out.stats.mean.resize(n);
+        out.stats.scale.resize(n);
+        for (Eigen::Index c = 0; c < n; ++c) {
+            out.stats.mean(c) = dataset.stats.mean(columns[size_t(c)]);
+            out.stats.scale(c) = dataset.stats.scale(columns[size_t(c)]);
+        }
+    }
+    out.demos.reserve(dataset.demos.size());
+    for (const Demonstration& demo : dataset.demos) {
+        Demonstration copy = demo;
+        copy.values.resize(demo.samples(), n);
+        for (Eigen::Index c = 0; c < n; ++c) copy.values.col(c) = demo.values.col(columns[c]);
+        out.demos.push_back(std::move(copy));
+    }
+    return out;
+}
+
+DiscoveryFolder chooseDiscoveryFolder(const fs::path& base, const Dataset& dataset,
+                                      const FoldSettings& settings) {
+    for (int n = 1;; ++n) {
+        const fs::path dir = n == 1 ? base : fs::path(base.string() + "-" + std::to_string(n));
+        const DiscoveryFiles files{dir};
+        if (!fs::exists(files.report())) return {dir, false, 0};
+        int finished = 0;
+        if (resumable(files.report(), dataset, settings, finished)) return {dir, true, finished};
+    }
+}
+
+DiscoveryReport loadDiscoveryFolder(const fs::path& dir, const Dataset& dataset) {
+    const DiscoveryFiles files{dir};
+    DiscoveryReport report = loadReport(files.report());
+    const int selected = report.selection.run;
+    if (selected < 0 || selected >= static_cast<int>(report.runs.size())) {
+        failAt(files.report(), 0, 0, "no run was selected (the discovery did not finish)",
+               "selection");
+    }
+    if (report.demoIds != demoIds(dataset)) {
+        failAt(files.report(), 0, 0,
+               "was made from other demonstrations than " + dataset.source.string(), "demoIds");
+    }
+    const VqCnmp model = loadModel(files.selected());
+    Dataset narrowed = selectChannels(dataset, report.channels);
+    report.skills = discoveredSkills(model, narrowed, report.runs[size_t(selected)].assignment);
+    return report;
+}
+
+DiscoveryTask::DiscoveryTask(QObject* parent) : QObject(parent) {}
+
+DiscoveryTask::~DiscoveryTask() { stopAndWait(); }
+
+template <typename Fn>
+void DiscoveryTask::post(int generation, Fn fn) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, fn = std::move(fn)]() mutable {
+            if (generation == generation_) fn();
+        },
+        Qt::QueuedConnection);
+}
+
+void DiscoveryTask::start(DiscoveryRequest request) {
+    if (running_) return;
+    running_ = true;
+    const int generation = ++generation_;
+    const size_t runs = foldRuns(request.settings).size();
+    worker_ = std::jthread([this, generation, runs,
+                            request = std::move(request)](std::stop_token stop) {
+        // One slot per run: calls for one run never overlap, so no lock is needed.
+        std::vector<Clock::time_point> lastReport(runs);
+        Clock::time_point lastRetrain;
+        DiscoveryCallbacks callbacks;
+        callbacks.fold.progress = [&](int run, const TrainProgress& p) {
+            if (!due(lastReport[size_t(run)], p)) return;
+            post(generation, [this, run, p] { emit runProgress(run, p); });
+        };
+        callbacks.fold.finished = [&](int run, const RunResult& result, const VqCnmp&) {
+            post(generation, [this, run, result] { emit runFinished(run, result); });
+        };
+        callbacks.retrainProgress = [&](const TrainProgress& p) {
+            if (!due(lastRetrain, p)) return;
+            post(generation, [this, p] { emit retrainProgress(p); });
+        };
+        callbacks.log = [&](const std::string& text) {
+            post(generation, [this, text = QString::fromStdString(text)] { emit message(text); });
+        };
+
+        DiscoveryOutcome outcome;
+        outcome.dir = request.dir;
+        try {
+            const GroundTruth* truth = request.truth ? &*request.truth : nullptr;
+            outcome.report = runDiscovery(*request.dataset, request.settings, request.dir,
+                                          request.resume, truth, callbacks, stop);
+            // A finished discovery always ends retrained; anything short of it was stopped.
+            outcome.stopped = !outcome.report.retrained;
+        } catch (const std::exception& e) {
+            outcome.error = QString::fromStdString(e.what());
+        }
+        post(generation, [this, outcome = std::move(outcome)] {
+            running_ = false;
+            emit finished(outcome);
+        });
+    });
+}
+
+void DiscoveryTask::requestStop() { worker_.request_stop(); }
+
+void DiscoveryTask::stopAndWait() {
+    if (!worker_.joinable()) return;
+    worker_.request_stop();
+    worker_.join();
+    ++generation_;
+    running_ = false;
+}
+
+}  // namespace sb

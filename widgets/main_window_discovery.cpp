@@ -1,0 +1,135 @@
+// The main window's skill discovery: Training and Skills docks, the discovery folder, stopping
+// a running discovery, and showing a skill over its demonstrations.
+#include <QDateTime>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <exception>
+
+#include "widgets/channel_plot.h"
+#include "widgets/demonstrations_panel.h"
+#include "widgets/discovery_task.h"
+#include "widgets/main_window.h"
+#include "widgets/qt_text.h"
+#include "widgets/skills_panel.h"
+#include "widgets/training_panel.h"
+
+namespace sb {
+
+void MainWindow::createDiscoveryDocks(QDockWidget* logDock) {
+    skills_ = new SkillsPanel(this);
+    auto* skillsDock = new QDockWidget(tr("Skills"), this);
+    skillsDock->setObjectName(QStringLiteral("skillsDock"));
+    skillsDock->setWidget(skills_);
+    addDockWidget(Qt::RightDockWidgetArea, skillsDock);
+
+    training_ = new TrainingPanel(this);
+    auto* trainingDock = new QDockWidget(tr("Training"), this);
+    trainingDock->setObjectName(QStringLiteral("trainingDock"));
+    trainingDock->setWidget(training_);
+    addDockWidget(Qt::BottomDockWidgetArea, trainingDock);
+    tabifyDockWidget(trainingDock, logDock);
+    trainingDock->raise();
+
+    training_->setFolderProvider([this] { return discoveryBase(); });
+    connect(training_, &TrainingPanel::logMessage, this, &MainWindow::log);
+    connect(training_, &TrainingPanel::discoveryFinished, this, &MainWindow::finishDiscovery);
+    connect(skills_, &SkillsPanel::skillSelected, this, &MainWindow::showSkill);
+    connect(demos_, &DemonstrationsPanel::selectionChanged, this,
+            &MainWindow::onDemoSelectionChanged);
+}
+
+std::filesystem::path MainWindow::discoveryBase() const {
+    if (!project_.discoveryDir.empty()) return project_.discoveryDir;
+    if (!projectFile_.isEmpty()) {
+        const QFileInfo file(projectFile_);
+        return toPath(file.absolutePath()) / toPath(file.completeBaseName() + ".discovery");
+    }
+    // Not saved yet: a folder of its own, so two unsaved sessions never share one.
+    const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return toPath(data) / "discovery" /
+           toPath(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-hhmmss")));
+}
+
+bool MainWindow::confirmStopDiscovery() {
+    if (!training_->isRunning()) return true;
+    const bool stop =
+        stopPrompt_ ? stopPrompt_()
+                    : QMessageBox::question(this, tr("Discovery is running"),
+                                            tr("Discovery is running — stop it?\nFinished runs "
+                                               "are kept; Start continues from them."),
+                                            QMessageBox::Yes | QMessageBox::No,
+                                            QMessageBox::No) == QMessageBox::Yes;
+    if (!stop) return false;
+    QElapsedTimer clock;
+    clock.start();
+    training_->stopAndWait();
+    log(LogView::Level::Info, tr("Discovery stopped after %1 ms; %2 finished runs are kept in %3.")
+                                  .arg(clock.elapsed())
+                                  .arg(training_->finishedRuns())
+                                  .arg(toQString(training_->folder())));
+    return true;
+}
+
+void MainWindow::stopDiscoveryForNewProject() {
+    training_->stopAndWait();
+    training_->forgetFolder();
+}
+
+void MainWindow::finishDiscovery(const DiscoveryOutcome& outcome) {
+    if (!outcome.error.isEmpty() || outcome.stopped) return;
+    channelPlot()->setBand(std::nullopt);  // it shows a skill of the old table
+    skills_->setReport(outcome.report);
+    project_.discoveryDir = outcome.dir;
+    setModified(true);
+    if (!outcome.report.metrics.empty()) {
+        log(LogView::Level::Info,
+            tr("Clustering against %1:\n%2")
+                .arg(toQString(outcome.report.truth),
+                     toQString(formatMetricsTable(outcome.report.metrics)).trimmed()));
+    }
+    statusBar()->showMessage(skills_->summary(), 8000);
+}
+
+void MainWindow::loadDiscovery() {
+    if (project_.discoveryDir.empty() || !dataset_) return;
+    try {
+        const DiscoveryReport report = loadDiscoveryFolder(project_.discoveryDir, *dataset_);
+        skills_->setReport(report);
+        log(LogView::Level::Info, tr("Loaded %n discovered skill(s) from %1.", nullptr,
+                                     static_cast<int>(report.skills.size()))
+                                      .arg(toQString(project_.discoveryDir)));
+    } catch (const std::exception& e) {
+        // The project is still usable: its demos are there, only the skills are missing.
+        log(LogView::Level::Warning,
+            tr("The discovered skills were not loaded: %1").arg(toQString(std::string(e.what()))));
+    }
+}
+
+void MainWindow::showSkill(int row) {
+    ChannelPlot* plot = channelPlot();
+    const std::vector<DiscoveredSkill>& skills = skills_->skills();
+    // Cleared first, so selecting the members below is not taken for the user leaving the skill.
+    plot->setBand(std::nullopt);
+    if (row < 0 || row >= static_cast<int>(skills.size()) || !dataset_) return;
+    const DiscoveredSkill& skill = skills[static_cast<size_t>(row)];
+    std::vector<int> members;
+    for (const std::string& id : skill.members) {
+        if (const Demonstration* demo = dataset_->find(id))
+            members.push_back(static_cast<int>(demo - dataset_->demos.data()));
+    }
+    demos_->selectDemos(members);
+    skillDemos_ = demos_->selectedDemos();
+    plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), skills_->channels(), skill.decoded});
+}
+
+void MainWindow::onDemoSelectionChanged(const std::vector<int>& demos) {
+    // The user picked other demos: the band no longer belongs to what is shown.
+    if (!channelPlot()->band() || demos == skillDemos_) return;
+    channelPlot()->setBand(std::nullopt);
+    skills_->selectSkill(-1);
+}
+
+}  // namespace sb
