@@ -68,7 +68,8 @@ Eigen::MatrixXd gridFeatures(const FitGrid& grid) {
     Eigen::MatrixXd out(size, Eigen::Index(grid.demos.size()));
     for (size_t d = 0; d < grid.demos.size(); ++d) {
         const Eigen::MatrixXf scaled = grid.unit.asDiagonal() * grid.demos[d];
-        out.col(Eigen::Index(d)) = Eigen::Map<const Eigen::VectorXf>(scaled.data(), size).cast<double>();
+        out.col(Eigen::Index(d)) =
+            Eigen::Map<const Eigen::VectorXf>(scaled.data(), size).cast<double>();
     }
     return out;
 }
@@ -106,15 +107,17 @@ std::vector<int> kMeansLabels(const Eigen::MatrixXd& points, int k, int restarts
     return best;
 }
 
-std::vector<int> refitAssignment(const Eigen::MatrixXd& fit, const Eigen::MatrixXd& features,
-                                 Rng& rng) {
+std::vector<int> refitAssignment(const Eigen::MatrixXd& fit, const std::vector<int>& current,
+                                 const Eigen::MatrixXd& features, double margin, Rng& rng) {
     const int codes = int(fit.rows());
     const Eigen::Index demos = fit.cols();
-    std::vector<int> labels(static_cast<size_t>(demos));
+    std::vector<int> labels = current;
     for (Eigen::Index d = 0; d < demos; ++d) {
         Eigen::Index best;
-        fit.col(d).minCoeff(&best);
-        labels[size_t(d)] = int(best);
+        const double bestFit = fit.col(d).minCoeff(&best);
+        const int now = labels[size_t(d)];
+        if (now < 0 || now >= codes || bestFit < fit(now, d) - margin)
+            labels[size_t(d)] = int(best);
     }
     for (int empty = 0; empty < codes; ++empty) {
         if (std::count(labels.begin(), labels.end(), empty) > 0) continue;
@@ -133,7 +136,8 @@ std::vector<int> refitAssignment(const Eigen::MatrixXd& fit, const Eigen::Matrix
         for (Eigen::Index d = 0; d < demos; ++d)
             if (labels[size_t(d)] == worst) members.push_back(d);
         Eigen::MatrixXd sub(features.rows(), Eigen::Index(members.size()));
-        for (size_t i = 0; i < members.size(); ++i) sub.col(Eigen::Index(i)) = features.col(members[i]);
+        for (size_t i = 0; i < members.size(); ++i)
+            sub.col(Eigen::Index(i)) = features.col(members[i]);
         const std::vector<int> halves = kMeansLabels(sub, 2, 3, rng);
         double cost[2] = {0, 0};
         int count[2] = {0, 0};

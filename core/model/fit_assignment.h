@@ -47,10 +47,13 @@ Eigen::MatrixXd gridFeatures(const FitGrid& grid);
 // points.
 std::vector<int> kMeansLabels(const Eigen::MatrixXd& points, int k, int restarts, Rng& rng);
 
-// The EM step: each demo to the code that fits it best (fit: codes x demos). A code left
-// without demos takes the worse-fitting half of the code whose members fit worst in total
-// (split by 2-means on `features`), so every code keeps explaining something.
-std::vector<int> refitAssignment(const Eigen::MatrixXd& fit, const Eigen::MatrixXd& features,
-                                 Rng& rng);
+// The EM step: each demo moves from its current code (current, one per demo) to the code that
+// fits it best (fit: codes x demos) when that is better by more than `margin`: two codes whose
+// decoders have not yet told their skills apart fit alike, and without a margin demos would
+// drift between them at random. A code left without demos takes the worse-fitting half of the
+// code whose members fit worst in total (split by 2-means on `features`), so every code keeps
+// explaining something.
+std::vector<int> refitAssignment(const Eigen::MatrixXd& fit, const std::vector<int>& current,
+                                 const Eigen::MatrixXd& features, double margin, Rng& rng);
 
 }  // namespace sb

@@ -34,14 +34,15 @@ std::string validateTrainConfig(const TrainConfig& c, const ModelConfig& model, 
           positive("maxObservations", c.maxObservations), positive("maxTargets", c.maxTargets),
           positive("learningRate", c.learningRate),
           positive("progressInterval", c.progressInterval),
-          positive("restartInterval", c.restartInterval),
-          positive("fitInterval", c.fitInterval), positive("fitRestarts", c.fitRestarts)}) {
+          positive("restartInterval", c.restartInterval), positive("fitInterval", c.fitInterval),
+          positive("fitRestarts", c.fitRestarts)}) {
         if (!e.empty()) return e;
     }
     if (c.warmup < 0) return "warmup must not be negative";
     if (c.fitDelay < 0) return "fitDelay must not be negative";
     if (c.fitSamples < 2) return "fitSamples must be at least 2";
     if (!(c.fitTolerance > 0)) return "fitTolerance must be positive";
+    if (!(c.fitMargin >= 0)) return "fitMargin must not be negative";
     if (c.plateauPatience < 0) return "plateauPatience must not be negative";
     if (!c.assignment.empty()) {
         if (int(c.assignment.size()) != demos)

@@ -50,7 +50,7 @@ struct TrainConfig {
     int restartUntil = -1;  // no restarts after this iteration; -1 = 80 % of the budget
 
     // Decoder-fit assignment (hard EM over whole demos, see fit_assignment.h): at the end of the
-    // warm-up the demos are clustered by k-means (fitRestarts restarts) on their decoded
+    // warm-up the demos are clustered by k-means (fitRestarts restarts) on their
     // trajectories, and training uses that assignment; fitDelay iterations later (once the
     // decoder has learnt the skills' shapes: judged by an untrained decoder, demos move at
     // random) and then every fitInterval iterations until fitUntil, each demo moves to the code
@@ -60,9 +60,10 @@ struct TrainConfig {
     bool fitAssignment = true;
     int fitDelay = 2500;
     int fitInterval = 1000;
-    int fitUntil = -1;  // no reassignment after this iteration; -1 = 60 % of the budget
-    int fitRestarts = 10;
-    int fitSamples = 50;         // grid points per demo for the fit
+    int fitUntil = -1;          // no reassignment after this iteration; -1 = 60 % of the budget
+    int fitRestarts = 40;       // k-means restarts (cheap: demos x grid points)
+    double fitMargin = 0.5;     // a demo moves only for a fit better by this (NLL per point)
+    int fitSamples = 50;        // grid points per demo for the fit
     double fitTolerance = 0.1;  // differences below this fraction of a channel's range are noise
 
     int progressInterval = 100;  // iterations between progress reports (and plateau checks)

@@ -121,9 +121,11 @@ LossTerms Trainer::step() {
     }
     if (config_.codebookInit && iteration_ == warmup_) initCodebook();
     if (fitting()) {
-        const int fitUntil = config_.fitUntil >= 0 ? config_.fitUntil : int(0.6 * config_.iterations);
+        const int fitUntil =
+            config_.fitUntil >= 0 ? config_.fitUntil : int(0.6 * config_.iterations);
         const int since = iteration_ - fitStart() - config_.fitDelay;
-        if (iteration_ == fitStart()) startFit();
+        if (iteration_ == fitStart())
+            startFit();
         else if (since >= 0 && iteration_ <= fitUntil && since % config_.fitInterval == 0)
             refit();
         return loss;
@@ -206,7 +208,7 @@ void Trainer::refit() {
     const NetLayout& layout = net_.layout();
     const Eigen::MatrixXd fit = codeFit(net_, params_.data(), fitGrid_);
     const std::vector<int> before = fitted_;
-    fitted_ = refitAssignment(fit, fitFeatures_, rng_);
+    fitted_ = refitAssignment(fit, before, fitFeatures_, config_.fitMargin, rng_);
     std::vector<bool> kept(size_t(layout.codes), false);
     for (size_t d = 0; d < fitted_.size(); ++d)
         if (before[d] == fitted_[d]) kept[size_t(fitted_[d])] = true;
@@ -219,7 +221,8 @@ void Trainer::refit() {
             if (fitted_[d] == k) sum += z.col(Eigen::Index(d)), ++count;
         if (count == 0) continue;
         const Eigen::Index at = layout.codebook + Eigen::Index(k) * layout.latent;
-        Eigen::Map<Eigen::VectorXf>(params_.data() + at, layout.latent) = (sum / count).cast<float>();
+        Eigen::Map<Eigen::VectorXf>(params_.data() + at, layout.latent) =
+            (sum / count).cast<float>();
         adam_.reset(at, layout.latent);
     }
 }

@@ -85,7 +85,7 @@ private:
     FitGrid fitGrid_;
     Eigen::MatrixXd fitFeatures_;
     std::vector<int> fitted_;  // the decoder-fit assignment; empty before it starts
-    int warmup_ = 0;  // the configured warm-up, at most a quarter of the budget
+    int warmup_ = 0;           // the configured warm-up, at most a quarter of the budget
     int iteration_ = 0;
     int lastRestartCheck_ = 0;
     float normAverage_ = 0.0f;  // running mean of (clipped) gradient norms

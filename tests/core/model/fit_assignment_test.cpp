@@ -49,7 +49,7 @@ TEST(RefitAssignment, MovesDemosToTheBestFitAndSplitsForAnEmptyCode) {
     Eigen::MatrixXd features(1, 6);
     features << 0.0, 0.1, 3.0, 3.1, 8.0, 8.1;
     Rng rng(1);
-    const std::vector<int> labels = refitAssignment(fit, features, rng);
+    const std::vector<int> labels = refitAssignment(fit, {0, 0, 0, 0, 0, 0}, features, 0.5, rng);
     EXPECT_EQ(labels[4], 1);
     EXPECT_EQ(labels[5], 1);
     // Code 0 had the larger total misfit among codes with two or more demos: one of its groups
@@ -65,7 +65,7 @@ TEST(RefitAssignment, FewerDemosThanCodesLeavesCodesEmptyWithoutLooping) {
     fit << 1, 2, 2, 1, 3, 3, 3, 3;
     const Eigen::MatrixXd features = Eigen::MatrixXd::Zero(1, 2);
     Rng rng(1);
-    EXPECT_EQ(refitAssignment(fit, features, rng), (std::vector<int>{0, 1}));
+    EXPECT_EQ(refitAssignment(fit, {0, 0}, features, 0.5, rng), (std::vector<int>{0, 1}));
 }
 
 TEST(DecoderFitTraining, ThreeShapesEndOnThreeCodesWithTheDefaults) {
