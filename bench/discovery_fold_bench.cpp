@@ -3,8 +3,8 @@
 // jobs 1 to jobs 2 is the ratio of the two real times.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "core/data/importer.h"
 #include "core/discovery/fold.h"
