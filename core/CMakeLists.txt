@@ -8,3 +8,9 @@ target_compile_definitions(skillbench_core PUBLIC
     SKILLBENCH_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/skillbench")
 target_link_libraries(skillbench_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fcl
                                              Threads::Threads)
+
+# core/robot: URDF through urdfdom, meshes through assimp.
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+target_include_directories(skillbench_core PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(skillbench_core PUBLIC ${urdfdom_LIBRARIES} assimp::assimp)

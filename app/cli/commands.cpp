@@ -12,6 +12,7 @@ int runDecode(const std::vector<std::string>& args);
 int runGenerate(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runDiscover(const std::vector<std::string>& args);
+int runRobot(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
@@ -23,6 +24,7 @@ const std::vector<Command>& commands() {
         {"generate", "write scripted kitchen demonstrations and their labels", runGenerate},
         {"simulate", "execute trajectories in the kitchen and print the trace", runSimulate},
         {"discover", "find the skills in unlabeled demonstrations, retrain on them", runDiscover},
+        {"robot", "print a URDF robot's links, joints, mesh errors, FK and IK", runRobot},
     };
     return table;
 }

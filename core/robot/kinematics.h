@@ -1,0 +1,101 @@
+// Kinematics of a chain from a base link to a tip link: FK, geometric Jacobian, IK.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/robot/robot_model.h"
+
+namespace sb {
+
+// The joints between two links of a RobotModel. Its variables are the chain's revolute,
+// continuous and prismatic joints that mimic nothing; a mimic joint follows its master when the
+// master is in the chain and stays at its offset otherwise.
+class KinematicChain {
+public:
+    // Throws InputError naming the robot file when a link is unknown or tip is not below base.
+    KinematicChain(const RobotModel& robot, const std::string& base, const std::string& tip);
+
+    int dof() const { return static_cast<int>(names_.size()); }
+    const std::vector<std::string>& jointNames() const { return names_; }
+    const Eigen::VectorXd& lower() const { return lower_; }
+    const Eigen::VectorXd& upper() const { return upper_; }
+    const std::string& base() const { return base_; }
+    const std::string& tip() const { return tip_; }
+
+    // The tip frame in the base frame.
+    Eigen::Isometry3d forward(const Eigen::VectorXd& q) const;
+    // Every link frame along the chain (base excluded), in the base frame, with their names.
+    std::vector<std::pair<std::string, Eigen::Isometry3d>> linkPoses(
+        const Eigen::VectorXd& q) const;
+    // 6 x dof, linear velocity of the tip origin on top, angular below, in the base frame.
+    Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const Eigen::VectorXd& q) const;
+    // Clamps to the joint limits.
+    Eigen::VectorXd clamp(const Eigen::VectorXd& q) const;
+
+private:
+    struct Step {
+        Eigen::Isometry3d origin;
+        JointType type;
+        Eigen::Vector3d axis;
+        int variable;  // -1: does not move
+        double multiplier;
+        double offset;
+        std::string child;
+    };
+    double value(const Step& s, const Eigen::VectorXd& q) const;
+    Eigen::Isometry3d motion(const Step& s, const Eigen::VectorXd& q) const;
+
+    std::string base_;
+    std::string tip_;
+    std::vector<Step> steps_;
+    std::vector<std::string> names_;
+    Eigen::VectorXd lower_;
+    Eigen::VectorXd upper_;
+};
+
+// The tip a chain ends at when the user names none: a link called tcp or tool0 if the robot has
+// one, else the last link of the file's tree order (a leaf).
+std::string defaultTipLink(const RobotModel& robot);
+
+struct IkOptions {
+    double positionTolerance = 1e-5;     // m
+    double orientationTolerance = 1e-4;  // rad
+    int iterations = 60;                 // per attempt
+    int restarts = 20;                   // attempts from random configurations after the seed
+    double postureGain = 0.05;           // pull toward `posture` in the task's null space
+    std::uint64_t seed = 1;              // of the random restarts
+};
+
+struct IkResult {
+    Eigen::VectorXd q;
+    bool success = false;
+    double positionError = 0.0;     // m
+    double orientationError = 0.0;  // rad
+    int attempts = 0;
+};
+
+// Damped least squares (Levenberg-Marquardt damping) on position and orientation, clamped to
+// the joint limits; restarts from random configurations when an attempt stalls. `posture`
+// (empty: the seed) is the preferred configuration for redundant chains. Returns the best
+// attempt when none succeeds.
+IkResult solveIk(const KinematicChain& chain, const Eigen::Isometry3d& target,
+                 const Eigen::VectorXd& seed, const IkOptions& options = {},
+                 const Eigen::VectorXd& posture = {});
+
+struct TrajectoryIk {
+    std::vector<Eigen::VectorXd> joints;  // one per sample; the best attempt when unreachable
+    std::vector<int> unreachable;         // sample indices IK could not solve
+    double maxPositionError = 0.0;
+    double maxOrientationError = 0.0;
+};
+
+// IK of each pose seeded by the last solved sample (the first by `seed`), so the arm moves
+// continuously.
+TrajectoryIk solveTrajectoryIk(const KinematicChain& chain,
+                               const std::vector<Eigen::Isometry3d>& targets,
+                               const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+}  // namespace sb

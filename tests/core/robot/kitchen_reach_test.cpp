@@ -1,0 +1,44 @@
+// The bundled UR10 reaches every pose the kitchen demonstrator writes (issue #6).
+#include <gtest/gtest.h>
+
+#include "core/robot/kinematics.h"
+#include "core/sim/demonstrator.h"
+
+namespace sb {
+namespace {
+
+TEST(KitchenReach, EveryDemonstratorSampleIsReachableByTheUr10) {
+    const KitchenScene scene = loadDefaultScene();
+    const KinematicChain tool(loadUrdf(defaultRobotPath()), "base_link", "tcp");
+    Eigen::VectorXd home(6);
+    home << 0, -1.57, 1.57, -1.57, -1.57, 0;
+    std::size_t samples = 0;
+    std::size_t unreachable = 0;
+    double worstPosition = 0.0, worstAngle = 0.0;
+    for (std::uint64_t seed : {1U, 7U}) {
+        for (const GeneratedDemo& demo : generateDemos(scene, kitchenSkills(scene), 4, seed)) {
+            std::vector<Eigen::Isometry3d> targets;  // in the robot base frame, as written
+            for (const EeSample& s : demo.trajectory.samples) {
+                Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+                t.translation() = s.position;
+                t.linear() = s.orientation.normalized().toRotationMatrix();
+                targets.push_back(t);
+            }
+            const TrajectoryIk r = solveTrajectoryIk(tool, targets, home);
+            samples += targets.size();
+            unreachable += r.unreachable.size();
+            EXPECT_TRUE(r.unreachable.empty())
+                << demo.label << " seed " << seed << ": " << r.unreachable.size()
+                << " unreachable, first at sample " << r.unreachable.front();
+            worstPosition = std::max(worstPosition, r.maxPositionError);
+            worstAngle = std::max(worstAngle, r.maxOrientationError);
+        }
+    }
+    EXPECT_GT(samples, 10000U);
+    EXPECT_EQ(unreachable, 0U);
+    EXPECT_LT(worstPosition, 1e-3);
+    EXPECT_LT(worstAngle, 0.5 * M_PI / 180.0);
+}
+
+}  // namespace
+}  // namespace sb
