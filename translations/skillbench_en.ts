@@ -41,6 +41,20 @@
             <numerusform>Loaded %n discovered skills from %1.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Dropped %n label(s) that no longer match a discovered skill.</source>
+        <translation>
+            <numerusform>Dropped %n label that no longer matches a discovered skill.</numerusform>
+            <numerusform>Dropped %n labels that no longer match a discovered skill.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n label(s) to %1.</source>
+        <translation>
+            <numerusform>Exported %n label to %1.</numerusform>
+            <numerusform>Exported %n labels to %1.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemsDialog</name>

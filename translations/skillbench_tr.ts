@@ -89,6 +89,13 @@ kaynak: %2</translation>
     </message>
 </context>
 <context>
+    <name>sb::LabelDelegate</name>
+    <message>
+        <source>label, or empty to clear</source>
+        <translation>etiket; temizlemek için boş bırakın</translation>
+    </message>
+</context>
+<context>
     <name>sb::LogView</name>
     <message>
         <source>Messages from imports and project operations appear here.</source>
@@ -402,6 +409,52 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>New from built-in &amp;kitchen</source>
         <translation>Yerleşik &amp;mutfaktan yeni</translation>
     </message>
+    <message>
+        <source>&amp;Export labels…</source>
+        <translation>Etiketleri &amp;dışa aktar…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>Dü&amp;zen</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Geri al</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Yinele</translation>
+    </message>
+    <message>
+        <source>The labels were not loaded: %1</source>
+        <translation>Etiketler yüklenmedi: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Dropped %n label(s) that no longer match a discovered skill.</source>
+        <translation>
+            <numerusform>Keşfedilen hiçbir beceriyle artık eşleşmeyen %n etiket atıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export labels</source>
+        <translation>Etiketleri dışa aktar</translation>
+    </message>
+    <message>
+        <source>The labels could not be exported:
+%1</source>
+        <translation>Etiketler dışa aktarılamadı:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n label(s) to %1.</source>
+        <translation>
+            <numerusform>%n etiket %1 dosyasına aktarıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>JSON files (*.json);;All files (*)</source>
+        <translation>JSON dosyaları (*.json);;Tüm dosyalar (*)</translation>
+    </message>
 </context>
 <context>
     <name>sb::PlaceholderView</name>
@@ -541,6 +594,22 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>Confidence</source>
         <translation>Güven</translation>
     </message>
+    <message>
+        <source>label skill %1 as %2</source>
+        <translation>%1 becerisini %2 olarak etiketle</translation>
+    </message>
+    <message>
+        <source>clear the label of skill %1</source>
+        <translation>%1 becerisinin etiketini temizle</translation>
+    </message>
+    <message>
+        <source>Labeled by %1 (%2) on %3</source>
+        <translation>Etiketleyen: %1 (%2), %3</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>bilinmiyor</translation>
+    </message>
 </context>
 <context>
     <name>sb::SkillsPanel</name>
@@ -559,6 +628,10 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>No skills yet: run a discovery in the Training panel.</source>
         <translation>Henüz beceri yok: Eğitim panelinde bir keşif çalıştırın.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: label the selected skill&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: next unlabeled · &lt;b&gt;Delete&lt;/b&gt;: clear · double-click: type a label</source>
+        <translation>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: seçili beceriyi etiketle&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: sonraki etiketsiz · &lt;b&gt;Delete&lt;/b&gt;: temizle · çift tıklama: etiket yaz</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QStatusBar>
+#include <QUndoStack>
 
 #include "core/data/diagnostic.h"
 #include "widgets/channel_plot.h"
@@ -27,7 +28,9 @@ constexpr std::uint64_t kKitchenSeed = 1;
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), watcher_(new QFutureWatcher<ImportOutcome>(this)) {
+    : QMainWindow(parent),
+      watcher_(new QFutureWatcher<ImportOutcome>(this)),
+      undoStack_(new QUndoStack(this)) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/skillbench.svg")));
     setAcceptDrops(true);

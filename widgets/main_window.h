@@ -16,6 +16,7 @@
 class QDockWidget;
 class QLabel;
 class QProgressBar;
+class QUndoStack;
 
 namespace sb {
 
@@ -57,6 +58,10 @@ public:
     // unsaved changes; true means "go ahead".
     bool confirmDiscardChanges();
 
+    // File > Export labels: the skills' labels as JSON, written atomically; false (logged and
+    // shown) when the disk refuses.
+    bool exportLabelsTo(const QString& file);
+
     bool isProjectModified() const { return modified_; }
     QString projectFile() const { return projectFile_; }
     const Project& project() const { return project_; }
@@ -69,6 +74,8 @@ public:
     LogView* logView() const { return log_; }
     TrainingPanel* trainingPanel() const { return training_; }
     SkillsPanel* skillsPanel() const { return skills_; }
+    // Edit > Undo / Redo act on this stack; label edits are its commands.
+    QUndoStack* undoStack() const { return undoStack_; }
 
     // Tests answer the unsaved-changes question without a modal box.
     void setUnsavedChangesPrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
@@ -120,6 +127,15 @@ private:
     void showSkill(int row);
     void onDemoSelectionChanged(const std::vector<int>& demos);
 
+    // Skill labels (main_window_labels.cpp).
+    void createEditMenu();
+    void exportLabelsWithDialog();
+    // Gives the skills the project's labels that belong to them (same discovery folder, skill
+    // id and members); the others are dropped with a log line.
+    void restoreLabels();
+    void onLabelsChanged();
+    std::string discoveryName() const;
+
     Project project_;
     QString projectFile_;
     bool modified_ = false;
@@ -132,6 +148,8 @@ private:
     RecentFiles recentData_{QStringLiteral("recent/data")};
 
     QFutureWatcher<ImportOutcome>* watcher_;
+    QUndoStack* undoStack_;
+    bool restoringLabels_ = false;  // restored labels are not edits: the project stays unmodified
     DemonstrationsPanel* demos_ = nullptr;
     PlaceholderView* placeholder_ = nullptr;
     TrainingPanel* training_ = nullptr;

@@ -8,11 +8,13 @@
 #include <QStatusBar>
 #include <exception>
 
+#include "core/project/labels.h"
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/discovery_task.h"
 #include "widgets/main_window.h"
 #include "widgets/qt_text.h"
+#include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
 #include "widgets/training_panel.h"
 
@@ -20,6 +22,8 @@ namespace sb {
 
 void MainWindow::createDiscoveryDocks(QDockWidget* logDock) {
     skills_ = new SkillsPanel(this);
+    skills_->setUndoStack(undoStack_);
+    connect(skills_->model(), &SkillTableModel::labelsChanged, this, &MainWindow::onLabelsChanged);
     auto* skillsDock = new QDockWidget(tr("Skills"), this);
     skillsDock->setObjectName(QStringLiteral("skillsDock"));
     skillsDock->setWidget(skills_);
@@ -81,8 +85,10 @@ void MainWindow::stopDiscoveryForNewProject() {
 void MainWindow::finishDiscovery(const DiscoveryOutcome& outcome) {
     if (!outcome.error.isEmpty() || outcome.stopped) return;
     channelPlot()->setBand(std::nullopt);  // it shows a skill of the old table
-    skills_->setReport(outcome.report);
     project_.discoveryDir = outcome.dir;
+    skills_->setReport(outcome.report);
+    restoreLabels();  // labels of skills the new discovery found again are kept
+    project_.labels = labelsToJson(skills_->model()->labels());
     setModified(true);
     if (!outcome.report.metrics.empty()) {
         log(LogView::Level::Info,
@@ -101,6 +107,7 @@ void MainWindow::loadDiscovery() {
         log(LogView::Level::Info, tr("Loaded %n discovered skill(s) from %1.", nullptr,
                                      static_cast<int>(report.skills.size()))
                                       .arg(toQString(project_.discoveryDir)));
+        restoreLabels();
     } catch (const std::exception& e) {
         // The project is still usable: its demos are there, only the skills are missing.
         log(LogView::Level::Warning,

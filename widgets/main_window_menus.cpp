@@ -37,6 +37,7 @@ bool isProjectFile(const QString& path) {
 
 void MainWindow::createMenus() {
     createFileMenu();
+    createEditMenu();
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
@@ -88,6 +89,8 @@ void MainWindow::createFileMenu() {
         &MainWindow::openProjectWithDialog);
     add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, &MainWindow::save);
     add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs, &MainWindow::saveAs);
+    add(tr("&Export labels…"), "exportLabelsAction", QKeySequence(),
+        &MainWindow::exportLabelsWithDialog);
     file->addSeparator();
     recentMenu_ = file->addMenu(tr("&Recent"));
     recentMenu_->setObjectName(QStringLiteral("recentMenu"));
@@ -218,7 +221,7 @@ void MainWindow::restoreLayout() {
             } else if (dock->objectName() == QLatin1String("trainingDock")) {
                 resizeDocks({dock}, {300}, Qt::Vertical);  // tabbed with the Log
             } else if (dock->objectName() == QLatin1String("skillsDock")) {
-                resizeDocks({dock}, {340}, Qt::Horizontal);
+                resizeDocks({dock}, {420}, Qt::Horizontal);  // room for a label column
             }
         }
     }

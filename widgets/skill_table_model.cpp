@@ -1,8 +1,12 @@
 // Table model of the discovered skills.
 #include "widgets/skill_table_model.h"
 
+#include <QDateTime>
 #include <QStringList>
+#include <QUndoStack>
 
+#include "widgets/label_commands.h"
+#include "widgets/label_schema.h"
 #include "widgets/qt_text.h"
 
 namespace sb {
@@ -10,9 +14,64 @@ namespace sb {
 SkillTableModel::SkillTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void SkillTableModel::setSkills(std::vector<DiscoveredSkill> skills) {
+    if (undoStack_) undoStack_->clear();
     beginResetModel();
     skills_ = std::move(skills);
+    labels_.assign(skills_.size(), std::nullopt);
     endResetModel();
+}
+
+bool SkillTableModel::requestLabel(int row, const QString& text) {
+    if (row < 0 || row >= rowCount()) return false;
+    const std::string trimmed = text.trimmed().toStdString();
+    const std::optional<SkillLabel>& current = labels_[static_cast<size_t>(row)];
+    if (trimmed.empty() ? !current : current && current->text == trimmed) return false;
+    std::optional<SkillLabel> label;
+    if (!trimmed.empty()) {
+        const DiscoveredSkill& skill = skills_[static_cast<size_t>(row)];
+        label = makeHumanLabel(trimmed, schema_);
+        label->skillId = skill.id;
+        label->members = skill.members;
+        label->author = author_.toStdString();
+        label->discovery = discoveryName_;
+        label->time = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    }
+    auto* command = new SetLabelCommand(this, row, std::move(label));
+    if (undoStack_) {
+        undoStack_->push(command);  // runs redo()
+    } else {
+        command->redo();
+        delete command;
+    }
+    return true;
+}
+
+void SkillTableModel::setLabel(int row, std::optional<SkillLabel> label) {
+    if (row < 0 || row >= rowCount()) return;
+    labels_[static_cast<size_t>(row)] = std::move(label);
+    emit dataChanged(index(row, kLabelColumn), index(row, kConfidenceColumn));
+    emit labelsChanged();
+}
+
+std::optional<SkillLabel> SkillTableModel::label(int row) const {
+    if (row < 0 || row >= rowCount()) return std::nullopt;
+    return labels_[static_cast<size_t>(row)];
+}
+
+std::vector<SkillLabel> SkillTableModel::labels() const {
+    std::vector<SkillLabel> out;
+    for (const auto& label : labels_)
+        if (label) out.push_back(*label);
+    return out;
+}
+
+int SkillTableModel::nextUnlabeled(int row) const {
+    const int n = rowCount();
+    for (int step = 1; step <= n; ++step) {
+        const int r = ((row < 0 ? -1 : row) + step + n) % n;
+        if (!labels_[static_cast<size_t>(r)]) return r;
+    }
+    return -1;
 }
 
 int SkillTableModel::rowCount(const QModelIndex& parent) const {
@@ -26,18 +85,31 @@ int SkillTableModel::columnCount(const QModelIndex& parent) const {
 QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rowCount()) return {};
     const DiscoveredSkill& skill = skills_[static_cast<size_t>(index.row())];
-    // Label, source and confidence stay empty until the skills are labeled.
-    if (role == Qt::DisplayRole) {
+    const std::optional<SkillLabel>& label = labels_[static_cast<size_t>(index.row())];
+    // Confidence stays empty until machine labelers propose labels.
+    if (role == Qt::DisplayRole || role == Qt::EditRole) {
         switch (index.column()) {
             case kIdColumn:
                 return skill.id;
             case kDemosColumn:
                 return static_cast<int>(skill.members.size());
+            case kLabelColumn:
+                return label ? toQString(label->text) : QString();
+            case kSourceColumn:
+                return label ? toQString(label->source) : QString();
         }
     } else if (role == Qt::TextAlignmentRole &&
                (index.column() == kIdColumn || index.column() == kDemosColumn)) {
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
     } else if (role == Qt::ToolTipRole) {
+        if (label && (index.column() == kLabelColumn || index.column() == kSourceColumn)) {
+            const QDateTime time = QDateTime::fromString(toQString(label->time), Qt::ISODate);
+            return tr("Labeled by %1 (%2) on %3")
+                .arg(toQString(label->author).isEmpty() ? tr("unknown") : toQString(label->author),
+                     toQString(label->source),
+                     time.isValid() ? time.toLocalTime().toString(Qt::ISODate)
+                                    : toQString(label->time));
+        }
         QStringList members;
         for (const std::string& id : skill.members) members << toQString(id);
         return tr("Skill %1 (code %2 of the selected model)\n%3")
@@ -46,6 +118,18 @@ QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
             .arg(members.join(QStringLiteral(", ")));
     }
     return {};
+}
+
+bool SkillTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+    if (!index.isValid() || index.column() != kLabelColumn || role != Qt::EditRole) return false;
+    requestLabel(index.row(), value.toString());
+    return true;
+}
+
+Qt::ItemFlags SkillTableModel::flags(const QModelIndex& index) const {
+    Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    if (index.isValid() && index.column() == kLabelColumn) f |= Qt::ItemIsEditable;
+    return f;
 }
 
 QVariant SkillTableModel::headerData(int section, Qt::Orientation orientation, int role) const {

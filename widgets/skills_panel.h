@@ -1,4 +1,5 @@
-// Contents of the Skills dock: a one-line summary of the discovery and the table of its skills.
+// Contents of the Skills dock: a one-line summary of the discovery, the table of its skills, and
+// the legend of the number keys that label the selected skill.
 #pragma once
 
 #include <QWidget>
@@ -9,6 +10,7 @@
 
 class QLabel;
 class QTableView;
+class QUndoStack;
 
 namespace sb {
 
@@ -32,16 +34,31 @@ public:
     const std::vector<std::string>& channels() const { return channels_; }
     QString summary() const;
 
+    // Label edits become commands on this stack (the window's).
+    void setUndoStack(QUndoStack* stack);
+    // Number key n (1..9, 0 for the tenth) labels the selected skill with schema entry n; false
+    // when no skill is selected or the schema has no such entry.
+    bool assignSchemaEntry(int key);
+    // Enter: selects the next unlabeled skill after the selected one; false when all are labeled.
+    bool selectNextUnlabeled();
+    QString legendText() const;
+
     SkillTableModel* model() const { return model_; }
     QTableView* table() const { return table_; }
 
 signals:
     void skillSelected(int row);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
+    void updateLegend();
+
     SkillTableModel* model_;
     QLabel* summary_;
     QTableView* table_;
+    QLabel* legend_;
     std::vector<std::string> channels_;
 };
 

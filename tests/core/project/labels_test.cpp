@@ -1,0 +1,102 @@
+// Tests of skill labels: JSON round trip through a saved project, bad fields named, the export.
+#include "core/project/labels.h"
+
+#include <gtest/gtest.h>
+
+#include "core/data/diagnostic.h"
+#include "core/project/project.h"
+#include "tests/core/project/test_folder.h"
+
+namespace sb {
+namespace {
+
+using nlohmann::json;
+using test::TestFolder;
+
+SkillLabel schemaLabel() {
+    SkillLabel label;
+    label.skillId = 3;
+    label.action = "pick";
+    label.location = "left cupboard";
+    label.text = "pick(left cupboard)";
+    label.author = "ayse";
+    label.time = "2026-12-13T16:20:00Z";
+    label.discovery = "kitchen.discovery";
+    label.members = {"demo_000", "demo_007"};
+    return label;
+}
+
+Diagnostic diagnosticOf(const json& labels) {
+    try {
+        labelsFromJson(labels, "p.sbproj");
+    } catch (const InputError& e) {
+        return e.diagnostic();
+    }
+    ADD_FAILURE() << "no error for " << labels.dump();
+    return {};
+}
+
+TEST(Labels, RoundTripThroughASavedProject) {
+    TestFolder dir;
+    SkillLabel free;
+    free.skillId = 0;
+    free.text = "wipe the table";
+    free.author = "ben";
+    free.time = "2026-12-13T16:21:00Z";
+    const std::vector<SkillLabel> labels = {schemaLabel(), free};
+
+    Project project;
+    project.datasetSource = dir.path() / "data";
+    project.labels = labelsToJson(labels);
+    saveProject(project, dir.path() / "p.sbproj");
+    const Project loaded = loadProject(dir.path() / "p.sbproj");
+    EXPECT_EQ(labelsFromJson(loaded.labels, dir.path() / "p.sbproj"), labels);
+}
+
+TEST(Labels, OlderFieldsMayBeMissing) {
+    const auto labels =
+        labelsFromJson(json::parse(R"j([{"skill": 2, "label": "pour(pot)"}])j"), "");
+    ASSERT_EQ(labels.size(), 1u);
+    EXPECT_EQ(labels[0].skillId, 2);
+    EXPECT_EQ(labels[0].source, "human");
+    EXPECT_TRUE(labels[0].members.empty());
+}
+
+TEST(Labels, BadFieldsAreNamed) {
+    Diagnostic d = diagnosticOf(json::parse(R"([{"skill": 1, "label": "x"}, {"label": "y"}])"));
+    EXPECT_EQ(d.field, "labels[1].skill");
+    EXPECT_EQ(d.file, "p.sbproj");
+    d = diagnosticOf(json::parse(R"([{"skill": -4, "label": "x"}])"));
+    EXPECT_EQ(d.field, "labels[0].skill");
+    d = diagnosticOf(json::parse(R"([{"skill": 1, "label": 7}])"));
+    EXPECT_EQ(d.field, "labels[0].label");
+    EXPECT_NE(d.message.find("string"), std::string::npos);
+    d = diagnosticOf(json::parse(R"([{"skill": 1, "label": ""}])"));
+    EXPECT_EQ(d.field, "labels[0].label");
+    d = diagnosticOf(json::parse(R"([{"skill": 1, "label": "x", "members": ["a", 2]}])"));
+    EXPECT_EQ(d.field, "labels[0].members[1]");
+    d = diagnosticOf(json::parse(R"([3])"));
+    EXPECT_EQ(d.field, "labels[0]");
+    d = diagnosticOf(json::object());
+    EXPECT_EQ(d.field, "labels");
+}
+
+TEST(Labels, ExportKeepsHumanLabelsApartFromProposals) {
+    SkillLabel machine = schemaLabel();
+    machine.skillId = 4;
+    machine.source = "offline";
+    const json out = labelsExportJson({schemaLabel(), machine});
+    ASSERT_TRUE(out.contains("proposals"));
+    EXPECT_TRUE(out["proposals"].is_array());
+    EXPECT_TRUE(out["proposals"].empty());
+    ASSERT_EQ(out["human"].size(), 1u);
+    const json& h = out["human"][0];
+    EXPECT_EQ(h["skill"], 3);
+    EXPECT_EQ(h["label"], "pick(left cupboard)");
+    EXPECT_EQ(h["author"], "ayse");
+    EXPECT_EQ(h["time"], "2026-12-13T16:20:00Z");
+    EXPECT_EQ(h["members"], json({"demo_000", "demo_007"}));
+}
+
+}  // namespace
+}  // namespace sb
