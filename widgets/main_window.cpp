@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QProgressBar>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QUndoStack>
 
@@ -16,6 +17,7 @@
 #include "widgets/problem_table_model.h"
 #include "widgets/problems_dialog.h"
 #include "widgets/qt_text.h"
+#include "widgets/robot_view_panel.h"
 #include "widgets/skills_panel.h"
 #include "widgets/training_panel.h"
 
@@ -37,7 +39,9 @@ MainWindow::MainWindow(QWidget* parent)
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
 
     placeholder_ = new PlaceholderView(this);
-    setCentralWidget(placeholder_);
+    center_ = new QStackedWidget(this);
+    center_->addWidget(placeholder_);
+    setCentralWidget(center_);
     connect(placeholder_, &PlaceholderView::openFolderRequested, this,
             &MainWindow::openDataFolderWithDialog);
     connect(placeholder_, &PlaceholderView::openProjectRequested, this,
@@ -193,8 +197,10 @@ void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
     skills_->clear();
     if (!dataset_) {
         placeholder_->setDatasetInfo({});
+        center_->setCurrentWidget(placeholder_);
         return;
     }
+    showKitchenView();
     QStringList channels;
     for (const std::string& channel : dataset_->channels) channels << toQString(channel);
     placeholder_->setDatasetInfo(

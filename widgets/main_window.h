@@ -9,12 +9,14 @@
 #include <memory>
 
 #include "core/project/project.h"
+#include "core/sim/scene.h"
 #include "widgets/import_task.h"
 #include "widgets/log_view.h"
 #include "widgets/recent_files.h"
 
 class QDockWidget;
 class QLabel;
+class QStackedWidget;
 class QProgressBar;
 class QUndoStack;
 
@@ -24,6 +26,7 @@ class ChannelPlot;
 class DemoTableModel;
 class DemonstrationsPanel;
 class PlaceholderView;
+class RobotViewPanel;
 class ProblemsDialog;
 class SkillsPanel;
 class TrainingPanel;
@@ -72,6 +75,7 @@ public:
     ChannelPlot* channelPlot() const;
     ProblemsDialog* problemsDialog() const { return problems_; }
     LogView* logView() const { return log_; }
+    RobotViewPanel* robotPanel() const { return robotPanel_; }
     TrainingPanel* trainingPanel() const { return training_; }
     SkillsPanel* skillsPanel() const { return skills_; }
     // Edit > Undo / Redo act on this stack; label edits are its commands.
@@ -125,6 +129,7 @@ private:
     void finishDiscovery(const DiscoveryOutcome& outcome);
     void loadDiscovery();
     void showSkill(int row);
+    void showKitchenView();  // the 3D kitchen at rest, created on first use
     void onDemoSelectionChanged(const std::vector<int>& demos);
 
     // Skill labels (main_window_labels.cpp).
@@ -152,6 +157,9 @@ private:
     bool restoringLabels_ = false;  // restored labels are not edits: the project stays unmodified
     DemonstrationsPanel* demos_ = nullptr;
     PlaceholderView* placeholder_ = nullptr;
+    QStackedWidget* center_ = nullptr;      // the placeholder until data is loaded, then 3D
+    RobotViewPanel* robotPanel_ = nullptr;  // created with the first dataset (Qt3D is costly)
+    std::unique_ptr<KitchenScene> scene_;   // the default kitchen the 3D view shows
     TrainingPanel* training_ = nullptr;
     SkillsPanel* skills_ = nullptr;
     std::vector<int> skillDemos_;  // the demos selected for the skill whose band is shown

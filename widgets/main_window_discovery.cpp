@@ -4,6 +4,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <exception>
@@ -14,6 +15,8 @@
 #include "widgets/discovery_task.h"
 #include "widgets/main_window.h"
 #include "widgets/qt_text.h"
+#include "widgets/robot_view_panel.h"
+#include "widgets/skill_replay.h"
 #include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
 #include "widgets/training_panel.h"
@@ -130,6 +133,23 @@ void MainWindow::showSkill(int row) {
     demos_->selectDemos(members);
     skillDemos_ = demos_->selectedDemos();
     plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), skills_->channels(), skill.decoded});
+    showKitchenView();
+    std::string why;
+    if (auto replay = skillReplay(*scene_, *dataset_, skill, skills_->channels(), why))
+        robotPanel_->setReplay(std::move(replay));
+    else
+        statusBar()->showMessage(
+            tr("Skill %1 cannot be replayed: %2").arg(skill.id).arg(toQString(why)), 8000);
+}
+
+void MainWindow::showKitchenView() {
+    if (!robotPanel_) {
+        scene_ = std::make_unique<KitchenScene>(loadDefaultScene());
+        robotPanel_ = new RobotViewPanel(center_);
+        center_->addWidget(robotPanel_);
+        robotPanel_->showKitchen(*scene_, initialState(*scene_));
+    }
+    center_->setCurrentWidget(robotPanel_);
 }
 
 void MainWindow::onDemoSelectionChanged(const std::vector<int>& demos) {

@@ -26,6 +26,7 @@ public:
     void setReplay(std::shared_ptr<const KitchenReplay> replay);
 
     RobotView* view() const { return view_; }
+    const KitchenReplay* replay() const { return replay_.get(); }
     Timeline* timeline() const { return timeline_; }
 
 private:

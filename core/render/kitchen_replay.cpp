@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/data/diagnostic.h"
 #include "core/sim/collision.h"
 #include "core/sim/execution.h"
 
@@ -13,21 +14,47 @@ namespace {
 constexpr double kMeanRadius = 0.006;  // m: the decoded mean as a tube thick enough to stand out
 constexpr double kMinSigmaRadius = 0.002;
 
-Eigen::Isometry3d tcpWorld(const KitchenScene& scene, const EeSample& s) {
+// The sample's TCP pose in the robot base frame, as the demonstrator writes it.
+Eigen::Isometry3d tcpBase(const EeSample& s) {
     Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
     tcp.linear() = s.orientation.normalized().toRotationMatrix();
     tcp.translation() = s.position;
-    return scene.baseToWorld() * tcp;
+    return tcp;
+}
+
+Eigen::Isometry3d tcpWorld(const KitchenScene& scene, const EeSample& s) {
+    return scene.baseToWorld() * tcpBase(s);
+}
+
+// Loaded once per process: every replay of a session draws the same arm.
+std::shared_ptr<const RobotModel> bundledRobot() {
+    static const std::shared_ptr<const RobotModel> robot = []() -> std::shared_ptr<RobotModel> {
+        try {
+            return std::make_shared<RobotModel>(loadUrdf(defaultRobotPath()));
+        } catch (const InputError&) {
+            return nullptr;  // resources missing: replays fall back to the gripper marker
+        }
+    }();
+    return robot;
+}
+
+// Elbow up, tool pointing down: the posture the UR10 starts a kitchen demo from. Other arms
+// start from zero (clamped to their limits).
+Eigen::VectorXd homeSeed(const KinematicChain& chain) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
+    if (chain.dof() == 6) q << 0, -1.57, 1.57, -1.57, -1.57, 0;
+    return chain.clamp(q);
 }
 
 }  // namespace
 
 KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTrajectory played,
-                             ReplayPaths paths)
+                             ReplayPaths paths, std::shared_ptr<const RobotModel> robot)
     : scene_(std::move(scene)),
       played_(std::move(played)),
       paths_(std::move(paths)),
-      start_(start) {
+      start_(start),
+      robot_(robot ? std::move(robot) : bundledRobot()) {
     CollisionWorld world(scene_);
     ExecutionOptions options;
     options.checkCollisions = false;
@@ -37,6 +64,48 @@ KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTraj
         execution.step(s);
         states_.push_back(execution.state());
     }
+    solveJoints();
+}
+
+void KitchenReplay::solveJoints() {
+    if (!robot_) return;
+    try {
+        chain_.emplace(*robot_, robot_->root, defaultTipLink(*robot_));
+    } catch (const InputError&) {
+        return;  // no chain to the tip: nothing to pose
+    }
+    const Eigen::VectorXd seed = homeSeed(*chain_);
+    home_ = jointValues(seed, 1.0);
+    std::vector<Eigen::Isometry3d> targets;
+    targets.reserve(played_.size());
+    for (const EeSample& s : played_.samples) targets.push_back(tcpBase(s));
+    const TrajectoryIk ik = solveTrajectoryIk(*chain_, targets, seed);
+    unreachable_ = ik.unreachable;
+    joints_.reserve(played_.size());
+    Eigen::VectorXd last = seed;
+    auto next = unreachable_.begin();
+    for (std::size_t i = 0; i < played_.size(); ++i) {
+        if (next != unreachable_.end() && *next == static_cast<int>(i)) {
+            ++next;
+        } else {
+            last = ik.joints[i];
+        }
+        joints_.push_back(jointValues(last, played_.samples[i].gripper));
+    }
+}
+
+JointValues KitchenReplay::jointValues(const Eigen::VectorXd& q, double gripper) const {
+    JointValues values;
+    const std::vector<std::string>& names = chain_->jointNames();
+    for (std::size_t k = 0; k < names.size(); ++k) values[names[k]] = q[static_cast<int>(k)];
+    // Fingers are the free prismatic joints off the arm's chain. Like the marker, closed
+    // fingers are drawn part-open: they stop at whatever they hold.
+    const double gap = scene_.gripper.opening * (0.4 + 0.6 * std::clamp(gripper, 0.0, 1.0));
+    for (const Joint& j : robot_->joints) {
+        if (j.type != JointType::Prismatic || j.mimic || values.count(j.name) != 0) continue;
+        values[j.name] = std::clamp(0.5 * gap, j.limits.lower, j.limits.upper);
+    }
+    return values;
 }
 
 double KitchenReplay::duration() const {
@@ -58,13 +127,21 @@ std::size_t KitchenReplay::sampleAt(double t) const {
 SceneDescription KitchenReplay::describe(double t) const {
     if (played_.size() == 0) {
         SceneDescription out = describeKitchen(scene_, start_);
+        if (chain_) addRobotLinks(out, robotLinkVisuals(*robot_, home_, scene_.baseToWorld()));
         addPaths(out);
         return out;
     }
     const std::size_t i = sampleAt(t);
     SceneDescription out = describeKitchen(scene_, states_[i]);
-    const EeSample& s = played_.samples[i];
-    addGripper(out, scene_, tcpWorld(scene_, s), s.gripper);
+    if (chain_) {
+        addRobotLinks(out, robotLinkVisuals(*robot_, joints_[i], scene_.baseToWorld()));
+    }
+    const bool unreachable =
+        std::binary_search(unreachable_.begin(), unreachable_.end(), static_cast<int>(i));
+    if (!chain_ || unreachable) {
+        const EeSample& s = played_.samples[i];
+        addGripper(out, scene_, tcpWorld(scene_, s), s.gripper);
+    }
     addPaths(out);
     return out;
 }

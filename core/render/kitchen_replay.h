@@ -2,9 +2,13 @@
 // the gripper), and the scene description at any moment of it.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <vector>
 
+#include "core/render/robot_visuals.h"
 #include "core/render/scene_description.h"
+#include "core/robot/kinematics.h"
 #include "core/sim/scene.h"
 #include "core/sim/trajectory.h"
 #include "core/sim/world_state.h"
@@ -21,10 +25,13 @@ struct ReplayPaths {
 
 class KitchenReplay {
 public:
-    // Runs `played` from `start` once, keeping the world after each sample. Collisions are not
+    // Runs `played` from `start` once, keeping the world after each sample, and solves IK for
+    // every sample (seeded by the one before) so the arm can be drawn. Collisions are not
     // checked: a replay shows what the trajectory does even where execution would stop.
+    // `robot` null: the bundled UR10. A robot without a chain from its root to its default tip
+    // is not drawn; the gripper marker stands in for it.
     KitchenReplay(KitchenScene scene, const WorldState& start, EeTrajectory played,
-                  ReplayPaths paths = {});
+                  ReplayPaths paths = {}, std::shared_ptr<const RobotModel> robot = nullptr);
 
     std::size_t samples() const { return played_.size(); }
     // Seconds from the first sample to the last.
@@ -33,10 +40,21 @@ public:
     std::size_t sampleAt(double t) const;
     const WorldState& stateAt(std::size_t sample) const { return states_[sample]; }
 
-    // Kitchen, gripper at the sample and the paths. The camera frames the whole kitchen.
+    // Whether the arm is drawn; false when the robot had no usable chain.
+    bool hasRobot() const { return chain_.has_value(); }
+    // Joint values at a sample (empty without a robot). An unreachable sample keeps the values
+    // of the last reachable one.
+    const JointValues& jointsAt(std::size_t sample) const { return joints_[sample]; }
+    // Indices of the samples IK could not reach, ascending.
+    const std::vector<int>& unreachableSamples() const { return unreachable_; }
+
+    // Kitchen, robot at the sample (plus the gripper marker at the target where the sample is
+    // unreachable or no robot is drawn) and the paths. The camera frames the whole kitchen.
     SceneDescription describe(double t) const;
 
 private:
+    void solveJoints();
+    JointValues jointValues(const Eigen::VectorXd& q, double gripper) const;
     void addPaths(SceneDescription& out) const;
 
     KitchenScene scene_;
@@ -44,6 +62,11 @@ private:
     ReplayPaths paths_;
     WorldState start_;
     std::vector<WorldState> states_;  // one per sample of played_
+    std::shared_ptr<const RobotModel> robot_;
+    std::optional<KinematicChain> chain_;
+    std::vector<JointValues> joints_;  // one per sample of played_ when there is a chain
+    std::vector<int> unreachable_;
+    JointValues home_;
 };
 
 }  // namespace sb

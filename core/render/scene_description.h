@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/robot/triangle_mesh.h"
 #include "core/sim/scene.h"
 #include "core/sim/trajectory.h"
 #include "core/sim/world_state.h"
@@ -15,13 +16,6 @@
 namespace sb {
 
 using Rgba = std::array<float, 4>;  // linear RGB plus opacity, all in [0, 1]
-
-// Indexed triangles with one normal per vertex.
-struct TriangleMesh {
-    std::vector<Eigen::Vector3f> vertices;
-    std::vector<Eigen::Vector3f> normals;  // same size as vertices
-    std::vector<std::uint32_t> indices;    // three per triangle
-};
 
 enum class DrawShapeKind { Box, Cylinder, Sphere, Mesh };
 

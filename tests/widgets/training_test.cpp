@@ -30,6 +30,7 @@
 #include "widgets/discovery_task.h"
 #include "widgets/loss_chart.h"
 #include "widgets/main_window.h"
+#include "widgets/robot_view_panel.h"
 #include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
 #include "widgets/training_panel.h"
@@ -238,6 +239,10 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     for (QAbstractSeries* series : plot->chart()->series())
         areas += qobject_cast<QAreaSeries*>(series) ? 1 : 0;
     QCOMPARE(areas, static_cast<int>(plot->shownChannels().size()));
+    // ... and the 3D view replays its decoded mean (issue #6).
+    QVERIFY(window_->robotPanel() && window_->robotPanel()->replay());
+    QCOMPARE(window_->robotPanel()->replay()->samples(),
+             static_cast<size_t>(skills->skills()[0].decoded.times.size()));
     QVERIFY(!saveShot(*window_, "skills_selected.png", temp_.path()).isEmpty());
 
     // Picking other demos leaves the skill.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "core/render/robot_visuals.h"
 #include "core/sim/demonstrator.h"
 
 namespace sb {
@@ -60,14 +61,72 @@ TEST(KitchenReplay, PickedObjectRidesWithTheGripper) {
     EXPECT_GT(after->pose.translation().z(), before->pose.translation().z() + 0.05)
         << "a picked object ends lifted";
     EXPECT_EQ(replay.stateAt(replay.samples() - 1).held, demo.object);
-    // The held object keeps its offset to the palm from the grasp on.
-    const Drawable* palm = find(last, "gripper/palm");
+    // The held object keeps its offset to the robot's palm from the grasp on (up to IK error).
+    const Drawable* palm = find(last, "robot/gripper_palm/0");
     ASSERT_NE(palm, nullptr);
-    const Drawable* palmEarlier = find(replay.describe(0.9), "gripper/palm");
+    const Drawable* palmEarlier = find(replay.describe(0.9), "robot/gripper_palm/0");
     const Drawable* objectEarlier = find(replay.describe(0.9), id);
     ASSERT_TRUE(palmEarlier && objectEarlier);
-    EXPECT_TRUE((palm->pose.inverse() * after->pose)
-                    .isApprox(palmEarlier->pose.inverse() * objectEarlier->pose, 1e-9));
+    EXPECT_LT(((palm->pose.inverse() * after->pose).translation() -
+               (palmEarlier->pose.inverse() * objectEarlier->pose).translation())
+                  .norm(),
+              1e-3);
+}
+
+// Issue #6: the bundled UR10 is drawn in the replay, posed by IK of the played trajectory.
+TEST(KitchenReplay, Ur10FollowsAGeneratedDemoWithinAMillimetre) {
+    const GeneratedDemo demo = pickDemo();
+    const KitchenReplay replay(kitchen(), demo.start, demo.trajectory);
+    ASSERT_TRUE(replay.hasRobot());
+    EXPECT_TRUE(replay.unreachableSamples().empty());
+    const RobotModel robot = loadUrdf(defaultRobotPath());
+    const auto tcp = static_cast<std::size_t>(robot.findLink("tcp"));
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const std::size_t i = replay.sampleAt(t);
+        const EeSample& s = demo.trajectory.samples[i];
+        const Eigen::Isometry3d tool = robotLinkFrames(robot, replay.jointsAt(i))[tcp];
+        EXPECT_LT((tool.translation() - s.position).norm(), 1e-3) << "t = " << t;
+        EXPECT_LT(Eigen::Quaterniond(tool.linear()).angularDistance(s.orientation.normalized()),
+                  1e-2)
+            << "t = " << t;
+        const SceneDescription d = replay.describe(t);
+        EXPECT_NE(find(d, "robot/base_link/0"), nullptr);
+        EXPECT_NE(find(d, "robot/left_finger/0"), nullptr);
+        EXPECT_EQ(find(d, "gripper/palm"), nullptr) << "the arm's own gripper is drawn";
+    }
+    // The fingers open with the gripper channel: wider apart at an open sample than a closed.
+    const auto& samples = demo.trajectory.samples;
+    const auto open =
+        std::max_element(samples.begin(), samples.end(),
+                         [](const auto& a, const auto& b) { return a.gripper < b.gripper; });
+    const auto closed =
+        std::min_element(samples.begin(), samples.end(),
+                         [](const auto& a, const auto& b) { return a.gripper < b.gripper; });
+    ASSERT_GT(open->gripper, closed->gripper);
+    const auto finger = [&](const EeSample& s) {
+        return replay.jointsAt(static_cast<std::size_t>(&s - samples.data()))
+            .at("left_finger_joint");
+    };
+    EXPECT_GT(finger(*open), finger(*closed));
+}
+
+TEST(KitchenReplay, UnreachableSampleKeepsTheLastPoseAndShowsTheTarget) {
+    const GeneratedDemo demo = pickDemo();
+    EeTrajectory t;
+    for (std::size_t i = 0; i < 4; ++i) t.samples.push_back(demo.trajectory.samples[i * 10]);
+    t.samples[2].position = Eigen::Vector3d(5.0, 0.0, 0.0);  // far beyond the UR10's reach
+    const KitchenReplay replay(kitchen(), demo.start, t);
+    ASSERT_TRUE(replay.hasRobot());
+    EXPECT_EQ(replay.unreachableSamples(), std::vector<int>{2});
+    EXPECT_EQ(replay.jointsAt(2), replay.jointsAt(1));
+    EXPECT_NE(replay.jointsAt(3), replay.jointsAt(1));
+    const double at2 = (t.samples[2].t - t.samples[0].t) / (t.samples[3].t - t.samples[0].t);
+    const SceneDescription d = replay.describe(at2);
+    const Drawable* marker = find(d, "gripper/palm");
+    ASSERT_NE(marker, nullptr) << "the target is shown where the arm cannot go";
+    EXPECT_GT(marker->pose.translation().x() - kitchen().baseToWorld().translation().x(), 4.0);
+    EXPECT_NE(find(d, "robot/base_link/0"), nullptr);
+    EXPECT_EQ(find(replay.describe(0.0), "gripper/palm"), nullptr);
 }
 
 TEST(KitchenReplay, DescribesDemosThinAndTheMeanWithItsSigmaBand) {
@@ -95,6 +154,7 @@ TEST(KitchenReplay, EmptyTrajectoryStillShowsTheKitchen) {
     const SceneDescription d = replay.describe(0.5);
     EXPECT_NE(find(d, "fixture/counter"), nullptr);
     EXPECT_EQ(find(d, "gripper/palm"), nullptr);
+    EXPECT_NE(find(d, "robot/base_link/0"), nullptr) << "the arm stands at home";
 }
 
 }  // namespace

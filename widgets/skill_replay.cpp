@@ -1,0 +1,61 @@
+// Building the replay of a discovered skill from its decoded mean and member demos.
+#include "widgets/skill_replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sb {
+
+std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
+                                                 const DiscoveredSkill& skill,
+                                                 const std::vector<std::string>& channels,
+                                                 std::string& why) {
+    auto has = [](const std::vector<std::string>& names, const std::string& name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    for (const std::string& column : trajectoryColumns()) {
+        if (column != "t" && (!has(channels, column) || !has(dataset.channels, column))) {
+            why = "the data has no '" + column + "' channel, so the gripper cannot be posed";
+            return nullptr;
+        }
+    }
+    if (skill.decoded.times.size() == 0) {
+        why = "the skill has no decoded trajectory";
+        return nullptr;
+    }
+    ReplayPaths paths;
+    double duration = 0;
+    int members = 0;
+    for (const std::string& id : skill.members) {
+        const Demonstration* demo = dataset.find(id);
+        if (!demo) continue;
+        const double seconds = demo->duration > 0 ? demo->duration : 1.0;
+        paths.demos.push_back(
+            trajectoryFromMatrix(demo->time * seconds, demo->values, dataset.channels));
+        duration += seconds;
+        ++members;
+    }
+    duration = members > 0 ? duration / members : 1.0;
+    try {
+        paths.mean =
+            trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean, channels);
+    } catch (const std::invalid_argument& e) {
+        why = e.what();
+        return nullptr;
+    }
+    // The band's radius: the positional sigma's length at each sample.
+    std::vector<Eigen::Index> xyz;
+    for (const char* name : {"x", "y", "z"})
+        xyz.push_back(std::find(channels.begin(), channels.end(), name) - channels.begin());
+    for (Eigen::Index i = 0; i < skill.decoded.sigma.rows(); ++i) {
+        double sq = 0;
+        for (Eigen::Index c : xyz) sq += skill.decoded.sigma(i, c) * skill.decoded.sigma(i, c);
+        paths.sigma.push_back(std::sqrt(sq));
+    }
+    EeTrajectory played = paths.mean;
+    return std::make_shared<const KitchenReplay>(scene, initialState(scene), std::move(played),
+                                                 std::move(paths));
+}
+
+}  // namespace sb

@@ -1,0 +1,24 @@
+// A discovered skill as a kitchen replay: its decoded mean played by the robot, next to the
+// demonstrations that formed it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/data/demonstration.h"
+#include "core/discovery/discovery.h"
+#include "core/render/kitchen_replay.h"
+
+namespace sb {
+
+// Null when the dataset lacks the demonstrator's nine columns (t,x,y,z,qx,qy,qz,qw,gripper are
+// needed to pose the gripper); `why` then says what is missing. `channels`: the model's, which
+// the decoded mean's columns follow. The decoded mean is played over
+// the members' mean duration, from the kitchen's initial state.
+std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
+                                                 const DiscoveredSkill& skill,
+                                                 const std::vector<std::string>& channels,
+                                                 std::string& why);
+
+}  // namespace sb
