@@ -169,6 +169,7 @@ private:
     QLabel* busyLabel_ = nullptr;
     QProgressBar* busyBar_ = nullptr;
     QList<QAction*> blockedWhileImporting_;
+    QList<QAction*> cameraActions_;  // enabled once the 3D view exists
 };
 
 }  // namespace sb

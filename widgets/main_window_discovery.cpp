@@ -148,6 +148,7 @@ void MainWindow::showKitchenView() {
         robotPanel_ = new RobotViewPanel(center_);
         center_->addWidget(robotPanel_);
         robotPanel_->showKitchen(*scene_, initialState(*scene_));
+        for (QAction* action : cameraActions_) action->setEnabled(true);
     }
     center_->setCurrentWidget(robotPanel_);
 }

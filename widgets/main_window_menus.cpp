@@ -13,6 +13,8 @@
 
 #include "widgets/main_window.h"
 #include "widgets/problems_dialog.h"
+#include "widgets/robot_view.h"
+#include "widgets/robot_view_panel.h"
 #include "widgets/settings_dialog.h"
 
 namespace sb {
@@ -50,6 +52,21 @@ void MainWindow::createMenus() {
         problems_->show();
         problems_->raise();
     });
+    // Camera presets of the 3D view (there is a view once data is loaded).
+    QMenu* camera = view->addMenu(tr("&Camera"));
+    const std::pair<CameraPreset, QString> presets[] = {{CameraPreset::Front, tr("&Front")},
+                                                        {CameraPreset::Top, tr("&Top")},
+                                                        {CameraPreset::Left, tr("&Left")},
+                                                        {CameraPreset::Right, tr("&Right")},
+                                                        {CameraPreset::Reset, tr("R&eset")}};
+    for (const auto& [preset, name] : presets) {
+        QAction* action = camera->addAction(name, this, [this, preset = preset] {
+            if (robotPanel_) robotPanel_->view()->showPreset(preset);
+        });
+        action->setObjectName(QStringLiteral("cameraPreset%1").arg(cameraActions_.size()));
+        action->setEnabled(false);
+        cameraActions_.append(action);
+    }
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QAction* settings = tools->addAction(tr("&Settings…"), this, &MainWindow::showSettings);

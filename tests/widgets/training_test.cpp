@@ -30,6 +30,7 @@
 #include "widgets/discovery_task.h"
 #include "widgets/loss_chart.h"
 #include "widgets/main_window.h"
+#include "widgets/robot_view.h"
 #include "widgets/robot_view_panel.h"
 #include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
@@ -243,6 +244,12 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     QVERIFY(window_->robotPanel() && window_->robotPanel()->replay());
     QCOMPARE(window_->robotPanel()->replay()->samples(),
              static_cast<size_t>(skills->skills()[0].decoded.times.size()));
+    // View > Camera > Top looks down on the kitchen.
+    auto* top = window_->findChild<QAction*>(QStringLiteral("cameraPreset1"));
+    QVERIFY(top && top->isEnabled());
+    top->trigger();
+    const sb::Camera camera = window_->robotPanel()->view()->camera();
+    QVERIFY((camera.eye - camera.center).normalized().z() > 0.9);
     QVERIFY(!saveShot(*window_, "skills_selected.png", temp_.path()).isEmpty());
 
     // Picking other demos leaves the skill.
