@@ -64,8 +64,9 @@ TEST(KitchenReplay, PickedObjectRidesWithTheGripper) {
     // The held object keeps its offset to the robot's palm from the grasp on (up to IK error).
     const Drawable* palm = find(last, "robot/gripper_palm/0");
     ASSERT_NE(palm, nullptr);
-    const Drawable* palmEarlier = find(replay.describe(0.9), "robot/gripper_palm/0");
-    const Drawable* objectEarlier = find(replay.describe(0.9), id);
+    const SceneDescription earlier = replay.describe(0.9);
+    const Drawable* palmEarlier = find(earlier, "robot/gripper_palm/0");
+    const Drawable* objectEarlier = find(earlier, id);
     ASSERT_TRUE(palmEarlier && objectEarlier);
     EXPECT_LT(((palm->pose.inverse() * after->pose).translation() -
                (palmEarlier->pose.inverse() * objectEarlier->pose).translation())
