@@ -39,6 +39,19 @@ void lloyd(const Eigen::MatrixXd& z, Eigen::MatrixXd& centers, int iterations) {
 
 }  // namespace
 
+Eigen::VectorXd labelMean(const Eigen::MatrixXd& z, const std::vector<int>& labels, int k,
+                          int& count) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(z.rows());
+    count = 0;
+    for (Eigen::Index i = 0; i < z.cols(); ++i) {
+        if (labels[size_t(i)] == k) {
+            sum += z.col(i);
+            ++count;
+        }
+    }
+    return count > 0 ? Eigen::VectorXd(sum / count) : sum;
+}
+
 Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, const Eigen::MatrixXd& current,
                              const std::vector<int>& labels, Rng& rng, int lloydIterations) {
     const Eigen::Index n = z.cols();
@@ -52,15 +65,9 @@ Eigen::MatrixXd seedCodebook(const Eigen::MatrixXd& z, const Eigen::MatrixXd& cu
         d2 = d2.cwiseMin((z.colwise() - c).colwise().squaredNorm().transpose());
     };
     for (int k = 0; k < codes && !labels.empty(); ++k) {
-        Eigen::VectorXd sum = Eigen::VectorXd::Zero(z.rows());
         int count = 0;
-        for (Eigen::Index i = 0; i < n; ++i) {
-            if (labels[size_t(i)] == k) {
-                sum += z.col(i);
-                ++count;
-            }
-        }
-        if (count > 0) place(k, sum / count);
+        const Eigen::VectorXd mean = labelMean(z, labels, k, count);
+        if (count > 0) place(k, mean);
     }
     bool anyPlaced = std::find(placed.begin(), placed.end(), true) != placed.end();
     // Codes no label names are only for free demos: never seed them on a labelled encoding,

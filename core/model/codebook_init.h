@@ -10,6 +10,11 @@
 
 namespace sb {
 
+// Mean of the encodings z (latent x demos) of the demos labelled k; count gets their number
+// (the mean is zero when it is 0).
+Eigen::VectorXd labelMean(const Eigen::MatrixXd& z, const std::vector<int>& labels, int k,
+                          int& count);
+
 // Places the codebook (latent x codes; `current` holds its present values) among the encodings
 // z (latent x demos). A code that `labels` (one per demo, -1 = free; may be empty) names goes to
 // the mean of its demos' encodings; the others are seeded by k-means++ (D^2 sampling) on the

@@ -10,17 +10,12 @@
 
 namespace sb {
 
-FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, int samples, float tolerance) {
+FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, const Eigen::VectorXd& range,
+                    int samples, float tolerance) {
     FitGrid grid;
     grid.tolerance = tolerance;
     grid.times = Eigen::VectorXf::LinSpaced(samples, 0.0f, 1.0f);
-    const Eigen::Index channels = demos.empty() ? 0 : demos.front().rows() - 1;
-    Eigen::VectorXf lo = Eigen::VectorXf::Constant(channels, INFINITY), hi = -lo;
-    for (const Eigen::MatrixXf& demo : demos) {
-        lo = lo.cwiseMin(demo.bottomRows(channels).rowwise().minCoeff());
-        hi = hi.cwiseMax(demo.bottomRows(channels).rowwise().maxCoeff());
-    }
-    grid.unit = (hi - lo).unaryExpr([](float r) { return r > 1e-6f ? 1.0f / r : 1.0f; });
+    grid.unit = range.cast<float>().unaryExpr([](float r) { return r > 1e-6f ? 1.0f / r : 1.0f; });
     for (const Eigen::MatrixXf& demo : demos) {
         const Eigen::Index n = demo.cols(), d = demo.rows() - 1;
         Eigen::MatrixXf values(d, samples);

@@ -29,8 +29,10 @@ struct FitGrid {
     float tolerance = 0.1f;
 };
 
-// demos: (1 + D) x samples, [t; standardized values], t ascending in [0, 1].
-FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, int samples, float tolerance);
+// demos: (1 + D) x samples, [t; standardized values], t ascending in [0, 1]; range: per channel,
+// as channelRange (training_data.h) gives it.
+FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, const Eigen::VectorXd& range,
+                    int samples, float tolerance);
 
 // codes x demos: Gaussian NLL of each demo under each code's decoding, in range units with
 // sigma at least the tolerance; mean over the grid, summed over channels.

@@ -54,7 +54,8 @@ Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, s
     }
     if (config_.codebookInit && warmup_ == 0) initCodebook();
     if (fitting()) {
-        fitGrid_ = makeFitGrid(data_.demos, config_.fitSamples, float(config_.fitTolerance));
+        fitGrid_ =
+            makeFitGrid(data_.demos, data_.range, config_.fitSamples, float(config_.fitTolerance));
         fitFeatures_ = gridFeatures(fitGrid_);
         if (fitStart() == 0) startFit();
     }
@@ -215,14 +216,11 @@ void Trainer::refit() {
     const Eigen::MatrixXd z = encodings();
     for (int k = 0; k < layout.codes; ++k) {
         if (kept[size_t(k)]) continue;
-        Eigen::VectorXd sum = Eigen::VectorXd::Zero(layout.latent);
         int count = 0;
-        for (size_t d = 0; d < fitted_.size(); ++d)
-            if (fitted_[d] == k) sum += z.col(Eigen::Index(d)), ++count;
+        const Eigen::VectorXd mean = labelMean(z, fitted_, k, count);
         if (count == 0) continue;
         const Eigen::Index at = layout.codebook + Eigen::Index(k) * layout.latent;
-        Eigen::Map<Eigen::VectorXf>(params_.data() + at, layout.latent) =
-            (sum / count).cast<float>();
+        Eigen::Map<Eigen::VectorXf>(params_.data() + at, layout.latent) = mean.cast<float>();
         adam_.reset(at, layout.latent);
     }
 }

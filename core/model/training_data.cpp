@@ -76,13 +76,19 @@ TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& conf
     // quaternion part while pouring) has a small standard deviation but a wide range, and a
     // floor that small lets the likelihood reward predicting its flat stretches almost exactly,
     // whose gradients then drown the other channels for thousands of iterations.
+    data.range = channelRange(data.demos);
+    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * data.range.array();
+    return data;
+}
+
+Eigen::VectorXd channelRange(const std::vector<Eigen::MatrixXf>& demos) {
+    const Eigen::Index channels = demos.empty() ? 0 : demos.front().rows() - 1;
     Eigen::VectorXd lo = Eigen::VectorXd::Constant(channels, INFINITY), hi = -lo;
-    for (const Eigen::MatrixXf& demo : data.demos) {
+    for (const Eigen::MatrixXf& demo : demos) {
         lo = lo.cwiseMin(demo.bottomRows(channels).rowwise().minCoeff().cast<double>());
         hi = hi.cwiseMax(demo.bottomRows(channels).rowwise().maxCoeff().cast<double>());
     }
-    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * (hi - lo).array();
-    return data;
+    return hi - lo;
 }
 
 }  // namespace sb

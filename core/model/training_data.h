@@ -16,6 +16,7 @@ struct TrainingData {
     std::vector<std::string> channels;
     std::vector<std::string> ids;
     Standardization stats;               // the dataset's, or computed here when it has none
+    Eigen::VectorXd range;               // per channel: max - min, standardized units
     Eigen::VectorXd sigmaFloor;          // per channel, standardized units
     std::vector<Eigen::MatrixXf> demos;  // (1 + D) x samples: [t; standardized values]
 };
@@ -23,6 +24,9 @@ struct TrainingData {
 // Throws std::invalid_argument naming the demo (and row) for empty, mis-shaped or non-finite
 // data.
 TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& config);
+
+// max - min of each channel over all samples of the demos ((1 + D) x samples: [t; values]).
+Eigen::VectorXd channelRange(const std::vector<Eigen::MatrixXf>& demos);
 
 // Mean and standard deviation per channel over all samples; a (near-)constant channel gets
 // scale 1 so it is only shifted.

@@ -7,6 +7,7 @@
 
 #include "core/model/fit_assignment.h"
 #include "core/model/trainer.h"
+#include "core/model/training_data.h"
 #include "shapes.h"
 
 namespace sb {
@@ -17,7 +18,7 @@ TEST(FitGrid, ResamplesLinearlyAndMeasuresInRangeUnits) {
     demo << 0.0f, 0.5f, 1.0f,    //
         0.0f, 2.0f, 4.0f,        // range 4
         1.0f, 1.0f, 1.0f;        // constant: unit 1
-    const FitGrid grid = makeFitGrid({demo}, 5, 0.1f);
+    const FitGrid grid = makeFitGrid({demo}, channelRange({demo}), 5, 0.1f);
     ASSERT_EQ(grid.times.size(), 5);
     EXPECT_FLOAT_EQ(grid.times(1), 0.25f);
     EXPECT_FLOAT_EQ(grid.demos[0](0, 1), 1.0f);  // halfway between 0 and 2
@@ -75,13 +76,7 @@ TEST(DecoderFitTraining, ThreeShapesEndOnThreeCodesWithTheDefaults) {
     config.fitDelay = 1000;
     config.fitInterval = 500;
     const TrainResult r = train(data, test::smallModel(3), config, 2);
-    std::set<int> codes;
-    for (int s = 0; s < 3; ++s) {
-        for (int i = 1; i < 4; ++i)
-            EXPECT_EQ(r.assignment[size_t(4 * s + i)], r.assignment[size_t(4 * s)]) << s;
-        codes.insert(r.assignment[size_t(4 * s)]);
-    }
-    EXPECT_EQ(codes.size(), 3u);
+    test::expectOneCodePerShape(r.assignment, 4);
 }
 
 }  // namespace

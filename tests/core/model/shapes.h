@@ -1,7 +1,10 @@
 // Small generated datasets for the model tests: clearly different movement shapes.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "core/data/demonstration.h"
@@ -42,6 +45,17 @@ inline Dataset threeShapes(int perShape, int samples, std::uint64_t seed = 5) {
 }
 
 // Small layers so training tests stay fast under the sanitizers.
+// The demos of each shape (perShape consecutive demos) share a code, and the shapes' codes differ.
+inline void expectOneCodePerShape(const std::vector<int>& assignment, int perShape) {
+    std::set<int> codes;
+    for (int s = 0; s < 3; ++s) {
+        for (int i = 1; i < perShape; ++i)
+            EXPECT_EQ(assignment[size_t(perShape * s + i)], assignment[size_t(perShape * s)]) << s;
+        codes.insert(assignment[size_t(perShape * s)]);
+    }
+    EXPECT_EQ(codes.size(), 3u);
+}
+
 inline ModelConfig smallModel(int codes) {
     ModelConfig c;
     c.latent = 16;

@@ -34,13 +34,7 @@ TEST(Trainer, LowersTheLossAndGivesEachShapeItsOwnCode) {
     const double end = (reports[12].loss.nll + reports[13].loss.nll + reports[14].loss.nll) / 3;
     EXPECT_LT(end, reports.front().loss.nll - 1.0);
     ASSERT_EQ(r.assignment.size(), 12u);
-    std::set<int> codes;
-    for (int s = 0; s < 3; ++s) {
-        for (int i = 1; i < 4; ++i)
-            EXPECT_EQ(r.assignment[size_t(4 * s + i)], r.assignment[size_t(4 * s)]) << s;
-        codes.insert(r.assignment[size_t(4 * s)]);
-    }
-    EXPECT_EQ(codes.size(), 3u);
+    test::expectOneCodePerShape(r.assignment, 4);
     EXPECT_EQ(r.model.record().iterations, 1500);
 }
 
