@@ -83,8 +83,8 @@ void requireUniqueName(const JsonFields& f, const std::vector<T>& seen, const st
 }
 
 void readRobot(const JsonFields& f, KitchenScene& scene) {
-    scene.robot.base = f.child("base").pose();
-    scene.robot.home = f.child("home").pose();
+    scene.robot.base = poseField(f.child("base"));
+    scene.robot.home = poseField(f.child("home"));
     const JsonFields ws = f.child("workspace");
     scene.robot.workspaceMin = ws.vec3("min");
     scene.robot.workspaceMax = ws.vec3("max");
@@ -104,9 +104,9 @@ Fixture readFixture(const JsonFields& f, const KitchenScene& scene) {
     Fixture fx;
     fx.name = f.text("name");
     requireUniqueName(f, scene.fixtures, fx.name, "fixture");
-    fx.shape = f.shape();
-    fx.pose = f.pose();
-    fx.color = f.color("color", fx.color);
+    fx.shape = shapeField(f);
+    fx.pose = poseField(f);
+    fx.color = colorField(f, "color", fx.color);
     fx.support = f.flagOr("support", false);
     if (fx.support && fx.shape.kind != ShapeKind::Box) {
         f.fail("support", "only box fixtures can be supports");
@@ -168,8 +168,8 @@ SceneObject readObject(const JsonFields& f, const KitchenScene& scene) {
     SceneObject o;
     o.name = f.text("name");
     requireUniqueName(f, scene.objects, o.name, "object");
-    o.shape = f.shape();
-    o.color = f.color("color", o.color);
+    o.shape = shapeField(f);
+    o.color = colorField(f, "color", o.color);
     o.grasp = f.vec3("grasp");
     if (f.has("properties")) {
         const json& props = f.at("properties");
