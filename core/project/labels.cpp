@@ -2,27 +2,11 @@
 #include "core/project/labels.h"
 
 #include "core/data/diagnostic.h"
+#include "core/util/json_fields.h"
 
 namespace sb {
-namespace {
 
 using nlohmann::json;
-
-std::string stringField(const json& j, const char* key, bool required,
-                        const std::filesystem::path& file, const std::string& field) {
-    const auto it = j.find(key);
-    if (it == j.end()) {
-        if (required) failAt(file, 0, 0, "required field is missing", field + "." + key);
-        return {};
-    }
-    if (!it->is_string()) {
-        failAt(file, 0, 0, std::string("should be a string, not ") + it->type_name(),
-               field + "." + key);
-    }
-    return it->get<std::string>();
-}
-
-}  // namespace
 
 json labelToJson(const SkillLabel& label) {
     return {
@@ -33,39 +17,26 @@ json labelToJson(const SkillLabel& label) {
 
 SkillLabel labelFromJson(const json& j, const std::filesystem::path& file,
                          const std::string& field) {
-    if (!j.is_object()) {
-        failAt(file, 0, 0, std::string("a label is a JSON object, not ") + j.type_name(), field);
-    }
+    const JsonFields f(j, field, file);
+    auto optionalText = [&](const char* key) { return f.has(key) ? f.text(key) : std::string(); };
     SkillLabel label;
-    const auto skill = j.find("skill");
-    if (skill == j.end()) failAt(file, 0, 0, "required field is missing", field + ".skill");
-    if (!skill->is_number_integer() || skill->get<long long>() < 0 ||
-        skill->get<long long>() > 1000000) {
-        failAt(file, 0, 0, "should be a skill id (an integer >= 0), not " + skill->dump(),
-               field + ".skill");
-    }
-    label.skillId = skill->get<int>();
-    label.text = stringField(j, "label", true, file, field);
-    if (label.text.empty()) failAt(file, 0, 0, "must not be empty", field + ".label");
-    label.action = stringField(j, "action", false, file, field);
-    label.location = stringField(j, "location", false, file, field);
-    label.source = stringField(j, "source", false, file, field);
+    label.skillId = int(f.integer("skill", 0, 1000000));
+    label.text = f.text("label");
+    if (label.text.empty()) f.fail("label", "must not be empty");
+    label.action = optionalText("action");
+    label.location = optionalText("location");
+    label.source = optionalText("source");
     if (label.source.empty()) label.source = "human";
-    label.author = stringField(j, "author", false, file, field);
-    label.time = stringField(j, "time", false, file, field);
-    label.discovery = stringField(j, "discovery", false, file, field);
-    if (const auto members = j.find("members"); members != j.end()) {
-        if (!members->is_array()) {
-            failAt(file, 0, 0, std::string("should be an array, not ") + members->type_name(),
-                   field + ".members");
-        }
-        for (size_t i = 0; i < members->size(); ++i) {
-            const json& id = (*members)[i];
-            if (!id.is_string()) {
-                failAt(file, 0, 0, std::string("should be a string, not ") + id.type_name(),
-                       field + ".members[" + std::to_string(i) + "]");
-            }
-            label.members.push_back(id.get<std::string>());
+    label.author = optionalText("author");
+    label.time = optionalText("time");
+    label.discovery = optionalText("discovery");
+    if (f.has("members")) {
+        const json& members = f.array("members");
+        for (size_t i = 0; i < members.size(); ++i) {
+            if (!members[i].is_string())
+                f.fail("members[" + std::to_string(i) + "]",
+                       std::string("should be a string, not ") + members[i].type_name());
+            label.members.push_back(members[i].get<std::string>());
         }
     }
     return label;
