@@ -31,7 +31,9 @@ option(SKILLBENCH_WERROR "Treat warnings as errors (default ON when CI is set)" 
 if(SKILLBENCH_WERROR)
     add_compile_options(-Werror)
 endif()
-if(SKILLBENCH_NATIVE)
+# Not with the sanitizers: GCC 12 then flags Eigen's AVX-512 reductions as uninitialized (a false
+# positive that -Werror turns into a failed build), and the sanitizer build is not about speed.
+if(SKILLBENCH_NATIVE AND NOT SKILLBENCH_SANITIZE)
     add_compile_options(-march=native)
 endif()
 if(SKILLBENCH_SANITIZE)
