@@ -1,6 +1,5 @@
 // `skillbench-cli discover`: a resumable fold over skill-space sizes and seeds, the skill count,
 // the selected model, the discovered skills and the self-supervised model.
-#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -121,7 +120,12 @@ std::string fixed(const char* format, double v) {
 // One line per finished run with an estimate of the time left, from any worker thread.
 class RunPrinter {
 public:
-    RunPrinter(size_t total, size_t done) : total_(total), finished_(done) {}
+    // Before the fold trains: `done` runs were finished before this start, `total` in all.
+    void starting(size_t done, size_t total) {
+        const std::lock_guard lock(mutex_);
+        finished_ = done;
+        total_ = total;
+    }
     void finished(const RunResult& r) {
         const std::lock_guard lock(mutex_);
         ++finished_;
@@ -137,7 +141,7 @@ public:
 private:
     using Clock = std::chrono::steady_clock;
     std::mutex mutex_;
-    size_t total_, finished_, newRuns_ = 0;
+    size_t total_ = 0, finished_ = 0, newRuns_ = 0;
     Clock::time_point start_ = Clock::now();
 };
 
@@ -188,15 +192,10 @@ int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& word
         if (interrupted) stop.request_stop();
     });
 
-    const size_t total = foldRuns(settings).size();
-    size_t kept = 0;  // what runDiscovery will keep when resuming: runs with their model file
-    if (args.has("resume") && std::filesystem::exists(files.report())) {
-        for (const RunResult& r : loadReport(files.report()).runs)
-            kept += std::filesystem::exists(files.run(r.size, r.seed)) ? 1 : 0;
-    }
-    RunPrinter printer(total, std::min(kept, total));
+    RunPrinter printer;
     DiscoveryCallbacks callbacks;
     callbacks.log = [](const std::string& line) { std::cout << line << std::endl; };
+    callbacks.foldStarting = [&](size_t done, size_t all) { printer.starting(done, all); };
     callbacks.fold.finished = [&](int, const RunResult& r, const VqCnmp&) { printer.finished(r); };
     const DiscoveryReport report =
         runDiscovery(data, settings, files.dir, args.has("resume"), truth ? &*truth : nullptr,
@@ -205,7 +204,7 @@ int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& word
         std::string again = "skillbench-cli discover";
         for (const std::string& w : words) again += ' ' + shellWord(w);
         if (!args.has("resume")) again += " --resume";
-        std::cout << "stopped: " << report.runs.size() << " of " << total
+        std::cout << "stopped: " << report.runs.size() << " of " << foldRuns(settings).size()
                   << " runs finished, kept in " << files.dir.string() << "\n"
                   << "continue with: " << again << std::endl;
         return kExitInterrupted;

@@ -25,7 +25,9 @@ CommandSpec trainSpec() {
     spec.options.push_back({"batch", "B", "demonstrations per iteration (default 8)"});
     spec.options.push_back({"lr", "X", "Adam learning rate (default 0.001)"});
     spec.options.push_back({"warmup", "N", "iterations before the k-means++ codebook init"});
-    spec.options.push_back({"plain-vq", "", "the paper's VQ: no codebook init, dead-code restart or decoder-fit assignment"});
+    spec.options.push_back(
+        {"plain-vq", "",
+         "the paper's VQ: no codebook init, dead-code restart or decoder-fit assignment"});
     spec.options.push_back({"progress", "N", "iterations between progress lines (default 500)"});
     spec.options.push_back(
         {"assign", "FILE", "forced assignment: JSON {\"demo id\": code or \"label\"}"});
@@ -60,7 +62,8 @@ int trainCommand(const ParsedArgs& args) {
     config.learningRate = doubleValue(args, "lr", config.learningRate);
     config.warmup = args.intValue("warmup", config.warmup, 0, 2000000000);
     config.progressInterval = args.intValue("progress", 500, 1, 2000000000);
-    if (args.has("plain-vq")) config.codebookInit = config.restartDeadCodes = config.fitAssignment = false;
+    if (args.has("plain-vq"))
+        config.codebookInit = config.restartDeadCodes = config.fitAssignment = false;
     const int seed = args.intValue("seed", 1, 0, 2147483647);
     if (const auto file = args.value("assign")) {
         std::vector<std::string> warnings;

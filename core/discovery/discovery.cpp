@@ -242,8 +242,9 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
     const std::optional<DiscoveryReport> previous =
         resume ? resumeInto(report, files, callbacks) : std::nullopt;
     writeReport(report, files.report());
-    foldInto(report, dataset, files, callbacks, stop);
     const size_t total = foldRuns(settings).size();
+    if (callbacks.foldStarting) callbacks.foldStarting(report.runs.size(), total);
+    foldInto(report, dataset, files, callbacks, stop);
     if (report.runs.size() < total || stop.stop_requested()) {
         say(callbacks, "stopped with " + std::to_string(report.runs.size()) + " of " +
                            std::to_string(total) + " runs finished");

@@ -66,6 +66,9 @@ struct DiscoveryFiles {
 };
 
 struct DiscoveryCallbacks {
+    // Once, before the fold trains (calling thread): its runs already finished (those a resume
+    // keeps) and its runs in all.
+    std::function<void(size_t finished, size_t total)> foldStarting;
     FoldCallbacks fold;                                         // see runFold
     std::function<void(const TrainProgress&)> retrainProgress;  // calling thread
     std::function<void(const std::string&)> log;                // calling thread

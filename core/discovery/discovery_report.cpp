@@ -115,6 +115,14 @@ private:
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+// The writing side of Fields::forEach: one JSON value per item.
+template <typename T, typename Fn>
+json arrayOf(const std::vector<T>& items, Fn toJson) {
+    json out = json::array();
+    for (const T& item : items) out.push_back(toJson(item));
+    return out;
+}
+
 json lossJson(const LossTerms& l) {
     return {{"nll", number(l.nll)}, {"vq", number(l.vq)}, {"total", number(l.total)}};
 }
@@ -221,21 +229,22 @@ Selection selectionFrom(const Fields& f, int runs) {
     return s;
 }
 
+json evidenceJson(const SizeEvidence& e) {
+    return {{"size", e.size},
+            {"runs", e.runs},
+            {"meanTotal", number(e.meanTotal)},
+            {"meanNll", number(e.meanNll)},
+            {"meanVq", number(e.meanVq)},
+            {"meanCodesUsed", e.meanCodesUsed},
+            {"agreement", number(e.agreement)}};
+}
+
 json countJson(const SkillCountEstimate& c) {
-    json evidence = json::array();
-    for (const SizeEvidence& e : c.evidence)
-        evidence.push_back({{"size", e.size},
-                            {"runs", e.runs},
-                            {"meanTotal", number(e.meanTotal)},
-                            {"meanNll", number(e.meanNll)},
-                            {"meanVq", number(e.meanVq)},
-                            {"meanCodesUsed", e.meanCodesUsed},
-                            {"agreement", number(e.agreement)}});
     return {{"skills", c.skills},
             {"size", c.size},
             {"paperSkills", c.paperSkills},
             {"reason", c.reason},
-            {"evidence", evidence}};
+            {"evidence", arrayOf(c.evidence, evidenceJson)}};
 }
 
 SkillCountEstimate countFrom(const Fields& f) {
@@ -275,28 +284,24 @@ SizeMetrics metricsFrom(const Fields& f) {
 }  // namespace
 
 nlohmann::json reportToJson(const DiscoveryReport& report) {
-    json runs = json::array();
-    for (const RunResult& r : report.runs) runs.push_back(runJson(r, report.demoIds));
     json j = {{"version", kReportVersion},
               {"demoIds", report.demoIds},
               {"channels", report.channels},
               {"settings", settingsJson(report.settings)},
-              {"runs", runs},
+              {"runs", arrayOf(report.runs,
+                               [&](const RunResult& r) { return runJson(r, report.demoIds); })},
               {"retrained", report.retrained}};
     // Written once the fold is complete and a run was selected; a partial report has no count.
     if (report.selection.run >= 0) {
         j["count"] = countJson(report.count);
         j["selection"] = selectionJson(report.selection, report.runs);
         j["lowestLoss"] = selectionJson(report.lowestLoss, report.runs);
-        json skills = json::array();
-        for (const DiscoveredSkill& s : report.skills)
-            skills.push_back({{"id", s.id}, {"code", s.code}, {"members", s.members}});
-        j["skills"] = skills;
+        j["skills"] = arrayOf(report.skills, [](const DiscoveredSkill& s) {
+            return json{{"id", s.id}, {"code", s.code}, {"members", s.members}};
+        });
     }
     if (!report.metrics.empty()) {
-        json metrics = json::array();
-        for (const SizeMetrics& m : report.metrics) metrics.push_back(metricsJson(m));
-        j["metrics"] = metrics;
+        j["metrics"] = arrayOf(report.metrics, metricsJson);
         j["truth"] = report.truth.string();
     }
     return j;

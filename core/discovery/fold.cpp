@@ -78,9 +78,9 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
         const auto it = std::find(keys.begin(), keys.end(), RunKey{r.size, r.seed});
         if (it != keys.end()) results[size_t(it - keys.begin())] = r;
     }
-    std::vector<size_t> todo;
+    std::vector<size_t> pending;
     for (size_t i = 0; i < keys.size(); ++i)
-        if (!results[i]) todo.push_back(i);
+        if (!results[i]) pending.push_back(i);
 
     // One source stops every worker, whether the caller asked or a run failed.
     std::stop_source halt;
@@ -91,8 +91,8 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
     auto work = [&] {
         while (!halt.stop_requested()) {
             const size_t n = next.fetch_add(1);
-            if (n >= todo.size()) return;
-            const size_t i = todo[n];
+            if (n >= pending.size()) return;
+            const size_t i = pending[n];
             try {
                 ModelConfig model = settings.model;
                 model.codes = keys[i].size;
@@ -114,7 +114,7 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
     };
     const unsigned wanted = settings.jobs > 0 ? unsigned(settings.jobs)
                                               : std::max(1u, std::thread::hardware_concurrency());
-    const size_t workers = std::min<size_t>(wanted, todo.size());
+    const size_t workers = std::min<size_t>(wanted, pending.size());
     {
         std::vector<std::jthread> pool;
         for (size_t w = 0; w < workers; ++w) pool.emplace_back(work);

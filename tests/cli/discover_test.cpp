@@ -6,34 +6,19 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/shape_demos.h"
 
 namespace sb::test {
 namespace {
 
-// Two shapes, three demos each, one CSV file per demo, and their labels.
+// The two shapes' demos and their labels.
 void writeDemos(const TempDir& dir) {
     nlohmann::json labels;
-    for (int s = 0; s < 2; ++s) {
-        for (int i = 0; i < 3; ++i) {
-            std::ostringstream csv;
-            csv << "t,x,y\n";
-            for (int j = 0; j < 30; ++j) {
-                const double t = j / 29.0, a = 1.0 + 0.1 * i;
-                const double x = s == 0 ? a * std::sin(M_PI * t) : a * (1 - 2 * t);
-                const double y = s == 0 ? 0.5 * t : -a * t;
-                csv << t << ',' << x << ',' << y << '\n';
-            }
-            const std::string id = "s" + std::to_string(s) + "_" + std::to_string(i);
-            writeFile(dir / ("data/" + id + ".csv"), csv.str());
-            labels[id] = s == 0 ? "bump" : "ramp";
-        }
-    }
+    for (const std::string& id : writeShapeDemos(dir)) labels[id] = id[1] == '0' ? "bump" : "ramp";
     writeFile(dir / "labels.json", labels.dump());
 }
 

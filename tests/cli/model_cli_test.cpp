@@ -1,35 +1,15 @@
 // skillbench-cli train / encode / decode (issue #3) on a small generated CSV dataset.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <sstream>
-
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/shape_demos.h"
 
 namespace sb::test {
 namespace {
 
-// Two shapes, three demos each, one CSV file per demo.
-void writeDemos(const TempDir& dir) {
-    for (int s = 0; s < 2; ++s) {
-        for (int i = 0; i < 3; ++i) {
-            std::ostringstream csv;
-            csv << "t,x,y\n";
-            for (int j = 0; j < 30; ++j) {
-                const double t = j / 29.0, a = 1.0 + 0.1 * i;
-                const double x = s == 0 ? a * std::sin(M_PI * t) : a * (1 - 2 * t);
-                const double y = s == 0 ? 0.5 * t : -a * t;
-                csv << t << ',' << x << ',' << y << '\n';
-            }
-            writeFile(dir / ("data/s" + std::to_string(s) + "_" + std::to_string(i) + ".csv"),
-                      csv.str());
-        }
-    }
-}
-
 TEST(ModelCli, TrainPrintsProgressSummaryAndAssignment) {
     TempDir dir;
-    writeDemos(dir);
+    writeShapeDemos(dir);
     const std::string model = (dir / "m.sbmodel").string();
     const CliResult r =
         runCli({"train", "--data", (dir / "data").string(), "--codes", "3", "--iterations", "400",
@@ -53,7 +33,7 @@ TEST(ModelCli, TrainPrintsProgressSummaryAndAssignment) {
 
 TEST(ModelCli, DecodePrintsCsvAndForcedAssignmentIsUsed) {
     TempDir dir;
-    writeDemos(dir);
+    writeShapeDemos(dir);
     writeFile(dir / "labels.json",
               R"({"s0_0": 1, "s0_1": 1, "s0_2": 1, "s1_0": 0, "s1_1": 0, "s1_2": 0})");
     const std::string model = (dir / "m.sbmodel").string();

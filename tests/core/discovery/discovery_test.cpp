@@ -135,11 +135,14 @@ TEST(Discovery, ResumesAnInterruptedFoldWithoutRedoingRuns) {
     ASSERT_EQ(loadReport(files.report()).runs.size(), 1u);
 
     std::vector<int> trained;
+    std::vector<size_t> starting;  // finished, total
     DiscoveryCallbacks second;
+    second.foldStarting = [&](size_t finished, size_t total) { starting = {finished, total}; };
     second.fold.finished = [&](int run, const RunResult&, const VqCnmp&) {
         trained.push_back(run);
     };
     const DiscoveryReport resumed = runDiscovery(data, settings, dir.path(), true, nullptr, second);
+    EXPECT_EQ(starting, (std::vector<size_t>{1, 4}));
     EXPECT_EQ(trained, (std::vector<int>{1, 2, 3}));
     ASSERT_EQ(resumed.runs.size(), 4u);
     expectSameRun(resumed.runs[0], partial.runs[0]);
