@@ -20,8 +20,7 @@ void BM_Ur10IkPerPose(benchmark::State& state) {
         for (int i = 0; i < 6; ++i) q[i] = rng.uniform(-M_PI, M_PI);
         targets.push_back(tool.forward(q));
     }
-    Eigen::VectorXd seed(6);
-    seed << 0, -1.57, 1.57, -1.57, -1.57, 0;
+    const Eigen::VectorXd seed = sb::homePosture(tool);
     std::size_t k = 0;
     int failed = 0;
     // The target is a median per pose, and a few poses need restarts: time each solve.
@@ -44,8 +43,7 @@ BENCHMARK(BM_Ur10IkPerPose)->Unit(benchmark::kMillisecond);
 // Trajectory IK as replay uses it: each sample seeded by the previous one.
 void BM_Ur10IkTrajectorySample(benchmark::State& state) {
     const sb::KinematicChain tool(sb::loadUrdf(sb::defaultRobotPath()), "base_link", "tcp");
-    Eigen::VectorXd q(6);
-    q << 0, -1.57, 1.57, -1.57, -1.57, 0;
+    const Eigen::VectorXd q = sb::homePosture(tool);
     std::vector<Eigen::Isometry3d> path;
     for (int i = 0; i < 400; ++i) {
         Eigen::VectorXd qi = q;

@@ -14,18 +14,6 @@ namespace {
 constexpr double kMeanRadius = 0.006;  // m: the decoded mean as a tube thick enough to stand out
 constexpr double kMinSigmaRadius = 0.002;
 
-// The sample's TCP pose in the robot base frame, as the demonstrator writes it.
-Eigen::Isometry3d tcpBase(const EeSample& s) {
-    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
-    tcp.linear() = s.orientation.normalized().toRotationMatrix();
-    tcp.translation() = s.position;
-    return tcp;
-}
-
-Eigen::Isometry3d tcpWorld(const KitchenScene& scene, const EeSample& s) {
-    return scene.baseToWorld() * tcpBase(s);
-}
-
 // Loaded once per process: every replay of a session draws the same arm.
 std::shared_ptr<const RobotModel> bundledRobot() {
     static const std::shared_ptr<const RobotModel> robot = []() -> std::shared_ptr<RobotModel> {
@@ -36,14 +24,6 @@ std::shared_ptr<const RobotModel> bundledRobot() {
         }
     }();
     return robot;
-}
-
-// Elbow up, tool pointing down: the posture the UR10 starts a kitchen demo from. Other arms
-// start from zero (clamped to their limits).
-Eigen::VectorXd homeSeed(const KinematicChain& chain) {
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
-    if (chain.dof() == 6) q << 0, -1.57, 1.57, -1.57, -1.57, 0;
-    return chain.clamp(q);
 }
 
 }  // namespace
@@ -74,12 +54,9 @@ void KitchenReplay::solveJoints() {
     } catch (const InputError&) {
         return;  // no chain to the tip: nothing to pose
     }
-    const Eigen::VectorXd seed = homeSeed(*chain_);
+    const Eigen::VectorXd seed = homePosture(*chain_);
     home_ = jointValues(seed, 1.0);
-    std::vector<Eigen::Isometry3d> targets;
-    targets.reserve(played_.size());
-    for (const EeSample& s : played_.samples) targets.push_back(tcpBase(s));
-    const TrajectoryIk ik = solveTrajectoryIk(*chain_, targets, seed);
+    const TrajectoryIk ik = solveTrajectoryIk(*chain_, played_, seed);
     unreachable_ = ik.unreachable;
     joints_.reserve(played_.size());
     Eigen::VectorXd last = seed;
@@ -98,9 +75,8 @@ JointValues KitchenReplay::jointValues(const Eigen::VectorXd& q, double gripper)
     JointValues values;
     const std::vector<std::string>& names = chain_->jointNames();
     for (std::size_t k = 0; k < names.size(); ++k) values[names[k]] = q[static_cast<int>(k)];
-    // Fingers are the free prismatic joints off the arm's chain. Like the marker, closed
-    // fingers are drawn part-open: they stop at whatever they hold.
-    const double gap = scene_.gripper.opening * (0.4 + 0.6 * std::clamp(gripper, 0.0, 1.0));
+    // Fingers are the free prismatic joints off the arm's chain, opened as the marker's are.
+    const double gap = drawnFingerGap(scene_.gripper, gripper);
     for (const Joint& j : robot_->joints) {
         if (j.type != JointType::Prismatic || j.mimic || values.count(j.name) != 0) continue;
         values[j.name] = std::clamp(0.5 * gap, j.limits.lower, j.limits.upper);
@@ -140,7 +116,7 @@ SceneDescription KitchenReplay::describe(double t) const {
         std::binary_search(unreachable_.begin(), unreachable_.end(), static_cast<int>(i));
     if (!chain_ || unreachable) {
         const EeSample& s = played_.samples[i];
-        addGripper(out, scene_, tcpWorld(scene_, s), s.gripper);
+        addGripper(out, scene_, scene_.baseToWorld() * tcpPose(s), s.gripper);
     }
     addPaths(out);
     return out;

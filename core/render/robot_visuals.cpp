@@ -3,6 +3,8 @@
 
 #include <optional>
 
+#include "core/robot/kinematics.h"
+
 namespace sb {
 namespace {
 
@@ -16,22 +18,6 @@ double jointValue(const Joint& joint, const JointValues& values) {
     if (joint.mimic)
         return joint.mimic->multiplier * valueOf(joint.mimic->joint) + joint.mimic->offset;
     return valueOf(joint.name);
-}
-
-Eigen::Isometry3d jointMotion(const Joint& joint, double value) {
-    Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-    switch (joint.type) {
-        case JointType::Revolute:
-        case JointType::Continuous:
-            m.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
-            break;
-        case JointType::Prismatic:
-            m.translation() = value * joint.axis;
-            break;
-        case JointType::Fixed:
-            break;
-    }
-    return m;
 }
 
 std::optional<DrawShape> drawShape(const Visual& v) {
@@ -80,7 +66,7 @@ std::vector<Eigen::Isometry3d> robotLinkFrames(const RobotModel& robot, const Jo
                 const Joint& joint = robot.joints[static_cast<std::size_t>(j)];
                 const int parent = robot.findLink(joint.parent);
                 frames[l] = frames[static_cast<std::size_t>(parent)] * joint.origin *
-                            jointMotion(joint, jointValue(joint, values));
+                            jointMotion(joint.type, joint.axis, jointValue(joint, values));
             }
             done[l] = true;
         }
@@ -98,7 +84,7 @@ std::vector<LinkVisual> robotLinkVisuals(const RobotModel& robot, const JointVal
             const Visual& v = link.visuals[i];
             const std::optional<DrawShape> shape = drawShape(v);
             if (!shape) continue;
-            const Rgba color = v.placeholder ? kWarningColor : Rgba(v.color);
+            const Rgba color = v.meshFailed ? kWarningColor : Rgba(v.color);
             out.push_back(
                 {link.name + "/" + std::to_string(i), *shape, base * frames[l] * v.origin, color});
         }

@@ -19,7 +19,7 @@ using JointValues = std::map<std::string, double>;
 std::vector<Eigen::Isometry3d> robotLinkFrames(const RobotModel& robot, const JointValues& values);
 
 // Every visual of every link, named "<link>/<visual index>", at base * link frame * visual
-// origin. A mesh that failed to load is drawn as its placeholder box in a warning colour.
+// origin. A mesh that failed to load is drawn as its stand-in box in a warning colour.
 std::vector<LinkVisual> robotLinkVisuals(const RobotModel& robot, const JointValues& values,
                                          const Eigen::Isometry3d& base);
 

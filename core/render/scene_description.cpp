@@ -81,11 +81,14 @@ void addRobotLinks(SceneDescription& description, const std::vector<LinkVisual>&
     }
 }
 
+double drawnFingerGap(const GripperSpec& gripper, double opening) {
+    return gripper.opening * (0.4 + 0.6 * std::clamp(opening, 0.0, 1.0));
+}
+
 void addGripper(SceneDescription& description, const KitchenScene& scene,
                 const Eigen::Isometry3d& tcpWorld, double opening) {
     const GripperSpec& g = scene.gripper;
-    // Closed fingers are drawn part-open: they stop at whatever they hold.
-    const double gap = g.opening * (0.4 + 0.6 * std::clamp(opening, 0.0, 1.0));
+    const double gap = drawnFingerGap(g, opening);
     const double fingerX = 0.5 * (gap + g.finger.x());
     const Rgba fingerColor{0.25F, 0.25F, 0.28F, 1.0F};
     const Rgba palmColor{0.45F, 0.45F, 0.5F, 1.0F};

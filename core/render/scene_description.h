@@ -87,6 +87,10 @@ SceneDescription describeKitchen(const KitchenScene& scene, const WorldState& st
 // Appends the robot's link visuals as drawables "robot/<name>".
 void addRobotLinks(SceneDescription& description, const std::vector<LinkVisual>& links);
 
+// The gap drawn between the fingers at gripper value `opening` in [0, 1] (0 = closed): closed
+// fingers are drawn part-open, since they stop at whatever they hold.
+double drawnFingerGap(const GripperSpec& gripper, double opening);
+
 // The gripper (palm and two fingers, opened by `opening` in [0, 1]) at a TCP pose in the world
 // frame, as drawables "gripper/...": stands in for the robot until it is drawn.
 void addGripper(SceneDescription& description, const KitchenScene& scene,

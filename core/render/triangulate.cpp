@@ -6,34 +6,6 @@
 namespace sb {
 namespace {
 
-// A flat quad a-b-c-d (counter-clockwise seen from outside) with its own normal.
-void addQuad(TriangleMesh& m, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-             const Eigen::Vector3f& c, const Eigen::Vector3f& d, const Eigen::Vector3f& n) {
-    const auto base = static_cast<std::uint32_t>(m.vertices.size());
-    for (const Eigen::Vector3f* v : {&a, &b, &c, &d}) {
-        m.vertices.push_back(*v);
-        m.normals.push_back(n);
-    }
-    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-}
-
-TriangleMesh box(const Eigen::Vector3f& half) {
-    TriangleMesh m;
-    for (int axis = 0; axis < 3; ++axis) {
-        for (float sign : {-1.0F, 1.0F}) {
-            Eigen::Vector3f n = Eigen::Vector3f::Zero();
-            n[axis] = sign;
-            // u, v span the face so that u x v points along n.
-            Eigen::Vector3f u = Eigen::Vector3f::Zero(), v = Eigen::Vector3f::Zero();
-            u[(axis + 1) % 3] = half[(axis + 1) % 3];
-            v[(axis + 2) % 3] = half[(axis + 2) % 3] * sign;
-            const Eigen::Vector3f c = n.cwiseProduct(half);
-            addQuad(m, c - u - v, c + u - v, c + u + v, c - u + v, n);
-        }
-    }
-    return m;
-}
-
 TriangleMesh cylinder(float radius, float halfHeight, int segments) {
     TriangleMesh m;
     auto ring = [&](int i) {
@@ -118,7 +90,7 @@ TriangleMesh triangulate(const DrawShape& shape, int segments) {
     const Eigen::Vector3f size = shape.size.cast<float>();
     switch (shape.kind) {
         case DrawShapeKind::Box:
-            return box(0.5F * size);
+            return boxMesh(size);
         case DrawShapeKind::Cylinder:
             return cylinder(0.5F * size.x(), 0.5F * size.z(), segments);
         case DrawShapeKind::Sphere:

@@ -6,9 +6,26 @@
 #include <limits>
 
 #include "core/data/diagnostic.h"
+#include "core/sim/trajectory.h"
 #include "core/util/rng.h"
 
 namespace sb {
+
+Eigen::Isometry3d jointMotion(JointType type, const Eigen::Vector3d& axis, double value) {
+    Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+    switch (type) {
+        case JointType::Revolute:
+        case JointType::Continuous:
+            m.linear() = Eigen::AngleAxisd(value, axis).toRotationMatrix();
+            break;
+        case JointType::Prismatic:
+            m.translation() = value * axis;
+            break;
+        case JointType::Fixed:
+            break;
+    }
+    return m;
+}
 
 KinematicChain::KinematicChain(const RobotModel& robot, const std::string& base,
                                const std::string& tip)
@@ -58,15 +75,7 @@ double KinematicChain::value(const Step& s, const Eigen::VectorXd& q) const {
 }
 
 Eigen::Isometry3d KinematicChain::motion(const Step& s, const Eigen::VectorXd& q) const {
-    Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-    if (s.type == JointType::Fixed) return m;
-    const double v = value(s, q);
-    if (s.type == JointType::Prismatic) {
-        m.translation() = v * s.axis;
-    } else {
-        m.linear() = Eigen::AngleAxisd(v, s.axis).toRotationMatrix();
-    }
-    return m;
+    return jointMotion(s.type, s.axis, value(s, q));
 }
 
 Eigen::Isometry3d KinematicChain::forward(const Eigen::VectorXd& q) const {
@@ -109,6 +118,12 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> KinematicChain::jacobian(const Eigen::V
 
 Eigen::VectorXd KinematicChain::clamp(const Eigen::VectorXd& q) const {
     return q.cwiseMax(lower_).cwiseMin(upper_);
+}
+
+Eigen::VectorXd homePosture(const KinematicChain& chain) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
+    if (chain.dof() == 6) q << 0, -1.57, 1.57, -1.57, -1.57, 0;
+    return chain.clamp(q);
 }
 
 std::string defaultTipLink(const RobotModel& robot) {
@@ -217,6 +232,21 @@ TrajectoryIk solveTrajectoryIk(const KinematicChain& chain,
         if (r.success) q = r.q;  // a failed sample's stretched pose would be a poor seed
     }
     return out;
+}
+
+Eigen::Isometry3d tcpPose(const EeSample& sample) {
+    Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+    tcp.linear() = sample.orientation.normalized().toRotationMatrix();
+    tcp.translation() = sample.position;
+    return tcp;
+}
+
+TrajectoryIk solveTrajectoryIk(const KinematicChain& chain, const EeTrajectory& trajectory,
+                               const Eigen::VectorXd& seed, const IkOptions& options) {
+    std::vector<Eigen::Isometry3d> targets;
+    targets.reserve(trajectory.size());
+    for (const EeSample& s : trajectory.samples) targets.push_back(tcpPose(s));
+    return solveTrajectoryIk(chain, targets, seed, options);
 }
 
 }  // namespace sb

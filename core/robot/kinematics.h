@@ -10,6 +10,13 @@
 
 namespace sb {
 
+struct EeSample;
+struct EeTrajectory;
+
+// The motion of a joint of this type about (or along) its unit axis at `value` (rad or m), in
+// the joint frame; identity for a fixed joint.
+Eigen::Isometry3d jointMotion(JointType type, const Eigen::Vector3d& axis, double value);
+
 // The joints between two links of a RobotModel. Its variables are the chain's revolute,
 // continuous and prismatic joints that mimic nothing; a mimic joint follows its master when the
 // master is in the chain and stays at its offset otherwise.
@@ -56,6 +63,10 @@ private:
     Eigen::VectorXd upper_;
 };
 
+// Elbow up, tool pointing down for a 6-joint arm: the posture the kitchen's UR10 starts a demo
+// from, and the seed of its trajectory IK. Zero for other chains; clamped to the limits.
+Eigen::VectorXd homePosture(const KinematicChain& chain);
+
 // The tip a chain ends at when the user names none: a link called tcp or tool0 if the robot has
 // one, else the last link of the file's tree order (a leaf).
 std::string defaultTipLink(const RobotModel& robot);
@@ -96,6 +107,12 @@ struct TrajectoryIk {
 // continuously.
 TrajectoryIk solveTrajectoryIk(const KinematicChain& chain,
                                const std::vector<Eigen::Isometry3d>& targets,
+                               const Eigen::VectorXd& seed, const IkOptions& options = {});
+
+// A sample's TCP pose in the robot base frame, the frame trajectories are written in.
+Eigen::Isometry3d tcpPose(const EeSample& sample);
+// Trajectory IK with the TCP pose of every sample as its target.
+TrajectoryIk solveTrajectoryIk(const KinematicChain& chain, const EeTrajectory& trajectory,
                                const Eigen::VectorXd& seed, const IkOptions& options = {});
 
 }  // namespace sb

@@ -5,12 +5,11 @@
 
 #include <urdf_parser/urdf_parser.h>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <sstream>
 
 #include "core/data/diagnostic.h"
+#include "core/data/text_file.h"
 #include "core/util/resources.h"
 
 namespace sb {
@@ -67,7 +66,7 @@ void loadVisualMesh(Visual& v, Link& link, const std::filesystem::path& urdfDir,
     } catch (const InputError& e) {
         link.errors.push_back("mesh '" + v.meshUri + "': " + e.diagnostic().text());
         v.mesh = std::make_shared<const TriangleMesh>(boxMesh(Eigen::Vector3f::Constant(0.05F)));
-        v.placeholder = true;
+        v.meshFailed = true;
     }
 }
 
@@ -291,10 +290,7 @@ RobotModel parseUrdf(const std::string& text, const std::filesystem::path& file,
 }
 
 RobotModel loadUrdf(const std::filesystem::path& file, const PackagePaths& packages) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) failAt(file, 0, 0, "cannot open URDF file");
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    return parseUrdf(text, file, packages);
+    return parseUrdf(readWholeFile(file), file, packages);
 }
 
 std::filesystem::path defaultRobotPath() { return resourcePath("robots/ur10/ur10.urdf"); }

@@ -29,8 +29,8 @@ struct Visual {
     std::string meshUri;
     std::filesystem::path meshFile;
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-    std::shared_ptr<const TriangleMesh> mesh;  // Mesh kind; a placeholder box when it failed
-    bool placeholder = false;                  // the mesh failed to load; see the link's errors
+    std::shared_ptr<const TriangleMesh> mesh;  // Mesh kind; a stand-in box when it failed
+    bool meshFailed = false;                   // the mesh failed to load; see the link's errors
     std::string material;
     std::array<float, 4> color{0.7F, 0.7F, 0.7F, 1.0F};  // RGBA
 };
@@ -96,7 +96,7 @@ std::filesystem::path resolveMeshUri(const std::string& uri, const std::filesyst
 
 // Reads a URDF. Throws InputError naming the file for XML and structure errors (missing link,
 // joint cycle, two roots) and unknown packages. A mesh that cannot be loaded is an error on its
-// link with a placeholder box drawn instead; the rest of the robot loads.
+// link with a stand-in box drawn instead; the rest of the robot loads.
 RobotModel loadUrdf(const std::filesystem::path& file, const PackagePaths& packages = {});
 RobotModel parseUrdf(const std::string& text, const std::filesystem::path& file,
                      const PackagePaths& packages = {});

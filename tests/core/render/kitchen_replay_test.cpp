@@ -7,20 +7,13 @@
 
 #include "core/render/robot_visuals.h"
 #include "core/sim/demonstrator.h"
+#include "tests/core/render/render_fixtures.h"
 
 namespace sb {
 namespace {
 
-const KitchenScene& kitchen() {
-    static const KitchenScene scene = loadDefaultScene();
-    return scene;
-}
-
-const Drawable* find(const SceneDescription& d, const std::string& id) {
-    const auto it = std::find_if(d.drawables.begin(), d.drawables.end(),
-                                 [&](const Drawable& x) { return x.id == id; });
-    return it == d.drawables.end() ? nullptr : &*it;
-}
+using test::find;
+using test::kitchen;
 
 GeneratedDemo pickDemo() {
     const KitchenScene& scene = kitchen();

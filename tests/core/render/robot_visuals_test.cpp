@@ -1,5 +1,5 @@
 // Tests of posing a robot's link visuals: every visual drawn, the tool link where FK puts it,
-// fingers off the arm's chain following their joints, and placeholders in a warning colour.
+// fingers off the arm's chain following their joints, and stand-in boxes in a warning colour.
 #include "core/render/robot_visuals.h"
 
 #include <gtest/gtest.h>
@@ -77,7 +77,7 @@ TEST(RobotVisuals, FingersFollowTheirJointAndTheMimic) {
     EXPECT_NEAR(gap(0.04), 0.015 + 0.08, 1e-12);
 }
 
-TEST(RobotVisuals, MeshThatFailedToLoadIsAPlaceholderInAWarningColour) {
+TEST(RobotVisuals, MeshThatFailedToLoadIsAStandInBoxInAWarningColour) {
     const std::string urdf = R"(<robot name="r">
   <link name="a"><visual><geometry><mesh filename="missing.stl"/></geometry></visual></link>
   <link name="b"><visual><geometry><sphere radius="0.1"/></geometry></visual></link>

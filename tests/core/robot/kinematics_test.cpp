@@ -125,7 +125,7 @@ TEST(Kinematics, UnknownOrUnrelatedLinksAreErrors) {
 TEST(Kinematics, IkRoundTripOnRandomReachablePoses) {
     const KinematicChain tool(ur10(), "base_link", "tcp");
     Rng rng(42);
-    const Eigen::VectorXd seed = vec({0, -1.57, 1.57, -1.57, -1.57, 0});
+    const Eigen::VectorXd seed = homePosture(tool);
     int solved = 0;
     double worstPosition = 0.0, worstAngle = 0.0;
     const int n = 1000;
@@ -151,7 +151,7 @@ TEST(Kinematics, IkRoundTripOnRandomReachablePoses) {
 
 TEST(Kinematics, TrajectoryIkReportsUnreachableSamples) {
     const KinematicChain tool(ur10(), "base_link", "tcp");
-    const Eigen::VectorXd home = vec({0, -1.57, 1.57, -1.57, -1.57, 0});
+    const Eigen::VectorXd home = homePosture(tool);
     const Eigen::Isometry3d start = tool.forward(home);
     std::vector<Eigen::Isometry3d> path;
     for (int i = 0; i < 20; ++i) {

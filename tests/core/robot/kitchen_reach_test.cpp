@@ -10,22 +10,14 @@ namespace {
 TEST(KitchenReach, EveryDemonstratorSampleIsReachableByTheUr10) {
     const KitchenScene scene = loadDefaultScene();
     const KinematicChain tool(loadUrdf(defaultRobotPath()), "base_link", "tcp");
-    Eigen::VectorXd home(6);
-    home << 0, -1.57, 1.57, -1.57, -1.57, 0;
+    const Eigen::VectorXd home = homePosture(tool);
     std::size_t samples = 0;
     std::size_t unreachable = 0;
     double worstPosition = 0.0, worstAngle = 0.0;
     for (std::uint64_t seed : {1U, 7U}) {
         for (const GeneratedDemo& demo : generateDemos(scene, kitchenSkills(scene), 4, seed)) {
-            std::vector<Eigen::Isometry3d> targets;  // in the robot base frame, as written
-            for (const EeSample& s : demo.trajectory.samples) {
-                Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-                t.translation() = s.position;
-                t.linear() = s.orientation.normalized().toRotationMatrix();
-                targets.push_back(t);
-            }
-            const TrajectoryIk r = solveTrajectoryIk(tool, targets, home);
-            samples += targets.size();
+            const TrajectoryIk r = solveTrajectoryIk(tool, demo.trajectory, home);
+            samples += demo.trajectory.size();
             unreachable += r.unreachable.size();
             EXPECT_TRUE(r.unreachable.empty())
                 << demo.label << " seed " << seed << ": " << r.unreachable.size()

@@ -127,14 +127,14 @@ TEST(RobotModel, BrokenMeshIsAnErrorOnItsLinkAndTheRestLoads) {
     const RobotModel r = loadUrdf(file);
     ASSERT_EQ(r.links.size(), 3U);
     const Visual& good = r.links[0].visuals.at(0);
-    EXPECT_FALSE(good.placeholder);
+    EXPECT_FALSE(good.meshFailed);
     ASSERT_TRUE(good.mesh);
     EXPECT_EQ(good.mesh->triangleCount(), 1U);
     EXPECT_EQ(good.scale, Eigen::Vector3d(2, 2, 2));
     EXPECT_TRUE(r.links[0].errors.empty());
     for (std::size_t i : {1U, 2U}) {
         EXPECT_EQ(r.links[i].errors.size(), 1U) << r.links[i].name;
-        EXPECT_TRUE(r.links[i].visuals.at(0).placeholder);
+        EXPECT_TRUE(r.links[i].visuals.at(0).meshFailed);
         EXPECT_TRUE(r.links[i].visuals.at(0).mesh);  // something to draw in its place
     }
     EXPECT_NE(r.links[2].errors[0].find("nothing.stl"), std::string::npos);
@@ -146,7 +146,7 @@ TEST(RobotModel, MeshNameDifferingInCaseIsFoundWithAWarning) {
     dir.write("meshes/Part.STL", test::asciiStl());
     const RobotModel r = loadUrdf(dir.write("r.urdf", robotWith(meshLink("a", "meshes/part.stl"))));
     EXPECT_TRUE(r.links[0].errors.empty());
-    EXPECT_FALSE(r.links[0].visuals[0].placeholder);
+    EXPECT_FALSE(r.links[0].visuals[0].meshFailed);
     ASSERT_EQ(r.links[0].warnings.size(), 1U);
     EXPECT_NE(r.links[0].warnings[0].find("Part.STL"), std::string::npos);
 }

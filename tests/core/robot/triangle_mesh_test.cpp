@@ -18,9 +18,14 @@ Eigen::Vector3f maxCorner(const TriangleMesh& m) {
     return c;
 }
 
-TEST(TriangleMesh, ReadsAsciiStl) {
+// Writes `text` as `name` into a fresh folder and loads it.
+TriangleMesh loadWritten(const std::string& name, const std::string& text) {
     test::TempDir dir;
-    const TriangleMesh m = loadMesh(dir.write("tri.stl", test::asciiStl()));
+    return loadMesh(dir.write(name, text));
+}
+
+TEST(TriangleMesh, ReadsAsciiStl) {
+    const TriangleMesh m = loadWritten("tri.stl", test::asciiStl());
     EXPECT_EQ(m.triangleCount(), 1U);
     EXPECT_EQ(m.normals.size(), m.vertices.size());
     EXPECT_NEAR(maxCorner(m).x(), 1.0F, 1e-6F);
@@ -48,21 +53,18 @@ TEST(TriangleMesh, TruncatedBinaryStlIsAnErrorNamingTheFile) {
 }
 
 TEST(TriangleMesh, AsciiStlWithGarbageIsAnError) {
-    test::TempDir dir;
-    EXPECT_THROW(loadMesh(dir.write("bad.stl", "solid x\n facet normal nonsense\n")), InputError);
+    EXPECT_THROW(loadWritten("bad.stl", "solid x\n facet normal nonsense\n"), InputError);
 }
 
 TEST(TriangleMesh, ReadsObj) {
-    test::TempDir dir;
-    const TriangleMesh m = loadMesh(dir.write("tri.obj", test::objTriangle()));
+    const TriangleMesh m = loadWritten("tri.obj", test::objTriangle());
     EXPECT_EQ(m.triangleCount(), 1U);
     EXPECT_NEAR(maxCorner(m).y(), 0.5F, 1e-6F);
 }
 
 TEST(TriangleMesh, ColladaUnitAndZUpAreHonoured) {
-    test::TempDir dir;
     const TriangleMesh m =
-        loadMesh(dir.write("z.dae", test::colladaTriangle("Z_UP", "100 0 0 0 50 0 0 0 100")));
+        loadWritten("z.dae", test::colladaTriangle("Z_UP", "100 0 0 0 50 0 0 0 100"));
     ASSERT_EQ(m.triangleCount(), 1U);
     const Eigen::Vector3f c = maxCorner(m);
     EXPECT_NEAR(c.x(), 1.0F, 1e-5F);
@@ -71,17 +73,15 @@ TEST(TriangleMesh, ColladaUnitAndZUpAreHonoured) {
 }
 
 TEST(TriangleMesh, ColladaYUpIsTurnedZUp) {
-    test::TempDir dir;
     const TriangleMesh m =
-        loadMesh(dir.write("y.dae", test::colladaTriangle("Y_UP", "0 0 0 50 0 0 0 100 0")));
+        loadWritten("y.dae", test::colladaTriangle("Y_UP", "0 0 0 50 0 0 0 100 0"));
     const Eigen::Vector3f c = maxCorner(m);
     EXPECT_NEAR(c.x(), 0.5F, 1e-5F);
     EXPECT_NEAR(c.z(), 1.0F, 1e-5F);
 }
 
 TEST(TriangleMesh, ReadsGltf) {
-    test::TempDir dir;
-    const TriangleMesh m = loadMesh(dir.write("tri.gltf", test::gltfTriangle()));
+    const TriangleMesh m = loadWritten("tri.gltf", test::gltfTriangle());
     EXPECT_EQ(m.triangleCount(), 1U);
     EXPECT_NEAR(maxCorner(m).x(), 1.0F, 1e-6F);
 }
