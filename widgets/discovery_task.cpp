@@ -1,12 +1,11 @@
-// Runs sb::runDiscovery on a worker thread; channel selection and the discovery folder.
+// Runs sb::runDiscovery on a worker thread; the discovery folder.
 #include "widgets/discovery_task.h"
 
 #include <QMetaObject>
-#include <algorithm>
 #include <chrono>
 #include <exception>
-#include <stdexcept>
 
+#include "core/data/channel_selection.h"
 #include "core/data/diagnostic.h"
 #include "core/model/checkpoint.h"
 
@@ -62,39 +61,6 @@ bool due(Clock::time_point& last, const TrainProgress& progress) {
 }
 
 }  // namespace
-
-Dataset selectChannels(const Dataset& dataset, const std::vector<std::string>& channels) {
-    std::vector<int> columns;
-    for (const std::string& name : channels) {
-        const auto it = std::find(dataset.channels.begin(), dataset.channels.end(), name);
-        if (it == dataset.channels.end()) {
-            throw std::invalid_argument("the dataset has no channel '" + name + "'");
-        }
-        columns.push_back(static_cast<int>(it - dataset.channels.begin()));
-    }
-    Dataset out;
-    out.source = dataset.source;
-    out.options = dataset.options;
-    out.channels = channels;
-    const auto n = static_cast<Eigen::Index>(columns.size());
-    const bool hasStats = dataset.stats.mean.size() == dataset.channelCount();
-    if (hasStats) {
-        out.stats.mean.resize(n);
-        out.stats.scale.resize(n);
-        for (Eigen::Index c = 0; c < n; ++c) {
-            out.stats.mean(c) = dataset.stats.mean(columns[size_t(c)]);
-            out.stats.scale(c) = dataset.stats.scale(columns[size_t(c)]);
-        }
-    }
-    out.demos.reserve(dataset.demos.size());
-    for (const Demonstration& demo : dataset.demos) {
-        Demonstration copy = demo;
-        copy.values.resize(demo.samples(), n);
-        for (Eigen::Index c = 0; c < n; ++c) copy.values.col(c) = demo.values.col(columns[c]);
-        out.demos.push_back(std::move(copy));
-    }
-    return out;
-}
 
 DiscoveryFolder chooseDiscoveryFolder(const fs::path& base, const Dataset& dataset,
                                       const FoldSettings& settings) {

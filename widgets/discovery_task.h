@@ -1,5 +1,5 @@
 // Runs sb::runDiscovery on a worker thread and hands its progress to the GUI thread (throttled);
-// plus the small pieces around it: channel selection, choosing the folder, reading it back.
+// plus the small pieces around it: choosing the folder, reading it back.
 #pragma once
 
 #include <QObject>
@@ -16,11 +16,6 @@
 #include "core/discovery/discovery.h"
 
 namespace sb {
-
-// A copy of the dataset with only these channels, in this order (statistics kept per channel,
-// they do not depend on the other channels). Throws std::invalid_argument naming a channel the
-// dataset does not have.
-Dataset selectChannels(const Dataset& dataset, const std::vector<std::string>& channels);
 
 // Where a discovery with these settings goes, given the folder it would normally use.
 struct DiscoveryFolder {

@@ -10,13 +10,13 @@
 #include <exception>
 
 #include "core/project/labels.h"
+#include "core/render/skill_replay.h"
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/discovery_task.h"
 #include "widgets/main_window.h"
 #include "widgets/qt_text.h"
 #include "widgets/robot_view_panel.h"
-#include "widgets/skill_replay.h"
 #include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
 #include "widgets/training_panel.h"

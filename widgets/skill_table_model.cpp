@@ -5,8 +5,8 @@
 #include <QStringList>
 #include <QUndoStack>
 
+#include "core/project/label_schema.h"
 #include "widgets/label_commands.h"
-#include "widgets/label_schema.h"
 #include "widgets/qt_text.h"
 
 namespace sb {

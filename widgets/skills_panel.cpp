@@ -9,8 +9,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "core/project/label_schema.h"
 #include "widgets/label_delegate.h"
-#include "widgets/label_schema.h"
 #include "widgets/qt_text.h"
 #include "widgets/skill_table_model.h"
 

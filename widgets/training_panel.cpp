@@ -19,6 +19,7 @@
 #include <limits>
 #include <thread>
 
+#include "core/data/channel_selection.h"
 #include "core/data/ground_truth.h"
 #include "widgets/discovery_task.h"
 #include "widgets/loss_chart.h"

@@ -1,6 +1,7 @@
-// Hand labeling in the Skills dock (issue #6): the schema, number keys, Enter to the next
-// unlabeled skill, edits through the model and the combo editor, undo/redo, labels saved in the
-// project and restored on open, and the JSON export. Runs under xvfb-run.
+// Hand labeling in the Skills dock (issue #6): number keys for the schema entries, Enter to the
+// next unlabeled skill, edits through the model and the combo editor, undo/redo, labels saved in
+// the project and restored on open, and the JSON export (the schema itself:
+// tests/core/project/label_schema_test.cpp). Runs under xvfb-run.
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -22,7 +23,6 @@
 
 #include "core/sim/demonstrator.h"
 #include "widgets/app_settings.h"
-#include "widgets/label_schema.h"
 #include "widgets/log_view.h"
 #include "widgets/main_window.h"
 #include "widgets/skill_table_model.h"
@@ -58,7 +58,6 @@ class LabelingTest : public QObject {
 
 private slots:
     void initTestCase();
-    void schemaComesFromTheScene();
     void labelsUndoSaveReopenExport();
 
 private:
@@ -95,19 +94,6 @@ void LabelingTest::initTestCase() {
     QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning(), kTimeoutMs);
     QVERIFY(window.skillsPanel()->model()->rowCount() >= 2);
     QVERIFY(window.saveProjectTo(project_));
-}
-
-void LabelingTest::schemaComesFromTheScene() {
-    const std::vector<std::string>& schema = sb::defaultLabelSchema();
-    // The paper's ten kitchen skills, each accepted by the scene's own parser.
-    QCOMPARE(schema.size(), size_t(10));
-    QCOMPARE(schema.front(), std::string("pick(left cupboard)"));
-    QCOMPARE(schema.back(), std::string("pour(pot)"));
-    QVERIFY(std::find(schema.begin(), schema.end(), "pick(pot)") == schema.end());
-    const sb::SkillLabel label = sb::makeHumanLabel("place(right of stove)", schema);
-    QCOMPARE(label.action, std::string("place"));
-    QCOMPARE(label.location, std::string("right of stove"));
-    QVERIFY(sb::makeHumanLabel("wipe(table)", schema).action.empty());  // free text
 }
 
 void LabelingTest::labelsUndoSaveReopenExport() {

@@ -27,7 +27,6 @@
 #include "widgets/channel_plot.h"
 #include "widgets/demo_table_model.h"
 #include "widgets/demonstrations_panel.h"
-#include "widgets/discovery_task.h"
 #include "widgets/loss_chart.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_view.h"
@@ -80,7 +79,6 @@ private slots:
     void initTestCase();
     void init();
     void cleanup();
-    void selectChannelsKeepsColumnsAndStats();
     void badSettingsAreNamed();
     void discoversCancelsResumesAndReopens();
     void uncheckedChannelsAreLeftOut();
@@ -128,22 +126,6 @@ void TrainingTest::startAndFinish(sb::TrainingPanel& panel) {
     QVERIFY(panel.isRunning());
     QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), kDiscoveryTimeoutMs);
     QVERIFY2(panel.statusText().startsWith("Found"), qPrintable(panel.statusText()));
-}
-
-void TrainingTest::selectChannelsKeepsColumnsAndStats() {
-    const sb::Dataset& full = *window_->dataset();
-    const sb::Dataset some = sb::selectChannels(full, {"gripper", "x"});
-    QCOMPARE(some.channels, (std::vector<std::string>{"gripper", "x"}));
-    QCOMPARE(some.demos.size(), full.demos.size());
-    const sb::Demonstration& a = full.demos[3];
-    const sb::Demonstration& b = some.demos[3];
-    QCOMPARE(b.values.cols(), 2);
-    QCOMPARE(b.values(5, 0), a.values(5, 7));  // gripper is the kitchen's 8th channel
-    QCOMPARE(b.values(5, 1), a.values(5, 0));
-    // Statistics are per channel, so the selected ones keep theirs.
-    QCOMPARE(some.stats.mean(0), full.stats.mean(7));
-    QCOMPARE(some.stats.scale(1), full.stats.scale(0));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sb::selectChannels(full, {"nope"}));
 }
 
 void TrainingTest::badSettingsAreNamed() {

@@ -1,5 +1,5 @@
 // Building the replay of a discovered skill from its decoded mean and member demos.
-#include "widgets/skill_replay.h"
+#include "core/render/skill_replay.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The label schema of a scene.
-#include "widgets/label_schema.h"
+#include "core/project/label_schema.h"
 
 #include <algorithm>
 

@@ -1,0 +1,113 @@
+// Tests of a discovered skill's replay: its decoded mean played over the members' mean duration,
+// the members drawn beside it, and the reasons a skill cannot be replayed.
+#include "core/render/skill_replay.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/data/channel_selection.h"
+#include "core/data/importer.h"
+#include "core/sim/demonstrator.h"
+#include "tests/support/temp_dir.h"
+
+namespace sb {
+namespace {
+
+const KitchenScene& kitchen() {
+    static const KitchenScene scene = loadDefaultScene();
+    return scene;
+}
+
+// Two demos of each of the kitchen's ten skills, as the importer reads them.
+const Dataset& kitchenData() {
+    static const Dataset data = [] {
+        test::TempDir dir;
+        writeKitchenDataset(dir.path(), 2, 1);
+        return importDataset(dir.path()).dataset;
+    }();
+    return data;
+}
+
+// A skill of the first two demos whose decoded mean is the first one's samples, with a
+// positional sigma of length 0.05 m (0.03 in x, 0.04 in y).
+DiscoveredSkill skillOfFirstTwo(const Dataset& data) {
+    DiscoveredSkill skill;
+    skill.members = {data.demos[0].id, data.demos[1].id};
+    skill.decoded.times = data.demos[0].time;
+    skill.decoded.mean = data.demos[0].values;
+    skill.decoded.sigma = Eigen::MatrixXd::Zero(data.demos[0].samples(), data.channelCount());
+    const auto column = [&](const char* name) {
+        return std::find(data.channels.begin(), data.channels.end(), name) - data.channels.begin();
+    };
+    skill.decoded.sigma.col(column("x")).setConstant(0.03);
+    skill.decoded.sigma.col(column("y")).setConstant(0.04);
+    return skill;
+}
+
+const Tube* findTube(const SceneDescription& d, const std::string& id) {
+    const auto it =
+        std::find_if(d.tubes.begin(), d.tubes.end(), [&](const Tube& t) { return t.id == id; });
+    return it == d.tubes.end() ? nullptr : &*it;
+}
+
+TEST(SkillReplay, PlaysTheMeanOverTheMembersMeanDuration) {
+    const Dataset& data = kitchenData();
+    const DiscoveredSkill skill = skillOfFirstTwo(data);
+    std::string why;
+    const auto replay = skillReplay(kitchen(), data, skill, data.channels, why);
+    ASSERT_NE(replay, nullptr) << why;
+    EXPECT_TRUE(why.empty());
+    EXPECT_EQ(replay->samples(), static_cast<size_t>(skill.decoded.times.size()));
+    EXPECT_NEAR(replay->duration(), (data.demos[0].duration + data.demos[1].duration) / 2, 1e-9);
+
+    const SceneDescription scene = replay->describe(0.5);
+    const auto demoLines =
+        std::count_if(scene.polylines.begin(), scene.polylines.end(),
+                      [](const Polyline& p) { return p.id.starts_with("demo/"); });
+    EXPECT_EQ(demoLines, 2) << "one line per member demo";
+    const Tube* mean = findTube(scene, "mean");
+    const Tube* sigma = findTube(scene, "sigma");
+    ASSERT_TRUE(mean && sigma);
+    EXPECT_EQ(mean->points.size(), replay->samples());
+    ASSERT_EQ(sigma->radii.size(), replay->samples());
+    for (double r : sigma->radii) EXPECT_NEAR(r, 0.05, 1e-12);
+}
+
+TEST(SkillReplay, MembersMissingFromTheDataAreLeftOut) {
+    const Dataset& data = kitchenData();
+    DiscoveredSkill skill = skillOfFirstTwo(data);
+    skill.members.push_back("not-in-the-data");
+    std::string why;
+    const auto replay = skillReplay(kitchen(), data, skill, data.channels, why);
+    ASSERT_NE(replay, nullptr) << why;
+    const SceneDescription scene = replay->describe(0.0);
+    EXPECT_EQ(std::count_if(scene.polylines.begin(), scene.polylines.end(),
+                            [](const Polyline& p) { return p.id.starts_with("demo/"); }),
+              2);
+    EXPECT_NEAR(replay->duration(), (data.demos[0].duration + data.demos[1].duration) / 2, 1e-9);
+}
+
+TEST(SkillReplay, WithoutThePoseChannelsTheReasonIsNamed) {
+    const Dataset narrowed = selectChannels(kitchenData(), {"x", "y", "z"});
+    DiscoveredSkill skill;
+    skill.members = {narrowed.demos[0].id};
+    skill.decoded.times = narrowed.demos[0].time;
+    skill.decoded.mean = narrowed.demos[0].values;
+    skill.decoded.sigma = Eigen::MatrixXd::Zero(narrowed.demos[0].samples(), 3);
+    std::string why;
+    EXPECT_EQ(skillReplay(kitchen(), narrowed, skill, narrowed.channels, why), nullptr);
+    EXPECT_NE(why.find("'qx'"), std::string::npos) << why;
+}
+
+TEST(SkillReplay, WithoutADecodedTrajectoryTheReasonIsNamed) {
+    const Dataset& data = kitchenData();
+    DiscoveredSkill skill;
+    skill.members = {data.demos[0].id};
+    std::string why;
+    EXPECT_EQ(skillReplay(kitchen(), data, skill, data.channels, why), nullptr);
+    EXPECT_EQ(why, "the skill has no decoded trajectory");
+}
+
+}  // namespace
+}  // namespace sb
