@@ -10,6 +10,7 @@
 #include "core/data/diagnostic.h"
 #include "core/data/text_file.h"
 #include "core/discovery/discovery.h"
+#include "core/util/json_fields.h"
 
 namespace sb {
 
@@ -19,99 +20,14 @@ using nlohmann::json;
 
 constexpr int kReportVersion = 1;
 
-// Typed access to one JSON object; every failure names the file and the full field path.
-class Fields {
-public:
-    Fields(const json& obj, std::string path, const std::filesystem::path& file)
-        : obj_(obj), path_(std::move(path)), file_(file) {
-        if (!obj_.is_object())
-            failAt(file_, 0, 0, "expected an object, found " + jsonTypeName(obj_), path_);
-    }
+using Fields = JsonFields;
 
-    [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-        failAt(file_, 0, 0, message, where(key));
-    }
-    std::string where(const std::string& key) const {
-        return path_.empty() ? key : path_ + "." + key;
-    }
-    bool has(const std::string& key) const { return obj_.contains(key); }
-    const json& at(const std::string& key) const {
-        if (!obj_.contains(key)) fail(key, "missing field");
-        return obj_.at(key);
-    }
-    Fields child(const std::string& key) const { return Fields(at(key), where(key), file_); }
-
-    long long integer(const std::string& key, long long min, long long max) const {
-        const json& v = at(key);
-        if (!v.is_number_integer()) fail(key, "expected an integer, found " + jsonTypeName(v));
-        if (v.is_number_unsigned() &&
-            v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<long long>::max()))
-            fail(key, "is too large");
-        const long long n = v.get<long long>();
-        if (n < min || n > max)
-            fail(key, std::to_string(n) + " is outside " + std::to_string(min) + ".." +
-                          std::to_string(max));
-        return n;
-    }
-    int count(const std::string& key) const {
-        return int(integer(key, 0, std::numeric_limits<int>::max()));
-    }
-    // null stands for a loss that was not finite (JSON has no NaN).
-    double number(const std::string& key) const {
-        const json& v = at(key);
-        if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-        if (!v.is_number()) fail(key, "expected a number, found " + jsonTypeName(v));
-        return v.get<double>();
-    }
-    bool flag(const std::string& key) const {
-        const json& v = at(key);
-        if (!v.is_boolean()) fail(key, "expected true or false, found " + jsonTypeName(v));
-        return v.get<bool>();
-    }
-    std::string text(const std::string& key) const {
-        const json& v = at(key);
-        if (!v.is_string()) fail(key, "expected a string, found " + jsonTypeName(v));
-        return v.get<std::string>();
-    }
-    const json& array(const std::string& key) const {
-        const json& v = at(key);
-        if (!v.is_array()) fail(key, "expected an array, found " + jsonTypeName(v));
-        return v;
-    }
-    std::vector<int> ints(const std::string& key, int min) const {
-        std::vector<int> out;
-        const json& v = array(key);
-        for (size_t i = 0; i < v.size(); ++i) {
-            if (!v[i].is_number_integer() || v[i].get<long long>() < min ||
-                v[i].get<long long>() > std::numeric_limits<int>::max())
-                fail(key,
-                     "item " + std::to_string(i) + " is not an integer >= " + std::to_string(min));
-            out.push_back(v[i].get<int>());
-        }
-        return out;
-    }
-    std::vector<std::string> texts(const std::string& key) const {
-        std::vector<std::string> out;
-        const json& v = array(key);
-        for (size_t i = 0; i < v.size(); ++i) {
-            if (!v[i].is_string()) fail(key, "item " + std::to_string(i) + " is not a string");
-            out.push_back(v[i].get<std::string>());
-        }
-        return out;
-    }
-    template <typename Fn>
-    void forEach(const std::string& key, Fn fn) const {
-        const json& v = array(key);
-        for (size_t i = 0; i < v.size(); ++i)
-            fn(Fields(v[i], where(key) + "[" + std::to_string(i) + "]", file_));
-    }
-    const std::filesystem::path& file() const { return file_; }
-
-private:
-    const json& obj_;
-    std::string path_;
-    const std::filesystem::path& file_;
-};
+// A number that may be null: the report writes a loss that was not finite as null (JSON has no
+// NaN), and reads it back as NaN.
+double numberOrNan(const Fields& f, const std::string& key) {
+    if (f.at(key).is_null()) return std::numeric_limits<double>::quiet_NaN();
+    return f.number(key);
+}
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -185,10 +101,10 @@ RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
     r.size = int(f.integer("size", 1, std::numeric_limits<int>::max()));
     r.seed = std::uint64_t(f.integer("seed", 0, std::numeric_limits<long long>::max()));
     const Fields loss = f.child("loss");
-    r.loss = {loss.number("nll"), loss.number("vq"), loss.number("total")};
-    r.commitment = f.number("commitment");
+    r.loss = {numberOrNan(loss, "nll"), numberOrNan(loss, "vq"), numberOrNan(loss, "total")};
+    r.commitment = numberOrNan(f, "commitment");
     r.iterations = f.count("iterations");
-    r.seconds = f.number("seconds");
+    r.seconds = numberOrNan(f, "seconds");
     r.codesUsed = f.count("codesUsed");
     r.usage = f.ints("usage", 0);
     if (int(r.usage.size()) != r.size)
@@ -224,7 +140,7 @@ Selection selectionFrom(const Fields& f, int runs) {
     else
         f.fail("rule", "unknown rule '" + rule + "' (expected lowest-loss or consensus)");
     s.run = int(f.integer("run", -1, runs - 1));
-    s.agreement = f.number("agreement");
+    s.agreement = numberOrNan(f, "agreement");
     s.reason = f.text("reason");
     return s;
 }
@@ -254,9 +170,9 @@ SkillCountEstimate countFrom(const Fields& f) {
     c.paperSkills = f.count("paperSkills");
     c.reason = f.text("reason");
     f.forEach("evidence", [&](const Fields& e) {
-        c.evidence.push_back({e.count("size"), e.count("runs"), e.number("meanTotal"),
-                              e.number("meanNll"), e.number("meanVq"), e.number("meanCodesUsed"),
-                              e.number("agreement")});
+        c.evidence.push_back({e.count("size"), e.count("runs"), numberOrNan(e, "meanTotal"),
+                              numberOrNan(e, "meanNll"), numberOrNan(e, "meanVq"),
+                              numberOrNan(e, "meanCodesUsed"), numberOrNan(e, "agreement")});
     });
     return c;
 }
@@ -275,8 +191,8 @@ SizeMetrics metricsFrom(const Fields& f) {
     return {f.count("size"),
             f.count("runs"),
             f.count("perfect"),
-            f.number("meanAccuracy"),
-            f.number("meanAri"),
+            numberOrNan(f, "meanAccuracy"),
+            numberOrNan(f, "meanAri"),
             f.flag("selectedPerfect"),
             f.flag("lowestLossPerfect")};
 }
