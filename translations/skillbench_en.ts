@@ -28,13 +28,6 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>%n demonstration(s) loaded from %1.</source>
-        <translation>
-            <numerusform>%n demonstration loaded from %1.</numerusform>
-            <numerusform>%n demonstrations loaded from %1.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>Loaded %n discovered skill(s) from %1.</source>
         <translation>
             <numerusform>Loaded %n discovered skill from %1.</numerusform>

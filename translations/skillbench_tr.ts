@@ -179,16 +179,6 @@ kaynak: %2</translation>
         <source>See View › Import problems for the full list.</source>
         <translation>Tam liste için Görünüm › İçe aktarma sorunları menüsüne bakın.</translation>
     </message>
-    <message numerus="yes">
-        <source>%n demonstration(s) loaded from %1.</source>
-        <translation>
-            <numerusform>%1 konumundan %n gösterim yüklendi.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Channels: %1.</source>
-        <translation>Kanallar: %1.</translation>
-    </message>
     <message>
         <source>New project.</source>
         <translation>Yeni proje.</translation>
@@ -455,32 +445,33 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>JSON files (*.json);;All files (*)</source>
         <translation>JSON dosyaları (*.json);;Tüm dosyalar (*)</translation>
     </message>
-</context>
-<context>
-    <name>sb::PlaceholderView</name>
     <message>
-        <source>Open data folder…</source>
-        <translation>Veri klasörü aç…</translation>
+        <source>Skill %1 cannot be replayed: %2</source>
+        <translation>Beceri %1 oynatılamıyor: %2</translation>
     </message>
     <message>
-        <source>Open project…</source>
-        <translation>Proje aç…</translation>
+        <source>&amp;Camera</source>
+        <translation>&amp;Kamera</translation>
     </message>
     <message>
-        <source>3D view</source>
-        <translation>3B görünüm</translation>
+        <source>&amp;Front</source>
+        <translation>Ö&amp;n</translation>
     </message>
     <message>
-        <source>The kitchen, the robot and the paths of the demonstrations will be shown here in 3D, with a timeline to play them back.</source>
-        <translation>Mutfak, robot ve gösterimlerin yolları burada 3B olarak, onları oynatmak için bir zaman çizelgesiyle birlikte gösterilecek.</translation>
+        <source>&amp;Top</source>
+        <translation>Ü&amp;st</translation>
     </message>
     <message>
-        <source>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;To start, open a folder of demonstrations (&lt;b&gt;File › Open data folder…&lt;/b&gt;), a single data file, or a saved project. You can also drop a folder or a file onto this window.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Supported: CSV/TSV (one demo per file, or a demo-id column), JSON and NumPy .npy.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;Başlamak için bir gösterim klasörü (&lt;b&gt;Dosya › Veri klasörü aç…&lt;/b&gt;), tek bir veri dosyası ya da kayıtlı bir proje açın. Bir klasörü veya dosyayı bu pencereye sürükleyip de bırakabilirsiniz.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Desteklenenler: CSV/TSV (dosya başına bir gösterim ya da bir gösterim kimliği sütunu), JSON ve NumPy .npy.&lt;/p&gt;</translation>
+        <source>&amp;Left</source>
+        <translation>S&amp;ol</translation>
     </message>
     <message>
-        <source>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;%2&lt;/p&gt;&lt;p&gt;Select demonstrations in the list on the left to plot their channels.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;%2&lt;/p&gt;&lt;p&gt;Kanallarını çizmek için soldaki listeden gösterimleri seçin.&lt;/p&gt;</translation>
+        <source>&amp;Right</source>
+        <translation>S&amp;ağ</translation>
+    </message>
+    <message>
+        <source>R&amp;eset</source>
+        <translation>Sı&amp;fırla</translation>
     </message>
 </context>
 <context>
@@ -632,6 +623,40 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: label the selected skill&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: next unlabeled · &lt;b&gt;Delete&lt;/b&gt;: clear · double-click: type a label</source>
         <translation>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: seçili beceriyi etiketle&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: sonraki etiketsiz · &lt;b&gt;Delete&lt;/b&gt;: temizle · çift tıklama: etiket yaz</translation>
+    </message>
+</context>
+<context>
+    <name>sb::StartView</name>
+    <message>
+        <source>Open data folder…</source>
+        <translation>Veri klasörü aç…</translation>
+    </message>
+    <message>
+        <source>Open project…</source>
+        <translation>Proje aç…</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Load demonstrations to see the kitchen, the robot and the demonstrations&apos; paths in 3D, with a timeline to play them back.&lt;/p&gt;&lt;p&gt;Open a folder of demonstrations (&lt;b&gt;File › Open data folder…&lt;/b&gt;), a single data file or a saved project, or make demonstrations with &lt;b&gt;File › New from built-in kitchen&lt;/b&gt;. You can also drop a folder or a file onto this window.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Supported: CSV/TSV (one demo per file, or a demo-id column), JSON and NumPy .npy.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Mutfağı, robotu ve gösterimlerin yollarını, onları oynatmak için bir zaman çizelgesiyle birlikte 3B olarak görmek için gösterimleri yükleyin.&lt;/p&gt;&lt;p&gt;Bir gösterim klasörü (&lt;b&gt;Dosya › Veri klasörü aç…&lt;/b&gt;), tek bir veri dosyası ya da kayıtlı bir proje açın veya &lt;b&gt;Dosya › Yerleşik mutfaktan yeni&lt;/b&gt; ile gösterimler oluşturun. Bu pencereye bir klasör ya da dosya da bırakabilirsiniz.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Desteklenenler: CSV/TSV (dosya başına bir gösterim ya da bir gösterim kimliği sütunu), JSON ve NumPy .npy.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>sb::Timeline</name>
+    <message>
+        <source>Loop</source>
+        <translation>Döngü</translation>
+    </message>
+    <message>
+        <source>Play / pause (Space)</source>
+        <translation>Oynat / duraklat (Boşluk)</translation>
+    </message>
+    <message>
+        <source>Time (Left / Right: one sample)</source>
+        <translation>Zaman (Sol / Sağ: bir örnek)</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>Oynatma hızı</translation>
     </message>
 </context>
 <context>

@@ -56,6 +56,8 @@ void LossChart::makePlot(Plot& plot, const QString& title) {
     plot.y = new QValueAxis;
     plot.x->setTitleText(tr("Iteration"));
     plot.x->setLabelFormat(QStringLiteral("%.0f"));
+    plot.x->setRange(0, 1);
+    plot.x->setTickCount(2);  // whole iterations only: 0 and 1 until a budget is known
     plot.y->setLabelFormat(QStringLiteral("%.2g"));
     for (QValueAxis* axis : {plot.x, plot.y}) {
         QFont labels = axis->labelsFont();
@@ -87,6 +89,7 @@ void LossChart::resetPlot(Plot& plot, int runs, int iterations) {
         plot.series.push_back(series);
     }
     plot.x->setRange(0, std::max(1, iterations));
+    plot.x->setTickCount(std::clamp(iterations + 1, 2, 5));  // no repeated whole numbers
     plot.y->setRange(0, 1);
     plot.empty = true;
 }

@@ -13,7 +13,7 @@
 #include "core/data/diagnostic.h"
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
-#include "widgets/placeholder_view.h"
+#include "widgets/start_view.h"
 #include "widgets/problem_table_model.h"
 #include "widgets/problems_dialog.h"
 #include "widgets/qt_text.h"
@@ -38,13 +38,13 @@ MainWindow::MainWindow(QWidget* parent)
     setAcceptDrops(true);
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
 
-    placeholder_ = new PlaceholderView(this);
+    startView_ = new StartView(this);
     center_ = new QStackedWidget(this);
-    center_->addWidget(placeholder_);
+    center_->addWidget(startView_);
     setCentralWidget(center_);
-    connect(placeholder_, &PlaceholderView::openFolderRequested, this,
+    connect(startView_, &StartView::openFolderRequested, this,
             &MainWindow::openDataFolderWithDialog);
-    connect(placeholder_, &PlaceholderView::openProjectRequested, this,
+    connect(startView_, &StartView::openProjectRequested, this,
             &MainWindow::openProjectWithDialog);
     problems_ = new ProblemsDialog(this);
     connect(watcher_, &QFutureWatcher<ImportOutcome>::finished, this, &MainWindow::finishImport);
@@ -196,17 +196,10 @@ void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
     training_->setDataset(dataset_);
     skills_->clear();
     if (!dataset_) {
-        placeholder_->setDatasetInfo({});
-        center_->setCurrentWidget(placeholder_);
+        center_->setCurrentWidget(startView_);
         return;
     }
     showKitchenView();
-    QStringList channels;
-    for (const std::string& channel : dataset_->channels) channels << toQString(channel);
-    placeholder_->setDatasetInfo(
-        tr("%n demonstration(s) loaded from %1.", nullptr, static_cast<int>(dataset_->demos.size()))
-            .arg(toQString(dataset_->source)) +
-        QLatin1Char(' ') + tr("Channels: %1.").arg(channels.join(QStringLiteral(", "))));
 }
 
 void MainWindow::newProject() {

@@ -25,7 +25,7 @@ namespace sb {
 class ChannelPlot;
 class DemoTableModel;
 class DemonstrationsPanel;
-class PlaceholderView;
+class StartView;
 class RobotViewPanel;
 class ProblemsDialog;
 class SkillsPanel;
@@ -156,8 +156,8 @@ private:
     QUndoStack* undoStack_;
     bool restoringLabels_ = false;  // restored labels are not edits: the project stays unmodified
     DemonstrationsPanel* demos_ = nullptr;
-    PlaceholderView* placeholder_ = nullptr;
-    QStackedWidget* center_ = nullptr;      // the placeholder until data is loaded, then 3D
+    StartView* startView_ = nullptr;
+    QStackedWidget* center_ = nullptr;      // the start view until data is loaded, then 3D
     RobotViewPanel* robotPanel_ = nullptr;  // created with the first dataset (Qt3D is costly)
     std::unique_ptr<KitchenScene> scene_;   // the default kitchen the 3D view shows
     TrainingPanel* training_ = nullptr;

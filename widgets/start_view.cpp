@@ -1,5 +1,5 @@
-// The central area until the 3D view exists.
-#include "widgets/placeholder_view.h"
+// The central area until data is loaded.
+#include "widgets/start_view.h"
 
 #include <QHBoxLayout>
 #include <QIcon>
@@ -10,13 +10,13 @@
 
 namespace sb {
 
-PlaceholderView::PlaceholderView(QWidget* parent)
+StartView::StartView(QWidget* parent)
     : QWidget(parent),
       title_(new QLabel(this)),
       body_(new QLabel(this)),
       openFolder_(new QPushButton(tr("Open data folder…"), this)),
       openProject_(new QPushButton(tr("Open project…"), this)) {
-    setObjectName(QStringLiteral("placeholderView"));
+    setObjectName(QStringLiteral("startView"));
     setAutoFillBackground(true);
     QPalette pal = palette();
     pal.setColor(QPalette::Window, pal.color(QPalette::Base));
@@ -26,15 +26,15 @@ PlaceholderView::PlaceholderView(QWidget* parent)
     icon->setPixmap(QIcon(QStringLiteral(":/icons/skillbench.svg")).pixmap(96, 96));
     icon->setAlignment(Qt::AlignCenter);
 
-    title_->setObjectName(QStringLiteral("placeholderTitle"));
-    title_->setText(tr("3D view"));
+    title_->setObjectName(QStringLiteral("startTitle"));
+    title_->setText(QStringLiteral("skillbench"));
     title_->setAlignment(Qt::AlignCenter);
     QFont titleFont = title_->font();
     titleFont.setPointSizeF(titleFont.pointSizeF() * 1.6);
     titleFont.setBold(true);
     title_->setFont(titleFont);
 
-    body_->setObjectName(QStringLiteral("placeholderBody"));
+    body_->setObjectName(QStringLiteral("startBody"));
     body_->setAlignment(Qt::AlignCenter);
     body_->setWordWrap(true);
     // A fixed width inside a row with stretches keeps height-for-width working (an aligned
@@ -42,10 +42,10 @@ PlaceholderView::PlaceholderView(QWidget* parent)
     body_->setFixedWidth(560);
     body_->setTextFormat(Qt::RichText);
 
-    openFolder_->setObjectName(QStringLiteral("placeholderOpenFolder"));
-    openProject_->setObjectName(QStringLiteral("placeholderOpenProject"));
-    connect(openFolder_, &QPushButton::clicked, this, &PlaceholderView::openFolderRequested);
-    connect(openProject_, &QPushButton::clicked, this, &PlaceholderView::openProjectRequested);
+    openFolder_->setObjectName(QStringLiteral("startOpenFolder"));
+    openProject_->setObjectName(QStringLiteral("startOpenProject"));
+    connect(openFolder_, &QPushButton::clicked, this, &StartView::openFolderRequested);
+    connect(openProject_, &QPushButton::clicked, this, &StartView::openProjectRequested);
 
     auto* buttons = new QHBoxLayout;
     buttons->addStretch(1);
@@ -67,27 +67,13 @@ PlaceholderView::PlaceholderView(QWidget* parent)
     layout->addSpacing(16);
     layout->addLayout(buttons);
     layout->addStretch(2);
-    setDatasetInfo({});
-}
-
-void PlaceholderView::setDatasetInfo(const QString& info) {
-    const QString future =
-        tr("The kitchen, the robot and the paths of the demonstrations will be "
-           "shown here in 3D, with a timeline to play them back.");
-    if (info.isEmpty()) {
-        body_->setText(tr("<p>%1</p><p>To start, open a folder of demonstrations "
-                          "(<b>File › Open data folder…</b>), a single data file, or a saved "
-                          "project. You can also drop a folder or a file onto this window.</p>"
-                          "<p style=\"color:gray\">Supported: CSV/TSV (one demo per file, or a "
-                          "demo-id column), JSON and NumPy .npy.</p>")
-                           .arg(future));
-    } else {
-        body_->setText(tr("<p>%1</p><p>%2</p><p>Select demonstrations in the list on the left "
-                          "to plot their channels.</p>")
-                           .arg(future, info.toHtmlEscaped()));
-    }
-    openFolder_->setVisible(info.isEmpty());
-    openProject_->setVisible(info.isEmpty());
+    body_->setText(
+        tr("<p>Load demonstrations to see the kitchen, the robot and the demonstrations' paths "
+           "in 3D, with a timeline to play them back.</p><p>Open a folder of demonstrations "
+           "(<b>File › Open data folder…</b>), a single data file or a saved project, or make "
+           "demonstrations with <b>File › New from built-in kitchen</b>. You can also drop a "
+           "folder or a file onto this window.</p><p style=\"color:gray\">Supported: CSV/TSV "
+           "(one demo per file, or a demo-id column), JSON and NumPy .npy.</p>"));
 }
 
 }  // namespace sb
