@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/sim/demonstrator.h"
+
 namespace sb {
 
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
@@ -54,7 +56,8 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
         paths.sigma.push_back(std::sqrt(sq));
     }
     EeTrajectory played = paths.mean;
-    return std::make_shared<const KitchenReplay>(scene, initialState(scene), std::move(played),
+    const WorldState start = replayStart(scene, played);
+    return std::make_shared<const KitchenReplay>(scene, start, std::move(played),
                                                  std::move(paths));
 }
 

@@ -15,7 +15,7 @@ namespace sb {
 // Null when the dataset lacks the demonstrator's nine columns (t,x,y,z,qx,qy,qz,qw,gripper are
 // needed to pose the gripper); `why` then says what is missing. `channels`: the model's, which
 // the decoded mean's columns follow. The decoded mean is played over the members' mean
-// duration, from the kitchen's initial state.
+// duration, from sb::replayStart (holding an object for a place or a pour).
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
                                                  const DiscoveredSkill& skill,
                                                  const std::vector<std::string>& channels,

@@ -1,6 +1,7 @@
 // Scripted demonstrations: keyframes per skill, minimum-jerk motion, seeded variation.
 #include "core/sim/demonstrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -56,6 +57,11 @@ Eigen::Vector2d sampleArea(const Region& r, Rng& rng) {
 double potRim(const KitchenScene& scene, const Region& pot) {
     const Fixture& f = scene.fixtures[scene.findFixture(pot.fixture)];
     return f.pose.position.z() + 0.5 * f.shape.height();
+}
+
+// z of a held object's bottom where a place at (or a pour into) this region lets go of it.
+double releaseBottom(const KitchenScene& scene, const Region& r) {
+    return r.container ? potRim(scene, r) + kPotClearance : r.support + kReleaseHeight;
 }
 
 // Objects of the scene that a demo of this skill may handle.
@@ -261,12 +267,7 @@ GeneratedDemo generateDemo(const KitchenScene& scene, const SkillSpec& skill, st
         keys = reachMotion(scene, r, demo.target, true);
     } else {
         holdAtHome(scene, demo.start, demo.object);
-        if (r.container) {
-            const double bottom = potRim(scene, r) + kPotClearance;
-            demo.target = Eigen::Vector3d(xy.x(), xy.y(), bottom);
-        } else {
-            demo.target = Eigen::Vector3d(xy.x(), xy.y(), r.support + kReleaseHeight);
-        }
+        demo.target = Eigen::Vector3d(xy.x(), xy.y(), releaseBottom(scene, r));
         Eigen::Vector3d tcp = demo.target + obj.grasp;
         if (skill.action == SkillAction::Place) {
             keys = reachMotion(scene, r, tcp, false);
@@ -297,6 +298,43 @@ std::vector<GeneratedDemo> generateDemos(const KitchenScene& scene,
         }
     }
     return out;
+}
+
+WorldState replayStart(const KitchenScene& scene, const EeTrajectory& trajectory) {
+    const auto closed = [](const EeSample& e) { return e.gripper < 0.5; };
+    if (trajectory.samples.empty() || !closed(trajectory.samples.front()))
+        return initialState(scene);
+    const auto opens =
+        std::find_if_not(trajectory.samples.begin(), trajectory.samples.end(), closed);
+    std::optional<SkillSpec> skill;
+    if (opens != trajectory.samples.end()) {
+        const Eigen::Vector3d p = scene.baseToWorld() * opens->position;
+        for (std::size_t r = 0; r < scene.regions.size() && !skill; ++r) {
+            if (scene.regions[r].containsXy(p.head<2>()))
+                skill = SkillSpec{SkillAction::Place, static_cast<int>(r)};
+        }
+    } else {
+        for (std::size_t r = 0; r < scene.regions.size() && !skill; ++r)
+            skill = parseSkillLabel(scene, "pour(" + scene.regions[r].name + ")");
+    }
+    WorldState s = skill ? clearedWorld(scene, skill->region) : initialState(scene);
+    std::vector<int> objects = skill ? candidates(scene, *skill) : std::vector<int>{};
+    if (objects.empty() && !scene.objects.empty()) objects.push_back(0);
+    if (objects.empty()) return s;
+    // Of a place's candidates, the one whose grasp height puts its bottom at the release
+    // height when the gripper opens: the object the demonstrator made the trajectory for.
+    int held = objects.front();
+    if (opens != trajectory.samples.end() && skill) {
+        const double tcpZ = (scene.baseToWorld() * opens->position).z();
+        const double bottom = releaseBottom(scene, scene.regions[skill->region]);
+        const auto miss = [&](int o) {
+            return std::abs(tcpZ - scene.objects[o].grasp.z() - bottom);
+        };
+        held = *std::min_element(objects.begin(), objects.end(),
+                                 [&](int a, int b) { return miss(a) < miss(b); });
+    }
+    holdAtHome(scene, s, held);
+    return s;
 }
 
 }  // namespace sb

@@ -77,4 +77,11 @@ std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill,
 // The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
 Pose canonicalHeldOffset(const KitchenScene& scene, int object);
 
+// The world a replay of this trajectory (base frame, as the demonstrator writes it) starts from.
+// A trajectory that starts with the gripper open starts from the initial world. One that starts
+// closed is a place or a pour, so it starts holding an object at home as the demonstrator's do:
+// the first object a place at the region where the gripper opens can use, or, when it never
+// opens, the first object a pour can use; the region it places at is cleared first.
+WorldState replayStart(const KitchenScene& scene, const EeTrajectory& trajectory);
+
 }  // namespace sb

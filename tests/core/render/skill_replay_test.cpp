@@ -9,15 +9,13 @@
 #include "core/data/channel_selection.h"
 #include "core/data/importer.h"
 #include "core/sim/demonstrator.h"
+#include "tests/core/render/render_fixtures.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {
 namespace {
 
-const KitchenScene& kitchen() {
-    static const KitchenScene scene = loadDefaultScene();
-    return scene;
-}
+using test::kitchen;
 
 // Two demos of each of the kitchen's ten skills, as the importer reads them.
 const Dataset& kitchenData() {
@@ -107,6 +105,31 @@ TEST(SkillReplay, WithoutADecodedTrajectoryTheReasonIsNamed) {
     std::string why;
     EXPECT_EQ(skillReplay(kitchen(), data, skill, data.channels, why), nullptr);
     EXPECT_EQ(why, "the skill has no decoded trajectory");
+}
+
+// A place demo (gripper closed at the start, open at the end) replayed as a skill: the arm
+// starts holding an object and lets go of it, so the replay shows the place, not an empty hand.
+TEST(SkillReplay, APlaceStartsWithAnObjectInHandAndLetsGo) {
+    const Dataset& data = kitchenData();
+    const auto gripper =
+        std::find(data.channels.begin(), data.channels.end(), "gripper") - data.channels.begin();
+    int placed = 0;
+    for (const Demonstration& demo : data.demos) {
+        const auto g = demo.values.col(gripper);
+        if (!(g(0) < 0.5 && g(g.size() - 1) > 0.5)) continue;
+        DiscoveredSkill skill;
+        skill.members = {demo.id};
+        skill.decoded.times = demo.time;
+        skill.decoded.mean = demo.values;
+        skill.decoded.sigma = Eigen::MatrixXd::Zero(demo.samples(), data.channelCount());
+        std::string why;
+        const auto replay = skillReplay(kitchen(), data, skill, data.channels, why);
+        ASSERT_NE(replay, nullptr) << why;
+        EXPECT_FALSE(replay->stateAt(0).handEmpty()) << demo.id;
+        EXPECT_TRUE(replay->stateAt(replay->samples() - 1).handEmpty()) << demo.id;
+        ++placed;
+    }
+    EXPECT_EQ(placed, 2 * 5);  // two demos of each of the five place skills
 }
 
 }  // namespace

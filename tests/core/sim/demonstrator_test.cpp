@@ -194,6 +194,31 @@ TEST_F(DemonstratorTest, EveryDemoAchievesItsIntendedEffectOver50Seeds) {
     EXPECT_EQ(ok, runs);
 }
 
+// A replayed place or pour starts with an object in hand, found from the trajectory alone, and
+// the demo then does what its skill says with that object.
+TEST_F(DemonstratorTest, ReplayStartHoldsAnObjectTheTrajectoryCanPlaceOrPour) {
+    CollisionWorld world(scene);
+    int checked = 0;
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+        for (const GeneratedDemo& d : generateDemos(scene, skills, 1, seed)) {
+            const WorldState start = replayStart(scene, d.trajectory);
+            if (d.skill.action == SkillAction::Pick) {
+                EXPECT_TRUE(start.handEmpty()) << d.label;
+                continue;
+            }
+            ASSERT_FALSE(start.handEmpty()) << d.label << " seed " << seed;
+            GeneratedDemo replayed = d;
+            replayed.object = start.held;
+            const ExecutionTrace t = execute(scene, world, start, d.trajectory);
+            EXPECT_TRUE(achieved(scene, replayed, t))
+                << d.label << " seed " << seed << " holding " << scene.objects[start.held].name;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 60);
+    EXPECT_TRUE(replayStart(scene, EeTrajectory{}).handEmpty());
+}
+
 TEST_F(DemonstratorTest, SkillsChainFromTheInitialKitchen) {
     // pick(left of stove) then place(pot) with the same trajectories on the real initial state:
     // skills are not object-specific, so the tomato standing there goes into the pot.
