@@ -14,3 +14,20 @@ find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 target_include_directories(skillbench_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(skillbench_core PUBLIC ${urdfdom_LIBRARIES} assimp::assimp)
+
+# core/render: headless snapshots through OSMesa, opened at run time with dlopen (never linked,
+# so its gl* symbols cannot take the place of the GUI's libGL ones; DESIGN.md, pitfalls), images
+# through OpenCV (Debian ships only the split -dev packages, no CMake config).
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+set(opencv_libraries)
+foreach(module core imgproc imgcodecs)
+    find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+    list(APPEND opencv_libraries ${OPENCV_${module}_LIBRARY})
+endforeach()
+target_include_directories(skillbench_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR})
+target_link_libraries(skillbench_core PUBLIC ${opencv_libraries} ${CMAKE_DL_LIBS})
+
+# core/vlm: HTTP through libcurl.
+find_package(CURL REQUIRED)
+target_link_libraries(skillbench_core PUBLIC CURL::libcurl)
