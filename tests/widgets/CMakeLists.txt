@@ -10,5 +10,6 @@ foreach(source ${widget_tests})
     target_link_libraries(${name} PRIVATE skillbench_widgets Qt6::Test)
     target_compile_definitions(${name} PRIVATE SKILLBENCH_TEST_DATA="${SKILLBENCH_TEST_DATA}")
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 120)
+    # Generous: on a loaded 2-core machine llvmpipe renders a few frames per second.
+    set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 600)
 endforeach()
