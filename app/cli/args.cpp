@@ -91,6 +91,21 @@ int ParsedArgs::intValue(const std::string& name, int fallback, int min, int max
     return n;
 }
 
+double ParsedArgs::positiveValue(const std::string& name, double fallback) const {
+    auto v = value(name);
+    if (!v) return fallback;
+    std::size_t used = 0;
+    double d = 0;
+    try {
+        d = std::stod(*v, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != v->size() || !(d > 0))
+        throw UsageError("option --" + name + " wants a number greater than 0, got '" + *v + "'");
+    return d;
+}
+
 ParsedArgs parseArgs(const CommandSpec& spec, const std::vector<std::string>& args) {
     ParsedArgs parsed;
     bool optionsEnded = false;

@@ -51,6 +51,8 @@ public:
     std::vector<std::string> list(const std::string& name) const;
     // Throws UsageError when the value is not an integer within [min, max].
     int intValue(const std::string& name, int fallback, int min, int max) const;
+    // Throws UsageError when the value is not a number greater than 0.
+    double positiveValue(const std::string& name, double fallback) const;
     const std::vector<std::string>& positionals() const { return positionals_; }
 
 private:

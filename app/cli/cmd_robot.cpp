@@ -5,6 +5,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/robot_options.h"
 #include "core/robot/kinematics.h"
 
 namespace sb::cli {
@@ -25,8 +26,7 @@ CommandSpec robotSpec() {
         "--ik solves for a tip pose in the base frame (quaternion x,y,z,w) and prints the\n"
         "joints and the residual; exits with 1 when no solution is found.";
     spec.options.push_back({"urdf", "FILE", "robot file (default: the bundled UR10)"});
-    spec.options.push_back(
-        {"package-path", "NAME=DIR", "folder of a package for package:// URIs", true});
+    spec.options.push_back(packagePathOption());
     spec.options.push_back({"base", "LINK", "first link of the chain (default: the root)"});
     spec.options.push_back(
         {"tip", "LINK", "last link of the chain (default: tcp, tool0 or a leaf)"});
@@ -113,14 +113,7 @@ void printModel(const RobotModel& robot) {
 }
 
 int robotCommand(const ParsedArgs& args) {
-    PackagePaths packages;
-    for (const std::string& p : args.values("package-path")) {
-        const std::size_t eq = p.find('=');
-        if (eq == std::string::npos || eq == 0 || eq + 1 == p.size()) {
-            throw UsageError("--package-path wants NAME=DIR, got '" + p + "'");
-        }
-        packages[p.substr(0, eq)] = p.substr(eq + 1);
-    }
+    const PackagePaths packages = packagePaths(args);
     const std::filesystem::path file =
         args.has("urdf") ? std::filesystem::path(args.required("urdf")) : defaultRobotPath();
     const RobotModel robot = loadUrdf(file, packages);

@@ -35,21 +35,6 @@ CommandSpec trainSpec() {
     return spec;
 }
 
-double doubleValue(const ParsedArgs& args, const std::string& name, double fallback) {
-    const auto text = args.value(name);
-    if (!text) return fallback;
-    size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(*text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text->size() || !(v > 0))
-        throw UsageError("--" + name + " needs a positive number");
-    return v;
-}
-
 int trainCommand(const ParsedArgs& args) {
     const std::string out = args.required("out");
     const ImportResult imported = importAndReport(args.required("data"), importOptionsFrom(args));
@@ -59,7 +44,7 @@ int trainCommand(const ParsedArgs& args) {
     TrainConfig config;
     config.iterations = args.intValue("iterations", config.iterations, 1, 2000000000);
     config.batch = args.intValue("batch", config.batch, 1, 100000);
-    config.learningRate = doubleValue(args, "lr", config.learningRate);
+    config.learningRate = args.positiveValue("lr", config.learningRate);
     config.warmup = args.intValue("warmup", config.warmup, 0, 2000000000);
     config.progressInterval = args.intValue("progress", 500, 1, 2000000000);
     if (args.has("plain-vq"))

@@ -13,6 +13,7 @@ int runGenerate(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
 int runDiscover(const std::vector<std::string>& args);
 int runRobot(const std::vector<std::string>& args);
+int runReplay(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
@@ -25,6 +26,7 @@ const std::vector<Command>& commands() {
         {"simulate", "execute trajectories in the kitchen and print the trace", runSimulate},
         {"discover", "find the skills in unlabeled demonstrations, retrain on them", runDiscover},
         {"robot", "print a URDF robot's links, joints, mesh errors, FK and IK", runRobot},
+        {"replay", "solve IK for a skill's decoded mean and print the joints", runReplay},
     };
     return table;
 }
