@@ -9,11 +9,23 @@
 namespace sb {
 namespace {
 constexpr char kLanguageKey[] = "ui/language";
-}
+constexpr char kPackagePathsKey[] = "robot/packagePaths";
+constexpr char kRobotFileKey[] = "robot/urdf";
+}  // namespace
 
 QString languageSetting() { return QSettings().value(kLanguageKey).toString(); }
 
 void setLanguageSetting(const QString& code) { QSettings().setValue(kLanguageKey, code); }
+
+QStringList packagePathsSetting() { return QSettings().value(kPackagePathsKey).toStringList(); }
+
+void setPackagePathsSetting(const QStringList& entries) {
+    QSettings().setValue(kPackagePathsKey, entries);
+}
+
+QString robotFileSetting() { return QSettings().value(kRobotFileKey).toString(); }
+
+void setRobotFileSetting(const QString& file) { QSettings().setValue(kRobotFileKey, file); }
 
 QLocale localeForLanguage(const QString& code) {
     if (code == QLatin1String("tr")) return QLocale(QLocale::Turkish, QLocale::Turkey);

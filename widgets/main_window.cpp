@@ -11,6 +11,7 @@
 #include <QUndoStack>
 
 #include "core/data/diagnostic.h"
+#include "widgets/app_settings.h"
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/start_view.h"
@@ -32,7 +33,8 @@ constexpr std::uint64_t kKitchenSeed = 1;
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       watcher_(new QFutureWatcher<ImportOutcome>(this)),
-      undoStack_(new QUndoStack(this)) {
+      undoStack_(new QUndoStack(this)),
+      robotWatcher_(new QFutureWatcher<RobotLoadOutcome>(this)) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/skillbench.svg")));
     setAcceptDrops(true);
@@ -48,12 +50,15 @@ MainWindow::MainWindow(QWidget* parent)
             &MainWindow::openProjectWithDialog);
     problems_ = new ProblemsDialog(this);
     connect(watcher_, &QFutureWatcher<ImportOutcome>::finished, this, &MainWindow::finishImport);
+    connect(robotWatcher_, &QFutureWatcher<RobotLoadOutcome>::finished, this,
+            &MainWindow::finishRobotLoad);
 
     createDocks();
     createMenus();
     createStatusBar();
     restoreLayout();
     updateTitle();
+    beginRobotLoad(robotFileSetting(), false);  // the robot of the last session, errors and all
 }
 
 MainWindow::~MainWindow() = default;

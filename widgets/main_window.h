@@ -13,6 +13,7 @@
 #include "widgets/import_task.h"
 #include "widgets/log_view.h"
 #include "widgets/recent_files.h"
+#include "widgets/robot_load_task.h"
 
 class QDockWidget;
 class QLabel;
@@ -61,6 +62,16 @@ public:
     // unsaved changes; true means "go ahead".
     bool confirmDiscardChanges();
 
+    // File > Load robot (URDF): reads the robot and its meshes on a worker thread with the
+    // package search paths of the settings; robotLoaded(ok) follows. On success it is drawn in
+    // the kitchen (the 3D view opens), used for every replay, and remembered for the next start;
+    // on failure the robot drawn stays. `file` empty: the bundled UR10.
+    void loadRobot(const QString& file);
+    // From loadRobot until robotLoaded is emitted.
+    bool isLoadingRobot() const;
+    // The robot replays use; null until the first load finished (replays then use the bundled).
+    std::shared_ptr<const RobotModel> robot() const { return robot_; }
+
     // File > Export labels: the skills' labels as JSON, written atomically; false (logged and
     // shown) when the disk refuses.
     bool exportLabelsTo(const QString& file);
@@ -87,6 +98,7 @@ public:
 
 signals:
     void importFinished(bool ok);
+    void robotLoaded(bool ok);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -132,6 +144,13 @@ private:
     void showKitchenView();  // the 3D kitchen at rest, created on first use
     void onDemoSelectionChanged(const std::vector<int>& demos);
 
+    // The robot in the 3D view (main_window_discovery.cpp).
+    void beginRobotLoad(const QString& file, bool show);
+    void finishRobotLoad();
+    void loadRobotWithDialog();
+    void reloadRobotForNewPackagePaths();
+    void updateRobotStatus();
+
     // Skill labels (main_window_labels.cpp).
     void createEditMenu();
     void exportLabelsWithDialog();
@@ -160,6 +179,14 @@ private:
     QStackedWidget* center_ = nullptr;      // the start view until data is loaded, then 3D
     RobotViewPanel* robotPanel_ = nullptr;  // created with the first dataset (Qt3D is costly)
     std::unique_ptr<KitchenScene> scene_;   // the default kitchen the 3D view shows
+    QFutureWatcher<RobotLoadOutcome>* robotWatcher_;
+    std::shared_ptr<const RobotModel> robot_;
+    bool robotBundled_ = true;
+    bool showLoadedRobot_ = false;  // a load the user asked for opens the 3D view when done
+    QString robotFailure_;          // why the last load failed, shown until one succeeds
+    bool robotFallback_ = false;    // the bundled robot is loading because the asked one failed
+    QString loadingRobot_;          // the file being loaded, for the status strip
+    bool robotLoading_ = false;     // until finishRobotLoad ran, not only the worker
     TrainingPanel* training_ = nullptr;
     SkillsPanel* skills_ = nullptr;
     std::vector<int> skillDemos_;  // the demos selected for the skill whose band is shown

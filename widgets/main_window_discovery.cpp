@@ -1,8 +1,9 @@
 // The main window's skill discovery: Training and Skills docks, the discovery folder, stopping
-// a running discovery, and showing a skill over its demonstrations.
+// a running discovery, showing a skill over its demonstrations, and the robot that performs it.
 #include <QDateTime>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -11,11 +12,13 @@
 
 #include "core/project/labels.h"
 #include "core/render/skill_replay.h"
+#include "widgets/app_settings.h"
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/discovery_task.h"
 #include "widgets/main_window.h"
 #include "widgets/qt_text.h"
+#include "widgets/robot_status.h"
 #include "widgets/robot_view_panel.h"
 #include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
@@ -135,7 +138,7 @@ void MainWindow::showSkill(int row) {
     plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), skills_->channels(), skill.decoded});
     showKitchenView();
     std::string why;
-    if (auto replay = skillReplay(*scene_, *dataset_, skill, skills_->channels(), why))
+    if (auto replay = skillReplay(*scene_, *dataset_, skill, skills_->channels(), why, robot_))
         robotPanel_->setReplay(std::move(replay));
     else
         statusBar()->showMessage(
@@ -147,10 +150,89 @@ void MainWindow::showKitchenView() {
         scene_ = std::make_unique<KitchenScene>(loadDefaultScene());
         robotPanel_ = new RobotViewPanel(center_);
         center_->addWidget(robotPanel_);
+        robotPanel_->setRobot(robot_);
         robotPanel_->showKitchen(*scene_, initialState(*scene_));
+        updateRobotStatus();
         for (QAction* action : cameraActions_) action->setEnabled(true);
     }
     center_->setCurrentWidget(robotPanel_);
+}
+
+void MainWindow::loadRobot(const QString& file) { beginRobotLoad(file, true); }
+
+bool MainWindow::isLoadingRobot() const { return robotLoading_; }
+
+void MainWindow::beginRobotLoad(const QString& file, bool show) {
+    if (isLoadingRobot()) {
+        statusBar()->showMessage(tr("A robot is being loaded; wait for it to finish."), 8000);
+        return;
+    }
+    showLoadedRobot_ = show;
+    loadingRobot_ = file.isEmpty() ? tr("the bundled UR10") : file;
+    robotLoading_ = true;
+    robotWatcher_->setFuture(startRobotLoad(toPath(file), packagePathsSetting()));
+    updateRobotStatus();
+}
+
+void MainWindow::finishRobotLoad() {
+    const RobotLoadOutcome outcome = robotWatcher_->result();
+    robotLoading_ = false;
+    if (!outcome.ok()) {
+        robotFailure_ = outcome.error;
+        log(LogView::Level::Error, tr("The robot was not loaded: %1").arg(outcome.error));
+        statusBar()->showMessage(tr("The robot was not loaded; see the Log."), 8000);
+    } else {
+        // A fallback after a failure keeps telling about the failure.
+        if (!robotFallback_) robotFailure_.clear();
+        robot_ = outcome.robot;
+        robotBundled_ = outcome.bundled;
+        if (!robotFallback_)
+            setRobotFileSetting(outcome.bundled ? QString() : toQString(outcome.file));
+        const std::vector<std::string> errors = robot_->loadErrors();
+        log(errors.empty() ? LogView::Level::Info : LogView::Level::Warning,
+            tr("Robot %1 loaded from %2 in %3 s; %n link error(s).", nullptr,
+               static_cast<int>(errors.size()))
+                .arg(toQString(robot_->name), toQString(outcome.file))
+                .arg(outcome.seconds, 0, 'f', 2));
+        for (const std::string& e : errors) log(LogView::Level::Warning, toQString(e));
+    }
+    robotFallback_ = false;
+    if (!outcome.ok() && !robot_ && !outcome.bundled) {
+        // Something must be drawn, and the status must say what: the bundled robot stands in.
+        robotFallback_ = true;
+        loadingRobot_ = tr("the bundled UR10");
+        robotLoading_ = true;
+        robotWatcher_->setFuture(startRobotLoad({}, packagePathsSetting()));
+    }
+    const bool hadView = robotPanel_ != nullptr;
+    if (showLoadedRobot_ && !isLoadingRobot()) showKitchenView();
+    if (hadView && outcome.ok()) {
+        robotPanel_->setRobot(robot_);
+        robotPanel_->showKitchen(*scene_, initialState(*scene_));
+        skills_->selectSkill(-1);  // its replay showed the robot before
+    }
+    updateRobotStatus();
+    emit robotLoaded(outcome.ok());
+}
+
+void MainWindow::loadRobotWithDialog() {
+    const QString start = robot_ && !robotBundled_ ? toQString(robot_->source) : QString();
+    const QString file = QFileDialog::getOpenFileName(this, tr("Load robot"), start,
+                                                      tr("Robots (*.urdf *.xml);;All files (*)"));
+    if (!file.isEmpty()) loadRobot(file);
+}
+
+void MainWindow::reloadRobotForNewPackagePaths() {
+    if (robot_ && !robotBundled_) beginRobotLoad(toQString(robot_->source), false);
+}
+
+void MainWindow::updateRobotStatus() {
+    if (!robotPanel_) return;
+    if (isLoadingRobot()) {
+        robotPanel_->robotStatus()->showLoading(loadingRobot_);
+    } else {
+        robotPanel_->robotStatus()->showRobot(robot_, robotBundled_, robotFailure_);
+    }
 }
 
 void MainWindow::onDemoSelectionChanged(const std::vector<int>& demos) {

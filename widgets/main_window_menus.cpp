@@ -109,6 +109,12 @@ void MainWindow::createFileMenu() {
     add(tr("&Export labels…"), "exportLabelsAction", QKeySequence(),
         &MainWindow::exportLabelsWithDialog);
     file->addSeparator();
+    // Not blocked while importing: the robot is independent of the data.
+    file->addAction(tr("&Load robot (URDF)…"), this, &MainWindow::loadRobotWithDialog)
+        ->setObjectName(QStringLiteral("loadRobotAction"));
+    file->addAction(tr("Use bundled &UR10"), this, [this] { loadRobot({}); })
+        ->setObjectName(QStringLiteral("useBundledRobotAction"));
+    file->addSeparator();
     recentMenu_ = file->addMenu(tr("&Recent"));
     recentMenu_->setObjectName(QStringLiteral("recentMenu"));
     blockedWhileImporting_ << recentMenu_->menuAction();  // its entries come and go
@@ -190,9 +196,12 @@ bool MainWindow::saveAs() {
 
 void MainWindow::showSettings() {
     SettingsDialog dialog(this);
-    if (dialog.exec() == QDialog::Accepted && dialog.apply()) {
+    if (dialog.exec() != QDialog::Accepted) return;
+    const bool newPaths = dialog.packagePathsChanged();
+    if (dialog.apply()) {
         statusBar()->showMessage(tr("The new language will be used after a restart."), 10000);
     }
+    if (newPaths) reloadRobotForNewPackagePaths();
 }
 
 void MainWindow::showAbout() {

@@ -157,6 +157,7 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
     controller->setZoomInLimit(0.1F);
     window_->setRootEntity(root_);
     setCamera(Camera{});
+    window_->installEventFilter(this);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -303,6 +304,23 @@ void RobotView::captureFrame(std::function<void(const QImage&)> done) {
                 done(reply->image());
                 reply->deleteLater();
             });
+}
+
+bool RobotView::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != window_ || event->type() != QEvent::KeyPress) return false;
+    auto* key = static_cast<QKeyEvent*>(event);
+    if (key->modifiers() != Qt::NoModifier) return false;
+    switch (key->key()) {
+        case Qt::Key_Space:
+        case Qt::Key_Left:
+        case Qt::Key_Right:
+        case Qt::Key_Home:
+        case Qt::Key_End:
+            emit timelineKey(key);
+            return true;  // not also a camera move
+        default:
+            return false;
+    }
 }
 
 int RobotView::drawnItems() const { return static_cast<int>(items_.size() + paths_.size()); }

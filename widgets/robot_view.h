@@ -1,6 +1,7 @@
 // RobotView: the Qt3D implementation of SceneView, a Qt3DWindow inside a widget container.
 #pragma once
 
+#include <QKeyEvent>
 #include <QWidget>
 #include <map>
 #include <memory>
@@ -38,6 +39,14 @@ public:
 
     // How many drawables, polylines and tubes are on screen (for tests and the status bar).
     int drawnItems() const;
+
+signals:
+    // Space, Left, Right, Home or End pressed while the 3D window has the keyboard (its own
+    // camera keys are the others): the timeline's keys, for whoever plays the view.
+    void timelineKey(QKeyEvent* event);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     struct Item;

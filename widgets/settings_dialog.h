@@ -1,9 +1,11 @@
-// Tools > Settings: the interface language (applied at the next start).
+// Tools > Settings: the interface language (applied at the next start) and the package search
+// paths for robot meshes.
 #pragma once
 
 #include <QDialog>
 
 class QComboBox;
+class QListWidget;
 
 namespace sb {
 
@@ -15,12 +17,21 @@ public:
 
     // "" (system), "en" or "tr": what the user picked.
     QString language() const;
-    // Stores the choice; returns true when it differs from what was stored before.
+    // The package search path entries as listed, empty ones left out.
+    QStringList packagePaths() const;
+    // Stores the choices; returns true when the language differs from what was stored before.
     bool apply();
+    // Whether apply() stored other package paths than there were (the robot should reload).
+    bool packagePathsChanged() const { return packagePaths() != initialPaths_; }
 
 private:
+    void addPath(const QString& entry);
+    QWidget* createRobotSection();
+
     QComboBox* language_;
+    QListWidget* paths_;
     QString initial_;
+    QStringList initialPaths_;
 };
 
 }  // namespace sb

@@ -11,6 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/robot_options.h"
 #include "core/model/checkpoint.h"
+#include "core/render/skill_replay.h"
 #include "core/robot/kinematics.h"
 #include "core/sim/trajectory.h"
 
@@ -46,24 +47,6 @@ CommandSpec replaySpec() {
     spec.options.push_back(
         {"tip", "LINK", "last link of the chain (default: tcp, tool0 or a leaf)"});
     return spec;
-}
-
-// The decoded mean as a base-frame trajectory; names the first pose channel the model lacks.
-EeTrajectory decodedTrajectory(const VqCnmp& model, const std::string& file, int code, int samples,
-                               double duration) {
-    const std::vector<std::string>& channels = model.channels();
-    for (const std::string& column : trajectoryColumns()) {
-        if (column == "t" ||
-            std::find(channels.begin(), channels.end(), column) != channels.end()) {
-            continue;
-        }
-        std::string have;
-        for (const std::string& c : channels) have += (have.empty() ? "" : ",") + c;
-        throw std::runtime_error(file + ": the model has no '" + column + "' channel (it has " +
-                                 have + "); replay needs x,y,z,qx,qy,qz,qw,gripper");
-    }
-    const Decoding decoded = model.decode(code, VqCnmp::evenTimes(samples));
-    return trajectoryFromMatrix(decoded.times * duration, decoded.mean, channels);
 }
 
 void printTable(const KinematicChain& chain, const EeTrajectory& played, const TrajectoryIk& ik) {
@@ -106,7 +89,12 @@ int replayCommand(const ParsedArgs& args) {
         throw UsageError("--skill " + skillText + ": " + file + " has skills 0 to " +
                          std::to_string(model.codes() - 1));
     }
-    const EeTrajectory played = decodedTrajectory(model, file, skill, samples, duration);
+    EeTrajectory played;
+    try {
+        played = decodedSkillTrajectory(model, skill, samples, duration);
+    } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(file + ": " + e.what());
+    }
 
     const RobotModel robot = loadUrdf(
         args.has("robot") ? std::filesystem::path(args.required("robot")) : defaultRobotPath(),

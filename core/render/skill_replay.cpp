@@ -12,7 +12,8 @@ namespace sb {
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
                                                  const DiscoveredSkill& skill,
                                                  const std::vector<std::string>& channels,
-                                                 std::string& why) {
+                                                 std::string& why,
+                                                 std::shared_ptr<const RobotModel> robot) {
     auto has = [](const std::vector<std::string>& names, const std::string& name) {
         return std::find(names.begin(), names.end(), name) != names.end();
     };
@@ -58,7 +59,23 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
     EeTrajectory played = paths.mean;
     const WorldState start = replayStart(scene, played);
     return std::make_shared<const KitchenReplay>(scene, start, std::move(played),
-                                                 std::move(paths));
+                                                 std::move(paths), std::move(robot));
+}
+
+EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration) {
+    const std::vector<std::string>& channels = model.channels();
+    for (const std::string& column : trajectoryColumns()) {
+        if (column == "t" ||
+            std::find(channels.begin(), channels.end(), column) != channels.end()) {
+            continue;
+        }
+        std::string have;
+        for (const std::string& c : channels) have += (have.empty() ? "" : ",") + c;
+        throw std::invalid_argument("the model has no '" + column + "' channel (it has " + have +
+                                    "); a replay needs x,y,z,qx,qy,qz,qw,gripper");
+    }
+    const Decoding decoded = model.decode(code, VqCnmp::evenTimes(samples));
+    return trajectoryFromMatrix(decoded.times * duration, decoded.mean, channels);
 }
 
 }  // namespace sb

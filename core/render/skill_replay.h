@@ -8,6 +8,7 @@
 
 #include "core/data/demonstration.h"
 #include "core/discovery/discovery.h"
+#include "core/model/vq_cnmp.h"
 #include "core/render/kitchen_replay.h"
 
 namespace sb {
@@ -15,10 +16,17 @@ namespace sb {
 // Null when the dataset lacks the demonstrator's nine columns (t,x,y,z,qx,qy,qz,qw,gripper are
 // needed to pose the gripper); `why` then says what is missing. `channels`: the model's, which
 // the decoded mean's columns follow. The decoded mean is played over the members' mean
-// duration, from sb::replayStart (holding an object for a place or a pour).
+// duration, from sb::replayStart (holding an object for a place or a pour), by `robot` (null:
+// the bundled UR10).
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
                                                  const DiscoveredSkill& skill,
                                                  const std::vector<std::string>& channels,
-                                                 std::string& why);
+                                                 std::string& why,
+                                                 std::shared_ptr<const RobotModel> robot = nullptr);
+
+// The decoded mean of `code` as a base-frame trajectory of `samples` samples over `duration`
+// seconds (models store no time span). Throws std::invalid_argument naming the first pose
+// channel the model lacks and the channels it has.
+EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration);
 
 }  // namespace sb

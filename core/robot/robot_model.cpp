@@ -51,7 +51,17 @@ std::filesystem::path caseInsensitiveMatch(const std::filesystem::path& file) {
 
 void loadVisualMesh(Visual& v, Link& link, const std::filesystem::path& urdfDir,
                     const PackagePaths& packages) {
-    v.meshFile = resolveMeshUri(v.meshUri, urdfDir, packages);
+    const auto fail = [&](const std::string& why) {
+        link.errors.push_back("mesh '" + v.meshUri + "': " + why);
+        v.mesh = std::make_shared<const TriangleMesh>(boxMesh(Eigen::Vector3f::Constant(0.05F)));
+        v.meshFailed = true;
+    };
+    try {
+        v.meshFile = resolveMeshUri(v.meshUri, urdfDir, packages);
+    } catch (const InputError& e) {
+        fail(e.diagnostic().message);
+        return;
+    }
     std::error_code ec;
     if (!std::filesystem::exists(v.meshFile, ec)) {
         const std::filesystem::path other = caseInsensitiveMatch(v.meshFile);
@@ -64,9 +74,7 @@ void loadVisualMesh(Visual& v, Link& link, const std::filesystem::path& urdfDir,
     try {
         v.mesh = cachedMesh(v.meshFile);
     } catch (const InputError& e) {
-        link.errors.push_back("mesh '" + v.meshUri + "': " + e.diagnostic().text());
-        v.mesh = std::make_shared<const TriangleMesh>(boxMesh(Eigen::Vector3f::Constant(0.05F)));
-        v.meshFailed = true;
+        fail(e.diagnostic().text());
     }
 }
 
@@ -163,6 +171,15 @@ std::vector<std::string> RobotModel::loadErrors() const {
     return out;
 }
 
+namespace {
+
+// No file to name: the caller puts the message on the link whose mesh it is.
+[[noreturn]] void uriError(const std::string& message) {
+    throw InputError(Diagnostic{Severity::Error, {}, 0, 0, "", message});
+}
+
+}  // namespace
+
 std::filesystem::path resolveMeshUri(const std::string& uri, const std::filesystem::path& urdfDir,
                                      const PackagePaths& packages) {
     const std::string packageScheme = "package://";
@@ -184,16 +201,14 @@ std::filesystem::path resolveMeshUri(const std::string& uri, const std::filesyst
                 }
             }
         }
-        throw InputError(Diagnostic{Severity::Error,
-                                    {},
-                                    0,
-                                    0,
-                                    "",
-                                    "unknown package '" + name + "' in '" + uri +
-                                        "': give its folder with --package-path " + name +
-                                        "=DIR or ROS_PACKAGE_PATH"});
+        uriError("unknown package '" + name +
+                 "': not among the package paths given, nor a folder under ROS_PACKAGE_PATH");
     }
     if (uri.rfind(fileScheme, 0) == 0) return uri.substr(fileScheme.size());
+    if (const std::size_t scheme = uri.find("://"); scheme != std::string::npos) {
+        uriError("unsupported URI scheme '" + uri.substr(0, scheme) +
+                 "': only package://, file:// and file paths are read");
+    }
     const std::filesystem::path p(uri);
     return p.is_absolute() ? p : urdfDir / p;
 }
@@ -264,12 +279,8 @@ RobotModel parseUrdf(const std::string& text, const std::filesystem::path& file,
         const urdf::Link& in = *byName.at(name);
         Link link;
         link.name = name;
-        try {
-            for (const auto& v : in.visual_array) {
-                if (v) link.visuals.push_back(convertVisual(*v, *model, link, urdfDir, packages));
-            }
-        } catch (const InputError& e) {
-            failAt(file, 0, 0, "link '" + name + "': " + e.diagnostic().message);
+        for (const auto& v : in.visual_array) {
+            if (v) link.visuals.push_back(convertVisual(*v, *model, link, urdfDir, packages));
         }
         robot.links.push_back(std::move(link));
     }
@@ -291,6 +302,14 @@ RobotModel parseUrdf(const std::string& text, const std::filesystem::path& file,
 
 RobotModel loadUrdf(const std::filesystem::path& file, const PackagePaths& packages) {
     return parseUrdf(readWholeFile(file), file, packages);
+}
+
+void addPackagesUnder(const std::filesystem::path& root, PackagePaths& packages) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(root, ec)) {
+        if (entry.is_directory(ec))
+            packages.emplace(entry.path().filename().string(), entry.path());
+    }
 }
 
 std::filesystem::path defaultRobotPath() { return resourcePath("robots/ur10/ur10.urdf"); }

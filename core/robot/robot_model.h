@@ -88,15 +88,22 @@ struct RobotModel {
 // Package name -> the folder that holds it (package://NAME/x resolves to DIR/x).
 using PackagePaths = std::map<std::string, std::filesystem::path>;
 
+// Adds every folder directly inside `root` as the package of its name, the way ROS_PACKAGE_PATH
+// entries are searched. A package already in `packages` keeps its folder, so roots added first
+// win. A root that cannot be read adds nothing.
+void addPackagesUnder(const std::filesystem::path& root, PackagePaths& packages);
+
 // Resolves a mesh URI: package://NAME/... through `packages`, then ROS_PACKAGE_PATH (a folder
 // NAME under one of its entries); file://, absolute paths, and paths relative to `urdfDir`.
-// Throws InputError naming the package when it is not found.
+// Throws InputError naming the package when it is not found, or the scheme of another URI
+// (http://, model://).
 std::filesystem::path resolveMeshUri(const std::string& uri, const std::filesystem::path& urdfDir,
                                      const PackagePaths& packages);
 
 // Reads a URDF. Throws InputError naming the file for XML and structure errors (missing link,
-// joint cycle, two roots) and unknown packages. A mesh that cannot be loaded is an error on its
-// link with a stand-in box drawn instead; the rest of the robot loads.
+// joint cycle, two roots). A mesh that cannot be found (unknown package, unreadable URI, missing
+// file) or loaded is an error on its link, naming the URI, with a stand-in box drawn instead;
+// the rest of the robot loads.
 RobotModel loadUrdf(const std::filesystem::path& file, const PackagePaths& packages = {});
 RobotModel parseUrdf(const std::string& text, const std::filesystem::path& file,
                      const PackagePaths& packages = {});

@@ -68,10 +68,14 @@ TEST(RobotCli, ListsMeshErrorsPerLinkAndResolvesPackages) {
     EXPECT_TRUE(contains(r.out, "link b: mesh 'package://mine/meshes/broken.stl'")) << r.out;
     EXPECT_TRUE(contains(r.out, "chain a -> b: 1 joints j")) << r.out;
 
+    // Issue #6: an unknown package is an error on each link using it; the robot still loads.
     const CliResult noPkg = runCli({"robot", "--urdf", urdf.string()});
-    EXPECT_EQ(noPkg.exitCode, 1);
-    EXPECT_TRUE(contains(noPkg.err, "unknown package 'mine'")) << noPkg.err;
-    EXPECT_TRUE(contains(noPkg.err, urdf.string())) << noPkg.err;
+    ASSERT_EQ(noPkg.exitCode, 0) << noPkg.err;
+    EXPECT_TRUE(contains(noPkg.out, "mesh errors: 2")) << noPkg.out;
+    EXPECT_TRUE(contains(noPkg.out,
+                         "link a: mesh 'package://mine/meshes/part.stl': unknown "
+                         "package 'mine'"))
+        << noPkg.out;
 }
 
 TEST(RobotCli, BadArgumentsAreUsageErrors) {

@@ -1,13 +1,15 @@
 // GUI test of the 3D view and its timeline (issue #6): the kitchen with a replayed pick, play,
-// step, keys, camera presets, frames captured from Qt3D, and frames per second over 400 steps.
+// step, keys, camera presets, frames captured from Qt3D, and a frame for every step.
 // Needs a real X display with OpenGL: run under xvfb-run (Qt3D crashes on the offscreen QPA).
 #include <QDir>
 #include <QElapsedTimer>
+#include <QGuiApplication>
 #include <QPainter>
 #include <QPixmap>
 #include <QSet>
 #include <QSignalSpy>
 #include <QTest>
+#include <QWindow>
 
 #include "core/render/kitchen_replay.h"
 #include "core/sim/demonstrator.h"
@@ -62,9 +64,10 @@ private slots:
     void cleanup();
     void drawsTheKitchenAndThePaths();
     void playStepAndKeysMoveTheTime();
+    void keysWorkWhenThe3DWindowHasTheFocus();
     void replayMovesTheGripperAndTheObject();
     void cameraPresetsChangeTheView();
-    void framesPerSecondOver400Steps();
+    void everyStepIsRendered();
 
 private:
     std::shared_ptr<const sb::KitchenReplay> makeReplay(int samples) const;
@@ -154,6 +157,30 @@ void RobotViewTest::playStepAndKeysMoveTheTime() {
     timeline->pause();
 }
 
+// Clicking into the 3D view gives the keyboard to its Qt3D window; Space and the arrows still
+// drive the timeline there.
+void RobotViewTest::keysWorkWhenThe3DWindowHasTheFocus() {
+    panel_->setReplay(makeReplay(200));
+    sb::Timeline* timeline = panel_->timeline();
+    QWindow* window3d = nullptr;
+    for (QWindow* w : QGuiApplication::allWindows()) {
+        if (w->inherits("Qt3DExtras::Qt3DWindow") && w->isVisible()) window3d = w;
+    }
+    QVERIFY(window3d);
+    QTest::mouseClick(window3d, Qt::LeftButton, {}, QPoint(40, 40));
+    window3d->requestActivate();
+    QTRY_COMPARE(QGuiApplication::focusWindow(), window3d);
+    timeline->setTime(0.5);
+    QTest::keyClick(window3d, Qt::Key_Right);
+    QCOMPARE(timeline->time(), (std::round(0.5 * 199) + 1) / 199);
+    QTest::keyClick(window3d, Qt::Key_Left);
+    QCOMPARE(timeline->time(), std::round(0.5 * 199) / 199);
+    QTest::keyClick(window3d, Qt::Key_Space);
+    QVERIFY(timeline->isPlaying());
+    QTest::keyClick(window3d, Qt::Key_Space);
+    QVERIFY(!timeline->isPlaying());
+}
+
 void RobotViewTest::replayMovesTheGripperAndTheObject() {
     panel_->setReplay(makeReplay(200));
     const QImage start = capture(panel_->view());
@@ -182,24 +209,18 @@ void RobotViewTest::cameraPresetsChangeTheView() {
     QVERIFY(distinctColors(reset) > 20);
 }
 
-// Issue #6 asks for >= 30 frames per second under Xvfb/llvmpipe. Each step waits for its frame
-// to be captured (read back), so this counts frames really rendered, readback included.
-void RobotViewTest::framesPerSecondOver400Steps() {
-    panel_->setReplay(makeReplay(400));
+// Every step of a replay gets its frame rendered and read back. The frame rate over a 400-step
+// replay is measured by bench/robot_view_bench.cpp.
+void RobotViewTest::everyStepIsRendered() {
+    panel_->setReplay(makeReplay(100));
     sb::Timeline* timeline = panel_->timeline();
     QVERIFY(!capture(panel_->view()).isNull());  // first frame builds every buffer
-    QElapsedTimer clock;
-    clock.start();
     int frames = 0;
-    for (int i = 0; i < 400; ++i) {
-        timeline->setTime(i / 399.0);
+    for (int i = 0; i < 100; ++i) {
+        timeline->setTime(i / 99.0);
         if (!capture(panel_->view()).isNull()) ++frames;
     }
-    const double fps = frames / (static_cast<double>(clock.nsecsElapsed()) * 1e-9);
-    qInfo("robot view: %d frames in %lld ms, %.1f frames per second (%dx%d)", frames,
-          static_cast<long long>(clock.elapsed()), fps, panel_->view()->width(),
-          panel_->view()->height());
-    QCOMPARE(frames, 400);
+    QCOMPARE(frames, 100);
 }
 
 QTEST_MAIN(RobotViewTest)

@@ -169,13 +169,46 @@ TEST(RobotModel, PackageUrisResolveThroughGivenRootsAndRosPackagePath) {
     EXPECT_EQ(r.links[1].visuals[0].meshFile, dir / "ros/other_pkg/m/b.obj");
 }
 
-TEST(RobotModel, UnknownPackageIsAnErrorNamingPackageAndLink) {
+// Issue #6: an unknown package fails its link only, like a missing mesh file.
+TEST(RobotModel, UnknownPackageIsAnErrorOnItsLinkNamingPackageAndLink) {
     test::TempDir dir;
-    const auto file = dir.write("r.urdf", robotWith(meshLink("arm", "package://nowhere/x.stl")));
-    const std::string e = errorOf(file);
-    EXPECT_NE(e.find("nowhere"), std::string::npos) << e;
-    EXPECT_NE(e.find("arm"), std::string::npos) << e;
-    EXPECT_NE(e.find(file.string()), std::string::npos) << e;
+    dir.write("good.stl", test::asciiStl());
+    const auto file = dir.write(
+        "r.urdf",
+        robotWith(meshLink("base", "good.stl") + meshLink("arm", "package://nowhere/x.stl") +
+                  meshLink("cam", "model://cam/c.dae") + fixedJoint("j", "base", "arm") +
+                  fixedJoint("k", "base", "cam")));
+    const RobotModel r = loadUrdf(file);
+    ASSERT_EQ(r.links.size(), 3U);
+    EXPECT_FALSE(r.links[0].visuals.at(0).meshFailed);
+    const Link& arm = r.links[static_cast<std::size_t>(r.findLink("arm"))];
+    ASSERT_EQ(arm.errors.size(), 1U);
+    EXPECT_TRUE(arm.visuals.at(0).meshFailed);
+    EXPECT_TRUE(arm.visuals.at(0).mesh);  // the stand-in box
+    const Link& cam = r.links[static_cast<std::size_t>(r.findLink("cam"))];
+    ASSERT_EQ(cam.errors.size(), 1U);
+    EXPECT_NE(cam.errors[0].find("scheme 'model'"), std::string::npos) << cam.errors[0];
+    const std::vector<std::string> errors = r.loadErrors();
+    ASSERT_EQ(errors.size(), 2U);
+    EXPECT_NE(errors[0].find("link arm"), std::string::npos) << errors[0];
+    EXPECT_NE(errors[0].find("unknown package 'nowhere'"), std::string::npos) << errors[0];
+    EXPECT_NE(errors[0].find("package://nowhere/x.stl"), std::string::npos) << errors[0];
+}
+
+TEST(RobotModel, PackagesUnderAFolderAreItsSubfolders) {
+    test::TempDir dir;
+    dir.write("ws/arm_description/meshes/a.stl", test::asciiStl());
+    dir.write("ws/not_a_package.txt", "x");
+    dir.write("other/arm_description/meshes/a.stl", test::asciiStl());
+    PackagePaths packages;
+    addPackagesUnder(dir / "ws", packages);
+    addPackagesUnder(dir / "other", packages);  // the first root keeps the name
+    addPackagesUnder(dir / "missing", packages);
+    ASSERT_EQ(packages.size(), 1U);
+    EXPECT_EQ(packages.at("arm_description"), dir / "ws/arm_description");
+    const auto file =
+        dir.write("r.urdf", robotWith(meshLink("a", "package://arm_description/meshes/a.stl")));
+    EXPECT_TRUE(loadUrdf(file, packages).loadErrors().empty());
 }
 
 TEST(RobotModel, BundledUr10Loads) {
