@@ -14,6 +14,8 @@ int runSimulate(const std::vector<std::string>& args);
 int runDiscover(const std::vector<std::string>& args);
 int runRobot(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
+int runRenderGrid(const std::vector<std::string>& args);
+int runLabel(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
@@ -27,6 +29,8 @@ const std::vector<Command>& commands() {
         {"discover", "find the skills in unlabeled demonstrations, retrain on them", runDiscover},
         {"robot", "print a URDF robot's links, joints, mesh errors, FK and IK", runRobot},
         {"replay", "solve IK for a skill's decoded mean and print the joints", runReplay},
+        {"render-grid", "write the snapshot grid and environment frame of a skill", runRenderGrid},
+        {"label", "propose a label for every skill, offline or with a VLM", runLabel},
     };
     return table;
 }

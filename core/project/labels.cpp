@@ -58,7 +58,53 @@ std::vector<SkillLabel> labelsFromJson(const json& array, const std::filesystem:
     return out;
 }
 
-json labelsExportJson(const std::vector<SkillLabel>& labels) {
+json proposalToJson(const LabelProposal& p) {
+    return {{"skill", p.skillId},         {"label", p.text},
+            {"action", p.action},         {"location", p.location},
+            {"confidence", p.confidence}, {"provider", p.provider},
+            {"model", p.model},           {"time", p.time},
+            {"analysis", p.analysis},     {"reason", p.reason}};
+}
+
+LabelProposal proposalFromJson(const json& j, const std::filesystem::path& file,
+                               const std::string& field) {
+    const JsonFields f(j, field, file);
+    auto optionalText = [&](const char* key) { return f.has(key) ? f.text(key) : std::string(); };
+    LabelProposal p;
+    p.skillId = int(f.integer("skill", 0, 1000000));
+    p.text = optionalText("label");
+    p.action = optionalText("action");
+    p.location = optionalText("location");
+    p.confidence = f.number("confidence");
+    if (p.confidence < 0 || p.confidence > 1) f.fail("confidence", "must lie in [0, 1]");
+    p.provider = f.text("provider");
+    if (p.provider.empty()) f.fail("provider", "must not be empty");
+    p.model = optionalText("model");
+    p.time = optionalText("time");
+    p.analysis = optionalText("analysis");
+    p.reason = optionalText("reason");
+    return p;
+}
+
+json proposalsToJson(const std::vector<LabelProposal>& proposals) {
+    json out = json::array();
+    for (const LabelProposal& p : proposals) out.push_back(proposalToJson(p));
+    return out;
+}
+
+std::vector<LabelProposal> proposalsFromJson(const json& array, const std::filesystem::path& file) {
+    if (!array.is_array()) {
+        failAt(file, 0, 0, std::string("should be an array, not ") + array.type_name(),
+               "proposals");
+    }
+    std::vector<LabelProposal> out;
+    for (size_t i = 0; i < array.size(); ++i)
+        out.push_back(proposalFromJson(array[i], file, "proposals[" + std::to_string(i) + "]"));
+    return out;
+}
+
+json labelsExportJson(const std::vector<SkillLabel>& labels,
+                      const std::vector<LabelProposal>& proposals) {
     json human = json::array();
     for (const SkillLabel& label : labels) {
         if (label.source != "human") continue;
@@ -68,7 +114,7 @@ json labelsExportJson(const std::vector<SkillLabel>& labels) {
                          {"time", label.time},
                          {"members", label.members}});
     }
-    return {{"human", std::move(human)}, {"proposals", json::array()}};
+    return {{"human", std::move(human)}, {"proposals", proposalsToJson(proposals)}};
 }
 
 }  // namespace sb

@@ -180,6 +180,7 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
     j["skills"] = project.skills;
     j["labels"] = project.labels;
     j["plans"] = project.plans;
+    j["proposals"] = proposalsToJson(project.proposals);
     return j;
 }
 
@@ -210,6 +211,7 @@ Project projectFromJson(const json& doc, const fs::path& file) {
     p.skills = top.array("skills");
     p.labels = top.array("labels");
     p.plans = top.array("plans");
+    p.proposals = proposalsFromJson(top.array("proposals"), file);
     return p;
 }
 

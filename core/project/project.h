@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/data/demonstration.h"
+#include "core/project/labels.h"
 
 namespace sb {
 
@@ -27,6 +29,8 @@ struct Project {
     nlohmann::json skills = nlohmann::json::array();
     nlohmann::json labels = nlohmann::json::array();
     nlohmann::json plans = nlohmann::json::array();
+    // Machine label suggestions not yet accepted; optional in the file, so version 1 holds it.
+    std::vector<LabelProposal> proposals;
 };
 
 // Throws InputError naming the file (and the field) for unreadable, corrupt or newer files.

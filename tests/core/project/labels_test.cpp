@@ -1,4 +1,5 @@
-// Tests of skill labels: JSON round trip through a saved project, bad fields named, the export.
+// Tests of skill labels and proposals: JSON round trip through a saved project, bad fields
+// named, the export.
 #include "core/project/labels.h"
 
 #include <gtest/gtest.h>
@@ -96,6 +97,67 @@ TEST(Labels, ExportKeepsHumanLabelsApartFromProposals) {
     EXPECT_EQ(h["author"], "ayse");
     EXPECT_EQ(h["time"], "2026-12-13T16:20:00Z");
     EXPECT_EQ(h["members"], json({"demo_000", "demo_007"}));
+}
+
+LabelProposal vlmProposal() {
+    LabelProposal p;
+    p.skillId = 1;
+    p.action = "place";
+    p.location = "pot";
+    p.text = "place(pot)";
+    p.confidence = 0.6;
+    p.provider = "openai";
+    p.model = "gpt-4o";
+    p.time = "2026-12-13T20:10:00Z";
+    p.analysis = "The gripper opens over the pot.";
+    p.reason = "<skill>place(pot)</skill>";
+    return p;
+}
+
+// Issue #7: proposals live beside the labels, in the project and in the export.
+TEST(Labels, ProposalsRoundTripThroughJsonAndASavedProject) {
+    LabelProposal unmapped;
+    unmapped.text = "the robot waves";
+    unmapped.provider = "offline";
+    const std::vector<LabelProposal> proposals = {vlmProposal(), unmapped};
+    EXPECT_EQ(proposalsFromJson(proposalsToJson(proposals), "x.json"), proposals);
+
+    TestFolder dir;
+    Project project;
+    project.datasetSource = dir.path() / "data";
+    project.proposals = proposals;
+    saveProject(project, dir.path() / "p.sbproj");
+    EXPECT_EQ(loadProject(dir.path() / "p.sbproj").proposals, proposals);
+}
+
+TEST(Labels, BadProposalFieldsAreNamed) {
+    auto fieldOf = [](const std::string& text) {
+        try {
+            proposalsFromJson(json::parse(text), "p.sbproj");
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.diagnostic().file, "p.sbproj");
+            return e.diagnostic().field;
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(fieldOf(R"([{"skill": 1, "confidence": 0.5}])"), "proposals[0].provider");
+    EXPECT_EQ(fieldOf(R"([{"skill": 1, "confidence": 2, "provider": "x"}])"),
+              "proposals[0].confidence");
+    EXPECT_EQ(fieldOf(R"([{"skill": 1, "provider": "x"}])"), "proposals[0].confidence");
+    EXPECT_EQ(fieldOf(R"({})"), "proposals");
+}
+
+TEST(Labels, ExportListsProposalsWithProviderModelConfidenceAndTime) {
+    const json out = labelsExportJson({schemaLabel()}, {vlmProposal()});
+    ASSERT_EQ(out["human"].size(), 1u);
+    ASSERT_EQ(out["proposals"].size(), 1u);
+    const json& p = out["proposals"][0];
+    EXPECT_EQ(p["skill"], 1);
+    EXPECT_EQ(p["label"], "place(pot)");
+    EXPECT_EQ(p["provider"], "openai");
+    EXPECT_EQ(p["model"], "gpt-4o");
+    EXPECT_EQ(p["confidence"], 0.6);
+    EXPECT_EQ(p["time"], "2026-12-13T20:10:00Z");
 }
 
 }  // namespace

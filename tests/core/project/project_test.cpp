@@ -213,6 +213,7 @@ TEST(Project, MinimalDocumentLoadsWithDefaults) {
     EXPECT_EQ(p.importOptions.resample, 0);
     EXPECT_TRUE(p.groundTruth.empty());
     EXPECT_TRUE(p.discoveryDir.empty());
+    EXPECT_TRUE(p.proposals.empty());  // version-1 files written before issue #7 have none
 }
 
 TEST(Project, SaveIntoUnwritableFolderThrowsAndWritesNothing) {

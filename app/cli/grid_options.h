@@ -1,0 +1,35 @@
+// The options `render-grid` and `label` share: how a skill is played (scene, robot, duration)
+// and how its snapshot grid is drawn (rows x columns, cell size, view).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/args.h"
+#include "core/model/vq_cnmp.h"
+#include "core/render/snapshot_grid.h"
+#include "core/robot/robot_model.h"
+#include "core/sim/scene.h"
+#include "core/sim/trajectory.h"
+
+namespace sb::cli {
+
+struct SkillRenderSettings {
+    GridOptions grid;
+    double duration = 1.0;
+    KitchenScene scene;
+    std::shared_ptr<const RobotModel> robot;  // null: the bundled UR10
+};
+
+// --scene, --robot, --package-path, --grid, --view, --size, --duration.
+std::vector<OptionSpec> sharedGridOptions();
+// Throws UsageError for a bad --grid, --size or --view; loading errors of the scene and robot
+// files propagate.
+SkillRenderSettings sharedGridSettings(const ParsedArgs& args);
+
+// The skill's decoded mean (100 samples, as discover decodes); the error of a model without
+// pose channels names `file`.
+EeTrajectory decodedSkill(const VqCnmp& model, const std::string& file, int skill, double duration);
+
+}  // namespace sb::cli

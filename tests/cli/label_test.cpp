@@ -1,0 +1,128 @@
+// `skillbench-cli label` (issue #7): offline proposals for every skill of a model trained on
+// generated kitchen demos, the labels export they are written to, and the VLM path against a
+// loopback server.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+
+#include "core/project/labels.h"
+#include "tests/cli/cli_runner.h"
+#include "tests/support/http_test_server.h"
+
+namespace sb::test {
+namespace {
+
+using nlohmann::json;
+
+class LabelCli : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = std::make_unique<TempDir>();
+        const std::string data = (*dir_ / "kitchen").string();
+        const CliResult g =
+            runCli({"generate", "--per-skill", "2", "--seed", "1", "--skills",
+                    "pick(left cupboard),place(pot)", "--samples", "40", "--out", data});
+        ASSERT_EQ(g.exitCode, 0) << g.err;
+        const CliResult t = runCli({"train", "--data", data, "--codes", "2", "--iterations", "1500",
+                                    "--seed", "1", "--out", model()});
+        ASSERT_EQ(t.exitCode, 0) << t.err;
+    }
+    static void TearDownTestSuite() { dir_.reset(); }
+    static std::string model() { return (*dir_ / "k.model").string(); }
+    static std::string path(const std::string& name) { return (*dir_ / name).string(); }
+
+    static std::unique_ptr<TempDir> dir_;
+};
+
+std::unique_ptr<TempDir> LabelCli::dir_;
+
+TEST_F(LabelCli, OfflinePrintsOneLinePerSkillAndWritesTheProposals) {
+    const CliResult r = runCli({"label", "--model", model(), "--out", path("labels.json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto out = lines(r.out);
+    ASSERT_EQ(out.size(), 3u) << r.out;
+    const std::regex line(R"((\d) (.+) (\d\.\d\d) offline)");
+    for (int i = 0; i < 2; ++i) {
+        std::smatch m;
+        ASSERT_TRUE(std::regex_match(out[size_t(i)], m, line)) << out[size_t(i)];
+        EXPECT_EQ(m[1].str(), std::to_string(i));
+    }
+    EXPECT_EQ(out[2], "wrote " + path("labels.json"));
+
+    const json exported = json::parse(readFile(path("labels.json")));
+    EXPECT_TRUE(exported["human"].empty());
+    const std::vector<LabelProposal> proposals =
+        proposalsFromJson(exported["proposals"], path("labels.json"));
+    ASSERT_EQ(proposals.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+        const LabelProposal& p = proposals[size_t(i)];
+        EXPECT_EQ(p.skillId, i);
+        EXPECT_EQ(p.provider, "offline");
+        EXPECT_FALSE(p.reason.empty());
+        EXPECT_EQ(p.time.size(), 20u) << p.time;  // 2026-12-13T20:15:00Z
+        EXPECT_NE(out[size_t(i)].find(p.text.empty() ? std::string(" - ") : " " + p.text + " "),
+                  std::string::npos)
+            << out[size_t(i)];
+    }
+}
+
+TEST_F(LabelCli, BadProviderIsAUsageError) {
+    const CliResult r = runCli({"label", "--model", model(), "--provider", "oracle"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.err, "--provider oracle")) << r.err;
+}
+
+std::string chatAnswer(const std::string& text) {
+    return json{{"model", "gpt-loopback"},
+                {"choices", json::array({{{"message", {{"content", text}}}}})}}
+        .dump();
+}
+
+cv::Size imageSize(const json& part) {
+    const std::string url = part["image_url"]["url"];
+    const std::string png = base64Decode(url.substr(url.find(',') + 1));
+    return cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_COLOR).size();
+}
+
+TEST_F(LabelCli, OpenAiSendsTheEnvironmentThenTheGridAndKeepsTheModelsName) {
+    HttpTestServer server([](const ReceivedRequest& request) {
+        const bool skill = request.body.find("<skill>") != std::string::npos;
+        return jsonReply(200, chatAnswer(skill ? "<analysis>It lifts a cup.</analysis>\n"
+                                                 "<skill>pick(left of stove)</skill>\n"
+                                                 "<confidence>High</confidence>"
+                                               : "<environment>A kitchen.</environment>"));
+    });
+    const CliResult r = runCli({"label", "--model", model(), "--provider", "openai", "--base-url",
+                                server.url() + "/v1", "--vlm-model", "gpt-asked", "--grid", "2x2",
+                                "--size", "80x60", "--timeout", "10", "--out", path("vlm.json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto out = lines(r.out);
+    ASSERT_EQ(out.size(), 3u) << r.out;
+    EXPECT_EQ(out[0], "0 pick(left of stove) 0.90 openai:gpt-loopback");
+    EXPECT_EQ(out[1], "1 pick(left of stove) 0.90 openai:gpt-loopback");
+
+    const auto requests = server.requests();
+    ASSERT_EQ(requests.size(), 4u);  // environment then skill, per skill
+    const json first = json::parse(requests[0].body)["messages"][1]["content"];
+    ASSERT_EQ(first.size(), 2u);
+    EXPECT_EQ(imageSize(first[1]), cv::Size(640, 480));
+    const json second = json::parse(requests[1].body)["messages"][1]["content"];
+    ASSERT_EQ(second.size(), 2u);
+    EXPECT_EQ(imageSize(second[1]), cv::Size(160, 120));
+
+    const json exported = json::parse(readFile(path("vlm.json")));
+    const std::vector<LabelProposal> proposals =
+        proposalsFromJson(exported["proposals"], path("vlm.json"));
+    ASSERT_EQ(proposals.size(), 2u);
+    EXPECT_EQ(proposals[0].provider, "openai");
+    EXPECT_EQ(proposals[0].model, "gpt-loopback");
+    EXPECT_EQ(proposals[0].action, "pick");
+    EXPECT_EQ(proposals[0].location, "left of stove");
+    EXPECT_EQ(proposals[0].analysis, "It lifts a cup.");
+}
+
+}  // namespace
+}  // namespace sb::test
