@@ -1,8 +1,15 @@
 # Google Benchmark programs; figures and commands are in bench/README.md.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+# Benchmarks of the GUI (named *_view_bench.cpp) need the widgets and run under xvfb-run.
+if(NOT SKILLBENCH_BUILD_GUI)
+    list(FILTER bench_sources EXCLUDE REGEX "_view_bench\\.cpp$")
+endif()
 foreach(src ${bench_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE skillbench_core benchmark::benchmark)
     set_target_properties(${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+    if(name MATCHES "_view_bench$")
+        target_link_libraries(${name} PRIVATE skillbench_widgets Qt6::Test)
+    endif()
 endforeach()

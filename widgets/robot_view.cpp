@@ -14,6 +14,13 @@
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QEffect>
+#include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QGraphicsApiFilter>
+#include <Qt3DRender/QParameter>
+#include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QShaderProgram>
+#include <Qt3DRender/QTechnique>
 #include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
@@ -101,6 +108,74 @@ TriangleMesh lineStrip(const std::vector<Eigen::Vector3d>& points) {
     return m;
 }
 
+// The two directional lights of the view (world frame, z up), also used by the lit material.
+const Eigen::Vector3d kKeyLight(0.4, 0.3, -1.0);
+constexpr float kKeyIntensity = 0.8F;
+const Eigen::Vector3d kFillLight(0.8, -0.6, -0.2);
+constexpr float kFillIntensity = 0.45F;
+
+// Opaque lit surfaces are shaded per vertex: with directional lights and no specular term a flat
+// face comes out exactly as with Qt3D's per-pixel Phong, and llvmpipe spends most of a frame in
+// fragment shading, so this is what makes playback fast on a software renderer.
+constexpr const char* kGouraudVertex150 = R"(#version 150 core
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+out vec3 color;
+uniform mat4 modelViewProjection;
+uniform mat3 modelNormalMatrix;
+uniform vec3 ambient;
+uniform vec3 diffuse;
+uniform vec3 keyDirection;
+uniform vec3 fillDirection;
+uniform float keyIntensity;
+uniform float fillIntensity;
+void main() {
+    vec3 n = normalize(modelNormalMatrix * vertexNormal);
+    float light = keyIntensity * max(dot(n, -keyDirection), 0.0) +
+                  fillIntensity * max(dot(n, -fillDirection), 0.0);
+    color = ambient + diffuse * light;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+}
+)";
+constexpr const char* kGouraudFragment150 = R"(#version 150 core
+in vec3 color;
+out vec4 fragColor;
+void main() { fragColor = vec4(color, 1.0); }
+)";
+
+Qt3DRender::QMaterial* gouraudMaterial(const QColor& c, Qt3DCore::QNode* owner) {
+    auto* material = new Qt3DRender::QMaterial(owner);
+    auto* effect = new Qt3DRender::QEffect(material);
+    auto* technique = new Qt3DRender::QTechnique(effect);
+    technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
+    technique->graphicsApiFilter()->setProfile(Qt3DRender::QGraphicsApiFilter::CoreProfile);
+    technique->graphicsApiFilter()->setMajorVersion(3);
+    technique->graphicsApiFilter()->setMinorVersion(2);
+    auto* key = new Qt3DRender::QFilterKey(technique);
+    key->setName(QStringLiteral("renderingStyle"));  // what QForwardRenderer draws
+    key->setValue(QStringLiteral("forward"));
+    technique->addFilterKey(key);
+    auto* pass = new Qt3DRender::QRenderPass(technique);
+    auto* program = new Qt3DRender::QShaderProgram(pass);
+    program->setVertexShaderCode(kGouraudVertex150);
+    program->setFragmentShaderCode(kGouraudFragment150);
+    pass->setShaderProgram(program);
+    technique->addRenderPass(pass);
+    effect->addTechnique(technique);
+    material->setEffect(effect);
+    const QColor ambient = c.darker(300);
+    auto param = [material](const char* name, const QVariant& value) {
+        material->addParameter(new Qt3DRender::QParameter(QString::fromLatin1(name), value));
+    };
+    param("ambient", QVector3D(ambient.redF(), ambient.greenF(), ambient.blueF()));
+    param("diffuse", QVector3D(c.redF(), c.greenF(), c.blueF()));
+    param("keyDirection", toQt(kKeyLight.normalized()));
+    param("fillDirection", toQt(kFillLight.normalized()));
+    param("keyIntensity", kKeyIntensity);
+    param("fillIntensity", kFillIntensity);
+    return material;
+}
+
 void addLight(Qt3DCore::QEntity* parent, const Eigen::Vector3d& direction, float intensity) {
     auto* entity = new Qt3DCore::QEntity(parent);
     auto* light = new Qt3DRender::QDirectionalLight(entity);
@@ -145,8 +220,8 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
     auto* turn = new Qt3DCore::QTransform(world_);
     turn->setRotationX(-90.0F);
     world_->addComponent(turn);
-    addLight(world_, Eigen::Vector3d(0.4, 0.3, -1.0), 0.8F);
-    addLight(world_, Eigen::Vector3d(0.8, -0.6, -0.2), 0.45F);
+    addLight(world_, kKeyLight, kKeyIntensity);
+    addLight(world_, kFillLight, kFillIntensity);
 
     Qt3DRender::QCamera* cam = window_->camera();
     cam->lens()->setPerspectiveProjection(45.0F, 4.0F / 3.0F, 0.02F, 50.0F);
@@ -181,17 +256,12 @@ Qt3DRender::QMaterial* RobotView::makeMaterial(const Rgba& color, bool lit,
         m->setAlpha(color[3]);
         return m;
     }
-    auto* m = new Qt3DExtras::QPhongMaterial(owner);
-    if (lit) {
-        m->setDiffuse(c);
-        m->setAmbient(c.darker(300));
-        // No specular: seen from above, the counter top would wash out to white.
-        m->setSpecular(Qt::black);
-    } else {
-        m->setAmbient(c);
-        m->setDiffuse(Qt::black);
-        m->setSpecular(Qt::black);
-    }
+    // No specular (seen from above, the counter top would wash out to white).
+    if (lit) return gouraudMaterial(c, owner);
+    auto* m = new Qt3DExtras::QPhongMaterial(owner);  // unlit: lines
+    m->setAmbient(c);
+    m->setDiffuse(Qt::black);
+    m->setSpecular(Qt::black);
     return m;
 }
 
