@@ -48,6 +48,13 @@
             <numerusform>Exported %n labels to %1.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Robot %1 loaded from %2 in %3 s; %n link error(s).</source>
+        <translation>
+            <numerusform>Robot %1 loaded from %2 in %3 s; %n link error.</numerusform>
+            <numerusform>Robot %1 loaded from %2 in %3 s; %n link errors.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemsDialog</name>
@@ -70,6 +77,44 @@
         <translation>
             <numerusform>%n demonstration loaded</numerusform>
             <numerusform>%n demonstrations loaded</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::RobotStatusStrip</name>
+    <message numerus="yes">
+        <source>%n link(s) with errors</source>
+        <translation>
+            <numerusform>%n link with errors</numerusform>
+            <numerusform>%n links with errors</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n link(s) with warnings</source>
+        <translation>
+            <numerusform>%n link with warnings</numerusform>
+            <numerusform>%n links with warnings</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>all %n link(s) loaded</source>
+        <translation>
+            <numerusform>the %n link loaded</numerusform>
+            <numerusform>all %n links loaded</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n warning</numerusform>
+            <numerusform>%n warnings</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s)</source>
+        <translation>
+            <numerusform>%n error</numerusform>
+            <numerusform>%n errors</numerusform>
         </translation>
     </message>
 </context>

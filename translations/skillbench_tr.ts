@@ -473,6 +473,44 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>R&amp;eset</source>
         <translation>Sı&amp;fırla</translation>
     </message>
+    <message>
+        <source>A robot is being loaded; wait for it to finish.</source>
+        <translation>Bir robot yükleniyor; bitmesini bekleyin.</translation>
+    </message>
+    <message>
+        <source>the bundled UR10</source>
+        <translation>yerleşik UR10</translation>
+    </message>
+    <message>
+        <source>The robot was not loaded: %1</source>
+        <translation>Robot yüklenmedi: %1</translation>
+    </message>
+    <message>
+        <source>The robot was not loaded; see the Log.</source>
+        <translation>Robot yüklenmedi; Günlüğe bakın.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Robot %1 loaded from %2 in %3 s; %n link error(s).</source>
+        <translation>
+            <numerusform>Robot %1, %2 dosyasından %3 sn içinde yüklendi; %n bağ hatası.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Load robot</source>
+        <translation>Robot yükle</translation>
+    </message>
+    <message>
+        <source>Robots (*.urdf *.xml);;All files (*)</source>
+        <translation>Robotlar (*.urdf *.xml);;Tüm dosyalar (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Load robot (URDF)…</source>
+        <translation>&amp;Robot yükle (URDF)…</translation>
+    </message>
+    <message>
+        <source>Use bundled &amp;UR10</source>
+        <translation>Yerleşik &amp;UR10 kullan</translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemTableModel</name>
@@ -539,6 +577,103 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     </message>
 </context>
 <context>
+    <name>sb::RobotStatusStrip</name>
+    <message>
+        <source>no joint to move from %1 to %2: the gripper marker stands in</source>
+        <translation>%1 ile %2 arasında hareket edecek eklem yok: yerine tutucu işareti gösteriliyor</translation>
+    </message>
+    <message>
+        <source>no chain to a tip (%1): the gripper marker stands in</source>
+        <translation>uca giden zincir yok (%1): yerine tutucu işareti gösteriliyor</translation>
+    </message>
+    <message>
+        <source>Details…</source>
+        <translation>Ayrıntılar…</translation>
+    </message>
+    <message>
+        <source>Robot model status</source>
+        <translation>Robot modeli durumu</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Bağ</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Durum</translation>
+    </message>
+    <message>
+        <source>Robot: loading %1…</source>
+        <translation>Robot: %1 yükleniyor…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n link(s) with errors</source>
+        <translation>
+            <numerusform>%n bağda hata var</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n link(s) with warnings</source>
+        <translation>
+            <numerusform>%n bağda uyarı var</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>all %n link(s) loaded</source>
+        <translation>
+            <numerusform>%n bağın tümü yüklendi</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the last robot file could not be loaded</source>
+        <translation>son robot dosyası yüklenemedi</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>yok</translation>
+    </message>
+    <message>
+        <source>Robot: %1 (bundled)</source>
+        <translation>Robot: %1 (yerleşik)</translation>
+    </message>
+    <message>
+        <source>Robot: %1</source>
+        <translation>Robot: %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; from %2</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;, %2 dosyasından</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1</source>
+        <translation>Yüklenmedi: %1</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>Tamam</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n warning(s)</source>
+        <translation>
+            <numerusform>%n uyarı</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s)</source>
+        <translation>
+            <numerusform>%n hata</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Hata: %1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Uyarı: %1</translation>
+    </message>
+</context>
+<context>
     <name>sb::SettingsDialog</name>
     <message>
         <source>Settings</source>
@@ -555,6 +690,46 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>&amp;Language:</source>
         <translation>&amp;Dil:</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Add &amp;folder…</source>
+        <translation>&amp;Klasör ekle…</translation>
+    </message>
+    <message>
+        <source>A folder whose subfolders are packages, e.g. a workspace&apos;s src</source>
+        <translation>Alt klasörleri paket olan bir klasör, ör. bir çalışma alanının src klasörü</translation>
+    </message>
+    <message>
+        <source>Folder of packages</source>
+        <translation>Paketler klasörü</translation>
+    </message>
+    <message>
+        <source>Add &amp;package…</source>
+        <translation>&amp;Paket ekle…</translation>
+    </message>
+    <message>
+        <source>One package folder, named after the folder (edit the part before = to rename it)</source>
+        <translation>Adını klasörden alan tek bir paket klasörü (yeniden adlandırmak için = işaretinden önceki kısmı düzenleyin)</translation>
+    </message>
+    <message>
+        <source>Package folder</source>
+        <translation>Paket klasörü</translation>
+    </message>
+    <message>
+        <source>&amp;Remove</source>
+        <translation>&amp;Kaldır</translation>
+    </message>
+    <message>
+        <source>&amp;Package search paths:</source>
+        <translation>Paket &amp;arama yolları:</translation>
+    </message>
+    <message>
+        <source>Meshes named &lt;tt&gt;package://NAME/…&lt;/tt&gt; are looked up here, in this order, then in ROS_PACKAGE_PATH. An entry is a folder whose subfolders are packages (as in ROS_PACKAGE_PATH: the folder NAME inside it), or &lt;tt&gt;NAME=DIR&lt;/tt&gt; for one package whose folder has another name. Double-click an entry to edit it. The robot is reloaded when the list changes.</source>
+        <translation>&lt;tt&gt;package://NAD/…&lt;/tt&gt; adlı ağlar önce burada, bu sırayla, sonra ROS_PACKAGE_PATH içinde aranır. Bir girdi, alt klasörleri paket olan bir klasördür (ROS_PACKAGE_PATH gibi: içindeki NAD klasörü) ya da klasörü başka adda olan tek bir paket için &lt;tt&gt;NAD=KLASÖR&lt;/tt&gt;. Bir girdiyi düzenlemek için çift tıklayın. Liste değişince robot yeniden yüklenir.</translation>
     </message>
 </context>
 <context>
