@@ -1,6 +1,5 @@
 // `skillbench-cli render-grid`: the snapshot grid and environment frame a VLM would be shown for
 // one skill of a model, written as PNG files.
-#include <climits>
 #include <filesystem>
 #include <iostream>
 
@@ -40,20 +39,11 @@ CommandSpec renderGridSpec() {
 
 int renderGridCommand(const ParsedArgs& args) {
     const std::string file = args.required("model");
-    const std::string skillText = args.required("skill");
+    args.required("skill");  // a usage error before the model is read
     const std::filesystem::path out = args.required("out");
     const SkillRenderSettings settings = sharedGridSettings(args);
     const VqCnmp model = loadModel(file);
-    int skill = -1;
-    try {
-        skill = args.intValue("skill", -1, 0, INT_MAX);
-    } catch (const UsageError&) {
-        skill = -1;  // not a count: reported with the model's range below
-    }
-    if (skill < 0 || skill >= model.codes()) {
-        throw UsageError("--skill " + skillText + ": " + file + " has skills 0 to " +
-                         std::to_string(model.codes() - 1));
-    }
+    const int skill = skillArgument(args, model, file);
     const EeTrajectory played = decodedSkill(model, file, skill, settings.duration);
     const KitchenReplay replay(settings.scene, replayStart(settings.scene, played), played, {},
                                settings.robot);

@@ -1,7 +1,6 @@
 // `skillbench-cli replay`: a skill's decoded mean solved by IK on a robot, printed joint by joint,
 // with the samples the robot cannot reach.
 #include <algorithm>
-#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +8,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/grid_options.h"
 #include "app/cli/robot_options.h"
 #include "core/model/checkpoint.h"
 #include "core/render/skill_replay.h"
@@ -74,27 +74,13 @@ void printTable(const KinematicChain& chain, const EeTrajectory& played, const T
 
 int replayCommand(const ParsedArgs& args) {
     const std::string file = args.required("model");
-    const std::string skillText = args.required("skill");
+    args.required("skill");  // a usage error before the model is read
     const PackagePaths packages = packagePaths(args);
     const int samples = args.intValue("samples", 100, 1, 10000000);
     const double duration = args.positiveValue("duration", 1.0);
     const VqCnmp model = loadModel(file);
-    int skill = -1;
-    try {
-        skill = args.intValue("skill", -1, 0, INT_MAX);
-    } catch (const UsageError&) {
-        skill = -1;  // not a count: reported with the model's range below
-    }
-    if (skill < 0 || skill >= model.codes()) {
-        throw UsageError("--skill " + skillText + ": " + file + " has skills 0 to " +
-                         std::to_string(model.codes() - 1));
-    }
-    EeTrajectory played;
-    try {
-        played = decodedSkillTrajectory(model, skill, samples, duration);
-    } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(file + ": " + e.what());
-    }
+    const int skill = skillArgument(args, model, file);
+    const EeTrajectory played = decodedSkill(model, file, skill, duration, samples);
 
     const RobotModel robot = loadUrdf(
         args.has("robot") ? std::filesystem::path(args.required("robot")) : defaultRobotPath(),

@@ -1,6 +1,7 @@
 // The grid, scene and robot options of `render-grid` and `label`, parsed once for both.
 #include "app/cli/grid_options.h"
 
+#include <climits>
 #include <memory>
 #include <stdexcept>
 
@@ -69,10 +70,24 @@ SkillRenderSettings sharedGridSettings(const ParsedArgs& args) {
     return s;
 }
 
-EeTrajectory decodedSkill(const VqCnmp& model, const std::string& file, int skill,
-                          double duration) {
+int skillArgument(const ParsedArgs& args, const VqCnmp& model, const std::string& file) {
+    int skill = -1;
     try {
-        return decodedSkillTrajectory(model, skill, 100, duration);
+        skill = args.intValue("skill", -1, 0, INT_MAX);
+    } catch (const UsageError&) {
+        skill = -1;  // not a count: reported with the model's range below
+    }
+    if (skill < 0 || skill >= model.codes()) {
+        throw UsageError("--skill " + args.required("skill") + ": " + file + " has skills 0 to " +
+                         std::to_string(model.codes() - 1));
+    }
+    return skill;
+}
+
+EeTrajectory decodedSkill(const VqCnmp& model, const std::string& file, int skill, double duration,
+                          int samples) {
+    try {
+        return decodedSkillTrajectory(model, skill, samples, duration);
     } catch (const std::invalid_argument& e) {
         throw std::runtime_error(file + ": " + e.what());
     }

@@ -1,4 +1,4 @@
-// The options `render-grid` and `label` share: how a skill is played (scene, robot, duration)
+// The options `render-grid`, `label` and `replay` share: how a skill is played (scene, robot, duration)
 // and how its snapshot grid is drawn (rows x columns, cell size, view).
 #pragma once
 
@@ -28,8 +28,13 @@ std::vector<OptionSpec> sharedGridOptions();
 // files propagate.
 SkillRenderSettings sharedGridSettings(const ParsedArgs& args);
 
-// The skill's decoded mean (100 samples, as discover decodes); the error of a model without
-// pose channels names `file`.
-EeTrajectory decodedSkill(const VqCnmp& model, const std::string& file, int skill, double duration);
+// The code --skill names in `model` (read from `file`); throws UsageError naming the model's
+// range when it is not one.
+int skillArgument(const ParsedArgs& args, const VqCnmp& model, const std::string& file);
+
+// The skill's decoded mean (100 samples by default, as discover decodes); the error of a model
+// without pose channels names `file`.
+EeTrajectory decodedSkill(const VqCnmp& model, const std::string& file, int skill, double duration,
+                          int samples = 100);
 
 }  // namespace sb::cli

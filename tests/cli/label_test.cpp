@@ -10,6 +10,7 @@
 
 #include "core/project/labels.h"
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/kitchen_model.h"
 #include "tests/support/http_test_server.h"
 
 namespace sb::test {
@@ -17,27 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-class LabelCli : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        dir_ = std::make_unique<TempDir>();
-        const std::string data = (*dir_ / "kitchen").string();
-        const CliResult g =
-            runCli({"generate", "--per-skill", "2", "--seed", "1", "--skills",
-                    "pick(left cupboard),place(pot)", "--samples", "40", "--out", data});
-        ASSERT_EQ(g.exitCode, 0) << g.err;
-        const CliResult t = runCli({"train", "--data", data, "--codes", "2", "--iterations", "1500",
-                                    "--seed", "1", "--out", model()});
-        ASSERT_EQ(t.exitCode, 0) << t.err;
-    }
-    static void TearDownTestSuite() { dir_.reset(); }
-    static std::string model() { return (*dir_ / "k.model").string(); }
-    static std::string path(const std::string& name) { return (*dir_ / name).string(); }
-
-    static std::unique_ptr<TempDir> dir_;
-};
-
-std::unique_ptr<TempDir> LabelCli::dir_;
+class LabelCli : public KitchenModelTest {};
 
 TEST_F(LabelCli, OfflinePrintsOneLinePerSkillAndWritesTheProposals) {
     const CliResult r = runCli({"label", "--model", model(), "--out", path("labels.json")});

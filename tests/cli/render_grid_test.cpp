@@ -6,32 +6,13 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/kitchen_model.h"
 #include "tests/cli/shape_demos.h"
 
 namespace sb::test {
 namespace {
 
-class RenderGridCli : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        dir_ = std::make_unique<TempDir>();
-        const std::string data = (*dir_ / "kitchen").string();
-        const CliResult g =
-            runCli({"generate", "--per-skill", "2", "--seed", "1", "--skills",
-                    "pick(left cupboard),place(pot)", "--samples", "40", "--out", data});
-        ASSERT_EQ(g.exitCode, 0) << g.err;
-        const CliResult t = runCli({"train", "--data", data, "--codes", "2", "--iterations", "300",
-                                    "--seed", "1", "--out", model()});
-        ASSERT_EQ(t.exitCode, 0) << t.err;
-    }
-    static void TearDownTestSuite() { dir_.reset(); }
-    static std::string model() { return (*dir_ / "k.model").string(); }
-    static std::string path(const std::string& name) { return (*dir_ / name).string(); }
-
-    static std::unique_ptr<TempDir> dir_;
-};
-
-std::unique_ptr<TempDir> RenderGridCli::dir_;
+class RenderGridCli : public KitchenModelTest {};
 
 TEST_F(RenderGridCli, WritesAGridOfRowsByColumnsCellsAndTheEnvironmentBesideIt) {
     const CliResult r = runCli({"render-grid", "--model", model(), "--skill", "1", "--grid", "2x3",

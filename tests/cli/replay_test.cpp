@@ -6,33 +6,13 @@
 #include <memory>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/cli/kitchen_model.h"
 #include "tests/cli/shape_demos.h"
 
 namespace sb::test {
 namespace {
 
-// Two kitchen skills, two demos each, and a briefly trained 2-code model on them: shared by the
-// tests, since training is the slow part.
-class ReplayCli : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        dir_ = std::make_unique<TempDir>();
-        const std::string data = (*dir_ / "kitchen").string();
-        const CliResult g =
-            runCli({"generate", "--per-skill", "2", "--seed", "1", "--skills",
-                    "pick(left cupboard),place(pot)", "--samples", "40", "--out", data});
-        ASSERT_EQ(g.exitCode, 0) << g.err;
-        const CliResult t = runCli({"train", "--data", data, "--codes", "2", "--iterations", "1500",
-                                    "--seed", "1", "--out", model()});
-        ASSERT_EQ(t.exitCode, 0) << t.err;
-    }
-    static void TearDownTestSuite() { dir_.reset(); }
-    static std::string model() { return (*dir_ / "k.model").string(); }
-
-    static std::unique_ptr<TempDir> dir_;
-};
-
-std::unique_ptr<TempDir> ReplayCli::dir_;
+class ReplayCli : public KitchenModelTest {};
 
 // A planar arm of two 10 cm links: nowhere near the kitchen's poses.
 const char* kSmallArm = R"(<robot name="small">
