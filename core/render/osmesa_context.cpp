@@ -52,7 +52,6 @@ OsMesaContext::OsMesaContext(const std::vector<std::string>& libraries) {
     api.getProcAddress = reinterpret_cast<GetProcAddressFn>(symbol("OSMesaGetProcAddress"));
     if ((!api.createAttribs && !api.createExt) || !api.makeCurrent || !api.destroy ||
         !api.getProcAddress) {
-        dlclose(library_);
         throw RenderError("the OSMesa library " + opened +
                           " lacks OSMesaCreateContextAttribs/Ext, OSMesaMakeCurrent, "
                           "OSMesaDestroyContext or OSMesaGetProcAddress");
@@ -71,16 +70,15 @@ OsMesaContext::OsMesaContext(const std::vector<std::string>& libraries) {
     }
     if (!context && api.createExt) context = api.createExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!context) {
-        dlclose(library_);
         throw RenderError("OSMesa (" + opened + ") could not create an OpenGL 2.1 context");
     }
     context_ = context;
 }
 
-OsMesaContext::~OsMesaContext() {
-    api_->destroy(static_cast<OSMesaContext>(context_));
-    dlclose(library_);
-}
+// The library is never closed: Mesa keeps process-wide state (its LLVM JIT, the screen) that
+// unloading would pull away from under the next context, and a closed library would leave the
+// sanitizers' reports of that state without a module name to suppress them by.
+OsMesaContext::~OsMesaContext() { api_->destroy(static_cast<OSMesaContext>(context_)); }
 
 void OsMesaContext::makeCurrent(int width, int height) {
     if (width != width_ || height != height_) {
