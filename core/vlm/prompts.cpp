@@ -1,4 +1,4 @@
-// Prompt files: split at the "### user" marker, placeholders checked at load time so that a typo
+// Prompt files: split at the "### user" marker, fields checked at load time so that a typo
 // in an edited prompt is reported before anything is sent.
 #include "core/vlm/prompts.h"
 
@@ -18,7 +18,7 @@ bool isNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || 
 
 // Calls fn(name, offset) for each "{name}" in text.
 template <typename Fn>
-void forEachPlaceholder(const std::string& text, Fn fn) {
+void forEachField(const std::string& text, Fn fn) {
     for (size_t open = text.find('{'); open != std::string::npos; open = text.find('{', open + 1)) {
         size_t end = open + 1;
         while (end < text.size() && isNameChar(text[end])) ++end;
@@ -37,16 +37,16 @@ std::string trimmed(const std::string& s) {
 }  // namespace
 
 PromptTemplate loadPromptTemplate(const std::filesystem::path& file,
-                                  const std::vector<std::string>& placeholders) {
+                                  const std::vector<std::string>& fields) {
     const std::string text = readWholeFile(file);
-    forEachPlaceholder(text, [&](const std::string& name, size_t offset) {
-        if (std::find(placeholders.begin(), placeholders.end(), name) == placeholders.end()) {
+    forEachField(text, [&](const std::string& name, size_t offset) {
+        if (std::find(fields.begin(), fields.end(), name) == fields.end()) {
             std::string known;
-            for (const std::string& p : placeholders)
+            for (const std::string& p : fields)
                 known += (known.empty() ? "{" : ", {") + p + "}";
             const TextPosition at = positionAt(text, offset);
             failAt(file, at.line, at.column,
-                   "unknown placeholder {" + name + "}; this prompt knows " +
+                   "unknown field {" + name + "}; this prompt knows " +
                        (known.empty() ? std::string("none") : known));
         }
     });
@@ -87,7 +87,7 @@ VlmPrompts loadPrompts() { return loadPrompts(resourcePath("prompts")); }
 std::string fillPrompt(const std::string& text, const std::map<std::string, std::string>& values) {
     std::string out;
     size_t copied = 0;
-    forEachPlaceholder(text, [&](const std::string& name, size_t offset) {
+    forEachField(text, [&](const std::string& name, size_t offset) {
         const auto it = values.find(name);
         if (it == values.end() || offset < copied) return;
         out.append(text, copied, offset - copied);

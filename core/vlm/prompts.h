@@ -9,7 +9,7 @@
 
 namespace sb {
 
-// One prompt file: the system text, then a line "### user", then the user text. Placeholders
+// One prompt file: the system text, then a line "### user", then the user text. Fields
 // are {name}; each prompt accepts its own set.
 struct PromptTemplate {
     std::filesystem::path file;
@@ -18,15 +18,15 @@ struct PromptTemplate {
 };
 
 struct VlmPrompts {
-    PromptTemplate environment;  // no placeholders
+    PromptTemplate environment;  // no fields
     PromptTemplate skill;        // {schema}, {environment}
     PromptTemplate validator;    // {ground_truth}, {prediction}
 };
 
 // Throws InputError naming the file, and the line of a missing "### user" marker or of a
-// placeholder the prompt does not know.
+// field the prompt does not know.
 PromptTemplate loadPromptTemplate(const std::filesystem::path& file,
-                                  const std::vector<std::string>& placeholders);
+                                  const std::vector<std::string>& fields);
 // environment.txt, skill.txt and validator.txt from `dir` (by default resources/prompts).
 VlmPrompts loadPrompts(const std::filesystem::path& dir);
 VlmPrompts loadPrompts();

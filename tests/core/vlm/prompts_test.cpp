@@ -1,5 +1,5 @@
 // Tests of the prompt files: the shipped ones load and keep the paper's output tags, edited
-// files with typos are reported with file and line, placeholders are filled.
+// files with typos are reported with file and line, fields are filled.
 #include "core/vlm/prompts.h"
 
 #include <gtest/gtest.h>
@@ -38,7 +38,7 @@ TEST(Prompts, SplitsSystemAndUserText) {
     EXPECT_EQ(prompt.file, file);
 }
 
-TEST(Prompts, UnknownPlaceholderNamesFileLineAndTheKnownOnes) {
+TEST(Prompts, UnknownFieldNamesFileLineAndTheKnownOnes) {
     TempDir dir;
     const auto file = dir.write("skill.txt", "Look.\n### user\nPlaces: {shema}\n");
     try {
@@ -60,7 +60,7 @@ TEST(Prompts, MissingMarkerOrUserTextIsAnError) {
     EXPECT_THROW(loadPrompts(dir.path()), InputError);  // no environment.txt there
 }
 
-TEST(Prompts, FillReplacesKnownPlaceholdersAndLeavesOtherBraces) {
+TEST(Prompts, FillReplacesKnownFieldsAndLeavesOtherBraces) {
     EXPECT_EQ(fillPrompt("{a} and {b} but {c}, {\"json\": 1} {}", {{"a", "x"}, {"b", "{a}"}}),
               "x and {a} but {c}, {\"json\": 1} {}");
 }
