@@ -1,0 +1,41 @@
+// The low-level planner: gradient descent (Adam) on a skill's latent vector z, the model's weights
+// fixed, until the decoded trajectory meets its target at the contact time.
+#pragma once
+
+#include "core/model/eigen_gcc12.h"
+
+#include <Eigen/Core>
+
+#include "core/model/vq_cnmp.h"
+#include "core/sim/demonstrator.h"
+#include "core/sim/trajectory.h"
+
+namespace sb {
+
+struct LatentPlanOptions {
+    double tolerance = 0.02;  // m: done when the contact point is this close to the target
+    int maxIterations = 300;
+    double learningRate = 0.05;
+    int samples = 100;        // of the decoded trajectory
+    double duration = 10.0;   // s the decoded trajectory is played over (models store no span)
+};
+
+struct LatentPlan {
+    Eigen::VectorXd z;         // the adjusted latent
+    double contactTime = 0.0;  // normalized [0, 1]: where the decoded gripper changes state
+                               // (the mid-point for pour)
+    double residual = 0.0;     // m between the contact point and the target, after planning
+    double initialResidual = 0.0;  // the same before planning (z = the skill's code)
+    int iterations = 0;
+    bool reached = false;      // residual <= tolerance
+    EeTrajectory trajectory;   // decoded from z, robot base frame
+};
+
+// Starts from `start` (a skill's code vector) and moves the decoded mean position at the contact
+// time onto `target` (robot base frame): the object's grasp point for a pick, the tool point over
+// the place position for a place, the pour point for a pour. Throws std::invalid_argument when
+// the model lacks the position or gripper channels.
+LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAction action,
+                      const Eigen::Vector3d& target, const LatentPlanOptions& options = {});
+
+}  // namespace sb
