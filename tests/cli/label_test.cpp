@@ -12,6 +12,7 @@
 #include "tests/cli/cli_runner.h"
 #include "tests/cli/kitchen_model.h"
 #include "tests/support/http_test_server.h"
+#include "tests/support/vlm_replies.h"
 
 namespace sb::test {
 namespace {
@@ -57,9 +58,7 @@ TEST_F(LabelCli, BadProviderIsAUsageError) {
 }
 
 std::string chatAnswer(const std::string& text) {
-    return json{{"model", "gpt-loopback"},
-                {"choices", json::array({{{"message", {{"content", text}}}}})}}
-        .dump();
+    return test::chatCompletion(text, "gpt-loopback");
 }
 
 cv::Size imageSize(const json& part) {

@@ -8,6 +8,7 @@
 
 #include "core/vlm/vlm_client.h"
 #include "tests/support/http_test_server.h"
+#include "tests/support/vlm_replies.h"
 
 namespace sb {
 namespace {
@@ -15,25 +16,14 @@ namespace {
 using nlohmann::json;
 using test::HttpTestServer;
 using test::jsonReply;
+using test::noisePng;
 using test::ReceivedRequest;
 using test::Reply;
 
 const std::string kKey = "AIzaTestKey0123456789SECRET";
 
-std::string pngOf(int width, int height) {
-    std::vector<uchar> bytes;
-    cv::imencode(".png", cv::Mat(height, width, CV_8UC1, cv::Scalar(128)), bytes);
-    return std::string(bytes.begin(), bytes.end());
-}
-
 std::string geminiAnswer(const std::vector<std::string>& parts) {
-    json p = json::array();
-    for (const std::string& text : parts) p.push_back({{"text", text}});
-    return json{
-        {"candidates",
-         json::array({{{"content", {{"role", "model"}, {"parts", p}}}, {"finishReason", "STOP"}}})},
-        {"modelVersion", "gemini-test-001"}}
-        .dump();
+    return test::geminiCompletion(parts, "gemini-test-001");
 }
 
 ProviderConfig configFor(const HttpTestServer& server) {
@@ -50,7 +40,7 @@ ProviderConfig configFor(const HttpTestServer& server) {
 
 VlmError errorOf(VlmClient& client) {
     try {
-        client.ask({"system", "user", {pngOf(8, 8)}}, {});
+        client.ask({"system", "user", {noisePng(8, 8)}}, {});
     } catch (const VlmError& e) {
         EXPECT_EQ(std::string(e.what()).find(kKey), std::string::npos) << e.what();
         return e;
@@ -64,7 +54,7 @@ TEST(GeminiClient, SendsKeyInHeaderAndImagesAsInlineData) {
         return jsonReply(200, geminiAnswer({"<skill>place(pot)", "</skill>"}));
     });
     auto client = makeVlmClient(configFor(server));
-    const VlmAnswer answer = client->ask({"Be exact.", "Which skill?", {pngOf(40, 30)}}, {});
+    const VlmAnswer answer = client->ask({"Be exact.", "Which skill?", {noisePng(40, 30)}}, {});
     EXPECT_EQ(answer.text, "<skill>place(pot)</skill>");
     EXPECT_EQ(answer.model, "gemini-test-001");
     EXPECT_EQ(client->provider(), "gemini");

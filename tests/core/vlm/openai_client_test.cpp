@@ -10,6 +10,7 @@
 
 #include "core/vlm/vlm_client.h"
 #include "tests/support/http_test_server.h"
+#include "tests/support/vlm_replies.h"
 
 namespace sb {
 namespace {
@@ -17,26 +18,14 @@ namespace {
 using nlohmann::json;
 using test::HttpTestServer;
 using test::jsonReply;
+using test::noisePng;
 using test::ReceivedRequest;
 using test::Reply;
 
 const std::string kKey = "sk-test-0123456789abcdefSECRET";
 
-// Noise, so the PNG is kilobytes long like a real snapshot and a leaked image shows in a log.
-std::string pngOf(int width, int height) {
-    cv::Mat image(height, width, CV_8UC3);
-    cv::randu(image, 0, 255);
-    std::vector<uchar> bytes;
-    cv::imencode(".png", image, bytes);
-    return std::string(bytes.begin(), bytes.end());
-}
-
 std::string chatAnswer(const std::string& text) {
-    return json{{"model", "gpt-test-2026"},
-                {"choices", json::array({{{"index", 0},
-                                          {"message", {{"role", "assistant"}, {"content", text}}},
-                                          {"finish_reason", "stop"}}})}}
-        .dump();
+    return test::chatCompletion(text, "gpt-test-2026");
 }
 
 ProviderConfig configFor(const HttpTestServer& server) {
@@ -52,7 +41,7 @@ ProviderConfig configFor(const HttpTestServer& server) {
 }
 
 VlmRequest twoImages() {
-    return {"You label skills.", "What is this?", {pngOf(64, 48), pngOf(32, 16)}};
+    return {"You label skills.", "What is this?", {noisePng(64, 48), noisePng(32, 16)}};
 }
 
 VlmError errorOf(VlmClient& client, const VlmRequest& request = twoImages()) {

@@ -10,6 +10,7 @@
 #include "core/sim/demonstrator.h"
 #include "core/sim/offline_labeler.h"
 #include "tests/support/http_test_server.h"
+#include "tests/support/vlm_replies.h"
 
 namespace sb {
 namespace {
@@ -53,10 +54,7 @@ TEST(SkillLabeling, VlmProposalComesFromTheGridAndNamesTheModel) {
         const std::string text = skill ? "<analysis>It closes in the cupboard.</analysis>"
                                          "<skill>pick(left cupboard)</skill>"
                                        : "<environment>A kitchen.</environment>";
-        return test::jsonReply(
-            200,
-            json{{"model", "vlm-x"}, {"choices", json::array({{{"message", {{"content", text}}}}})}}
-                .dump());
+        return test::jsonReply(200, test::chatCompletion(text, "vlm-x"));
     });
     const KitchenScene scene = loadDefaultScene();
     LabelingOptions options;

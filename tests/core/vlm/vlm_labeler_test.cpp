@@ -9,6 +9,7 @@
 
 #include "core/project/label_schema.h"
 #include "tests/support/http_test_server.h"
+#include "tests/support/vlm_replies.h"
 
 namespace sb {
 namespace {
@@ -16,18 +17,11 @@ namespace {
 using nlohmann::json;
 using test::HttpTestServer;
 using test::jsonReply;
+using test::noisePng;
 using test::ReceivedRequest;
 
-std::string pngOf(int width, int height) {
-    std::vector<uchar> bytes;
-    cv::imencode(".png", cv::Mat(height, width, CV_8UC3, cv::Scalar(10, 20, 30)), bytes);
-    return std::string(bytes.begin(), bytes.end());
-}
-
 std::string chatAnswer(const std::string& text) {
-    return json{{"model", "gpt-replay"},
-                {"choices", json::array({{{"message", {{"content", text}}}}})}}
-        .dump();
+    return test::chatCompletion(text, "gpt-replay");
 }
 
 // Replays `answers` in order, one per request.
@@ -71,7 +65,7 @@ TEST(VlmLabeler, AnalysesTheEnvironmentThenAsksForTheSkillWithThatAnalysis) {
          "</confidence>"});
     const std::vector<std::string>& schema = defaultLabelSchema();
     const VlmProposal p =
-        labelWithVlm(*replay.client(), pngOf(80, 60), pngOf(320, 120), schema, loadPrompts(), {});
+        labelWithVlm(*replay.client(), noisePng(80, 60), noisePng(320, 120), schema, loadPrompts(), {});
     EXPECT_EQ(p.label, "pick(left cupboard)");
     EXPECT_EQ(p.action, "pick");
     EXPECT_EQ(p.location, "left cupboard");
@@ -102,7 +96,7 @@ TEST(VlmLabeler, AnalysesTheEnvironmentThenAsksForTheSkillWithThatAnalysis) {
 
 TEST(VlmLabeler, UnmappableAnswerKeepsTheRawTextAndLabelsNothing) {
     Replay replay({"no tags at all, just a kitchen", "<skill>the robot waves its gripper</skill>"});
-    const VlmProposal p = labelWithVlm(*replay.client(), pngOf(8, 8), pngOf(8, 8),
+    const VlmProposal p = labelWithVlm(*replay.client(), noisePng(8, 8), noisePng(8, 8),
                                        defaultLabelSchema(), loadPrompts(), {});
     EXPECT_EQ(p.label, "");
     EXPECT_EQ(p.action, "");
