@@ -16,6 +16,7 @@
 #include "app/cli/dataset_options.h"
 #include "core/data/ground_truth.h"
 #include "core/discovery/discovery.h"
+#include "core/util/number_text.h"
 
 namespace sb::cli {
 namespace {
@@ -111,12 +112,6 @@ std::string shellWord(const std::string& word) {
     return q + "'";
 }
 
-std::string fixed(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
-
 // One line per finished run with an estimate of the time left, from any worker thread.
 class RunPrinter {
 public:
@@ -133,8 +128,8 @@ public:
         const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
         const double left = elapsed / double(newRuns_) * double(total_ - finished_);
         std::cout << "run " << finished_ << '/' << total_ << " K=" << r.size << " seed=" << r.seed
-                  << ": loss=" << fixed("%.4g", r.loss.total) << " codes=" << r.codesUsed << " ("
-                  << fixed("%.1f", r.seconds) << " s), about " << fixed("%.0f", left) << " s left"
+                  << ": loss=" << numberText("%.4g", r.loss.total) << " codes=" << r.codesUsed << " ("
+                  << numberText("%.1f", r.seconds) << " s), about " << numberText("%.0f", left) << " s left"
                   << std::endl;
     }
 

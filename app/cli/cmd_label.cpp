@@ -1,6 +1,5 @@
 // `skillbench-cli label`: a label proposal for every skill of a model, from the offline labeler
 // or a VLM, printed one line per skill and optionally written as the labels export.
-#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -11,6 +10,7 @@
 #include "core/project/atomic_file.h"
 #include "core/project/labels.h"
 #include "core/vlm/skill_labeling.h"
+#include "core/util/number_text.h"
 
 namespace sb::cli {
 namespace {
@@ -60,9 +60,8 @@ std::optional<ProviderConfig> providerConfig(const ParsedArgs& args) {
 void printProposal(const LabelProposal& p) {
     const std::string label = p.action.empty() ? "-" : p.text;
     const std::string source = p.model.empty() ? p.provider : p.provider + ":" + p.model;
-    char confidence[16];
-    std::snprintf(confidence, sizeof confidence, "%.2f", p.confidence);
-    std::cout << p.skillId << ' ' << label << ' ' << confidence << ' ' << source << '\n';
+    std::cout << p.skillId << ' ' << label << ' ' << numberText("%.2f", p.confidence) << ' '
+              << source << '\n';
 }
 
 int labelCommand(const ParsedArgs& args) {

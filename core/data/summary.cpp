@@ -1,23 +1,17 @@
 // One greppable line per demonstration: id, samples, duration and each channel's range.
 #include "core/data/summary.h"
+#include "core/util/number_text.h"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace sb {
 namespace {
-
-std::string format(const char* pattern, double value) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, pattern, value);
-    return buffer;
-}
 
 }  // namespace
 
 std::string summarizeDemonstration(const Dataset& dataset, const Demonstration& demo) {
     std::string line = demo.id + "  samples=" + std::to_string(demo.samples()) +
-                       "  duration=" + format("%.3f", demo.duration) + "s ";
+                       "  duration=" + numberText("%.3f", demo.duration) + "s ";
     for (Eigen::Index c = 0; c < demo.values.cols(); ++c) {
         const std::string name =
             c < dataset.channelCount() ? dataset.channels[c] : "ch" + std::to_string(c);
@@ -29,7 +23,7 @@ std::string summarizeDemonstration(const Dataset& dataset, const Demonstration& 
                 lo = std::min(lo, demo.values(r, c));
                 hi = std::max(hi, demo.values(r, c));
             }
-            line += format("%.4g", lo) + "," + format("%.4g", hi);
+            line += numberText("%.4g", lo) + "," + numberText("%.4g", hi);
         }
         line += "]";
     }

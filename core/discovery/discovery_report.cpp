@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -11,6 +10,7 @@
 #include "core/data/text_file.h"
 #include "core/discovery/discovery.h"
 #include "core/util/json_fields.h"
+#include "core/util/number_text.h"
 
 namespace sb {
 
@@ -259,19 +259,14 @@ DiscoveryReport loadReport(const std::filesystem::path& file) {
 }
 
 std::string formatMetricsTable(const std::vector<SizeMetrics>& metrics) {
-    auto fixed = [](double v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.4f", v);
-        return std::string(buf);
-    };
     std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
         {"", {}},    {"perfect clustering", {}},     {"accuracy", {}},
         {"ARI", {}}, {"consensus pick perfect", {}}, {"lowest-loss pick perfect", {}}};
     for (const SizeMetrics& m : metrics) {
         rows[0].second.push_back("K=" + std::to_string(m.size));
         rows[1].second.push_back(std::to_string(m.perfect) + "/" + std::to_string(m.runs));
-        rows[2].second.push_back(fixed(m.meanAccuracy));
-        rows[3].second.push_back(fixed(m.meanAri));
+        rows[2].second.push_back(numberText("%.4f", m.meanAccuracy));
+        rows[3].second.push_back(numberText("%.4f", m.meanAri));
         rows[4].second.push_back(m.selectedPerfect ? "yes" : "no");
         rows[5].second.push_back(m.lowestLossPerfect ? "yes" : "no");
     }

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 
 #include "core/discovery/metrics.h"
+#include "core/util/number_text.h"
 
 namespace sb {
 
@@ -33,12 +33,6 @@ double agreementOf(const std::vector<RunResult>& runs, const std::vector<int>& g
         if (j != i)
             sum += adjustedRandIndex(runs[size_t(i)].assignment, runs[size_t(j)].assignment);
     return sum / double(group.size() - 1);
-}
-
-std::string fmt(const char* format, double value) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, value);
-    return buf;
 }
 
 std::string runName(const std::vector<RunResult>& runs, int i) {
@@ -67,7 +61,7 @@ Selection selectRun(const std::vector<RunResult>& runs, int size, SelectionRule 
         s.agreement = agreementOf(runs, group, s.run);
         s.reason = runName(runs, s.run) + " has the lowest total loss of the " +
                    std::to_string(group.size()) + " runs of K=" + std::to_string(size) + ": " +
-                   fmt("%.4g", runs[size_t(s.run)].loss.total);
+                   numberText("%.4g", runs[size_t(s.run)].loss.total);
         return s;
     }
     for (int i : group) {
@@ -79,7 +73,7 @@ Selection selectRun(const std::vector<RunResult>& runs, int size, SelectionRule 
             s.agreement = a;
         }
     }
-    const std::string loss = "total loss " + fmt("%.4g", runs[size_t(s.run)].loss.total);
+    const std::string loss = "total loss " + numberText("%.4g", runs[size_t(s.run)].loss.total);
     if (group.size() == 1)
         s.reason =
             runName(runs, s.run) + " is the only run of K=" + std::to_string(size) + ", " + loss;
@@ -87,7 +81,7 @@ Selection selectRun(const std::vector<RunResult>& runs, int size, SelectionRule 
         s.reason = runName(runs, s.run) + " agrees best with the " +
                    (group.size() == 2 ? std::string("other run")
                                       : "other " + std::to_string(group.size() - 1) + " runs") +
-                   " of K=" + std::to_string(size) + ": mean ARI " + fmt("%.3f", s.agreement) +
+                   " of K=" + std::to_string(size) + ": mean ARI " + numberText("%.3f", s.agreement) +
                    ", " + loss;
     return s;
 }
@@ -153,7 +147,7 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
     std::string sizesText;
     for (const SizeEvidence& e : est.evidence) {
         if (!sizesText.empty()) sizesText += ", ";
-        sizesText += "K=" + std::to_string(e.size) + " " + fmt("%.2f", e.agreement);
+        sizesText += "K=" + std::to_string(e.size) + " " + numberText("%.2f", e.agreement);
     }
     est.reason =
         std::to_string(est.skills) + " skills: " +
@@ -163,7 +157,7 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
                       " agrees best") +
         " (" + sizesText + ") and its runs most often use " + std::to_string(est.skills) +
         " codes; the paper's rule (the smallest K whose " +
-        "mean VQ loss is within 10% of the lowest, " + fmt("%.4g", minVq) + ") says " +
+        "mean VQ loss is within 10% of the lowest, " + numberText("%.4g", minVq) + ") says " +
         std::to_string(est.paperSkills);
     return est;
 }

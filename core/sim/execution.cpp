@@ -2,25 +2,17 @@
 #include "core/sim/execution.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "core/sim/scene_validate.h"
+#include "core/util/number_text.h"
 
 namespace sb {
 namespace {
 
-std::string timeText(double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "t=%.2f", t);
-    return buf;
-}
+std::string timeText(double t) { return numberText("t=%.2f", t); }
 
-std::string metres(double d) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f m", d);
-    return buf;
-}
+std::string metres(double d) { return numberText("%.3f m", d); }
 
 // Lowest z of the object's bounding box at this pose.
 double lowestPoint(const SceneObject& o, const Pose& pose) {

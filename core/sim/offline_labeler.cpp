@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <vector>
 
 #include "core/sim/demonstrator.h"
 #include "core/sim/execution.h"
+#include "core/util/number_text.h"
 
 namespace sb {
 namespace {
@@ -88,11 +88,7 @@ struct RegionMatch {
     std::string where;  // "in left of stove", "2 cm outside pot", ...
 };
 
-std::string centimetres(double m) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f cm", 100.0 * m);
-    return buf;
-}
+std::string centimetres(double m) { return numberText("%.0f cm", 100.0 * m); }
 
 // The region for an event at `xy`: the one containing it, else the nearest, which the action
 // can use. Inside, the score falls from 1 at the centre to 0.8 at the edge.
@@ -194,17 +190,9 @@ ReplayCheck checkReplay(const KitchenScene& scene, const EeTrajectory& trajector
     return check;
 }
 
-std::string atTime(double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "at t=%.1f s", t);
-    return buf;
-}
+std::string atTime(double t) { return numberText("at t=%.1f s", t); }
 
-std::string degrees(double d) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f degrees", d);
-    return buf;
-}
+std::string degrees(double d) { return numberText("%.0f degrees", d); }
 
 OfflineLabel nothing(const std::string& reason) {
     OfflineLabel out;
@@ -285,9 +273,7 @@ Reading readEvents(const KitchenScene& scene, const std::vector<WorldSample>& s,
         if (e.changes.empty()) {
             double lowest = 1.0;
             for (const WorldSample& w : s) lowest = std::min(lowest, w.gripper);
-            char buf[32];
-            std::snprintf(buf, sizeof buf, "%.2f", lowest);
-            why = "the gripper never closes (its lowest value is " + std::string(buf) +
+            why = "the gripper never closes (its lowest value is " + numberText("%.2f", lowest) +
                   "), so nothing is picked, placed or poured";
             return r;
         }

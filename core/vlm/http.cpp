@@ -13,6 +13,7 @@
 #include <mutex>
 
 #include "core/vlm/vlm_error.h"
+#include "core/util/number_text.h"
 
 namespace sb {
 namespace {
@@ -107,10 +108,9 @@ HttpResponse httpPost(const HttpRequest& request, std::stop_token stop) {
         throw VlmError(VlmErrorKind::Cancelled, "request to " + host + " cancelled");
     }
     if (code == CURLE_OPERATION_TIMEDOUT) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%g", request.timeoutSeconds);
-        throw VlmError(VlmErrorKind::Timeout,
-                       host + " did not answer within " + seconds + " s (timeout)");
+        throw VlmError(VlmErrorKind::Timeout, host + " did not answer within " +
+                                                  numberText("%g", request.timeoutSeconds) +
+                                                  " s (timeout)");
     }
     if (code != CURLE_OK) {
         const std::string detail = error[0] ? error : curl_easy_strerror(code);
