@@ -9,6 +9,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <mutex>
 
@@ -140,11 +141,14 @@ bool isRetryableStatus(long status) { return status == 429 || (status >= 500 && 
 std::optional<double> retryAfterSeconds(const HttpResponse& response) {
     const auto it = response.headers.find("retry-after");
     if (it == response.headers.end() || it->second.empty()) return std::nullopt;
-    if (!std::all_of(it->second.begin(), it->second.end(),
-                     [](unsigned char c) { return std::isdigit(c) != 0; })) {
-        return std::nullopt;
+    if (std::all_of(it->second.begin(), it->second.end(),
+                    [](unsigned char c) { return std::isdigit(c) != 0; })) {
+        return std::stod(it->second);
     }
-    return std::stod(it->second);
+    // An HTTP date ("Wed, 21 Oct 2015 07:28:00 GMT"): the wait until then, none once it passed.
+    const std::time_t when = curl_getdate(it->second.c_str(), nullptr);
+    if (when == -1) return std::nullopt;
+    return std::max(0.0, std::difftime(when, std::time(nullptr)));
 }
 
 HttpResponse httpPostWithRetry(const HttpRequest& request, const RetryPolicy& policy,

@@ -49,7 +49,8 @@ struct RetryPolicy {
 };
 
 bool isRetryableStatus(long status);
-// The seconds of a Retry-After header; HTTP dates and garbage give nothing.
+// The seconds a Retry-After header asks for, given in seconds or as an HTTP date (0 once the
+// date has passed); garbage gives nothing.
 std::optional<double> retryAfterSeconds(const HttpResponse& response);
 
 // httpPost, again after a 429 or 5xx per the policy. Returns the last response (which may still

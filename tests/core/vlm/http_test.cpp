@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ctime>
+
 #include <chrono>
 #include <thread>
 
@@ -115,12 +117,22 @@ TEST(RetryPolicy, DoublesTheDelayUpToTheCapAndHonoursRetryAfter) {
     EXPECT_DOUBLE_EQ(policy.delaySeconds(0, 600.0), 5);  // capped
 }
 
-TEST(RetryPolicy, ReadsRetryAfterSecondsOnly) {
+TEST(RetryPolicy, ReadsRetryAfterInSecondsAndAsAnHttpDate) {
     HttpResponse response;
     EXPECT_FALSE(retryAfterSeconds(response));
     response.headers["retry-after"] = "7";
     EXPECT_EQ(retryAfterSeconds(response), 7.0);
     response.headers["retry-after"] = "Wed, 21 Oct 2015 07:28:00 GMT";
+    EXPECT_EQ(retryAfterSeconds(response), 0.0);  // passed long ago
+    const std::time_t later = std::time(nullptr) + 20;
+    char date[64];
+    std::strftime(date, sizeof date, "%a, %d %b %Y %H:%M:%S GMT", std::gmtime(&later));
+    response.headers["retry-after"] = date;
+    const std::optional<double> wait = retryAfterSeconds(response);
+    ASSERT_TRUE(wait);
+    EXPECT_GE(*wait, 18.0);
+    EXPECT_LE(*wait, 20.0);
+    response.headers["retry-after"] = "soon";
     EXPECT_FALSE(retryAfterSeconds(response));
     EXPECT_TRUE(isRetryableStatus(429));
     EXPECT_TRUE(isRetryableStatus(503));
