@@ -9,8 +9,8 @@
 #include "core/model/checkpoint.h"
 #include "core/project/atomic_file.h"
 #include "core/project/labels.h"
-#include "core/vlm/skill_labeling.h"
 #include "core/util/number_text.h"
+#include "core/vlm/skill_labeling.h"
 
 namespace sb::cli {
 namespace {
@@ -29,6 +29,8 @@ CommandSpec labelSpec() {
         "`<id> <label or -> <confidence> <source>`. The provider defaults to offline without\n"
         "--base-url and to openai with it. API keys come from OPENAI_API_KEY or GEMINI_API_KEY\n"
         "only. --out writes the labels export (human labels empty, the proposals filled).\n"
+        "A skill whose VLM answer fails is reported on stderr and the others go on; a refused\n"
+        "key or an unreachable server ends the run. Exits with 1 when a skill got no proposal.\n"
         "The model needs the channels x,y,z,qx,qy,qz,qw,gripper (robot base frame).";
     spec.options.push_back({"model", "MODEL", "a model file written by `train` or `discover`"});
     spec.options.push_back({"provider", "P", "offline, openai or gemini"});
@@ -73,17 +75,30 @@ int labelCommand(const ParsedArgs& args) {
     options.robot = settings.robot;
     const VqCnmp model = loadModel(file);
     std::vector<LabelProposal> proposals;
+    int failed = 0;
     for (int code = 0; code < model.codes(); ++code) {
         const EeTrajectory played = decodedSkill(model, file, code, settings.duration);
-        proposals.push_back(proposeLabel(settings.scene, code, played, options));
-        printProposal(proposals.back());
+        try {
+            proposals.push_back(proposeLabel(settings.scene, code, played, options));
+            printProposal(proposals.back());
+        } catch (const VlmError& e) {
+            // One bad answer costs one skill; a refused key or an unreachable server would
+            // fail every skill the same way, so those end the run.
+            const bool fatal = e.kind() == VlmErrorKind::Auth || e.kind() == VlmErrorKind::Network;
+            ++failed;
+            std::cerr << "skill " << code << ": " << e.what() << '\n';
+            if (fatal) break;
+        }
     }
-    if (args.has("out")) {
+    if (args.has("out") && !proposals.empty()) {
         const std::string out = args.required("out");
         writeFileAtomically(out, labelsExportJson({}, proposals).dump(4) + "\n");
         std::cout << "wrote " << out << '\n';
     }
-    return kExitOk;
+    if (failed == 0) return kExitOk;
+    std::cerr << "no proposal for " << model.codes() - int(proposals.size()) << " of "
+              << model.codes() << " skills\n";
+    return kExitFailure;
 }
 
 }  // namespace

@@ -104,5 +104,39 @@ TEST_F(LabelCli, OpenAiSendsTheEnvironmentThenTheGridAndKeepsTheModelsName) {
     EXPECT_EQ(proposals[0].analysis, "It lifts a cup.");
 }
 
+TEST_F(LabelCli, ABadAnswerCostsOneSkillAndARefusedKeyEndsTheRun) {
+    int skillRequests = 0;
+    HttpTestServer server([&skillRequests](const ReceivedRequest& request) {
+        if (request.body.find("<skill>") == std::string::npos)
+            return jsonReply(200, chatAnswer("<environment>A kitchen.</environment>"));
+        if (++skillRequests == 1) return jsonReply(200, "{\"choices\": [");
+        return jsonReply(200, chatAnswer("<skill>place(pot)</skill>"));
+    });
+    const std::vector<std::string> vlm = {"--provider", "openai", "--base-url",
+                                          server.url() + "/v1", "--grid", "1x2", "--size",
+                                          "40x30", "--timeout", "10"};
+    std::vector<std::string> command = {"label", "--model", model(), "--out", path("part.json")};
+    command.insert(command.end(), vlm.begin(), vlm.end());
+    const CliResult r = runCli(command);
+    EXPECT_EQ(r.exitCode, 1);
+    const auto out = lines(r.out);
+    ASSERT_EQ(out.size(), 2u) << r.out;
+    EXPECT_EQ(out[0], "1 place(pot) 1.00 openai:gpt-loopback");
+    EXPECT_TRUE(contains(r.err, "skill 0: ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "no proposal for 1 of 2 skills")) << r.err;
+    const json exported = json::parse(readFile(path("part.json")));
+    EXPECT_EQ(exported["proposals"].size(), 1u);
+
+    HttpTestServer refusing(
+        [](const ReceivedRequest&) { return jsonReply(401, R"({"error": {"message": "bad key"}})"); });
+    const CliResult denied =
+        runCli({"label", "--model", model(), "--provider", "openai", "--base-url",
+                refusing.url() + "/v1", "--out", path("none.json")});
+    EXPECT_EQ(denied.exitCode, 1);
+    EXPECT_EQ(refusing.requests().size(), 1u);  // not asked again for the second skill
+    EXPECT_TRUE(contains(denied.err, "skill 0: ")) << denied.err;
+    EXPECT_FALSE(std::filesystem::exists(path("none.json")));
+}
+
 }  // namespace
 }  // namespace sb::test
