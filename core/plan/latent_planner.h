@@ -16,19 +16,25 @@ struct LatentPlanOptions {
     double tolerance = 0.02;  // m: done when the contact point is this close to the target
     int maxIterations = 300;
     double learningRate = 0.05;
-    int samples = 100;        // of the decoded trajectory
-    double duration = 10.0;   // s the decoded trajectory is played over (models store no span)
+    int samples = 100;          // of the decoded trajectory
+    double duration = 10.0;     // s the decoded trajectory is played over (models store no span)
+    int redetectInterval = 10;  // iterations between searches for the moved contact sample
+    // Weight of the path term: the mean squared change of the decoded positions and gripper at
+    // pathSamples even times from the skill's own decoding (0: contact only, as in the paper).
+    double pathWeight = 0.03;
+    int pathSamples = 20;
+    double endWeight = 1.0;  // of the first and last positions (home), relative to the contact
 };
 
 struct LatentPlan {
-    Eigen::VectorXd z;         // the adjusted latent
-    double contactTime = 0.0;  // normalized [0, 1]: where the decoded gripper changes state
-                               // (the mid-point for pour)
-    double residual = 0.0;     // m between the contact point and the target, after planning
+    Eigen::VectorXd z;             // the adjusted latent
+    double contactTime = 0.0;      // normalized [0, 1]: where the decoded gripper changes state
+                                   // (the mid-point for pour)
+    double residual = 0.0;         // m between the contact point and the target, after planning
     double initialResidual = 0.0;  // the same before planning (z = the skill's code)
     int iterations = 0;
-    bool reached = false;      // residual <= tolerance
-    EeTrajectory trajectory;   // decoded from z, robot base frame
+    bool reached = false;     // residual <= tolerance
+    EeTrajectory trajectory;  // decoded from z, robot base frame
 };
 
 // Starts from `start` (a skill's code vector) and moves the decoded mean position at the contact

@@ -1,0 +1,199 @@
+// Gradient descent on a skill's latent: find the contact sample of the decoded trajectory, pull
+// its position onto the target with Adam (weights fixed), keep the rest of the path close.
+#include "core/plan/latent_planner.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/model/adam.h"
+
+namespace sb {
+namespace {
+
+constexpr double kClosedBelow = 0.5;  // the gripper value execution counts as closed
+constexpr double kFullPull = 0.1;     // m
+
+struct Channels {
+    std::vector<int> position;  // x, y, z
+    int gripper = -1;
+    std::vector<int> orientation;  // qx, qy, qz, qw
+};
+
+Channels findChannels(const VqCnmp& model) {
+    const std::vector<std::string>& names = model.channels();
+    auto index = [&](const std::string& name) {
+        const auto it = std::find(names.begin(), names.end(), name);
+        if (it != names.end()) return int(it - names.begin());
+        std::string have;
+        for (const std::string& c : names) have += (have.empty() ? "" : ",") + c;
+        throw std::invalid_argument("the model has no '" + name + "' channel (it has " + have +
+                                    "); latent planning needs x,y,z,qx,qy,qz,qw,gripper");
+    };
+    Channels c;
+    for (const char* n : {"x", "y", "z"}) c.position.push_back(index(n));
+    for (const char* n : {"qx", "qy", "qz", "qw"}) c.orientation.push_back(index(n));
+    c.gripper = index("gripper");
+    return c;
+}
+
+// The sample where the action touches its object. Pick: the first close (open -> closed);
+// place: the first open (closed -> open); without such a crossing (a poorly learned skill), the
+// most closed or most open sample. Pour: the middle of the samples tilted past half the largest
+// tilt from the first sample's tool axis; the trajectory's middle when it does not tilt.
+int contactSample(const Decoding& d, const Channels& c, SkillAction action) {
+    const Eigen::Index n = d.mean.rows();
+    const Eigen::VectorXd g = d.mean.col(c.gripper);
+    if (action == SkillAction::Pour) {
+        auto axis = [&](Eigen::Index i) {
+            Eigen::Quaterniond q(d.mean(i, c.orientation[3]), d.mean(i, c.orientation[0]),
+                                 d.mean(i, c.orientation[1]), d.mean(i, c.orientation[2]));
+            return (q.norm() > 1e-9 ? q.normalized() : Eigen::Quaterniond::Identity()) *
+                   Eigen::Vector3d::UnitZ();
+        };
+        const Eigen::Vector3d a0 = axis(0);
+        Eigen::VectorXd tilt(n);
+        for (Eigen::Index i = 0; i < n; ++i)
+            tilt[i] = std::acos(std::clamp(a0.dot(axis(i)), -1.0, 1.0));
+        const double half = 0.5 * tilt.maxCoeff();
+        if (half < 5.0 * M_PI / 180.0) return int(n / 2);
+        Eigen::Index first = -1, last = -1;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            if (tilt[i] < half) continue;
+            if (first < 0) first = i;
+            last = i;
+        }
+        return int((first + last) / 2);
+    }
+    const bool pick = action == SkillAction::Pick;
+    for (Eigen::Index i = 1; i < n; ++i) {
+        const bool before = g[i - 1] < kClosedBelow, now = g[i] < kClosedBelow;
+        if (pick ? (!before && now) : (before && !now)) return int(i);
+    }
+    Eigen::Index best = 0;
+    if (pick) {
+        g.minCoeff(&best);
+    } else {
+        g.maxCoeff(&best);
+    }
+    return int(best);
+}
+
+struct Probe {
+    int sample = 0;
+    Eigen::Vector3d point;  // decoded mean position at the contact sample
+};
+
+Probe probe(const VqCnmp& model, const Eigen::VectorXd& z, const Eigen::VectorXd& times,
+            const Channels& c, SkillAction action, Decoding* out = nullptr) {
+    Decoding d = model.decode(z, times);
+    Probe p;
+    p.sample = contactSample(d, c, action);
+    for (int a = 0; a < 3; ++a) p.point[a] = d.mean(p.sample, c.position[a]);
+    if (out) *out = std::move(d);
+    return p;
+}
+
+}  // namespace
+
+LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAction action,
+                      const Eigen::Vector3d& target, const LatentPlanOptions& options) {
+    const Channels c = findChannels(model);
+    if (start.size() != model.config().latent)
+        throw std::invalid_argument("the start latent has " + std::to_string(start.size()) +
+                                    " entries; the model's latent has " +
+                                    std::to_string(model.config().latent));
+    if (options.samples < 2) throw std::invalid_argument("latent planning needs >= 2 samples");
+    const Eigen::VectorXd times = VqCnmp::evenTimes(options.samples);
+
+    Probe contact = probe(model, start, times, c, action);
+    LatentPlan plan;
+    plan.z = start;
+    plan.initialResidual = plan.residual = (contact.point - target).norm();
+
+    // Besides the contact term, the path (positions and gripper at pathSamples even times, the
+    // ends included) is pulled toward the skill's own decoding: of the latents that move the
+    // contact, the one that changes the rest of the motion least; the approach then does not
+    // wander into the furniture and the gripper keeps its timing.
+    std::vector<int> pathChannels = c.position;
+    pathChannels.push_back(c.gripper);
+    Eigen::VectorXd pathTimes;
+    Eigen::MatrixXd pathTargets;
+    const bool holdPath = options.pathWeight > 0 && options.pathSamples >= 2;
+    if (holdPath) {
+        pathTimes = VqCnmp::evenTimes(options.pathSamples);
+        const Decoding along = model.decode(start, pathTimes);
+        pathTargets.resize(pathTimes.size(), Eigen::Index(pathChannels.size()));
+        for (std::size_t k = 0; k < pathChannels.size(); ++k)
+            pathTargets.col(Eigen::Index(k)) = along.mean.col(pathChannels[k]);
+    }
+    const double pathScale = holdPath ? options.pathWeight / double(pathTimes.size()) : 0.0;
+    // Every skill starts and ends at home: those two positions get a weight of their own.
+    Eigen::VectorXd endTimes(2);
+    endTimes << 0.0, 1.0;
+    const Decoding home = model.decode(start, endTimes);
+    Eigen::MatrixXd ends(2, 3);
+    for (int a = 0; a < 3; ++a) ends.col(a) = home.mean.col(c.position[a]);
+    const Eigen::MatrixXd goal = target.transpose();
+
+    const Eigen::Index n = start.size();
+    Adam adam(n, options.learningRate, 0.9, 0.999, 1e-8);
+    Eigen::VectorXf zf = start.cast<float>(), gf(n);
+    Eigen::VectorXd z = start, grad(n), pathGrad(n), endGrad(n);
+    Eigen::VectorXd best = start;
+    double bestResidual = plan.residual;
+    Eigen::VectorXd at(1);
+    int sinceProbe = 0;
+    while (plan.iterations < options.maxIterations) {
+        at[0] = times[contact.sample];
+        const double residual = std::sqrt(model.meanLossGradient(z, at, c.position, goal, grad));
+        // The contact sample moves with z: find it again now and then, and always before
+        // calling the plan done.
+        if (residual <= options.tolerance || sinceProbe >= options.redetectInterval) {
+            const int was = contact.sample;
+            contact = probe(model, z, times, c, action);
+            sinceProbe = 0;
+            const double checked = (contact.point - target).norm();
+            if (checked < bestResidual) {
+                bestResidual = checked;
+                best = z;
+            }
+            if (checked <= options.tolerance) break;
+            if (contact.sample != was) continue;  // a new contact sample: its own gradient
+        }
+        // Below kFullPull the contact's pull stops shrinking with the residual (as the squared
+        // distance's would): the path terms then cannot hold it a few cm short of the target.
+        if (residual > 0 && residual < kFullPull) grad *= kFullPull / residual;
+        if (holdPath) {
+            model.meanLossGradient(z, pathTimes, pathChannels, pathTargets, pathGrad);
+            grad += pathScale * pathGrad;
+        }
+        if (options.endWeight > 0) {
+            model.meanLossGradient(z, endTimes, c.position, ends, endGrad);
+            grad += options.endWeight * endGrad;
+        }
+        gf = grad.cast<float>();
+        adam.step(zf.data(), gf.data());
+        z = zf.cast<double>();
+        ++plan.iterations;
+        ++sinceProbe;
+    }
+    Decoding decoded;
+    contact = probe(model, z, times, c, action, &decoded);
+    if ((contact.point - target).norm() > bestResidual) {
+        z = best;
+        contact = probe(model, z, times, c, action, &decoded);
+    }
+    plan.z = z;
+    plan.contactTime = times[contact.sample];
+    plan.residual = (contact.point - target).norm();
+    plan.reached = plan.residual <= options.tolerance;
+    plan.trajectory =
+        trajectoryFromMatrix(decoded.times * options.duration, decoded.mean, model.channels());
+    return plan;
+}
+
+}  // namespace sb

@@ -1,0 +1,487 @@
+// The low-level evaluation: demos -> discovery -> offline labels -> random trials, each step
+// latent-planned, solved by IK on the UR10 and executed in the kitchen.
+#include "core/plan/low_level_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "core/data/importer.h"
+#include "core/discovery/discovery.h"
+#include "core/model/checkpoint.h"
+#include "core/render/skill_replay.h"
+#include "core/robot/kinematics.h"
+#include "core/sim/collision.h"
+#include "core/sim/execution.h"
+#include "core/sim/offline_labeler.h"
+#include "core/util/rng.h"
+
+namespace sb {
+namespace {
+
+// The demonstrator's geometry, which the trials' targets follow: a place lets go this far
+// above the support (pot: above the rim), a pour tilts about this far.
+constexpr double kReleaseHeight = 0.02;
+constexpr double kPotClearance = 0.03;
+constexpr double kPourDegrees = 107.5;
+// Trial positions keep this much room between an object's footprint and its region's sides,
+// so that the open fingers fit beside it.
+constexpr double kSideRoom = 0.05;
+constexpr int kFailuresKept = 5;
+
+struct Step {
+    SkillSpec skill;
+    int object = -1;
+    Eigen::Vector3d tcp;  // world: where the tool point must be at the contact time
+};
+
+struct Trial {
+    WorldState start;
+    std::vector<Step> steps;
+};
+
+// The skills one mode plans with: a model and the latent each labeled skill starts from.
+struct SkillLibrary {
+    const VqCnmp* model = nullptr;
+    std::vector<std::pair<SkillSpec, Eigen::VectorXd>> starts;
+};
+
+struct Robot {
+    RobotModel model;
+    KinematicChain chain;
+};
+
+struct Context {
+    const KitchenScene& scene;
+    CollisionWorld& world;
+    const KinematicChain& chain;
+    const LatentPlanOptions& plan;
+};
+
+double potRim(const KitchenScene& scene) {
+    const Region& pot = scene.regions[scene.potRegion()];
+    const Fixture& f = scene.fixtures[scene.findFixture(pot.fixture)];
+    return f.pose.position.z() + 0.5 * f.shape.height();
+}
+
+std::vector<int> regionsWhere(const KitchenScene& scene, bool (*keep)(const Region&)) {
+    std::vector<int> out;
+    for (std::size_t r = 0; r < scene.regions.size(); ++r)
+        if (keep(scene.regions[r])) out.push_back(int(r));
+    return out;
+}
+
+std::vector<int> objectsWhere(const KitchenScene& scene, bool (*keep)(const SceneObject&)) {
+    std::vector<int> out;
+    for (std::size_t o = 0; o < scene.objects.size(); ++o)
+        if (keep(scene.objects[o])) out.push_back(int(o));
+    return out;
+}
+
+int pickOne(Rng& rng, const std::vector<int>& from) { return from[rng.belowInt(int(from.size()))]; }
+
+// A base position for `object` inside the region's whole area (not only its demo area).
+Eigen::Vector2d sampleXy(Rng& rng, const KitchenScene& scene, int region, int object) {
+    const Region& r = scene.regions[region];
+    const double room = scene.objects[object].footprintRadius() + kSideRoom;
+    const Eigen::Vector2d half = (0.5 * r.size.array() - room).max(0.0).matrix();
+    return {r.center.x() + rng.uniform(-1, 1) * half.x(),
+            r.center.y() + rng.uniform(-1, 1) * half.y()};
+}
+
+void clearRegion(const KitchenScene& scene, WorldState& s, int region) {
+    for (std::size_t o = 0; o < s.objects.size(); ++o)
+        if (regionOf(scene, s, int(o)) == region) s.objects[o].status = ObjectStatus::Absent;
+}
+
+// Stands the object upright at xy on the region's support; returns its grasp point.
+Eigen::Vector3d standAt(const KitchenScene& scene, WorldState& s, int object, int region,
+                        const Eigen::Vector2d& xy) {
+    ObjectState& o = s.objects[object];
+    o.status = ObjectStatus::Placed;
+    o.pose = Pose();
+    o.pose.position = Eigen::Vector3d(xy.x(), xy.y(), scene.regions[region].support);
+    return o.pose.position + scene.objects[object].grasp;
+}
+
+void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
+    s.held = object;
+    s.heldOffset = canonicalHeldOffset(scene, object);
+    s.objects[object].status = ObjectStatus::Held;
+    s.objects[object].pose =
+        Pose::fromIsometry(scene.robot.home.isometry() * s.heldOffset.isometry());
+}
+
+Step placeStep(const KitchenScene& scene, int object, int region, const Eigen::Vector2d& xy) {
+    const Region& r = scene.regions[region];
+    const double bottom = r.container ? potRim(scene) + kPotClearance : r.support + kReleaseHeight;
+    return {{SkillAction::Place, region},
+            object,
+            Eigen::Vector3d(xy.x(), xy.y(), bottom) + scene.objects[object].grasp};
+}
+
+// The tool point while pouring with the object's mouth over xy, as the demonstrator holds it.
+Step pourStep(const KitchenScene& scene, int object, const Eigen::Vector2d& xy) {
+    const SceneObject& obj = scene.objects[object];
+    const Eigen::AngleAxisd tilt(kPourDegrees * M_PI / 180.0,
+                                 scene.robot.home.orientation * Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d mouth = tilt * Eigen::Vector3d(0, 0, obj.shape.height() - obj.grasp.z());
+    Eigen::Vector3d tcp =
+        Eigen::Vector3d(xy.x(), xy.y(), potRim(scene) + kPotClearance) + obj.grasp;
+    tcp.head<2>() -= mouth.head<2>();
+    tcp.z() += 0.01;
+    return {{SkillAction::Pour, scene.potRegion()}, object, tcp};
+}
+
+// A pick from a random position of a random non-container region, in a world where that region
+// holds only the object.
+Step pickFromAnywhere(Rng& rng, const KitchenScene& scene, WorldState& s, int object) {
+    const int region =
+        pickOne(rng, regionsWhere(scene, [](const Region& r) { return !r.container; }));
+    clearRegion(scene, s, region);
+    const Eigen::Vector3d grasp =
+        standAt(scene, s, object, region, sampleXy(rng, scene, region, object));
+    return {{SkillAction::Pick, region}, object, grasp};
+}
+
+Trial makeTrial(const KitchenScene& scene, LowLevelTask task, Rng& rng, int index) {
+    Trial t;
+    t.start = initialState(scene);
+    const std::vector<int> all = objectsWhere(scene, [](const SceneObject&) { return true; });
+    switch (task) {
+        case LowLevelTask::PickUp:
+            t.steps.push_back(pickFromAnywhere(rng, scene, t.start, pickOne(rng, all)));
+            break;
+        case LowLevelTask::Place: {
+            const int region =
+                pickOne(rng, regionsWhere(scene, [](const Region& r) { return !r.container; }));
+            const int object = pickOne(rng, all);
+            clearRegion(scene, t.start, region);
+            holdAtHome(scene, t.start, object);
+            t.steps.push_back(
+                placeStep(scene, object, region, sampleXy(rng, scene, region, object)));
+            break;
+        }
+        case LowLevelTask::Retrieve: {
+            // The back object of a cupboard, behind another one: move the front one onto a
+            // counter first.
+            const int cupboard = pickOne(rng, regionsWhere(scene, [](const Region& r) {
+                                             return r.approach == Approach::Front;
+                                         }));
+            const int counter = pickOne(rng, regionsWhere(scene, [](const Region& r) {
+                                            return !r.container && r.approach == Approach::Above;
+                                        }));
+            const int back = pickOne(rng, all);
+            std::vector<int> others = all;
+            others.erase(std::find(others.begin(), others.end(), back));
+            const int front = pickOne(rng, others);
+            const Region& r = scene.regions[cupboard];
+            clearRegion(scene, t.start, cupboard);
+            clearRegion(scene, t.start, counter);
+            const Eigen::Vector2d side(-r.inward.y(), r.inward.x());
+            const double shift = rng.uniform(-0.02, 0.02);
+            const Eigen::Vector2d backXy =
+                r.slotPositions.at("back") + shift * side + rng.uniform(-0.01, 0.01) * r.inward;
+            const Eigen::Vector2d frontXy =
+                r.slotPositions.at("front") + shift * side + rng.uniform(-0.01, 0.01) * r.inward;
+            const Eigen::Vector3d backGrasp = standAt(scene, t.start, back, cupboard, backXy);
+            const Eigen::Vector3d frontGrasp = standAt(scene, t.start, front, cupboard, frontXy);
+            t.steps.push_back({{SkillAction::Pick, cupboard}, front, frontGrasp});
+            t.steps.push_back(
+                placeStep(scene, front, counter, sampleXy(rng, scene, counter, front)));
+            t.steps.push_back({{SkillAction::Pick, cupboard}, back, backGrasp});
+            break;
+        }
+        case LowLevelTask::Cook: {
+            // Alternately an ingredient into the pot and a pourable poured into it.
+            const bool pour = index % 2 == 1;
+            const std::vector<int> objects =
+                pour ? objectsWhere(scene, [](const SceneObject& o) { return o.has("pourable"); })
+                     : objectsWhere(scene, [](const SceneObject& o) {
+                           return o.has("ingredient") && !o.has("pourable");
+                       });
+            const int object = pickOne(rng, objects);
+            t.steps.push_back(pickFromAnywhere(rng, scene, t.start, object));
+            const int pot = scene.potRegion();
+            const Eigen::Vector2d xy = sampleXy(rng, scene, pot, object);
+            t.steps.push_back(pour ? pourStep(scene, object, xy)
+                                   : placeStep(scene, object, pot, xy));
+            break;
+        }
+    }
+    return t;
+}
+
+struct StepOutcome {
+    std::string failure;  // empty: the step did what it should
+    WorldState after;
+    std::optional<double> residual;
+};
+
+StepOutcome runStep(const Context& c, const SkillLibrary& skills, const WorldState& start,
+                    const Step& step) {
+    StepOutcome out;
+    const std::string label = skillLabel(c.scene, step.skill);
+    const auto it = std::find_if(skills.starts.begin(), skills.starts.end(),
+                                 [&](const auto& s) { return s.first == step.skill; });
+    if (it == skills.starts.end()) {
+        out.failure = "no skill is labeled " + label;
+        return out;
+    }
+    const Eigen::Vector3d target = c.scene.baseToWorld().inverse() * step.tcp;
+    const LatentPlan plan =
+        planLatent(*skills.model, it->second, step.skill.action, target, c.plan);
+    out.residual = plan.residual;
+    char miss[64];
+    std::snprintf(miss, sizeof miss, " (residual %.1f cm)", 100.0 * plan.residual);
+    const TrajectoryIk ik = solveTrajectoryIk(c.chain, plan.trajectory, homePosture(c.chain));
+    if (!ik.unreachable.empty()) {
+        out.failure = label + ": " + std::to_string(ik.unreachable.size()) +
+                      " samples out of the robot's reach" + miss;
+        return out;
+    }
+    const ExecutionTrace trace = execute(c.scene, c.world, start, plan.trajectory);
+    if (!trace.success) {
+        out.failure = label + ": " + trace.failure + miss;
+        return out;
+    }
+    const SymbolicState state = symbolicState(c.scene, trace.after);
+    for (const Fact& f : skillEffect(c.scene, step.skill, step.object)) {
+        if (!state.holds(f)) {
+            out.failure = label + ": " + factText(c.scene, f) + " does not hold after it" + miss;
+            return out;
+        }
+    }
+    out.after = trace.after;
+    return out;
+}
+
+// The offline labeler's label for each discovered skill (its decoded mean, no ground truth);
+// of two skills with one label, the more confident one.
+std::vector<std::pair<SkillSpec, int>> labelSkills(const KitchenScene& scene,
+                                                   const VqCnmp& selected,
+                                                   const std::vector<DiscoveredSkill>& skills,
+                                                   const LatentPlanOptions& plan,
+                                                   std::string& note) {
+    std::vector<std::pair<SkillSpec, int>> out;
+    std::vector<double> confidence;
+    for (const DiscoveredSkill& s : skills) {
+        const OfflineLabel l = labelOffline(
+            scene, decodedSkillTrajectory(selected, s.code, plan.samples, plan.duration));
+        note += " " + std::to_string(s.id) + "=" + (l.label.empty() ? "?" : l.label);
+        const std::optional<SkillSpec> spec = parseSkillLabel(scene, l.label);
+        if (!spec) continue;
+        const auto it =
+            std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == *spec; });
+        if (it == out.end()) {
+            out.push_back({*spec, s.id});
+            confidence.push_back(l.confidence);
+        } else if (l.confidence > confidence[it - out.begin()]) {
+            it->second = s.id;
+            confidence[it - out.begin()] = l.confidence;
+        }
+    }
+    return out;
+}
+
+SkillLibrary library(SkillModelMode mode, const VqCnmp& selected, const VqCnmp& retrained,
+                     const std::vector<DiscoveredSkill>& skills,
+                     const std::vector<std::pair<SkillSpec, int>>& labels) {
+    SkillLibrary lib;
+    lib.model = mode == SkillModelMode::Unsupervised ? &selected : &retrained;
+    for (const auto& [spec, id] : labels) {
+        const int code = mode == SkillModelMode::Unsupervised ? skills[id].code : id;
+        lib.starts.push_back({spec, lib.model->code(code)});
+    }
+    return lib;
+}
+
+void runTrials(const Context& c, const SkillLibrary& lib, LowLevelCell& cell, int trials,
+               std::uint64_t seed, const std::stop_token& stop) {
+    for (int k = 0; k < trials && !stop.stop_requested(); ++k) {
+        Rng rng(seed * 1000003ULL + std::uint64_t(cell.task) * 7919ULL + std::uint64_t(k));
+        const Trial trial = makeTrial(c.scene, cell.task, rng, k);
+        WorldState world = trial.start;
+        std::string failure;
+        for (const Step& step : trial.steps) {
+            StepOutcome o = runStep(c, lib, world, step);
+            if (o.residual) {
+                ++cell.plans;
+                cell.residualSum += *o.residual;
+            }
+            if (!o.failure.empty()) {
+                failure = o.failure;
+                break;
+            }
+            world = std::move(o.after);
+        }
+        ++cell.trials;
+        if (failure.empty()) {
+            ++cell.successes;
+        } else if (int(cell.failures.size()) < kFailuresKept) {
+            cell.failures.push_back("trial " + std::to_string(k + 1) + ": " + failure);
+        }
+    }
+}
+
+// Writes the dataset, discovers and labels; returns false when stopped.
+bool discover(const LowLevelEvalSettings& settings, const KitchenScene& scene, int n,
+              const LowLevelLog& log, std::stop_token stop, DiscoveryReport& report,
+              const std::filesystem::path& dir) {
+    writeKitchenDataset(dir / "data", n, settings.seed);
+    const Dataset dataset = importDataset(dir / "data").dataset;
+    FoldSettings fold;
+    fold.sizes = {int(kitchenSkills(scene).size())};
+    fold.seeds = settings.discoverySeeds;
+    fold.firstSeed = settings.seed;
+    fold.train.iterations = settings.iterations;
+    fold.jobs = settings.jobs;
+    DiscoveryCallbacks callbacks;
+    callbacks.log = log;
+    report = runDiscovery(dataset, fold, dir / "discovery", false, nullptr, callbacks, stop);
+    return !stop.stop_requested() && report.retrained;
+}
+
+}  // namespace
+
+const std::vector<LowLevelTask>& lowLevelTasks() {
+    static const std::vector<LowLevelTask> tasks{LowLevelTask::PickUp, LowLevelTask::Place,
+                                                 LowLevelTask::Retrieve, LowLevelTask::Cook};
+    return tasks;
+}
+
+const char* lowLevelTaskName(LowLevelTask task) {
+    switch (task) {
+        case LowLevelTask::PickUp:
+            return "pick-up";
+        case LowLevelTask::Place:
+            return "place";
+        case LowLevelTask::Retrieve:
+            return "retrieve";
+        case LowLevelTask::Cook:
+            return "cook";
+    }
+    return "?";
+}
+
+const char* skillModelModeName(SkillModelMode mode) {
+    return mode == SkillModelMode::Unsupervised ? "unsupervised" : "self-supervised";
+}
+
+LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const LowLevelLog& log,
+                                   std::stop_token stop) {
+    if (settings.workDir.empty()) throw std::invalid_argument("the evaluation needs a work folder");
+    if (settings.demosPerSkill.empty() || settings.modes.empty() || settings.trials < 1)
+        throw std::invalid_argument("the evaluation needs demos per skill, modes and trials >= 1");
+    for (int n : settings.demosPerSkill)
+        if (n < 1) throw std::invalid_argument("demos per skill must be >= 1");
+    const KitchenScene scene = loadDefaultScene();
+    const RobotModel robot = loadUrdf(defaultRobotPath());
+    const KinematicChain chain(robot, robot.root, defaultTipLink(robot));
+    CollisionWorld world(scene);
+    const Context context{scene, world, chain, settings.plan};
+    const auto say = [&](const std::string& line) {
+        if (log) log(line);
+    };
+
+    LowLevelEvalReport report;
+    for (int n : settings.demosPerSkill) {
+        const std::filesystem::path dir = settings.workDir / ("n" + std::to_string(n));
+        std::filesystem::remove_all(dir);
+        say("n=" + std::to_string(n) + ": discovering from " + std::to_string(n) +
+            " demos per skill");
+        DiscoveryReport found;
+        if (!discover(settings, scene, n, say, stop, found, dir)) {
+            report.stopped = true;
+            return report;
+        }
+        const DiscoveryFiles files{dir / "discovery"};
+        const VqCnmp selected = loadModel(files.selected());
+        const VqCnmp retrained = loadModel(files.skills());
+        std::string note = "n=" + std::to_string(n) + " labels:";
+        const auto labels = labelSkills(scene, selected, found.skills, settings.plan, note);
+        say(note);
+        report.notes.push_back(note);
+        for (SkillModelMode mode : settings.modes) {
+            const SkillLibrary lib = library(mode, selected, retrained, found.skills, labels);
+            for (LowLevelTask task : lowLevelTasks()) {
+                LowLevelCell cell;
+                cell.demosPerSkill = n;
+                cell.mode = mode;
+                cell.task = task;
+                runTrials(context, lib, cell, settings.trials, settings.seed, stop);
+                char line[160];
+                std::snprintf(line, sizeof line, "n=%d %s %s: %d/%d, mean residual %.2f cm", n,
+                              skillModelModeName(mode), lowLevelTaskName(task), cell.successes,
+                              cell.trials, 100.0 * cell.meanResidual());
+                say(line);
+                for (const std::string& f : cell.failures) say("  " + f);
+                report.cells.push_back(std::move(cell));
+                if (stop.stop_requested()) {
+                    report.stopped = true;
+                    return report;
+                }
+            }
+        }
+    }
+    return report;
+}
+
+std::string formatLowLevelTable(const LowLevelEvalReport& report) {
+    std::vector<int> ns;
+    std::vector<SkillModelMode> modes;
+    for (const LowLevelCell& c : report.cells) {
+        if (std::find(ns.begin(), ns.end(), c.demosPerSkill) == ns.end())
+            ns.push_back(c.demosPerSkill);
+        if (std::find(modes.begin(), modes.end(), c.mode) == modes.end()) modes.push_back(c.mode);
+    }
+    const auto find = [&](int n, SkillModelMode m, LowLevelTask t) -> const LowLevelCell* {
+        for (const LowLevelCell& c : report.cells)
+            if (c.demosPerSkill == n && c.mode == m && c.task == t) return &c;
+        return nullptr;
+    };
+    std::string out;
+    char buf[64];
+    for (SkillModelMode m : modes) {
+        std::snprintf(buf, sizeof buf, "%-22s", skillModelModeName(m));
+        out += buf;
+        for (int n : ns) {
+            std::snprintf(buf, sizeof buf, "%8s", ("n=" + std::to_string(n)).c_str());
+            out += buf;
+        }
+        out += '\n';
+        for (LowLevelTask t : lowLevelTasks()) {
+            std::snprintf(buf, sizeof buf, "  %-20s", lowLevelTaskName(t));
+            out += buf;
+            for (int n : ns) {
+                const LowLevelCell* c = find(n, m, t);
+                if (c) {
+                    std::snprintf(buf, sizeof buf, "%7.0f%%", 100.0 * c->successRate());
+                } else {
+                    std::snprintf(buf, sizeof buf, "%8s", "-");
+                }
+                out += buf;
+            }
+            out += '\n';
+        }
+        out += "  mean residual (cm)  ";
+        for (int n : ns) {
+            double sum = 0;
+            int plans = 0;
+            for (LowLevelTask t : lowLevelTasks()) {
+                if (const LowLevelCell* c = find(n, m, t)) {
+                    sum += c->residualSum;
+                    plans += c->plans;
+                }
+            }
+            std::snprintf(buf, sizeof buf, "%8.2f", plans > 0 ? 100.0 * sum / plans : 0.0);
+            out += buf;
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace sb

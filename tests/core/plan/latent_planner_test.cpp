@@ -1,0 +1,171 @@
+// The latent planner (issue #8) on a small model trained here on kitchen demos: targets inside
+// and a few cm beyond the demonstrated area, weights untouched, honest residuals, bad channels.
+#include "core/plan/latent_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "core/data/importer.h"
+#include "core/model/trainer.h"
+#include "tests/support/temp_dir.h"
+
+namespace sb {
+namespace {
+
+class LatentPlannerTest : public ::testing::Test {
+protected:
+    // Pick and place at the left of the stove and pour into the pot, 4 demos each, code =
+    // skill, trained about a second.
+    static void SetUpTestSuite() {
+        scene_ = std::make_unique<KitchenScene>(loadDefaultScene());
+        const int region = scene_->findRegion("left of stove");
+        // The pour turns the orientation channels, which are constant in the other two: a
+        // constant channel's tiny sigma floor would dominate the training loss.
+        const std::vector<SkillSpec> skills{{SkillAction::Pick, region},
+                                            {SkillAction::Place, region},
+                                            {SkillAction::Pour, scene_->potRegion()}};
+        const std::vector<GeneratedDemo> demos = generateDemos(*scene_, skills, 4, 3);
+        test::TempDir dir;
+        const std::vector<std::string> ids = writeDemoDataset(dir.path(), demos, 3);
+        const Dataset data = importDataset(dir.path()).dataset;
+        ModelConfig config;
+        config.codes = 3;
+        TrainConfig settings;
+        settings.iterations = 6000;
+        for (const Demonstration& d : data.demos) {
+            const auto at = std::find(ids.begin(), ids.end(), d.id) - ids.begin();
+            settings.assignment.push_back(int(at) / 4);
+        }
+        model_ = std::make_unique<VqCnmp>(sb::train(data, config, settings, 1).model);
+    }
+    static void TearDownTestSuite() {
+        model_.reset();
+        scene_.reset();
+    }
+
+    // Where a new pick demo at the left of the stove grasps, in the base frame, moved by `shift`
+    // (world metres).
+    static Eigen::Vector3d pickTarget(std::uint64_t seed, const Eigen::Vector3d& shift) {
+        const GeneratedDemo d =
+            generateDemo(*scene_, {SkillAction::Pick, scene_->findRegion("left of stove")}, seed);
+        return scene_->baseToWorld().inverse() * (d.target + shift);
+    }
+
+    // The planned trajectory's position at the reported contact time.
+    static Eigen::Vector3d contactPoint(const LatentPlan& plan) {
+        const auto i =
+            std::size_t(std::lround(plan.contactTime * double(plan.trajectory.size() - 1)));
+        return plan.trajectory.samples.at(i).position;
+    }
+
+    inline static std::unique_ptr<KitchenScene> scene_;
+    inline static std::unique_ptr<VqCnmp> model_;
+};
+
+TEST_F(LatentPlannerTest, ReachesTargetsInsideTheDemonstratedArea) {
+    for (std::uint64_t seed : {101, 102, 103}) {
+        const Eigen::Vector3d target = pickTarget(seed, Eigen::Vector3d::Zero());
+        const LatentPlan plan = planLatent(*model_, model_->code(0), SkillAction::Pick, target);
+        EXPECT_TRUE(plan.reached) << "seed " << seed << ": residual " << plan.residual;
+        EXPECT_LE(plan.residual, 0.02);
+        EXPECT_NEAR((contactPoint(plan) - target).norm(), plan.residual, 1e-9);
+        EXPECT_EQ(plan.trajectory.size(), 100u);
+        EXPECT_NEAR(plan.trajectory.samples.back().t, 10.0, 1e-9);
+        // The contact is where the decoded gripper first closes.
+        const auto i = std::size_t(std::lround(plan.contactTime * 99.0));
+        EXPECT_LT(plan.trajectory.samples[i].gripper, 0.5);
+        EXPECT_GE(plan.trajectory.samples[i - 1].gripper, 0.5);
+    }
+}
+
+TEST_F(LatentPlannerTest, ReachesTargetsAFewCentimetresBeyondTheDemonstratedArea) {
+    const Region& r = scene_->regions[scene_->findRegion("left of stove")];
+    // 3 cm past the demo area's edge, sideways and in depth.
+    const double side = 0.5 * r.demoSize.y() + 0.03, depth = 0.5 * r.demoSize.x() + 0.03;
+    for (const Eigen::Vector3d& shift :
+         {Eigen::Vector3d(0, side, 0), Eigen::Vector3d(depth, 0, 0)}) {
+        const GeneratedDemo d =
+            generateDemo(*scene_, {SkillAction::Pick, scene_->findRegion("left of stove")}, 7);
+        Eigen::Vector3d world = d.target;
+        world.head<2>() = r.demoCenter + shift.head<2>();
+        const Eigen::Vector3d target = scene_->baseToWorld().inverse() * world;
+        const LatentPlan plan = planLatent(*model_, model_->code(0), SkillAction::Pick, target);
+        EXPECT_GT(plan.initialResidual, 0.03);
+        EXPECT_TRUE(plan.reached) << "shift " << shift.transpose() << ": residual "
+                                  << plan.residual;
+        EXPECT_NEAR((contactPoint(plan) - target).norm(), plan.residual, 1e-9);
+    }
+}
+
+TEST_F(LatentPlannerTest, PlacesAtTheReleasePoint) {
+    const GeneratedDemo d =
+        generateDemo(*scene_, {SkillAction::Place, scene_->findRegion("left of stove")}, 55);
+    const Eigen::Vector3d target =
+        scene_->baseToWorld().inverse() * (d.target + scene_->objects[d.object].grasp);
+    const LatentPlan plan = planLatent(*model_, model_->code(1), SkillAction::Place, target);
+    EXPECT_TRUE(plan.reached) << plan.residual;
+    const auto i = std::size_t(std::lround(plan.contactTime * 99.0));
+    EXPECT_GE(plan.trajectory.samples[i].gripper, 0.5);  // the first open sample
+    EXPECT_LT(plan.trajectory.samples[i - 1].gripper, 0.5);
+}
+
+TEST_F(LatentPlannerTest, NeverTouchesTheWeightsAndKeepsTheEndsNearHome) {
+    const std::vector<float> before = model_->parameters();
+    const Eigen::VectorXd code = model_->code(0);
+    const Eigen::Vector3d target = pickTarget(104, Eigen::Vector3d(0.0, 0.04, 0.0));
+    const LatentPlan plan = planLatent(*model_, code, SkillAction::Pick, target);
+    EXPECT_EQ(model_->parameters(), before);
+    EXPECT_EQ(model_->code(0), code);
+    EXPECT_LT(plan.residual, 0.5 * plan.initialResidual);
+    EXPECT_NE(plan.z, code);
+    // The contact term alone (the paper's loss) drags home along; the path and end terms keep
+    // the first and last positions within a few cm of the skill's own.
+    LatentPlanOptions contactOnly;
+    contactOnly.pathWeight = contactOnly.endWeight = 0.0;
+    const LatentPlan loose = planLatent(*model_, code, SkillAction::Pick, target, contactOnly);
+    const Decoding start = model_->decode(code, VqCnmp::evenTimes(100));
+    for (std::size_t i : {std::size_t(0), std::size_t(99)}) {
+        const Eigen::Vector3d was = start.mean.row(Eigen::Index(i)).head<3>().transpose();
+        const double kept = (plan.trajectory.samples[i].position - was).norm();
+        EXPECT_LT(kept, 0.04) << i;
+        EXPECT_LT(kept, (loose.trajectory.samples[i].position - was).norm()) << i;
+    }
+}
+
+TEST_F(LatentPlannerTest, ReportsTheResidualHonestlyWhenUnreachable) {
+    LatentPlanOptions options;
+    options.maxIterations = 40;
+    const Eigen::Vector3d target(5.0, 5.0, 5.0);
+    const LatentPlan plan =
+        planLatent(*model_, model_->code(0), SkillAction::Pick, target, options);
+    EXPECT_FALSE(plan.reached);
+    EXPECT_EQ(plan.iterations, 40);
+    EXPECT_GT(plan.residual, 4.0);
+    EXPECT_LE(plan.residual, plan.initialResidual);
+    EXPECT_NEAR((contactPoint(plan) - target).norm(), plan.residual, 1e-9);
+}
+
+TEST_F(LatentPlannerTest, BadChannelsAndLatentsAreClearErrors) {
+    std::vector<std::string> channels = model_->channels();
+    std::replace(channels.begin(), channels.end(), std::string("gripper"), std::string("grip"));
+    const VqCnmp renamed(model_->config(), channels, model_->standardization(),
+                         model_->sigmaFloor(), model_->parameters());
+    try {
+        planLatent(renamed, renamed.code(0), SkillAction::Pick, Eigen::Vector3d::Zero());
+        FAIL() << "no error";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("no 'gripper' channel"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("grip"), std::string::npos);
+    }
+    try {
+        planLatent(*model_, Eigen::VectorXd::Zero(3), SkillAction::Pick, Eigen::Vector3d::Zero());
+        FAIL() << "no error";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("3 entries"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace sb
