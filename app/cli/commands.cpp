@@ -16,6 +16,9 @@ int runRobot(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
 int runRenderGrid(const std::vector<std::string>& args);
 int runLabel(const std::vector<std::string>& args);
+int runPlan(const std::vector<std::string>& args);
+int runRun(const std::vector<std::string>& args);
+int runEval(const std::vector<std::string>& args);
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {
@@ -31,6 +34,9 @@ const std::vector<Command>& commands() {
         {"replay", "solve IK for a skill's decoded mean and print the joints", runReplay},
         {"render-grid", "write the snapshot grid and environment frame of a skill", runRenderGrid},
         {"label", "propose a label for every skill, offline or with a VLM", runLabel},
+        {"plan", "print the plan of steps that reaches a goal in the kitchen", runPlan},
+        {"run", "plan a goal and execute it with the labeled skills in the kitchen", runRun},
+        {"eval", "evaluate planning: `eval tasks` (task suite), `eval low-level`", runEval},
     };
     return table;
 }

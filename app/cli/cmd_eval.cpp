@@ -1,0 +1,38 @@
+// `skillbench-cli eval`: the evaluations of issue #8, one subcommand each.
+#include <iostream>
+
+#include "app/cli/commands.h"
+
+namespace sb::cli {
+
+int runEvalTasks(const std::vector<std::string>& args);
+int runEvalLowLevel(const std::vector<std::string>& args);
+
+namespace {
+
+constexpr char kEvalUsage[] =
+    "usage: skillbench-cli eval tasks [options]\n"
+    "       skillbench-cli eval low-level [options]\n"
+    "\n"
+    "  tasks      plan and run every task of the task suite; validity and success per task\n"
+    "             and per length class\n"
+    "  low-level  latent planning success per task type and demos per skill (paper's table)\n"
+    "\n"
+    "`skillbench-cli eval SUBCOMMAND --help` shows a subcommand's options.\n";
+
+}  // namespace
+
+int runEval(const std::vector<std::string>& args) {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+        (args.empty() ? std::cerr : std::cout) << kEvalUsage;
+        return args.empty() ? kExitUsage : kExitOk;
+    }
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (args[0] == "tasks") return runEvalTasks(rest);
+    if (args[0] == "low-level") return runEvalLowLevel(rest);
+    std::cerr << "skillbench-cli eval: unknown evaluation '" << args[0]
+              << "' (expected tasks or low-level)\n";
+    return kExitUsage;
+}
+
+}  // namespace sb::cli

@@ -1,0 +1,140 @@
+// `skillbench-cli run` (issue #8): a plan executed with labeled skills, one line per step, the
+// trace file, and the failures a user can act on (a missing skill, no skill source).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_runner.h"
+
+namespace sb::test {
+namespace {
+
+// Three kitchen skills (4 demos each) trained into a 3-code model once per suite, and a labels
+// file that names each code after the skill of its demos, as a person would label them.
+class LabeledKitchenTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = std::make_unique<TempDir>();
+        const std::string data = path("kitchen");
+        const CliResult g =
+            runCli({"generate", "--per-skill", "4", "--seed", "1", "--skills",
+                    "pick(left cupboard),pick(left of stove),place(pot)", "--out", data});
+        ASSERT_EQ(g.exitCode, 0) << g.err;
+        const CliResult t = runCli({"train", "--data", data, "--codes", "3", "--iterations", "6000",
+                                    "--seed", "1", "--out", model()});
+        ASSERT_EQ(t.exitCode, 0) << t.err;
+        const CliResult e = runCli({"encode", "--model", model(), "--data", data});
+        ASSERT_EQ(e.exitCode, 0) << e.err;
+        const nlohmann::json truth = nlohmann::json::parse(readFile(data + "/labels.json"));
+        std::map<int, std::string> skillOfCode;
+        for (const std::string& line : lines(e.out)) {
+            const std::size_t space = line.find(' ');
+            skillOfCode[std::stoi(line.substr(space + 1))] = truth[line.substr(0, space)];
+        }
+        ASSERT_EQ(skillOfCode.size(), 3u) << e.out;
+        nlohmann::json labels = nlohmann::json::array();
+        for (const auto& [code, skill] : skillOfCode)
+            labels.push_back({{"skill", code}, {"label", skill}});
+        writeFile(labelsFile(), labels.dump());
+    }
+    static void TearDownTestSuite() { dir_.reset(); }
+    static std::string path(const std::string& name) { return (*dir_ / name).string(); }
+    static std::string model() { return path("k.model"); }
+    static std::string labelsFile() { return path("labels.json"); }
+
+    inline static std::unique_ptr<TempDir> dir_;
+};
+
+class RunCli : public LabeledKitchenTest {
+protected:
+    static std::vector<std::string> skills() {
+        return {"--model", model(), "--labels", labelsFile()};
+    }
+};
+
+TEST_F(RunCli, ReportsEachStepAndWritesTheTrace) {
+    std::vector<std::string> args = {"run", "--goal", "holding(salt)", "--out", path("t.json")};
+    for (const std::string& a : skills()) args.push_back(a);
+    const CliResult r = runCli(args);
+    const auto out = lines(r.out);
+    ASSERT_GE(out.size(), 5u) << r.out << r.err;
+    EXPECT_EQ(out[0], "plan (symbolic):");
+    EXPECT_EQ(out[1], "1. pick(salt, left cupboard)");
+    EXPECT_EQ(out[2], "2. Done");
+    EXPECT_TRUE(out[3].rfind("✓ 1. pick(salt, left cupboard)  residual ", 0) == 0 ||
+                out[3].rfind("✗ 1. pick(salt, left cupboard)  residual ", 0) == 0)
+        << out[3];
+    EXPECT_EQ(out.back(), "wrote " + path("t.json"));
+
+    const nlohmann::json trace = nlohmann::json::parse(readFile(path("t.json")));
+    EXPECT_EQ(r.exitCode, trace["success"].get<bool>() ? 0 : 1) << r.out;
+    EXPECT_EQ(trace["goal"], "holding(salt)");
+    ASSERT_EQ(trace["steps"].size(), 1u);
+    const nlohmann::json& step = trace["steps"][0];
+    EXPECT_EQ(step["step"], "pick(salt, left cupboard)");
+    EXPECT_EQ(step["trajectory"].size(), 100u);
+    EXPECT_EQ(step["joints"].size(), 100u);
+    EXPECT_EQ(step["success"].get<bool>(), out[3].rfind("✓", 0) == 0);
+    if (trace["success"].get<bool>()) {
+        EXPECT_TRUE(contains(r.out, "goal reached\nresult: success\n")) << r.out;
+    } else {
+        EXPECT_TRUE(contains(r.out, "result: FAILED: step 1 pick(salt, left cupboard): ")) << r.out;
+    }
+}
+
+TEST_F(RunCli, StepWithoutALabeledSkillFailsBeforeAnythingMoves) {
+    std::vector<std::string> args = {"run", "--goal", "poured(salt, pot)"};
+    for (const std::string& a : skills()) args.push_back(a);
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_FALSE(contains(r.out, "1. pick(salt, left cupboard)  residual")) << r.out;
+    EXPECT_TRUE(contains(r.out, "✗ 2. pour(salt, pot): no skill labeled pour(pot); label one\n"))
+        << r.out;
+    EXPECT_TRUE(contains(r.out, "result: FAILED: step 2 pour(salt, pot): no skill")) << r.out;
+}
+
+TEST_F(RunCli, ProjectSkillsComeFromItsDiscoveryAndItsLabels) {
+    const CliResult d = runCli({"discover", "--data", path("kitchen"), "--sizes", "3", "--seeds",
+                                "1", "--iterations", "3000", "--out", path("disc")});
+    ASSERT_EQ(d.exitCode, 0) << d.err;
+    const CliResult i = runCli({"import", "--data", path("kitchen"), "--out", path("p.sbproj")});
+    ASSERT_EQ(i.exitCode, 0) << i.err;
+    const CliResult none =
+        runCli({"run", "--project", path("p.sbproj"), "--goal", "holding(salt)"});
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_TRUE(contains(none.err, "no skill discovery yet")) << none.err;
+
+    // Label every discovered skill after its first demo, as the GUI's labeling would.
+    nlohmann::json project = nlohmann::json::parse(readFile(path("p.sbproj")));
+    const nlohmann::json report = nlohmann::json::parse(readFile(path("disc/report.json")));
+    const nlohmann::json truth = nlohmann::json::parse(readFile(path("kitchen/labels.json")));
+    project["discovery"] = path("disc");
+    for (const nlohmann::json& skill : report["skills"]) {
+        const std::string demo = skill["members"][0];
+        project["labels"].push_back({{"skill", skill["id"]}, {"label", truth[demo]}});
+    }
+    writeFile(path("p.sbproj"), project.dump());
+    const CliResult r =
+        runCli({"plan", "--project", path("p.sbproj"), "--goal", "poured(salt, pot)"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err, "warning: step 2: no skill labeled pour(pot); label one\n");
+}
+
+TEST_F(RunCli, NeedsAProjectOrAModelWithLabels) {
+    const CliResult r = runCli({"run", "--goal", "holding(salt)"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.err, "--project")) << r.err;
+}
+
+TEST_F(RunCli, LabelsFileErrorsNameTheFile) {
+    writeFile(path("bad.json"), "{\"labels\": 3}");
+    const CliResult r = runCli(
+        {"run", "--goal", "holding(salt)", "--model", model(), "--labels", path("bad.json")});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, path("bad.json"))) << r.err;
+}
+
+}  // namespace
+}  // namespace sb::test
