@@ -11,6 +11,20 @@ namespace {
 constexpr char kLanguageKey[] = "ui/language";
 constexpr char kPackagePathsKey[] = "robot/packagePaths";
 constexpr char kRobotFileKey[] = "robot/urdf";
+constexpr char kVlmProviderKey[] = "vlm/provider";
+constexpr char kVlmBaseUrlKey[] = "vlm/baseUrl";
+constexpr char kVlmModelKey[] = "vlm/model";
+constexpr char kVlmTimeoutKey[] = "vlm/timeoutSeconds";
+constexpr char kVlmRowsKey[] = "vlm/gridRows";
+constexpr char kVlmColsKey[] = "vlm/gridCols";
+constexpr char kVlmViewKey[] = "vlm/view";
+constexpr char kVlmApiKeyKey[] = "vlm/apiKey";
+
+// The key of this session; seeded from QSettings on first use when one was remembered.
+QString& sessionApiKey() {
+    static QString key = QSettings().value(kVlmApiKeyKey).toString();
+    return key;
+}
 }  // namespace
 
 QString languageSetting() { return QSettings().value(kLanguageKey).toString(); }
@@ -26,6 +40,45 @@ void setPackagePathsSetting(const QStringList& entries) {
 QString robotFileSetting() { return QSettings().value(kRobotFileKey).toString(); }
 
 void setRobotFileSetting(const QString& file) { QSettings().setValue(kRobotFileKey, file); }
+
+VlmSettings vlmSettings() {
+    const QSettings settings;
+    const VlmSettings defaults;
+    VlmSettings s;
+    s.provider = settings.value(kVlmProviderKey, defaults.provider).toString();
+    s.baseUrl = settings.value(kVlmBaseUrlKey).toString();
+    s.model = settings.value(kVlmModelKey).toString();
+    s.timeoutSeconds = settings.value(kVlmTimeoutKey, defaults.timeoutSeconds).toDouble();
+    s.gridRows = settings.value(kVlmRowsKey, defaults.gridRows).toInt();
+    s.gridCols = settings.value(kVlmColsKey, defaults.gridCols).toInt();
+    s.view = settings.value(kVlmViewKey, defaults.view).toString();
+    return s;
+}
+
+void setVlmSettings(const VlmSettings& s) {
+    QSettings settings;
+    settings.setValue(kVlmProviderKey, s.provider);
+    settings.setValue(kVlmBaseUrlKey, s.baseUrl);
+    settings.setValue(kVlmModelKey, s.model);
+    settings.setValue(kVlmTimeoutKey, s.timeoutSeconds);
+    settings.setValue(kVlmRowsKey, s.gridRows);
+    settings.setValue(kVlmColsKey, s.gridCols);
+    settings.setValue(kVlmViewKey, s.view);
+}
+
+QString vlmApiKey() { return sessionApiKey(); }
+
+bool vlmApiKeyRemembered() { return QSettings().contains(kVlmApiKeyKey); }
+
+void setVlmApiKey(const QString& key, bool remember) {
+    sessionApiKey() = key;
+    QSettings settings;
+    if (remember && !key.isEmpty()) {
+        settings.setValue(kVlmApiKeyKey, key);
+    } else {
+        settings.remove(kVlmApiKeyKey);
+    }
+}
 
 QLocale localeForLanguage(const QString& code) {
     if (code == QLatin1String("tr")) return QLocale(QLocale::Turkish, QLocale::Turkey);

@@ -1,5 +1,5 @@
-// Application-wide settings (names, language, the robot) and loading the translations at
-// start-up.
+// Application-wide settings (names, language, the robot, the vision-language model) and loading
+// the translations at start-up.
 #pragma once
 
 #include <QLocale>
@@ -26,6 +26,28 @@ void setPackagePathsSetting(const QStringList& entries);
 // The URDF the 3D view uses, reloaded at start; "" is the bundled UR10.
 QString robotFileSetting();
 void setRobotFileSetting(const QString& file);
+
+// Tools > Settings > Vision-language model. The API key is not part of it: see vlmApiKey.
+struct VlmSettings {
+    QString provider = QStringLiteral("offline");  // "offline", "openai" or "gemini"
+    QString baseUrl;                               // empty: the provider's public endpoint
+    QString model;
+    double timeoutSeconds = 120.0;
+    int gridRows = 4;
+    int gridCols = 4;
+    QString view = QStringLiteral("reset");  // front, top, left, right or reset
+
+    bool operator==(const VlmSettings&) const = default;
+};
+VlmSettings vlmSettings();
+void setVlmSettings(const VlmSettings& settings);
+
+// The key typed in the settings: kept in memory for the session, and written to QSettings only
+// when `remember` is set (otherwise any stored key is erased). Empty: core's resolveApiKey falls
+// back to OPENAI_API_KEY / GEMINI_API_KEY.
+QString vlmApiKey();
+bool vlmApiKeyRemembered();
+void setVlmApiKey(const QString& key, bool remember);
 
 // Sets organization/application names (so QSettings finds "skillbench/skillbench").
 void configureApplication();

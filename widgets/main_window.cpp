@@ -80,6 +80,9 @@ void MainWindow::createDocks() {
     logDock->setWidget(log_);
     addDockWidget(Qt::BottomDockWidgetArea, logDock);
     createDiscoveryDocks(logDock);
+    auto* trainingDock = findChild<QDockWidget*>(QStringLiteral("trainingDock"));
+    createLabelingDock(trainingDock);
+    trainingDock->raise();
 }
 
 void MainWindow::createStatusBar() {
@@ -196,6 +199,7 @@ void MainWindow::reportProblems(const ImportOutcome& outcome, int loaded) {
 }
 
 void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
+    stopLabeling();  // its skills are going away
     dataset_ = std::move(dataset);
     demos_->setDataset(dataset_);
     training_->setDataset(dataset_);
@@ -210,6 +214,7 @@ void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
 void MainWindow::newProject() {
     stopDiscoveryForNewProject();
     project_ = Project{};
+    restoreProposals();
     projectFile_.clear();
     showDataset(nullptr);
     problems_->setProblems({}, 0, {});
@@ -233,6 +238,7 @@ bool MainWindow::openProject(const QString& file) {
     }
     stopDiscoveryForNewProject();
     project_ = std::move(loaded);
+    restoreProposals();
     projectFile_ = QFileInfo(file).absoluteFilePath();
     showDataset(nullptr);
     setModified(false);

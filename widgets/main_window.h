@@ -1,5 +1,5 @@
-// The skillbench main window: Demonstrations, Skills, Training and Log docks, menus, import,
-// skill discovery and project handling.
+// The skillbench main window: Demonstrations, Skills, Training, Labeling and Log docks, menus,
+// import, skill discovery, machine labeling and project handling.
 #pragma once
 
 #include <QFutureWatcher>
@@ -11,6 +11,7 @@
 #include "core/project/project.h"
 #include "core/sim/scene.h"
 #include "widgets/import_task.h"
+#include "widgets/labeling_task.h"
 #include "widgets/log_view.h"
 #include "widgets/recent_files.h"
 #include "widgets/robot_load_task.h"
@@ -26,6 +27,8 @@ namespace sb {
 class ChannelPlot;
 class DemoTableModel;
 class DemonstrationsPanel;
+class KitchenReplay;
+class LabelingPanel;
 class StartView;
 class RobotViewPanel;
 class ProblemsDialog;
@@ -76,6 +79,19 @@ public:
     // shown) when the disk refuses.
     bool exportLabelsTo(const QString& file);
 
+    // Label with… (main_window_labeling.cpp): proposals for the selected skill or all skills
+    // from the offline labeler or the VLM of the settings, on a worker thread; false (with a
+    // status message) when nothing can be labeled or a run is going on. labelingFinished follows.
+    bool labelSkills(bool all, bool useVlm);
+    bool isLabeling() const { return labelingTask_->isRunning(); }
+    void cancelLabeling() { labelingTask_->requestStop(); }
+    // Accept / Reject proposal `row` of the Labeling panel, and Accept all at or above a
+    // confidence: undoable commands. False when there is nothing to do.
+    bool acceptProposal(int row);
+    bool rejectProposal(int row);
+    int acceptProposalsAbove(double threshold);
+    LabelingPanel* labelingPanel() const { return labeling_; }
+
     bool isProjectModified() const { return modified_; }
     QString projectFile() const { return projectFile_; }
     const Project& project() const { return project_; }
@@ -99,6 +115,7 @@ public:
 signals:
     void importFinished(bool ok);
     void robotLoaded(bool ok);
+    void labelingFinished(const sb::LabelingOutcome& outcome);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -160,6 +177,20 @@ private:
     void onLabelsChanged();
     std::string discoveryName() const;
 
+    // Machine labeling (main_window_labeling.cpp).
+    void createLabelingDock(QDockWidget* tabWith);
+    QMenu* createLabelMenu();
+    void updateLabelActions();
+    void onProposed(const LabelProposal& proposal);
+    void finishLabeling(const LabelingOutcome& outcome);
+    void onProposalsChanged();
+    // The project's proposals into the panel (not an edit); the skills table shows them too.
+    void restoreProposals();
+    // Ends a run whose skills are going away; nothing it had not delivered arrives later.
+    void stopLabeling();
+    void applyLabelingSettings();
+    std::shared_ptr<const KitchenReplay> replayOfSkill(int skillId) const;
+
     Project project_;
     QString projectFile_;
     bool modified_ = false;
@@ -189,6 +220,15 @@ private:
     bool robotLoading_ = false;     // until finishRobotLoad ran, not only the worker
     TrainingPanel* training_ = nullptr;
     SkillsPanel* skills_ = nullptr;
+    LabelingPanel* labeling_ = nullptr;
+    LabelingTask* labelingTask_ = nullptr;
+    bool restoringProposals_ = false;  // like restoringLabels_
+    QAction* labelSelectedOffline_ = nullptr;
+    QAction* labelSelectedVlm_ = nullptr;
+    QAction* labelAllOffline_ = nullptr;
+    QAction* labelAllVlm_ = nullptr;
+    QAction* cancelLabeling_ = nullptr;
+    QMenu* labelMenu_ = nullptr;
     std::vector<int> skillDemos_;  // the demos selected for the skill whose band is shown
     LogView* log_ = nullptr;
     ProblemsDialog* problems_ = nullptr;

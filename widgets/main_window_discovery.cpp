@@ -91,8 +91,16 @@ void MainWindow::stopDiscoveryForNewProject() {
 void MainWindow::finishDiscovery(const DiscoveryOutcome& outcome) {
     if (!outcome.error.isEmpty() || outcome.stopped) return;
     channelPlot()->setBand(std::nullopt);  // it shows a skill of the old table
+    stopLabeling();
     project_.discoveryDir = outcome.dir;
     skills_->setReport(outcome.report);
+    // Proposals name skill ids only, which the new skills reuse for other things.
+    if (!project_.proposals.empty()) {
+        log(LogView::Level::Info, tr("Dropped %n label proposal(s) of the previous skills.",
+                                     nullptr, static_cast<int>(project_.proposals.size())));
+        project_.proposals.clear();
+    }
+    restoreProposals();
     restoreLabels();  // labels of skills the new discovery found again are kept
     project_.labels = labelsToJson(skills_->model()->labels());
     setModified(true);
@@ -114,6 +122,7 @@ void MainWindow::loadDiscovery() {
                                      static_cast<int>(report.skills.size()))
                                       .arg(toQString(project_.discoveryDir)));
         restoreLabels();
+        restoreProposals();
     } catch (const std::exception& e) {
         // The project is still usable: its demos are there, only the skills are missing.
         log(LogView::Level::Warning,

@@ -80,7 +80,9 @@ bool MainWindow::exportLabelsTo(const QString& file) {
     AtomicWriteOptions options;
     options.keepBackup = false;  // an export is made again at will; no .bak beside it
     try {
-        writeFileAtomically(toPath(file), labelsExportJson(labels).dump(4) + "\n", options);
+        // Machine proposals not yet accepted go with it, apart from the labels.
+        writeFileAtomically(toPath(file),
+                            labelsExportJson(labels, project_.proposals).dump(4) + "\n", options);
     } catch (const std::exception& e) {
         log(LogView::Level::Error, toQString(std::string(e.what())));
         QMessageBox::warning(this, tr("Export labels"),

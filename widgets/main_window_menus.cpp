@@ -23,7 +23,7 @@ namespace {
 constexpr char kGeometryKey[] = "window/geometry";
 constexpr char kStateKey[] = "window/state";
 // Bump when docks are added or renamed, so an old saved layout does not hide new docks.
-constexpr int kStateVersion = 2;
+constexpr int kStateVersion = 3;
 
 QString projectFilter() {
     return MainWindow::tr("skillbench projects (*.%1);;All files (*)")
@@ -69,6 +69,8 @@ void MainWindow::createMenus() {
     }
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addMenu(labelMenu_);
+    tools->addSeparator();
     QAction* settings = tools->addAction(tr("&Settings…"), this, &MainWindow::showSettings);
     settings->setObjectName(QStringLiteral("settingsAction"));
     settings->setMenuRole(QAction::PreferencesRole);
@@ -202,6 +204,7 @@ void MainWindow::showSettings() {
         statusBar()->showMessage(tr("The new language will be used after a restart."), 10000);
     }
     if (newPaths) reloadRobotForNewPackagePaths();
+    applyLabelingSettings();
 }
 
 void MainWindow::showAbout() {

@@ -1,25 +1,33 @@
 // Tools > Settings.
 #include "widgets/settings_dialog.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
-#include "widgets/app_settings.h"
+#include "core/vlm/vlm_client.h"
+#include "widgets/qt_text.h"
 
 namespace sb {
 
 SettingsDialog::SettingsDialog(QWidget* parent)
     : QDialog(parent),
+      tabs_(new QTabWidget(this)),
       language_(new QComboBox(this)),
       paths_(new QListWidget(this)),
       initial_(languageSetting()),
@@ -47,13 +55,145 @@ SettingsDialog::SettingsDialog(QWidget* parent)
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
 
+    auto* general = new QWidget(tabs_);
+    auto* generalLayout = new QVBoxLayout(general);
+    generalLayout->addLayout(form);
+    generalLayout->addWidget(note);
+    generalLayout->addSpacing(8);
+    generalLayout->addWidget(createRobotSection(), 1);
+    tabs_->setObjectName(QStringLiteral("settingsTabs"));
+    tabs_->addTab(general, tr("&General"));
+    tabs_->addTab(createVlmPage(), tr("&Vision-language model"));
+
     auto* layout = new QVBoxLayout(this);
-    layout->addLayout(form);
-    layout->addWidget(note);
-    layout->addSpacing(8);
-    layout->addWidget(createRobotSection(), 1);
+    layout->addWidget(tabs_, 1);
     layout->addWidget(buttons);
-    setMinimumWidth(520);
+    setMinimumWidth(560);
+}
+
+QWidget* SettingsDialog::createVlmPage() {
+    auto* page = new QWidget(tabs_);
+    page->setObjectName(QStringLiteral("vlmPage"));
+    const VlmSettings stored = vlmSettings();
+
+    provider_ = new QComboBox(page);
+    provider_->setObjectName(QStringLiteral("vlmProviderCombo"));
+    provider_->addItem(tr("Offline labeler (no network)"), QStringLiteral("offline"));
+    provider_->addItem(tr("OpenAI-compatible (OpenAI, Ollama, llama.cpp, vLLM)"),
+                       QStringLiteral("openai"));
+    provider_->addItem(tr("Google Gemini"), QStringLiteral("gemini"));
+    provider_->setCurrentIndex(std::max(0, provider_->findData(stored.provider)));
+
+    baseUrl_ = new QLineEdit(stored.baseUrl, page);
+    baseUrl_->setObjectName(QStringLiteral("vlmBaseUrlEdit"));
+    baseUrl_->setClearButtonEnabled(true);
+    model_ = new QLineEdit(stored.model, page);
+    model_->setObjectName(QStringLiteral("vlmModelEdit"));
+
+    key_ = new QLineEdit(vlmApiKey(), page);
+    key_->setObjectName(QStringLiteral("vlmApiKeyEdit"));
+    key_->setEchoMode(QLineEdit::Password);
+    key_->setClearButtonEnabled(true);
+    rememberKey_ =
+        new QCheckBox(tr("&Remember the key (stored unencrypted in the settings)"), page);
+    rememberKey_->setObjectName(QStringLiteral("vlmRememberKeyCheck"));
+    rememberKey_->setChecked(vlmApiKeyRemembered());
+    keyHelp_ = new QLabel(page);
+    keyHelp_->setObjectName(QStringLiteral("vlmKeyHelp"));
+    keyHelp_->setWordWrap(true);
+    keyHelp_->setEnabled(false);
+
+    timeout_ = new QDoubleSpinBox(page);
+    timeout_->setObjectName(QStringLiteral("vlmTimeoutSpin"));
+    timeout_->setRange(1, 3600);
+    timeout_->setDecimals(0);
+    timeout_->setSuffix(tr(" s"));
+    timeout_->setValue(stored.timeoutSeconds);
+    timeout_->setToolTip(tr("Per request; a skill takes two requests"));
+    timeout_->setMaximumWidth(timeout_->sizeHint().width() + 40);
+
+    rows_ = new QSpinBox(page);
+    rows_->setObjectName(QStringLiteral("gridRowsSpin"));
+    cols_ = new QSpinBox(page);
+    cols_->setObjectName(QStringLiteral("gridColsSpin"));
+    for (QSpinBox* spin : {rows_, cols_}) spin->setRange(1, 8);
+    rows_->setValue(stored.gridRows);
+    cols_->setValue(stored.gridCols);
+    auto* grid = new QHBoxLayout;
+    grid->addWidget(rows_);
+    grid->addWidget(new QLabel(tr("rows ×"), page));
+    grid->addWidget(cols_);
+    grid->addWidget(new QLabel(tr("columns"), page));
+    grid->addStretch(1);
+
+    view_ = new QComboBox(page);
+    view_->setObjectName(QStringLiteral("gridViewCombo"));
+    const std::pair<const char*, QString> views[] = {{"reset", tr("Default (front corner)")},
+                                                     {"front", tr("Front")},
+                                                     {"top", tr("Top")},
+                                                     {"left", tr("Left")},
+                                                     {"right", tr("Right")}};
+    for (const auto& [code, name] : views) view_->addItem(name, QString::fromLatin1(code));
+    view_->setCurrentIndex(std::max(0, view_->findData(stored.view)));
+
+    auto* model = new QGroupBox(tr("Model"), page);
+    auto* modelForm = new QFormLayout(model);
+    modelForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    modelForm->addRow(tr("&Provider:"), provider_);
+    modelForm->addRow(tr("&Base URL:"), baseUrl_);
+    modelForm->addRow(tr("&Model:"), model_);
+    modelForm->addRow(tr("API &key:"), key_);
+    modelForm->addRow(QString(), rememberKey_);
+    modelForm->addRow(QString(), keyHelp_);
+    modelForm->addRow(tr("&Timeout:"), timeout_);
+
+    auto* snapshots = new QGroupBox(tr("Snapshot grid"), page);
+    auto* gridForm = new QFormLayout(snapshots);
+    auto* gridCaption = new QLabel(tr("&Grid:"), snapshots);
+    gridCaption->setBuddy(rows_);
+    gridForm->addRow(gridCaption, grid);
+    gridForm->addRow(tr("&View:"), view_);
+    auto* gridNote = new QLabel(tr("What the model is shown, and what the Labeling panel shows "
+                                   "for every proposal."),
+                                snapshots);
+    gridNote->setWordWrap(true);
+    gridNote->setEnabled(false);
+    gridForm->addRow(gridNote);
+
+    auto* layout = new QVBoxLayout(page);
+    layout->addWidget(model);
+    layout->addWidget(snapshots);
+    layout->addStretch(1);
+
+    connect(provider_, &QComboBox::currentIndexChanged, this, &SettingsDialog::updateVlmFields);
+    updateVlmFields();
+    return page;
+}
+
+void SettingsDialog::updateVlmFields() {
+    const QString provider = provider_->currentData().toString();
+    const bool offline = provider == QLatin1String("offline");
+    for (QWidget* field :
+         std::initializer_list<QWidget*>{baseUrl_, model_, key_, rememberKey_, timeout_})
+        field->setEnabled(!offline);
+    if (offline) {
+        baseUrl_->setPlaceholderText({});
+        model_->setPlaceholderText({});
+        keyHelp_->setText(
+            tr("The offline labeler reads the simulated execution of each skill; "
+               "it needs no network and no key."));
+        return;
+    }
+    const ProviderKind kind = providerFromName(provider.toStdString());
+    baseUrl_->setPlaceholderText(toQString(defaultBaseUrl(kind)));
+    model_->setPlaceholderText(kind == ProviderKind::Gemini ? QStringLiteral("gemini-1.5-flash")
+                                                            : QStringLiteral("gpt-4o"));
+    const char* variable = kind == ProviderKind::Gemini ? "GEMINI_API_KEY" : "OPENAI_API_KEY";
+    const bool set = !qEnvironmentVariableIsEmpty(variable);
+    keyHelp_->setText(
+        tr("Empty: %1 is used (%2). Local servers need no key. Unless remembered, "
+           "the key is kept for this session only.")
+            .arg(QString::fromLatin1(variable), set ? tr("set in this session") : tr("not set")));
 }
 
 QWidget* SettingsDialog::createRobotSection() {
@@ -121,6 +261,22 @@ void SettingsDialog::addPath(const QString& entry) {
     paths_->setCurrentItem(item);
 }
 
+VlmSettings SettingsDialog::vlm() const {
+    VlmSettings s;
+    s.provider = provider_->currentData().toString();
+    s.baseUrl = baseUrl_->text().trimmed();
+    s.model = model_->text().trimmed();
+    s.timeoutSeconds = timeout_->value();
+    s.gridRows = rows_->value();
+    s.gridCols = cols_->value();
+    s.view = view_->currentData().toString();
+    return s;
+}
+
+QString SettingsDialog::apiKey() const { return key_->text().trimmed(); }
+
+bool SettingsDialog::rememberKey() const { return rememberKey_->isChecked(); }
+
 QString SettingsDialog::language() const { return language_->currentData().toString(); }
 
 QStringList SettingsDialog::packagePaths() const {
@@ -135,6 +291,8 @@ QStringList SettingsDialog::packagePaths() const {
 bool SettingsDialog::apply() {
     setLanguageSetting(language());
     setPackagePathsSetting(packagePaths());
+    setVlmSettings(vlm());
+    setVlmApiKey(apiKey(), rememberKey());
     return language() != initial_;
 }
 

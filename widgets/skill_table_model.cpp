@@ -1,12 +1,16 @@
 // Table model of the discovered skills.
 #include "widgets/skill_table_model.h"
 
+#include <QColor>
 #include <QDateTime>
+#include <QFont>
 #include <QStringList>
 #include <QUndoStack>
 
 #include "core/project/label_schema.h"
 #include "widgets/label_commands.h"
+#include "widgets/labeling_task.h"
+#include "widgets/proposal_table_model.h"
 #include "widgets/qt_text.h"
 
 namespace sb {
@@ -18,6 +22,7 @@ void SkillTableModel::setSkills(std::vector<DiscoveredSkill> skills) {
     beginResetModel();
     skills_ = std::move(skills);
     labels_.assign(skills_.size(), std::nullopt);
+    pending_.assign(skills_.size(), std::nullopt);
     endResetModel();
 }
 
@@ -53,6 +58,36 @@ void SkillTableModel::setLabel(int row, std::optional<SkillLabel> label) {
     emit labelsChanged();
 }
 
+SkillLabel SkillTableModel::labelFromProposal(int row, const LabelProposal& proposal) const {
+    SkillLabel label;
+    label.skillId = proposal.skillId;
+    label.action = proposal.action;
+    label.location = proposal.location;
+    label.text = proposal.text;
+    label.source = proposalSource(proposal).toStdString();
+    label.author = author_.toStdString();
+    label.time = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    label.discovery = discoveryName_;
+    if (row >= 0 && row < rowCount()) label.members = skills_[static_cast<size_t>(row)].members;
+    return label;
+}
+
+void SkillTableModel::setProposals(const std::vector<LabelProposal>& proposals) {
+    pending_.assign(skills_.size(), std::nullopt);
+    for (const LabelProposal& p : proposals) {
+        const int row = rowOfSkill(p.skillId);
+        if (row >= 0) pending_[static_cast<size_t>(row)] = p;
+    }
+    if (rowCount() > 0)
+        emit dataChanged(index(0, kLabelColumn), index(rowCount() - 1, kConfidenceColumn));
+}
+
+int SkillTableModel::rowOfSkill(int skillId) const {
+    for (size_t row = 0; row < skills_.size(); ++row)
+        if (skills_[row].id == skillId) return static_cast<int>(row);
+    return -1;
+}
+
 std::optional<SkillLabel> SkillTableModel::label(int row) const {
     if (row < 0 || row >= rowCount()) return std::nullopt;
     return labels_[static_cast<size_t>(row)];
@@ -86,7 +121,9 @@ QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid() || index.row() >= rowCount()) return {};
     const DiscoveredSkill& skill = skills_[static_cast<size_t>(index.row())];
     const std::optional<SkillLabel>& label = labels_[static_cast<size_t>(index.row())];
-    // Confidence stays empty until machine labelers propose labels.
+    const std::optional<LabelProposal>& pending = pending_[static_cast<size_t>(index.row())];
+    // A proposal shows only where no label is: once a skill is labeled, the label is what counts.
+    const bool proposed = !label && pending && index.column() >= kLabelColumn;
     if (role == Qt::DisplayRole || role == Qt::EditRole) {
         switch (index.column()) {
             case kIdColumn:
@@ -94,13 +131,28 @@ QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
             case kDemosColumn:
                 return static_cast<int>(skill.members.size());
             case kLabelColumn:
-                return label ? toQString(label->text) : QString();
+                if (label) return toQString(label->text);
+                if (!proposed || role == Qt::EditRole) return QString();
+                return ProposalTableModel::isApplicable(*pending)
+                           ? tr("proposed: %1").arg(toQString(pending->text))
+                           : tr("proposed: (no schema label)");
             case kSourceColumn:
-                return label ? toQString(label->source) : QString();
+                if (label) return toQString(label->source);
+                return proposed ? proposalSource(*pending) : QString();
+            case kConfidenceColumn:
+                // Labels keep no confidence (core's SkillLabel has none); proposals do.
+                return proposed ? QString::number(pending->confidence, 'f', 2) : QString();
         }
     } else if (role == Qt::TextAlignmentRole &&
-               (index.column() == kIdColumn || index.column() == kDemosColumn)) {
+               (index.column() == kIdColumn || index.column() == kDemosColumn ||
+                index.column() == kConfidenceColumn)) {
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
+    } else if (role == Qt::FontRole && proposed) {
+        QFont font;
+        font.setItalic(true);
+        return font;
+    } else if (role == Qt::ForegroundRole && proposed) {
+        return QColor(Qt::gray);
     } else if (role == Qt::ToolTipRole) {
         if (label && (index.column() == kLabelColumn || index.column() == kSourceColumn)) {
             const QDateTime time = QDateTime::fromString(toQString(label->time), Qt::ISODate);
@@ -109,6 +161,12 @@ QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
                      toQString(label->source),
                      time.isValid() ? time.toLocalTime().toString(Qt::ISODate)
                                     : toQString(label->time));
+        }
+        if (proposed) {
+            return tr("Proposed by %1 with confidence %2; accept or reject it in the Labeling "
+                      "panel.")
+                .arg(proposalSource(*pending))
+                .arg(pending->confidence, 0, 'f', 2);
         }
         QStringList members;
         for (const std::string& id : skill.members) members << toQString(id);

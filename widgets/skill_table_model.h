@@ -1,5 +1,6 @@
 // Table model of the discovered skills (id, demos, label, source, confidence) for the Skills dock.
-// Label edits go through the window's QUndoStack, so every one of them can be undone.
+// Label edits go through the window's QUndoStack, so every one of them can be undone. A skill
+// with a pending machine proposal and no label shows the proposal, greyed.
 #pragma once
 
 #include <QAbstractTableModel>
@@ -47,6 +48,13 @@ public:
     // Sets a row's label without the undo stack (commands and restoring a project call this).
     void setLabel(int row, std::optional<SkillLabel> label);
     std::optional<SkillLabel> label(int row) const;
+    // The label a row gets when its proposal is accepted: the proposal's text, the provider (and
+    // model) as the source, the skill's members, and the user who accepted it as the author.
+    SkillLabel labelFromProposal(int row, const LabelProposal& proposal) const;
+    // The pending proposals shown; the last one for a skill wins.
+    void setProposals(const std::vector<LabelProposal>& proposals);
+    // The row of a skill id, -1 when no skill has it.
+    int rowOfSkill(int skillId) const;
     // The labels set, in row order.
     std::vector<SkillLabel> labels() const;
     // Row of the first unlabeled skill after `row` (wrapping around), -1 when all are labeled.
@@ -66,7 +74,8 @@ signals:
 
 private:
     std::vector<DiscoveredSkill> skills_;
-    std::vector<std::optional<SkillLabel>> labels_;  // one per skill
+    std::vector<std::optional<SkillLabel>> labels_;      // one per skill
+    std::vector<std::optional<LabelProposal>> pending_;  // one per skill
     std::vector<std::string> schema_;
     QUndoStack* undoStack_ = nullptr;
     QString author_;

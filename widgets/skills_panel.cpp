@@ -1,11 +1,14 @@
 // Contents of the Skills dock.
 #include "widgets/skills_panel.h"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMenu>
 #include <QTableView>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -33,6 +36,7 @@ SkillsPanel::SkillsPanel(QWidget* parent)
     : QWidget(parent),
       model_(new SkillTableModel(this)),
       summary_(new QLabel(this)),
+      top_(new QHBoxLayout),
       table_(new QTableView(this)),
       legend_(new QLabel(this)) {
     setObjectName(QStringLiteral("skillsPanel"));
@@ -59,7 +63,8 @@ SkillsPanel::SkillsPanel(QWidget* parent)
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(summary_);
+    top_->addWidget(summary_, 1);
+    layout->addLayout(top_);
     layout->addWidget(table_, 1);
     legend_->setObjectName(QStringLiteral("labelLegend"));
     legend_->setWordWrap(true);
@@ -105,6 +110,25 @@ void SkillsPanel::selectSkill(int row) {
         return;
     }
     table_->selectRow(row);
+}
+
+void SkillsPanel::setLabelMenu(QMenu* menu) {
+    labelButton_ = new QToolButton(this);
+    labelButton_->setObjectName(QStringLiteral("labelWithButton"));
+    labelButton_->setText(tr("Label with…"));
+    labelButton_->setToolTip(
+        tr("Propose labels with the offline labeler or a vision-language "
+           "model, for the selected skill or for all"));
+    labelButton_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    labelButton_->setPopupMode(QToolButton::InstantPopup);
+    labelButton_->setMenu(menu);
+    top_->addWidget(labelButton_, 0, Qt::AlignTop);
+    table_->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(table_, &QTableView::customContextMenuRequested, this, [this, menu](QPoint at) {
+        const QModelIndex index = table_->indexAt(at);
+        if (index.isValid()) selectSkill(index.row());
+        menu->exec(table_->viewport()->mapToGlobal(at));
+    });
 }
 
 void SkillsPanel::setUndoStack(QUndoStack* stack) { model_->setUndoStack(stack); }

@@ -8,8 +8,11 @@
 
 #include "core/discovery/discovery.h"
 
+class QHBoxLayout;
 class QLabel;
+class QMenu;
 class QTableView;
+class QToolButton;
 class QUndoStack;
 
 namespace sb {
@@ -34,6 +37,10 @@ public:
     const std::vector<std::string>& channels() const { return channels_; }
     QString summary() const;
 
+    // The window's "Label with…" menu: a button above the table and the table's context menu.
+    void setLabelMenu(QMenu* menu);
+    QToolButton* labelButton() const { return labelButton_; }
+
     // Label edits become commands on this stack (the window's).
     void setUndoStack(QUndoStack* stack);
     // Number key n (1..9, 0 for the tenth) labels the selected skill with schema entry n; false
@@ -57,6 +64,8 @@ private:
 
     SkillTableModel* model_;
     QLabel* summary_;
+    QHBoxLayout* top_;
+    QToolButton* labelButton_ = nullptr;
     QTableView* table_;
     QLabel* legend_;
     std::vector<std::string> channels_;

@@ -1,0 +1,135 @@
+// Label proposals on a worker thread.
+#include "widgets/labeling_task.h"
+
+#include <QMetaObject>
+#include <algorithm>
+#include <chrono>
+#include <exception>
+
+#include "core/vlm/vlm_error.h"
+#include "widgets/qt_text.h"
+
+namespace sb {
+namespace {
+
+CameraPreset presetOfName(const QString& name) {
+    if (name == QLatin1String("front")) return CameraPreset::Front;
+    if (name == QLatin1String("top")) return CameraPreset::Top;
+    if (name == QLatin1String("left")) return CameraPreset::Left;
+    if (name == QLatin1String("right")) return CameraPreset::Right;
+    return CameraPreset::Reset;
+}
+
+}  // namespace
+
+bool playedTrajectory(const Dataset& dataset, const DiscoveredSkill& skill,
+                      const std::vector<std::string>& channels, EeTrajectory& played,
+                      QString& why) {
+    if (skill.decoded.times.size() == 0) {
+        why = LabelingTask::tr("skill %1 has no decoded trajectory").arg(skill.id);
+        return false;
+    }
+    // The members' mean duration, as sb::skillReplay plays the skill in the 3D view.
+    double duration = 0;
+    int members = 0;
+    for (const std::string& id : skill.members) {
+        if (const Demonstration* demo = dataset.find(id)) {
+            duration += demo->duration > 0 ? demo->duration : 1.0;
+            ++members;
+        }
+    }
+    duration = members > 0 ? duration / members : 1.0;
+    try {
+        played = trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean, channels);
+    } catch (const std::invalid_argument& e) {
+        why = toQString(std::string(e.what()));
+        return false;
+    }
+    return true;
+}
+
+LabelingOptions labelingOptions(const VlmSettings& settings, const QString& apiKey, bool useVlm) {
+    LabelingOptions options;
+    options.grid.rows = std::max(1, settings.gridRows);
+    options.grid.cols = std::max(1, settings.gridCols);
+    options.grid.view = presetOfName(settings.view);
+    if (!useVlm || settings.provider == QLatin1String("offline")) return options;
+    ProviderConfig config;
+    config.kind = providerFromName(settings.provider.toStdString());
+    config.baseUrl = settings.baseUrl.trimmed().toStdString();
+    config.model = settings.model.trimmed().toStdString();
+    config.timeoutSeconds = settings.timeoutSeconds;
+    config.apiKey = resolveApiKey(config.kind, apiKey.toStdString());
+    options.vlm = std::move(config);
+    return options;
+}
+
+QString proposalSource(const LabelProposal& proposal) {
+    const QString provider = toQString(proposal.provider);
+    return proposal.model.empty() ? provider : provider + ':' + toQString(proposal.model);
+}
+
+LabelingTask::LabelingTask(QObject* parent) : QObject(parent) {}
+
+LabelingTask::~LabelingTask() { stopAndWait(); }
+
+template <typename Fn>
+void LabelingTask::post(int generation, Fn fn) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, fn = std::move(fn)]() mutable {
+            if (generation == generation_) fn();
+        },
+        Qt::QueuedConnection);
+}
+
+void LabelingTask::start(KitchenScene scene, std::vector<LabelingJob> jobs,
+                         LabelingOptions options) {
+    if (running_) return;
+    running_ = true;
+    const int generation = ++generation_;
+    worker_ = std::jthread([this, generation, scene = std::move(scene), jobs = std::move(jobs),
+                            options = std::move(options)](std::stop_token stop) {
+        using Clock = std::chrono::steady_clock;
+        const auto begin = Clock::now();
+        LabelingOutcome outcome;
+        outcome.requested = static_cast<int>(jobs.size());
+        const int total = outcome.requested;
+        for (int i = 0; i < total && !stop.stop_requested(); ++i) {
+            // The time left from the mean time per finished skill.
+            const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
+            const double left = i == 0 ? -1.0 : elapsed / i * (total - i);
+            const int id = jobs[size_t(i)].skillId;
+            post(generation, [this, i, total, id, left] { emit progress(i, total, id, left); });
+            try {
+                LabelProposal p = proposeLabel(scene, id, jobs[size_t(i)].played, options, stop);
+                ++outcome.proposed;
+                post(generation, [this, p = std::move(p)] { emit proposed(p); });
+            } catch (const VlmError& e) {
+                if (e.kind() == VlmErrorKind::Cancelled) break;
+                outcome.error = tr("skill %1: %2").arg(id).arg(toQString(std::string(e.what())));
+                break;
+            } catch (const std::exception& e) {
+                outcome.error = tr("skill %1: %2").arg(id).arg(toQString(std::string(e.what())));
+                break;
+            }
+        }
+        outcome.stopped = outcome.error.isEmpty() && outcome.proposed < total;
+        post(generation, [this, outcome] {
+            running_ = false;
+            emit finished(outcome);
+        });
+    });
+}
+
+void LabelingTask::requestStop() { worker_.request_stop(); }
+
+void LabelingTask::stopAndWait() {
+    if (!worker_.joinable()) return;
+    worker_.request_stop();
+    worker_.join();
+    ++generation_;
+    running_ = false;
+}
+
+}  // namespace sb
