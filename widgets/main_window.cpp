@@ -14,6 +14,7 @@
 #include "widgets/app_settings.h"
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
+#include "widgets/plan_panel.h"
 #include "widgets/start_view.h"
 #include "widgets/problem_table_model.h"
 #include "widgets/problems_dialog.h"
@@ -82,6 +83,7 @@ void MainWindow::createDocks() {
     createDiscoveryDocks(logDock);
     auto* trainingDock = findChild<QDockWidget*>(QStringLiteral("trainingDock"));
     createLabelingDock(trainingDock);
+    createPlanDock(trainingDock);
     trainingDock->raise();
 }
 
@@ -215,6 +217,7 @@ void MainWindow::newProject() {
     stopDiscoveryForNewProject();
     project_ = Project{};
     restoreProposals();
+    restorePlans();
     projectFile_.clear();
     showDataset(nullptr);
     problems_->setProblems({}, 0, {});
@@ -240,6 +243,7 @@ bool MainWindow::openProject(const QString& file) {
     project_ = std::move(loaded);
     restoreProposals();
     projectFile_ = QFileInfo(file).absoluteFilePath();
+    restorePlans();
     showDataset(nullptr);
     setModified(false);
     recentProjects_.add(projectFile_);
@@ -302,6 +306,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         return;
     }
     saveLayout();
+    plan_->stopAndWait();
     problems_->close();
     event->accept();
 }

@@ -29,6 +29,7 @@ class DemoTableModel;
 class DemonstrationsPanel;
 class KitchenReplay;
 class LabelingPanel;
+class PlanPanel;
 class StartView;
 class RobotViewPanel;
 class ProblemsDialog;
@@ -191,6 +192,13 @@ private:
     void applyLabelingSettings();
     std::shared_ptr<const KitchenReplay> replayOfSkill(int skillId) const;
 
+    // Plans (main_window_plan.cpp).
+    void createPlanDock(QDockWidget* tabWith);
+    // The discovery's skill model, the labels and the robot into the Plan panel.
+    void updatePlanSkills();
+    // The project's plan into the panel (not an edit), then updatePlanSkills.
+    void restorePlans();
+
     Project project_;
     QString projectFile_;
     bool modified_ = false;
@@ -223,6 +231,8 @@ private:
     LabelingPanel* labeling_ = nullptr;
     LabelingTask* labelingTask_ = nullptr;
     bool restoringProposals_ = false;  // like restoringLabels_
+    PlanPanel* plan_ = nullptr;
+    bool restoringPlans_ = false;  // like restoringLabels_
     QAction* labelSelectedOffline_ = nullptr;
     QAction* labelSelectedVlm_ = nullptr;
     QAction* labelAllOffline_ = nullptr;

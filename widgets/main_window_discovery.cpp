@@ -17,6 +17,7 @@
 #include "widgets/demonstrations_panel.h"
 #include "widgets/discovery_task.h"
 #include "widgets/main_window.h"
+#include "widgets/plan_panel.h"
 #include "widgets/qt_text.h"
 #include "widgets/robot_status.h"
 #include "widgets/robot_view_panel.h"
@@ -220,6 +221,7 @@ void MainWindow::finishRobotLoad() {
         robotPanel_->showKitchen(*scene_, initialState(*scene_));
         skills_->selectSkill(-1);  // its replay showed the robot before
     }
+    plan_->setRobot(robot_);
     updateRobotStatus();
     emit robotLoaded(outcome.ok());
 }

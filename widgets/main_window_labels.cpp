@@ -11,6 +11,7 @@
 #include "core/project/atomic_file.h"
 #include "core/project/labels.h"
 #include "widgets/main_window.h"
+#include "widgets/plan_panel.h"
 #include "widgets/qt_text.h"
 #include "widgets/skill_table_model.h"
 #include "widgets/skills_panel.h"
@@ -67,11 +68,13 @@ void MainWindow::restoreLabels() {
         log(LogView::Level::Warning,
             tr("Dropped %n label(s) that no longer match a discovered skill.", nullptr, dropped));
     }
+    updatePlanSkills();
 }
 
 void MainWindow::onLabelsChanged() {
     if (restoringLabels_) return;
     project_.labels = labelsToJson(skills_->model()->labels());
+    plan_->setLabels(skills_->model()->labels());
     setModified(true);
 }
 
