@@ -55,6 +55,51 @@
             <numerusform>Robot %1 loaded from %2 in %3 s; %n link errors.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Dropped %n label proposal(s) of the previous skills.</source>
+        <translation>
+            <numerusform>Dropped %n label proposal of the previous skills.</numerusform>
+            <numerusform>Dropped %n label proposals of the previous skills.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Labeling %n skill(s) with %1 …</source>
+        <translation>
+            <numerusform>Labeling %n skill with %1 …</numerusform>
+            <numerusform>Labeling %n skills with %1 …</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Labeling failed after %n proposal(s): %1</source>
+        <translation>
+            <numerusform>Labeling failed after %n proposal: %1</numerusform>
+            <numerusform>Labeling failed after %n proposals: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) made: accept or reject them.</source>
+        <translation>
+            <numerusform>%n proposal made: accept or reject it.</numerusform>
+            <numerusform>%n proposals made: accept or reject them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposal(s) at or above %1</source>
+        <translation>
+            <numerusform>accept %n proposal at or above %1</numerusform>
+            <numerusform>accept %n proposals at or above %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::PlanPanel</name>
+    <message numerus="yes">
+        <source>%n step(s) planned. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n step planned. Press Run to execute it.</numerusform>
+            <numerusform>%n steps planned. Press Run to execute them.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemsDialog</name>

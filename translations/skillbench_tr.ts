@@ -96,6 +96,138 @@ kaynak: %2</translation>
     </message>
 </context>
 <context>
+    <name>sb::LabelingPanel</name>
+    <message>
+        <source>&amp;Accept</source>
+        <translation>&amp;Kabul et</translation>
+    </message>
+    <message>
+        <source>&amp;Reject</source>
+        <translation>&amp;Reddet</translation>
+    </message>
+    <message>
+        <source>Accept all &amp;at or above</source>
+        <translation>Tümünü kabul et, güveni en &amp;az</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>İptal</translation>
+    </message>
+    <message>
+        <source>Make the selected proposal the skill&apos;s label (Ctrl+Z undoes it)</source>
+        <translation>Seçili öneriyi becerinin etiketi yap (Ctrl+Z geri alır)</translation>
+    </message>
+    <message>
+        <source>Drop the selected proposal (Ctrl+Z brings it back)</source>
+        <translation>Seçili öneriyi at (Ctrl+Z geri getirir)</translation>
+    </message>
+    <message>
+        <source>Accept, for every skill, its most confident proposal at or above this confidence; proposals that name no schema label are left</source>
+        <translation>Her beceri için bu güven değerinde veya üstündeki en yüksek güvenli önerisini kabul et; hiçbir şema etiketi belirtmeyen öneriler olduğu gibi bırakılır</translation>
+    </message>
+    <message>
+        <source>No labeling run yet: use Label with… in the Skills dock.</source>
+        <translation>Henüz etiketleme çalıştırılmadı: Beceriler panelindeki Şununla etiketle… düğmesini kullanın.</translation>
+    </message>
+    <message>
+        <source>Cancelling after the current request…</source>
+        <translation>Geçerli istekten sonra iptal ediliyor…</translation>
+    </message>
+    <message>
+        <source>Label:</source>
+        <translation>Etiket:</translation>
+    </message>
+    <message>
+        <source>Confidence:</source>
+        <translation>Güven:</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Kaynak:</translation>
+    </message>
+    <message>
+        <source>Proposed:</source>
+        <translation>Önerilme zamanı:</translation>
+    </message>
+    <message>
+        <source>Analysis / reason:</source>
+        <translation>Analiz / gerekçe:</translation>
+    </message>
+    <message>
+        <source>Select a proposal to see its snapshot grid.</source>
+        <translation>Anlık görüntü ızgarasını görmek için bir öneri seçin.</translation>
+    </message>
+    <message>
+        <source>No proposals.</source>
+        <translation>Öneri yok.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (skill %2)</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (beceri %2)</translation>
+    </message>
+    <message>
+        <source>&lt;i&gt;The answer names no schema label; it is applied to nothing.&lt;/i&gt; (skill %1)</source>
+        <translation>&lt;i&gt;Yanıt hiçbir şema etiketi belirtmiyor; hiçbir şeye uygulanmaz.&lt;/i&gt; (beceri %1)</translation>
+    </message>
+    <message>
+        <source>%1 (no model)</source>
+        <translation>%1 (model yok)</translation>
+    </message>
+    <message>
+        <source>%1, model %2</source>
+        <translation>%1, model %2</translation>
+    </message>
+    <message>
+        <source>Whole answer:
+</source>
+        <translation>Yanıtın tamamı:
+</translation>
+    </message>
+    <message>
+        <source>Rendering the snapshot grid of skill %1…</source>
+        <translation>%1 becerisinin anlık görüntü ızgarası oluşturuluyor…</translation>
+    </message>
+    <message>
+        <source>The snapshot grid of skill %1 could not be rendered.</source>
+        <translation>%1 becerisinin anlık görüntü ızgarası oluşturulamadı.</translation>
+    </message>
+    <message>
+        <source>Skill %1: %2 × %3 cells in execution order; click to enlarge</source>
+        <translation>Beceri %1: yürütme sırasına göre %2 × %3 hücre; büyütmek için tıklayın</translation>
+    </message>
+    <message>
+        <source>Snapshot grid of skill %1</source>
+        <translation>%1 becerisinin anlık görüntü ızgarası</translation>
+    </message>
+    <message>
+        <source>Labeling skill %1 of %2 (skill %3)</source>
+        <translation>Beceri etiketleniyor: %1 / %2 (beceri %3)</translation>
+    </message>
+    <message>
+        <source> · about %1 left</source>
+        <translation> · yaklaşık %1 kaldı</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 sn</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 dk</translation>
+    </message>
+</context>
+<context>
+    <name>sb::LabelingTask</name>
+    <message>
+        <source>skill %1 has no decoded trajectory</source>
+        <translation>%1 becerisinin çözülmüş yörüngesi yok</translation>
+    </message>
+    <message>
+        <source>skill %1: %2</source>
+        <translation>beceri %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>sb::LogView</name>
     <message>
         <source>Messages from imports and project operations appear here.</source>
@@ -511,6 +643,396 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>Use bundled &amp;UR10</source>
         <translation>Yerleşik &amp;UR10 kullan</translation>
     </message>
+    <message numerus="yes">
+        <source>Dropped %n label proposal(s) of the previous skills.</source>
+        <translation>
+            <numerusform>Önceki becerilere ait %n etiket önerisi atıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Labeling</source>
+        <translation>Etiketleme</translation>
+    </message>
+    <message>
+        <source>&amp;Label with</source>
+        <translation>Şu&amp;nunla etiketle</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel labeling</source>
+        <translation>Etiketlemeyi &amp;iptal et</translation>
+    </message>
+    <message>
+        <source>skill %1</source>
+        <translation>beceri %1</translation>
+    </message>
+    <message>
+        <source>the selected skill</source>
+        <translation>seçili beceri</translation>
+    </message>
+    <message>
+        <source>%1 with the &amp;offline labeler</source>
+        <translation>%1, &amp;çevrimdışı etiketleyiciyle</translation>
+    </message>
+    <message>
+        <source>&amp;All skills with the offline labeler</source>
+        <translation>&amp;Tüm beceriler, çevrimdışı etiketleyiciyle</translation>
+    </message>
+    <message>
+        <source>a VLM (none set in Tools › Settings)</source>
+        <translation>bir görsel-dil modeli (Araçlar › Ayarlar&apos;da ayarlanmamış)</translation>
+    </message>
+    <message>
+        <source>%1 with %2</source>
+        <translation>%1, %2 ile</translation>
+    </message>
+    <message>
+        <source>All skills with %1</source>
+        <translation>Tüm beceriler, %1 ile</translation>
+    </message>
+    <message>
+        <source>Labeling is running; cancel it or wait.</source>
+        <translation>Etiketleme çalışıyor; iptal edin ya da bekleyin.</translation>
+    </message>
+    <message>
+        <source>No skills to label: run a discovery first.</source>
+        <translation>Etiketlenecek beceri yok: önce bir keşif çalıştırın.</translation>
+    </message>
+    <message>
+        <source>Select a skill to label.</source>
+        <translation>Etiketlemek için bir beceri seçin.</translation>
+    </message>
+    <message>
+        <source>The VLM settings are not usable: %1</source>
+        <translation>Görsel-dil modeli ayarları kullanılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>Skill %1 is not labeled: %2</source>
+        <translation>Beceri %1 etiketlenmedi: %2</translation>
+    </message>
+    <message>
+        <source>None of the skills can be labeled; see the Log.</source>
+        <translation>Becerilerin hiçbiri etiketlenemiyor; Günlüğe bakın.</translation>
+    </message>
+    <message>
+        <source>the offline labeler</source>
+        <translation>çevrimdışı etiketleyici</translation>
+    </message>
+    <message numerus="yes">
+        <source>Labeling %n skill(s) with %1 …</source>
+        <translation>
+            <numerusform>%n beceri %1 ile etiketleniyor …</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Labeling failed after %n proposal(s): %1</source>
+        <translation>
+            <numerusform>Etiketleme %n öneriden sonra başarısız oldu: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Labeling cancelled: %1 of %2 skill(s) labeled.</source>
+        <translation>Etiketleme iptal edildi: %2 beceriden %1 tanesi etiketlendi.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) made: accept or reject them.</source>
+        <translation>
+            <numerusform>%n öneri yapıldı: kabul edin ya da reddedin.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Labeling stopped: the skills changed.</source>
+        <translation>Etiketleme durduruldu: beceriler değişti.</translation>
+    </message>
+    <message>
+        <source>Skill %1 is not among the discovered skills.</source>
+        <translation>Beceri %1 keşfedilen beceriler arasında değil.</translation>
+    </message>
+    <message>
+        <source>No proposal has a confidence of %1 or more.</source>
+        <translation>Hiçbir önerinin güveni %1 veya daha fazla değil.</translation>
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposal(s) at or above %1</source>
+        <translation>
+            <numerusform>%1 ve üstündeki %n öneriyi kabul et</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Plans cannot run: %1</source>
+        <translation>Planlar çalıştırılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>The saved plan was not restored: %1</source>
+        <translation>Kaydedilen plan geri yüklenmedi: %1</translation>
+    </message>
+</context>
+<context>
+    <name>sb::PlanPanel</name>
+    <message>
+        <source>Type a goal or pick a task, then press Plan.</source>
+        <translation>Bir hedef yazın ya da bir görev seçin, ardından Planla&apos;ya basın.</translation>
+    </message>
+    <message>
+        <source>kitchen </source>
+        <translation>mutfak </translation>
+    </message>
+    <message>
+        <source>Each task comes with ten initial kitchens</source>
+        <translation>Her görev on başlangıç mutfağıyla gelir</translation>
+    </message>
+    <message>
+        <source>Task:</source>
+        <translation>Görev:</translation>
+    </message>
+    <message>
+        <source>e.g. in(tomato, pot) and every sour at left of stove</source>
+        <translation>ör. in(tomato, pot) and every sour at left of stove</translation>
+    </message>
+    <message>
+        <source>Goal:</source>
+        <translation>Hedef:</translation>
+    </message>
+    <message>
+        <source>&amp;Symbolic</source>
+        <translation>&amp;Sembolik</translation>
+    </message>
+    <message>
+        <source>A shortest plan by search over the kitchen&apos;s symbolic state</source>
+        <translation>Mutfağın sembolik durumu üzerinde aramayla bulunan en kısa plan</translation>
+    </message>
+    <message>
+        <source>&amp;LLM</source>
+        <translation>&amp;LLM</translation>
+    </message>
+    <message>
+        <source>&amp;Plan</source>
+        <translation>&amp;Planla</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>Çalış&amp;tır</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>İptal</translation>
+    </message>
+    <message>
+        <source>Planner:</source>
+        <translation>Planlayıcı:</translation>
+    </message>
+    <message>
+        <source>Double-click an action, object or location to change it; drag a row to reorder</source>
+        <translation>Değiştirmek için bir eyleme, nesneye ya da konuma çift tıklayın; yeniden sıralamak için bir satırı sürükleyin</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Ekle</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>&amp;Kaldır</translation>
+    </message>
+    <message>
+        <source>&amp;Up</source>
+        <translation>&amp;Yukarı</translation>
+    </message>
+    <message>
+        <source>&amp;Down</source>
+        <translation>&amp;Aşağı</translation>
+    </message>
+    <message>
+        <source>No task suite for this kitchen: %1</source>
+        <translation>Bu mutfak için görev takımı yok: %1</translation>
+    </message>
+    <message>
+        <source>(typed goal in the project&apos;s kitchen)</source>
+        <translation>(projenin mutfağında yazılan hedef)</translation>
+    </message>
+    <message>
+        <source>Column %1: %2</source>
+        <translation>Sütun %1: %2</translation>
+    </message>
+    <message>
+        <source>Ask %1 for the plan, then check it against the kitchen</source>
+        <translation>Planı %1 modelinden iste, ardından mutfağa göre denetle</translation>
+    </message>
+    <message>
+        <source>Configure a language model in Tools &gt; Settings first</source>
+        <translation>Önce Araçlar &gt; Ayarlar&apos;da bir dil modeli yapılandırın</translation>
+    </message>
+    <message>
+        <source>Type a goal first.</source>
+        <translation>Önce bir hedef yazın.</translation>
+    </message>
+    <message>
+        <source>Fix the goal first.</source>
+        <translation>Önce hedefi düzeltin.</translation>
+    </message>
+    <message>
+        <source>Asking %1 …</source>
+        <translation>%1 modeline soruluyor …</translation>
+    </message>
+    <message>
+        <source>Searching for a shortest plan …</source>
+        <translation>En kısa plan aranıyor …</translation>
+    </message>
+    <message>
+        <source>Planning failed: %1</source>
+        <translation>Planlama başarısız: %1</translation>
+    </message>
+    <message>
+        <source>Planning cancelled.</source>
+        <translation>Planlama iptal edildi.</translation>
+    </message>
+    <message>
+        <source>Plan %1</source>
+        <translation>Plan: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) planned. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n adım planlandı. Yürütmek için Çalıştır&apos;a basın.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No valid plan: %1</source>
+        <translation>Geçerli plan yok: %1</translation>
+    </message>
+    <message>
+        <source>Busy</source>
+        <translation>Meşgul</translation>
+    </message>
+    <message>
+        <source>Plan first: there are no steps to run</source>
+        <translation>Önce planlayın: çalıştırılacak adım yok</translation>
+    </message>
+    <message>
+        <source>Fix step %1 first</source>
+        <translation>Önce %1. adımı düzeltin</translation>
+    </message>
+    <message>
+        <source>Train the skills first: there is no skill model</source>
+        <translation>Önce becerileri eğitin: beceri modeli yok</translation>
+    </message>
+    <message>
+        <source>Label the skills first: no skill has a label yet</source>
+        <translation>Önce becerileri etiketleyin: henüz hiçbir becerinin etiketi yok</translation>
+    </message>
+    <message>
+        <source>Execute the steps with the labeled skills</source>
+        <translation>Adımları etiketli becerilerle yürüt</translation>
+    </message>
+    <message>
+        <source>Find the steps that reach the goal</source>
+        <translation>Hedefe ulaşan adımları bul</translation>
+    </message>
+    <message>
+        <source>Type a goal the parser accepts first</source>
+        <translation>Önce ayrıştırıcının kabul ettiği bir hedef yazın</translation>
+    </message>
+    <message>
+        <source>Running step %1 of %2 …</source>
+        <translation>Adım %1 / %2 çalıştırılıyor …</translation>
+    </message>
+    <message>
+        <source>about %1 s left</source>
+        <translation>yaklaşık %1 sn kaldı</translation>
+    </message>
+    <message>
+        <source>Run failed: %1</source>
+        <translation>Çalıştırma başarısız: %1</translation>
+    </message>
+    <message>
+        <source>Run cancelled before step %1.</source>
+        <translation>Çalıştırma %1. adımdan önce iptal edildi.</translation>
+    </message>
+    <message>
+        <source>✓ Done: every step ran and the goal holds.</source>
+        <translation>✓ Bitti: her adım çalıştı ve hedef sağlanıyor.</translation>
+    </message>
+    <message>
+        <source>✗ %1</source>
+        <translation>✗ %1</translation>
+    </message>
+    <message>
+        <source>Stopping …</source>
+        <translation>Durduruluyor …</translation>
+    </message>
+    <message>
+        <source>%1: plans: expected an array</source>
+        <translation>%1: plans: dizi bekleniyordu</translation>
+    </message>
+    <message>
+        <source>%1: plans[0].task: unknown task &apos;%2&apos;</source>
+        <translation>%1: plans[0].task: bilinmeyen görev &apos;%2&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>sb::PlanStepModel</name>
+    <message>
+        <source>Add step %1</source>
+        <translation>%1. adımı ekle</translation>
+    </message>
+    <message>
+        <source>Remove step %1</source>
+        <translation>%1. adımı kaldır</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>%1. adımı %2. sıraya taşı</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: %3</source>
+        <translation>Adım %1, %2: %3</translation>
+    </message>
+    <message>
+        <source>✓ done</source>
+        <translation>✓ bitti</translation>
+    </message>
+    <message>
+        <source>✗ %1</source>
+        <translation>✗ %1</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Eylem</translation>
+    </message>
+    <message>
+        <source>Object</source>
+        <translation>Nesne</translation>
+    </message>
+    <message>
+        <source>Location</source>
+        <translation>Konum</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Sonuç</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Artık</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Yinelemeler</translation>
+    </message>
+    <message>
+        <source>Change step %1 to %2</source>
+        <translation>%1. adımı %2 olarak değiştir</translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemTableModel</name>
@@ -574,6 +1096,41 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>Importing &lt;b&gt;%1&lt;/b&gt;: %2, %3, %4. Each file with an error was skipped entirely.</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; içe aktarımı: %2, %3, %4. Hata içeren her dosya bütünüyle atlandı.</translation>
+    </message>
+</context>
+<context>
+    <name>sb::ProposalTableModel</name>
+    <message>
+        <source>reject the proposal %1 for skill %2</source>
+        <translation>%2 becerisi için %1 önerisini reddet</translation>
+    </message>
+    <message>
+        <source>accept %1 for skill %2</source>
+        <translation>%2 becerisi için %1 önerisini kabul et</translation>
+    </message>
+    <message>
+        <source>no schema label: %1</source>
+        <translation>şema etiketi yok: %1</translation>
+    </message>
+    <message>
+        <source>Proposed by %1 on %2</source>
+        <translation>Öneren: %1, %2</translation>
+    </message>
+    <message>
+        <source>Skill</source>
+        <translation>Beceri</translation>
+    </message>
+    <message>
+        <source>Proposed label</source>
+        <translation>Önerilen etiket</translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation>Güven</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Kaynak</translation>
     </message>
 </context>
 <context>
@@ -731,6 +1288,122 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>Meshes named &lt;tt&gt;package://NAME/…&lt;/tt&gt; are looked up here, in this order, then in ROS_PACKAGE_PATH. An entry is a folder whose subfolders are packages (as in ROS_PACKAGE_PATH: the folder NAME inside it), or &lt;tt&gt;NAME=DIR&lt;/tt&gt; for one package whose folder has another name. Double-click an entry to edit it. The robot is reloaded when the list changes.</source>
         <translation>&lt;tt&gt;package://NAD/…&lt;/tt&gt; adlı ağlar önce burada, bu sırayla, sonra ROS_PACKAGE_PATH içinde aranır. Bir girdi, alt klasörleri paket olan bir klasördür (ROS_PACKAGE_PATH gibi: içindeki NAD klasörü) ya da klasörü başka adda olan tek bir paket için &lt;tt&gt;NAD=KLASÖR&lt;/tt&gt;. Bir girdiyi düzenlemek için çift tıklayın. Liste değişince robot yeniden yüklenir.</translation>
     </message>
+    <message>
+        <source>&amp;General</source>
+        <translation>&amp;Genel</translation>
+    </message>
+    <message>
+        <source>&amp;Vision-language model</source>
+        <translation>Gö&amp;rsel-dil modeli</translation>
+    </message>
+    <message>
+        <source>Offline labeler (no network)</source>
+        <translation>Çevrimdışı etiketleyici (ağ yok)</translation>
+    </message>
+    <message>
+        <source>OpenAI-compatible (OpenAI, Ollama, llama.cpp, vLLM)</source>
+        <translation>OpenAI uyumlu (OpenAI, Ollama, llama.cpp, vLLM)</translation>
+    </message>
+    <message>
+        <source>Google Gemini</source>
+        <translation>Google Gemini</translation>
+    </message>
+    <message>
+        <source>&amp;Remember the key (stored unencrypted in the settings)</source>
+        <translation>Anahtarı &amp;hatırla (ayarlarda şifrelenmeden saklanır)</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> sn</translation>
+    </message>
+    <message>
+        <source>Per request; a skill takes two requests</source>
+        <translation>İstek başına; bir beceri iki istek gerektirir</translation>
+    </message>
+    <message>
+        <source>rows ×</source>
+        <translation>satır ×</translation>
+    </message>
+    <message>
+        <source>columns</source>
+        <translation>sütun</translation>
+    </message>
+    <message>
+        <source>Default (front corner)</source>
+        <translation>Varsayılan (ön köşe)</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Ön</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Üst</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Sol</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Sağ</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Model</translation>
+    </message>
+    <message>
+        <source>&amp;Provider:</source>
+        <translation>&amp;Sağlayıcı:</translation>
+    </message>
+    <message>
+        <source>&amp;Base URL:</source>
+        <translation>&amp;Temel URL:</translation>
+    </message>
+    <message>
+        <source>&amp;Model:</source>
+        <translation>&amp;Model:</translation>
+    </message>
+    <message>
+        <source>API &amp;key:</source>
+        <translation>API &amp;anahtarı:</translation>
+    </message>
+    <message>
+        <source>&amp;Timeout:</source>
+        <translation>&amp;Zaman aşımı:</translation>
+    </message>
+    <message>
+        <source>Snapshot grid</source>
+        <translation>Anlık görüntü ızgarası</translation>
+    </message>
+    <message>
+        <source>&amp;Grid:</source>
+        <translation>&amp;Izgara:</translation>
+    </message>
+    <message>
+        <source>&amp;View:</source>
+        <translation>Gö&amp;rünüm:</translation>
+    </message>
+    <message>
+        <source>What the model is shown, and what the Labeling panel shows for every proposal.</source>
+        <translation>Modele gösterilen ve Etiketleme panelinin her öneri için gösterdiği görüntü.</translation>
+    </message>
+    <message>
+        <source>The offline labeler reads the simulated execution of each skill; it needs no network and no key.</source>
+        <translation>Çevrimdışı etiketleyici her becerinin benzetimli yürütmesini okur; ağ ya da anahtar gerektirmez.</translation>
+    </message>
+    <message>
+        <source>Empty: %1 is used (%2). Local servers need no key. Unless remembered, the key is kept for this session only.</source>
+        <translation>Boş: %1 kullanılır (%2). Yerel sunucular anahtar gerektirmez. Hatırlanmadıkça anahtar yalnızca bu oturum için saklanır.</translation>
+    </message>
+    <message>
+        <source>set in this session</source>
+        <translation>bu oturumda ayarlandı</translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation>ayarlanmamış</translation>
+    </message>
 </context>
 <context>
     <name>sb::SkillTableModel</name>
@@ -776,6 +1449,18 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>unknown</source>
         <translation>bilinmiyor</translation>
     </message>
+    <message>
+        <source>proposed: %1</source>
+        <translation>önerilen: %1</translation>
+    </message>
+    <message>
+        <source>proposed: (no schema label)</source>
+        <translation>önerilen: (şema etiketi yok)</translation>
+    </message>
+    <message>
+        <source>Proposed by %1 with confidence %2; accept or reject it in the Labeling panel.</source>
+        <translation>%1 tarafından %2 güvenle önerildi; Etiketleme panelinde kabul edin ya da reddedin.</translation>
+    </message>
 </context>
 <context>
     <name>sb::SkillsPanel</name>
@@ -798,6 +1483,14 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: label the selected skill&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: next unlabeled · &lt;b&gt;Delete&lt;/b&gt;: clear · double-click: type a label</source>
         <translation>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: seçili beceriyi etiketle&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: sonraki etiketsiz · &lt;b&gt;Delete&lt;/b&gt;: temizle · çift tıklama: etiket yaz</translation>
+    </message>
+    <message>
+        <source>Label with…</source>
+        <translation>Şununla etiketle…</translation>
+    </message>
+    <message>
+        <source>Propose labels with the offline labeler or a vision-language model, for the selected skill or for all</source>
+        <translation>Seçili beceri ya da tümü için çevrimdışı etiketleyiciyle veya bir görsel-dil modeliyle etiket öner</translation>
     </message>
 </context>
 <context>

@@ -8,18 +8,6 @@
 namespace sb {
 namespace {
 
-const char* actionName(SkillAction action) {
-    switch (action) {
-        case SkillAction::Pick:
-            return "pick";
-        case SkillAction::Place:
-            return "place";
-        case SkillAction::Pour:
-            return "pour";
-    }
-    return "pick";
-}
-
 nlohmann::json summaryJson(const StepSummary& s) {
     nlohmann::json out = {{"success", s.success}, {"skill", s.skillId}};
     if (!s.reason.empty()) out["reason"] = s.reason;

@@ -9,18 +9,6 @@ namespace {
 // Extra gap between two footprints for a place to count as free: the fingers need room.
 constexpr double kPlaceClearance = 0.01;
 
-const char* actionName(SkillAction a) {
-    switch (a) {
-        case SkillAction::Pick:
-            return "pick";
-        case SkillAction::Place:
-            return "place";
-        case SkillAction::Pour:
-            return "pour";
-    }
-    return "?";
-}
-
 // The candidate positions of a region, best first. Front-approach regions fill from the back, so
 // an object placed there blocks nothing when it can help it; regions without slots offer their
 // center.

@@ -18,18 +18,6 @@ constexpr double kPotClearance = 0.03;    // m between a held object's bottom an
 constexpr double kPourDegreesMin = 100.0;
 constexpr double kPourDegreesMax = 115.0;
 
-const char* actionName(SkillAction a) {
-    switch (a) {
-        case SkillAction::Pick:
-            return "pick";
-        case SkillAction::Place:
-            return "place";
-        case SkillAction::Pour:
-            return "pour";
-    }
-    return "?";
-}
-
 std::uint64_t mix(std::uint64_t x) {  // splitmix64 finalizer
     x += 0x9e3779b97f4a7c15ULL;
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -171,6 +159,18 @@ void addNoise(EeTrajectory& traj, double sigma, Rng& rng) {
 }
 
 }  // namespace
+
+const char* actionName(SkillAction action) {
+    switch (action) {
+        case SkillAction::Pick:
+            return "pick";
+        case SkillAction::Place:
+            return "place";
+        case SkillAction::Pour:
+            return "pour";
+    }
+    return "?";
+}
 
 std::string skillLabel(const KitchenScene& scene, const SkillSpec& skill) {
     return std::string(actionName(skill.action)) + "(" + scene.regions[skill.region].name + ")";

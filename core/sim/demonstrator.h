@@ -23,6 +23,8 @@ struct SkillSpec {
     bool operator==(const SkillSpec&) const = default;
 };
 
+// "pick", "place", "pour".
+const char* actionName(SkillAction action);
 // "pick(left cupboard)", "place(pot)", "pour(pot)".
 std::string skillLabel(const KitchenScene& scene, const SkillSpec& skill);
 // The inverse of skillLabel; nullopt for unknown actions or regions, or pick/pour where the
