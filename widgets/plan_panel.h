@@ -37,6 +37,9 @@ struct PlanOutcome;
 struct RunOutcome;
 struct StepResult;
 
+// Red text for the panel's error lines (goal, plan problem, status).
+inline constexpr char kPlanErrorStyle[] = "color: #c62828;";
+
 class PlanPanel : public QWidget {
     Q_OBJECT
 
