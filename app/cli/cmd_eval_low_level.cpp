@@ -44,7 +44,7 @@ CommandSpec evalLowLevelSpec() {
         {"iterations", "N", "training iterations per run (default 6000)"},
         {"jobs", "J", "discovery runs side by side (default: one per core)"},
         {"tolerance", "M", "latent planning stops this close to the target, m (default 0.01)"},
-        {"path-weight", "W", "weight of the planner's path term (default 0.1; 0 = contact only)"},
+        {"path-weight", "W", "weight of the planner's path term (default 0.03; 0 = contact only)"},
         {"work", "DIR", "keep datasets and models here (default: a temporary folder)"},
     };
     return spec;

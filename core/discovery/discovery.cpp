@@ -206,6 +206,7 @@ bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::u
     ModelConfig model = report.settings.model;
     model.codes = int(report.skills.size());
     TrainConfig train = report.settings.train;
+    usePlanningModel(model, train);
     std::map<std::string, int> skillOfDemo;
     for (const DiscoveredSkill& s : report.skills)
         for (const std::string& m : s.members) skillOfDemo[m] = s.id;

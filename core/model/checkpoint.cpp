@@ -123,6 +123,7 @@ void writePayload(const VqCnmp& model, Writer& w) {
     w.f64(c.beta);
     w.f64(c.sigmaMin);
     w.f64(c.sigmaFloorRel);
+    w.i32(c.timeFeatures);
     w.u32(std::uint32_t(model.channels().size()));
     for (const std::string& name : model.channels()) w.text(name);
     w.vec(model.standardization().mean);
@@ -142,7 +143,7 @@ void writePayload(const VqCnmp& model, Writer& w) {
     for (float p : model.parameters()) w.f32(p);
 }
 
-VqCnmp readPayload(Reader& r) {
+VqCnmp readPayload(Reader& r, std::uint32_t version) {
     ModelConfig c;
     c.latent = r.i32("latent");
     c.encoderHidden = r.ints("encoder layers");
@@ -151,6 +152,7 @@ VqCnmp readPayload(Reader& r) {
     c.beta = r.f64("beta");
     c.sigmaMin = r.f64("sigmaMin");
     c.sigmaFloorRel = r.f64("sigmaFloorRel");
+    if (version >= 2) c.timeFeatures = r.i32("timeFeatures");
     if (const std::string e = validateModelConfig(c); !e.empty()) r.fail("model settings: " + e);
     std::vector<std::string> channels(r.count("channel count", 4, 1 << 16));
     for (std::string& name : channels) name = r.text("channel name");
@@ -207,9 +209,10 @@ VqCnmp deserializeModel(std::string_view bytes, const std::string& name) {
         throw CheckpointError(name + ": not a skillbench model file (no SBVQCNMP header)");
     Reader header(bytes.substr(kMagic.size()), name);
     const std::uint32_t version = header.u32("version");
-    if (version != kCheckpointVersion)
+    if (version < 1 || version > kCheckpointVersion)
         throw CheckpointError(name + ": model file version " + std::to_string(version) +
-                              ", this build reads version " + std::to_string(kCheckpointVersion));
+                              ", this build reads versions 1 to " +
+                              std::to_string(kCheckpointVersion));
     const std::uint64_t size = header.u64("payload size");
     const std::uint32_t crc = header.u32("checksum");
     const std::string_view payload = bytes.substr(std::min(bytes.size(), kHeaderSize));
@@ -222,7 +225,7 @@ VqCnmp deserializeModel(std::string_view bytes, const std::string& name) {
     if (crc32(payload) != crc)
         throw CheckpointError(name + ": checksum mismatch (corrupt model file)");
     Reader r(payload, name);
-    return readPayload(r);
+    return readPayload(r, version);
 }
 
 void saveModel(const VqCnmp& model, const std::filesystem::path& file) {

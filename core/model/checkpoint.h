@@ -11,7 +11,7 @@
 
 namespace sb {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 1: no time features (reads as 0)
 
 // A model file that cannot be used; the message names the file and what is wrong with it.
 class CheckpointError : public std::runtime_error {

@@ -12,6 +12,11 @@ std::string positive(const char* field, double value) {
 
 }  // namespace
 
+void usePlanningModel(ModelConfig& model, TrainConfig& train) {
+    model.timeFeatures = 8;
+    train.decodeEncoding = true;
+}
+
 std::string validateModelConfig(const ModelConfig& c) {
     for (const auto& e : {positive("latent", c.latent), positive("codes", c.codes),
                           positive("sigmaMin", c.sigmaMin)}) {
@@ -25,6 +30,7 @@ std::string validateModelConfig(const ModelConfig& c) {
         if (h <= 0) return "decoderHidden sizes must be positive";
     if (c.beta < 0) return "beta must not be negative";
     if (c.sigmaFloorRel < 0) return "sigmaFloorRel must not be negative";
+    if (c.timeFeatures < 0 || c.timeFeatures > 64) return "timeFeatures must be in 0..64";
     return {};
 }
 

@@ -19,6 +19,10 @@ struct ModelConfig {
     // Keeps channels that are predictable almost exactly (a quaternion part that moves only in
     // one skill) from dominating the likelihood. 0 reproduces the paper's sigma_min only.
     double sigmaFloorRel = 0.05;
+    // Besides t, the decoder sees sin(pi k t) and cos(pi k t) for k = 1..timeFeatures. A plain
+    // [z; t] input (0, the paper's) fits the sharp turns of a motion only after long training:
+    // its means cut the corners into the furniture.
+    int timeFeatures = 0;
 };
 
 // How one training run proceeds. Every field has a usable default.
@@ -75,7 +79,16 @@ struct TrainConfig {
     // Forced assignment (self-supervised retraining): code per demonstration, in dataset order.
     // Empty = nearest code. A value of -1 leaves that demonstration free.
     std::vector<int> assignment;
+    // With a forced assignment: the decoder sees the encoding z_e (kept near its code by the
+    // commitment term) instead of the code, so a skill's neighbourhood in latent space decodes
+    // to its demonstrated variations, which is where the latent planner searches.
+    bool decodeEncoding = false;
 };
+
+// The self-supervised model the latent planner searches (skills.model): the decoder sees the
+// encodings, so it learns how each skill varies with where its object is, and time features,
+// so its means follow the sharp turns of an approach. Discovery keeps the paper's model.
+void usePlanningModel(ModelConfig& model, TrainConfig& train);
 
 // Empty when usable; otherwise a sentence naming the offending field.
 std::string validateModelConfig(const ModelConfig& config);

@@ -31,9 +31,11 @@ NetLayout makeNetLayout(const ModelConfig& config, int channels) {
     layout.channels = channels;
     layout.latent = config.latent;
     layout.codes = config.codes;
+    layout.timeFeatures = config.timeFeatures;
     Eigen::Index offset = 0;
     layout.encoder = chain(1 + channels, config.encoderHidden, config.latent, offset);
-    layout.decoder = chain(config.latent + 1, config.decoderHidden, 2 * channels, offset);
+    layout.decoder = chain(config.latent + 1 + 2 * config.timeFeatures, config.decoderHidden,
+                           2 * channels, offset);
     layout.codebook = offset;
     layout.size = offset + Eigen::Index(config.latent) * config.codes;
     return layout;

@@ -69,6 +69,7 @@ void NetWorkspace<S>::reserve(const NetLayout& layout, int demos, int points, in
     codes.assign(size_t(demos), -1);
     zPart.setZero(layout.decoder.front().out, demos);
     dZPart.setZero(layout.decoder.front().out, demos);
+    timeFeat.setZero(1 + 2 * layout.timeFeatures, targets);
     const size_t decHidden = layout.decoder.size() - 1;
     decAct.resize(decHidden);
     decDelta.resize(decHidden);
@@ -111,6 +112,7 @@ template <typename S>
 void VqCnmpNet<S>::quantize(const S* params, const NetBatch<S>& batch, NetWorkspace<S>& ws) const {
     const Eigen::Map<const Matrix> codebook(params + layout_.codebook, layout_.latent,
                                             layout_.codes);
+    ws.decodeZe = batch.quantize && batch.decodeEncoding && !batch.forced.empty();
     for (int b = 0; b < batch.demos; ++b) {
         ws.dist.col(b) = (codebook.colwise() - ws.ze.col(b)).colwise().squaredNorm().transpose();
         if (!batch.quantize) {
@@ -131,15 +133,25 @@ void VqCnmpNet<S>::forwardDecoder(const S* params, const Matrix& times,
                                   NetWorkspace<S>& ws) const {
     const auto& dec = layout_.decoder;
     const int m = start[size_t(demos)];
-    // First layer on [z; t]: the z part is shared by all targets of a demo.
+    // First layer on [z; time features]: the z part is shared by all targets of a demo.
+    const int f = layout_.timeFeatures;
+    auto feat = ws.timeFeat.leftCols(m);
+    feat.row(0) = times.leftCols(m);
+    for (int k = 1; k <= f; ++k) {
+        const auto angle = (S(std::numbers::pi * k) * times.leftCols(m).array()).eval();
+        feat.row(k) = angle.sin().matrix();
+        feat.row(f + k) = angle.cos().matrix();
+    }
     const auto w = weight(params, dec[0]);
     auto zPart = ws.zPart.leftCols(demos);
-    zPart.noalias() = w.leftCols(layout_.latent) * ws.zq.leftCols(demos);
+    zPart.noalias() = w.leftCols(layout_.latent) * (ws.decodeZe ? ws.ze : ws.zq).leftCols(demos);
     zPart.colwise() += bias(params, dec[0]);
-    const auto wt = w.col(layout_.latent);
+    auto first = ws.decAct[0].leftCols(m);
+    first.noalias() = w.middleCols(layout_.latent, 1 + 2 * f) * feat;
     for (int b = 0; b < demos; ++b) {
-        for (int j = start[size_t(b)]; j < start[size_t(b) + 1]; ++j)
-            ws.decAct[0].col(j) = (wt * times(0, j) + zPart.col(b)).cwiseMax(S(0));
+        const int s = start[size_t(b)];
+        auto cols = first.middleCols(s, start[size_t(b) + 1] - s);
+        cols = (cols.colwise() + zPart.col(b)).cwiseMax(S(0));
     }
     const size_t hidden = dec.size() - 1;
     for (size_t l = 1; l < hidden; ++l)
@@ -168,9 +180,8 @@ S VqCnmpNet<S>::nll(const Matrix& values, int m, NetWorkspace<S>& ws) const {
 }
 
 template <typename S>
-void VqCnmpNet<S>::backwardDecoder(const S* params, const Matrix& times,
-                                   const std::vector<int>& start, int demos, NetWorkspace<S>& ws,
-                                   S* grad) const {
+void VqCnmpNet<S>::backwardDecoder(const S* params, const std::vector<int>& start, int demos,
+                                   NetWorkspace<S>& ws, S* grad) const {
     const auto& dec = layout_.decoder;
     const int m = start[size_t(demos)];
     for (size_t l = dec.size() - 1; l >= 1; --l) {
@@ -186,8 +197,10 @@ void VqCnmpNet<S>::backwardDecoder(const S* params, const Matrix& times,
     const int latent = layout_.latent;
     if (grad) {
         Eigen::Map<Matrix> gw(grad + dec[0].weight, dec[0].out, dec[0].in);
-        gw.leftCols(latent).noalias() = dz * ws.zq.leftCols(demos).transpose();
-        gw.col(latent).noalias() = ws.decDelta[0].leftCols(m) * times.leftCols(m).transpose();
+        gw.leftCols(latent).noalias() =
+            dz * (ws.decodeZe ? ws.ze : ws.zq).leftCols(demos).transpose();
+        gw.middleCols(latent, 1 + 2 * layout_.timeFeatures).noalias() =
+            ws.decDelta[0].leftCols(m) * ws.timeFeat.leftCols(m).transpose();
         Eigen::Map<Vector>(grad + dec[0].bias, dec[0].out) = dz.rowwise().sum();
     }
     ws.dzq.leftCols(demos).noalias() = weight(params, dec[0]).leftCols(latent).transpose() * dz;
@@ -227,7 +240,7 @@ LossTerms VqCnmpNet<S>::lossAndGradient(const S* params, const NetBatch<S>& batc
     quantize(params, batch, ws_);
     forwardDecoder(params, batch.targetTime, batch.targetStart, demos, ws_);
     const S nllValue = nll(batch.targetValue, batch.targetCount(), ws_);
-    backwardDecoder(params, batch.targetTime, batch.targetStart, demos, ws_, grad);
+    backwardDecoder(params, batch.targetStart, demos, ws_, grad);
 
     // ||sg(z_e) - z_q||^2 moves the code, beta ||z_e - sg(z_q)||^2 the encoder. With the nearest
     // code the decoder's gradient at z_q is passed straight through to z_e. With a forced code
@@ -244,7 +257,7 @@ LossTerms VqCnmpNet<S>::lossAndGradient(const S* params, const NetBatch<S>& batc
             continue;
         }
         vq += (ws_.ze.col(b) - ws_.zq.col(b)).squaredNorm();
-        const bool forced = !batch.forced.empty() && batch.forced[size_t(b)] >= 0;
+        const bool forced = !ws_.decodeZe && !batch.forced.empty() && batch.forced[size_t(b)] >= 0;
         if (forced) {
             ws_.dze.col(b) = beta_ * scale * (ws_.ze.col(b) - ws_.zq.col(b));
             gCodes.col(k) += ws_.dzq.col(b) - scale * (ws_.ze.col(b) - ws_.zq.col(b));
@@ -304,7 +317,7 @@ S VqCnmpNet<S>::meanLossGradient(const S* params, const Vector& z, const Vector&
             ws.dOut(c, j) += S(2) * r * scale(c);
         }
     }
-    backwardDecoder(params, row, start, 1, ws, nullptr);
+    backwardDecoder(params, start, 1, ws, nullptr);
     grad = ws.dzq.col(0);
     return loss;
 }

@@ -28,6 +28,9 @@ struct NetBatch {
     MatrixX<S> targetValue;        // D x capacity, standardized
     std::vector<int> forced;       // code per demo, -1 = nearest
     bool quantize = true;          // false in the warm-up: the decoder sees z_e itself
+    // With forced codes: the decoder sees z_e, which the commitment term keeps near its code,
+    // so the latents around a code decode to that skill's variations (where the object is).
+    bool decodeEncoding = false;
 
     void reserve(int channels, int maxDemos, int obsCapacity, int targetCapacity);
     int obsCount() const { return obsStart[static_cast<size_t>(demos)]; }
@@ -50,7 +53,9 @@ struct NetWorkspace {
     MatrixX<S> ze, zq, dze, dzq;               // latent x demos
     MatrixX<S> dist;                           // codes x demos, squared distances
     std::vector<int> codes;                    // chosen code per demo (-1 = none)
+    bool decodeZe = false;                     // the decoder's input is ze (else zq)
     MatrixX<S> zPart, dZPart;                  // first decoder layer, z part: h x demos
+    MatrixX<S> timeFeat;                       // decoder time input: (1 + 2F) x targets
     std::vector<MatrixX<S>> decAct, decDelta;  // per hidden decoder layer: h x targets
     MatrixX<S> out, dOut;                      // 2D x targets
     MatrixX<S> sigma, diff;                    // D x targets
@@ -98,8 +103,8 @@ private:
                         int demos, NetWorkspace<S>& ws) const;
     S nll(const Matrix& values, int targets, NetWorkspace<S>& ws) const;
     // Back from ws.dOut to ws.dzq; weight gradients only when grad is not null.
-    void backwardDecoder(const S* params, const Matrix& times, const std::vector<int>& start,
-                         int demos, NetWorkspace<S>& ws, S* grad) const;
+    void backwardDecoder(const S* params, const std::vector<int>& start, int demos,
+                         NetWorkspace<S>& ws, S* grad) const;
     void backwardEncoder(const S* params, const Matrix& obs, const std::vector<int>& start,
                          int demos, NetWorkspace<S>& ws, S* grad) const;
 

@@ -139,6 +139,28 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
     for (int a = 0; a < 3; ++a) ends.col(a) = home.mean.col(c.position[a]);
     const Eigen::MatrixXd goal = target.transpose();
 
+    // The approach term's times and the skill's own offsets from its contact point there.
+    const bool holdApproach = options.approachWeight > 0 && options.approachSamples >= 2;
+    Eigen::VectorXd nearTimes;
+    Eigen::MatrixXd nearOffsets;
+    Eigen::Matrix3d across = Eigen::Matrix3d::Identity();
+    if (holdApproach) {
+        const double tc = times[contact.sample];
+        const double from = std::max(0.0, tc - options.approachWindow);
+        const double to = std::min(1.0, tc + options.approachWindow);
+        nearTimes = Eigen::VectorXd::LinSpaced(options.approachSamples, from, to);
+        const Decoding own = model.decode(start, nearTimes);
+        nearOffsets.resize(nearTimes.size(), 3);
+        for (int a = 0; a < 3; ++a)
+            nearOffsets.col(a) = own.mean.col(c.position[a]).array() - contact.point[a];
+        const Eigen::Vector3d arrive = -nearOffsets.row(0).transpose();
+        if (arrive.norm() > 1e-6) across -= arrive.normalized() * arrive.normalized().transpose();
+    }
+    const double nearScale =
+        holdApproach ? options.approachWeight / double(options.approachSamples) : 0.0;
+    Eigen::VectorXd nearGrad(start.size());
+    Eigen::MatrixXd nearTargets;
+
     const Eigen::Index n = start.size();
     Adam adam(n, options.learningRate, 0.9, 0.999, 1e-8);
     Eigen::VectorXf zf = start.cast<float>(), gf(n);
@@ -170,6 +192,20 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
         if (holdPath) {
             model.meanLossGradient(z, pathTimes, pathChannels, pathTargets, pathGrad);
             grad += pathScale * pathGrad;
+        }
+        if (holdApproach) {
+            // ||P (p(t) - target - offset(t))||^2 with P the projection across the arrival
+            // direction: its gradient is that of the squared distance to p - P(...).
+            const Decoding now = model.decode(z, nearTimes);
+            nearTargets.resize(nearTimes.size(), 3);
+            for (Eigen::Index i = 0; i < nearTimes.size(); ++i) {
+                Eigen::Vector3d p;
+                for (int a = 0; a < 3; ++a) p[a] = now.mean(i, c.position[a]);
+                const Eigen::Vector3d want = target + nearOffsets.row(i).transpose();
+                nearTargets.row(i) = (p - across * (p - want)).transpose();
+            }
+            model.meanLossGradient(z, nearTimes, c.position, nearTargets, nearGrad);
+            grad += nearScale * nearGrad;
         }
         if (options.endWeight > 0) {
             model.meanLossGradient(z, endTimes, c.position, ends, endGrad);

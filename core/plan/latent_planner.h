@@ -24,6 +24,13 @@ struct LatentPlanOptions {
     double pathWeight = 0.03;
     int pathSamples = 20;
     double endWeight = 1.0;  // of the first and last positions (home), relative to the contact
+    // Weight of the approach term: around the contact (approachWindow of the normalized time on
+    // either side) the path keeps the skill's own shape relative to its contact point, across
+    // the direction it arrives from. The fingers come down (or in) over the object, not onto it,
+    // while the depth of the stroke stays free.
+    double approachWeight = 10.0;
+    double approachWindow = 0.2;
+    int approachSamples = 12;
 };
 
 struct LatentPlan {

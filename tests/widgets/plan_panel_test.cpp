@@ -50,6 +50,7 @@ std::shared_ptr<const sb::VqCnmp> trainKitchenSkills(const sb::KitchenScene& sce
     }
     sb::ModelConfig config;
     config.codes = static_cast<int>(skills.size());
+    sb::usePlanningModel(config, train);
     for (int k = 0; k < config.codes; ++k) {
         sb::SkillLabel label;
         label.skillId = k;
@@ -70,7 +71,8 @@ sb::KitchenScene tomatoInTheMiddle() {
     for (sb::Placement& p : scene.initial) {
         if (p.object > lemon) --p.object;
     }
-    const sb::Region& r = scene.regions[static_cast<std::size_t>(scene.findRegion("left of stove"))];
+    const sb::Region& r =
+        scene.regions[static_cast<std::size_t>(scene.findRegion("left of stove"))];
     sb::Placement& tomato = scene.initial[static_cast<std::size_t>(scene.findObject("tomato"))];
     tomato.pose.position.head<2>() = r.demoCenter;
     return scene;

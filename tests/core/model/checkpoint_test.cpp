@@ -105,6 +105,33 @@ TEST_F(Checkpoint, WrongVersionAndForeignFilesAreReported) {
     EXPECT_NE(loadError(dir_ / "missing.sbmodel").find("cannot open"), std::string::npos);
 }
 
+TEST_F(Checkpoint, TimeFeaturesRoundTripAndVersionOneFilesStillLoad) {
+    ModelConfig config = model().config();
+    config.timeFeatures = 5;
+    const VqCnmp withFeatures(
+        config, model().channels(), model().standardization(), model().sigmaFloor(),
+        std::vector<float>(size_t(makeNetLayout(config, model().channelCount()).size), 0.01f));
+    EXPECT_EQ(deserializeModel(serializeModel(withFeatures), "f").config().timeFeatures, 5);
+
+    // A version 1 file is this one without the timeFeatures field (after latent, both layer
+    // lists, codes and three doubles), under a version 1 header.
+    const std::string now = bytes();
+    const ModelConfig& c = model().config();
+    const size_t at = 4 + 4 + 4 * c.encoderHidden.size() + 4 + 4 * c.decoderHidden.size() + 4 + 24;
+    std::string payload = now.substr(24);
+    payload.erase(at, 4);
+    auto put = [](std::string& out, size_t pos, std::uint64_t v, int n) {
+        for (int i = 0; i < n; ++i) out[pos + size_t(i)] = char((v >> (8 * i)) & 0xff);
+    };
+    std::string old = now.substr(0, 24) + payload;
+    put(old, 8, 1, 4);
+    put(old, 12, payload.size(), 8);
+    put(old, 20, crc32(payload), 4);
+    const VqCnmp loaded = loadModel(write(old, "v1.sbmodel"));
+    EXPECT_EQ(loaded.config().timeFeatures, 0);
+    EXPECT_EQ(loaded.parameters(), model().parameters());
+}
+
 TEST_F(Checkpoint, Crc32MatchesTheStandardCheckValue) {
     EXPECT_EQ(crc32("123456789"), 0xCBF43926u);
 }

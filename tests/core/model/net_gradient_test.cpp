@@ -24,12 +24,20 @@ ModelConfig smallConfig() {
 }
 
 struct Fixture {
-    NetLayout layout = makeNetLayout(smallConfig(), 3);
+    explicit Fixture(int timeFeatures = 0) : Fixture(withTimeFeatures(timeFeatures)) {}
+    explicit Fixture(const ModelConfig& config) : layout(makeNetLayout(config, 3)) { setUp(); }
+    static ModelConfig withTimeFeatures(int f) {
+        ModelConfig c = smallConfig();
+        c.timeFeatures = f;
+        return c;
+    }
+
+    NetLayout layout;
     Net net{layout, 0.25, Eigen::Vector3d(1e-3, 0.05, 0.2)};
     std::vector<double> params;
     Batch batch;
 
-    Fixture() {
+    void setUp() {
         const std::vector<float> init = initialParameters(layout, 7);
         params.assign(init.begin(), init.end());
         Rng rng(11);
@@ -244,6 +252,37 @@ TEST(NetGradient, MeanLossGradientWrtZ) {
     const auto num = numeric(zv, 0, 16, f);
     const std::vector<double> ana(grad.data(), grad.data() + grad.size());
     EXPECT_LT(relativeError(ana, 0, num), kTolerance);
+}
+
+TEST(NetGradient, TimeFeaturesAndDecodedEncodings) {
+    // The planning model: sin/cos time features, and with forced codes the decoder sees z_e.
+    Fixture fx(3);
+    EXPECT_EQ(fx.layout.decoder[0].in, 16 + 1 + 6);
+    fx.batch.quantize = false;
+    checkLayers(fx, fx.layout.decoder, "decoder with time features");
+    fx.batch.quantize = true;
+    fx.batch.forced = {2, 0, 2};
+    fx.batch.decodeEncoding = true;
+    const std::vector<double> g = fx.gradient();
+    EXPECT_GT(fx.loss().vq, 0.0);
+    // The code no longer feeds the decoder: it only follows its encodings ...
+    const Eigen::Index n = Eigen::Index(fx.layout.latent) * fx.layout.codes;
+    const auto codes = numeric(fx.params, fx.layout.codebook, n, [&] { return fx.loss().vq; });
+    EXPECT_LT(relativeError(g, fx.layout.codebook, codes), kTolerance);
+    // ... while the encoder gets the decoder's gradient and commits to its code.
+    for (const DenseLayout& layer : fx.layout.encoder) {
+        const Eigen::Index count = Eigen::Index(layer.in + 1) * layer.out;
+        const auto enc = numeric(fx.params, layer.weight, count, [&] {
+            const LossTerms l = fx.loss();
+            return l.nll + 0.25 * l.vq;
+        });
+        EXPECT_LT(relativeError(g, layer.weight, enc), kTolerance);
+    }
+    for (const DenseLayout& layer : fx.layout.decoder) {
+        const Eigen::Index count = Eigen::Index(layer.in + 1) * layer.out;
+        const auto dec = numeric(fx.params, layer.weight, count, [&] { return fx.loss().nll; });
+        EXPECT_LT(relativeError(g, layer.weight, dec), kTolerance);
+    }
 }
 
 }  // namespace

@@ -39,6 +39,7 @@ protected:
         }
         ModelConfig config;
         config.codes = static_cast<int>(skills.size());
+        usePlanningModel(config, train);
         model_ = std::make_unique<VqCnmp>(sb::train(data, config, train, 1).model);
         robot_ = std::make_unique<RobotModel>(loadUrdf(defaultRobotPath()));
         chain_ = std::make_unique<KinematicChain>(*robot_, robot_->root, defaultTipLink(*robot_));

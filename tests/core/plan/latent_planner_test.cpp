@@ -37,6 +37,7 @@ protected:
             const auto at = std::find(ids.begin(), ids.end(), d.id) - ids.begin();
             settings.assignment.push_back(int(at) / 4);
         }
+        usePlanningModel(config, settings);
         const int region = scene_->findRegion("left of stove");
         pick_ = codeOf(skills, {SkillAction::Pick, region});
         place_ = codeOf(skills, {SkillAction::Place, region});
@@ -139,6 +140,42 @@ TEST_F(LatentPlannerTest, NeverTouchesTheWeightsAndKeepsTheEndsNearHome) {
         EXPECT_LT(kept, 0.05) << i;
         EXPECT_LT(kept, (loose.trajectory.samples[i].position - was).norm()) << i;
     }
+}
+
+TEST_F(LatentPlannerTest, KeepsTheApproachOverTheObject) {
+    // Across the direction the gripper arrives from, the path around the contact keeps the
+    // skill's own shape relative to its contact point: the fingers come down over the object.
+    const Eigen::VectorXd code = model_->code(pick_);
+    const Eigen::Vector3d target = pickTarget(105, Eigen::Vector3d(0.02, 0.04, 0.0));
+    // To 5 mm, as the executor plans: at the paper's 2 cm the plan stops after a few iterations,
+    // before the approach term has acted.
+    LatentPlanOptions with;
+    with.tolerance = 0.005;
+    LatentPlanOptions without = with;
+    without.approachWeight = 0.0;
+    const Decoding own = model_->decode(code, VqCnmp::evenTimes(100));
+    auto drift = [&](const LatentPlanOptions& options) {
+        const LatentPlan plan = planLatent(*model_, code, SkillAction::Pick, target, options);
+        EXPECT_TRUE(plan.reached) << plan.residual;
+        const auto c = std::size_t(std::lround(plan.contactTime * 99.0));
+        const auto from = c - std::size_t(with.approachWindow * 99.0);
+        const Eigen::Vector3d ownContact = own.mean.row(Eigen::Index(c)).head<3>().transpose();
+        const Eigen::Vector3d arrive =
+            (ownContact - own.mean.row(Eigen::Index(from)).head<3>().transpose()).normalized();
+        double worst = 0.0;
+        for (std::size_t i = from; i <= c; ++i) {
+            const Eigen::Vector3d want =
+                own.mean.row(Eigen::Index(i)).head<3>().transpose() - ownContact;
+            const Eigen::Vector3d got =
+                plan.trajectory.samples[i].position - plan.trajectory.samples[c].position;
+            const Eigen::Vector3d off = got - want;
+            worst = std::max(worst, (off - off.dot(arrive) * arrive).norm());
+        }
+        return worst;
+    };
+    const double kept = drift(with), loose = drift(without);
+    EXPECT_LT(kept, 0.015) << "without the approach term: " << loose;
+    EXPECT_LT(kept, 0.75 * loose);
 }
 
 TEST_F(LatentPlannerTest, ReportsTheResidualHonestlyWhenUnreachable) {
