@@ -19,8 +19,8 @@ const sb::KitchenScene& scene() {
     return s;
 }
 
-// 4 demos per skill of the default kitchen, trained 6000 iterations with code = skill (as the
-// self-supervised retrain does), in about two seconds.
+// 4 demos per skill of the default kitchen, trained 6000 iterations with code = skill and the
+// planning model's settings (as the self-supervised retrain does), in about two seconds.
 const sb::VqCnmp& model() {
     static const sb::VqCnmp m = [] {
         const auto dir = std::filesystem::temp_directory_path() /
@@ -39,6 +39,7 @@ const sb::VqCnmp& model() {
         }
         sb::ModelConfig config;
         config.codes = int(skills.size());
+        sb::usePlanningModel(config, train);
         return sb::train(data, config, train, 1).model;
     }();
     return m;

@@ -3,6 +3,7 @@
 #include "core/discovery/discovery.h"
 
 #include <algorithm>
+#include <climits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -207,6 +208,10 @@ bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::u
     model.codes = int(report.skills.size());
     TrainConfig train = report.settings.train;
     usePlanningModel(model, train);
+    // Its decoder learns each skill's variations, not only its mean: given three times the
+    // discovery's budget (about 4 s more per 10,000 iterations on 2 cores), it plans better;
+    // see docs/planning.md.
+    train.iterations = int(std::min<long long>(3LL * train.iterations, INT_MAX));
     std::map<std::string, int> skillOfDemo;
     for (const DiscoveredSkill& s : report.skills)
         for (const std::string& m : s.members) skillOfDemo[m] = s.id;
