@@ -169,12 +169,16 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
     double bestResidual = plan.residual;
     Eigen::VectorXd at(1);
     int sinceProbe = 0;
-    while (plan.iterations < options.maxIterations) {
+    int settled = -1;  // iterations since the contact was first within tolerance
+    Eigen::VectorXd within;
+    while (settled < 0 ? plan.iterations < options.maxIterations
+                       : settled < options.settleIterations) {
         at[0] = times[contact.sample];
         const double residual = std::sqrt(model.meanLossGradient(z, at, c.position, goal, grad));
         // The contact sample moves with z: find it again now and then, and always before
-        // calling the plan done.
-        if (residual <= options.tolerance || sinceProbe >= options.redetectInterval) {
+        // calling it within tolerance.
+        if ((settled < 0 && residual <= options.tolerance) ||
+            sinceProbe >= options.redetectInterval) {
             const int was = contact.sample;
             contact = probe(model, z, times, c, action);
             sinceProbe = 0;
@@ -183,12 +187,20 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
                 bestResidual = checked;
                 best = z;
             }
-            if (checked <= options.tolerance) break;
+            if (checked <= options.tolerance) {
+                within = z;
+                if (settled < 0) settled = 0;
+                if (settled >= options.settleIterations) break;
+            }
             if (contact.sample != was) continue;  // a new contact sample: its own gradient
         }
         // Below kFullPull the contact's pull stops shrinking with the residual (as the squared
         // distance's would): the path terms then cannot hold it a few cm short of the target.
-        if (residual > 0 && residual < kFullPull) grad *= kFullPull / residual;
+        if (settled >= 0) {
+            grad *= options.settleContactWeight;
+        } else if (residual > 0 && residual < kFullPull) {
+            grad *= kFullPull / residual;
+        }
         if (holdPath) {
             model.meanLossGradient(z, pathTimes, pathChannels, pathTargets, pathGrad);
             grad += pathScale * pathGrad;
@@ -216,10 +228,12 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
         z = zf.cast<double>();
         ++plan.iterations;
         ++sinceProbe;
+        if (settled >= 0) ++settled;
     }
+    if (settled >= 0) z = within;
     Decoding decoded;
     contact = probe(model, z, times, c, action, &decoded);
-    if ((contact.point - target).norm() > bestResidual) {
+    if (settled < 0 && (contact.point - target).norm() > bestResidual) {
         z = best;
         contact = probe(model, z, times, c, action, &decoded);
     }

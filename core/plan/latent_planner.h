@@ -31,6 +31,12 @@ struct LatentPlanOptions {
     double approachWeight = 10.0;
     double approachWindow = 0.2;
     int approachSamples = 12;
+    // Once the contact is within tolerance, this many more iterations let the path and approach
+    // terms settle, the contact now a plain squared distance with weight settleContactWeight;
+    // the plan is the last latent found within tolerance. Stopping at the tolerance (0) leaves
+    // the approach where the contact's pull dragged it.
+    int settleIterations = 100;
+    double settleContactWeight = 10.0;
 };
 
 struct LatentPlan {
