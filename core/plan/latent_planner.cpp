@@ -196,6 +196,7 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
         }
         // Below kFullPull the contact's pull stops shrinking with the residual (as the squared
         // distance's would): the path terms then cannot hold it a few cm short of the target.
+        // Once within tolerance it is the plain squared distance again, for the others to settle.
         if (settled >= 0) {
             grad *= options.settleContactWeight;
         } else if (residual > 0 && residual < kFullPull) {
