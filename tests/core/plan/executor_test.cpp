@@ -8,39 +8,20 @@
 #include <algorithm>
 #include <memory>
 
-#include "core/data/importer.h"
-#include "core/model/trainer.h"
 #include "core/robot/robot_model.h"
 #include "core/sim/demonstrator.h"
-#include "tests/support/temp_dir.h"
+#include "tests/core/plan/kitchen_model.h"
 
 namespace sb {
 namespace {
 
-// A model of the ten kitchen skills, trained once with code k = skill k of kitchenSkills (as
-// the self-supervised retraining does), and the bundled UR10.
+// The plan tests' model of the ten kitchen skills (kitchen_model.h) and the bundled UR10.
 class ExecutorTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         scene_ = std::make_unique<KitchenScene>(loadDefaultScene());
         const std::vector<SkillSpec> skills = kitchenSkills(*scene_);
-        DemoOptions demo;
-        demo.samples = 100;
-        demo.rate = 10.0;
-        const std::vector<GeneratedDemo> demos = generateDemos(*scene_, skills, 4, 5, demo);
-        test::TempDir dir;
-        const std::vector<std::string> stems = writeDemoDataset(dir.path() / "demos", demos, 5);
-        const Dataset data = importDataset(dir.path() / "demos").dataset;
-        TrainConfig train;
-        train.iterations = 6000;
-        for (const Demonstration& d : data.demos) {
-            const auto it = std::find(stems.begin(), stems.end(), d.id);
-            train.assignment.push_back(static_cast<int>(it - stems.begin()) / 4);
-        }
-        ModelConfig config;
-        config.codes = static_cast<int>(skills.size());
-        usePlanningModel(config, train);
-        model_ = std::make_unique<VqCnmp>(sb::train(data, config, train, 1).model);
+        model_ = &test::kitchenPlanningModel();
         robot_ = std::make_unique<RobotModel>(loadUrdf(defaultRobotPath()));
         chain_ = std::make_unique<KinematicChain>(*robot_, robot_->root, defaultTipLink(*robot_));
         for (int k = 0; k < static_cast<int>(skills.size()); ++k)
@@ -49,7 +30,7 @@ protected:
     static void TearDownTestSuite() {
         chain_.reset();
         robot_.reset();
-        model_.reset();
+        model_ = nullptr;
         scene_.reset();
         labels_.clear();
     }
@@ -90,7 +71,7 @@ protected:
     }
 
     inline static std::unique_ptr<KitchenScene> scene_;
-    inline static std::unique_ptr<VqCnmp> model_;
+    inline static const VqCnmp* model_ = nullptr;
     inline static std::unique_ptr<RobotModel> robot_;
     inline static std::unique_ptr<KinematicChain> chain_;
     inline static std::vector<SkillLabel> labels_;

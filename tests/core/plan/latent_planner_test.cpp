@@ -4,50 +4,32 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
-#include "core/data/importer.h"
-#include "core/model/trainer.h"
-#include "tests/support/temp_dir.h"
+#include "tests/core/plan/kitchen_model.h"
 
 namespace sb {
 namespace {
 
 class LatentPlannerTest : public ::testing::Test {
 protected:
-    // The ten kitchen skills, 4 demos each, code k = skill k of kitchenSkills (as the
-    // self-supervised retraining assigns them), as the executor tests train them. A model of only
-    // pick, place and pour at one region planned well with -march=native but not without it
-    // (the sanitizer build): its training ended elsewhere.
+    // The plan tests' model of the ten kitchen skills (kitchen_model.h). A model of only pick,
+    // place and pour at one region planned well with -march=native but not without it (the
+    // sanitizer build): its training ended elsewhere.
     static void SetUpTestSuite() {
         scene_ = std::make_unique<KitchenScene>(loadDefaultScene());
         const std::vector<SkillSpec> skills = kitchenSkills(*scene_);
-        DemoOptions demo;
-        demo.samples = 100;
-        demo.rate = 10.0;
-        const std::vector<GeneratedDemo> demos = generateDemos(*scene_, skills, 4, 5, demo);
-        test::TempDir dir;
-        const std::vector<std::string> ids = writeDemoDataset(dir.path(), demos, 5);
-        const Dataset data = importDataset(dir.path()).dataset;
-        ModelConfig config;
-        config.codes = static_cast<int>(skills.size());
-        TrainConfig settings;
-        settings.iterations = 6000;
-        for (const Demonstration& d : data.demos) {
-            const auto at = std::find(ids.begin(), ids.end(), d.id) - ids.begin();
-            settings.assignment.push_back(int(at) / 4);
-        }
-        usePlanningModel(config, settings);
         const int region = scene_->findRegion("left of stove");
         pick_ = codeOf(skills, {SkillAction::Pick, region});
         place_ = codeOf(skills, {SkillAction::Place, region});
-        model_ = std::make_unique<VqCnmp>(sb::train(data, config, settings, 1).model);
+        model_ = &test::kitchenPlanningModel();
     }
     static int codeOf(const std::vector<SkillSpec>& skills, const SkillSpec& skill) {
         return static_cast<int>(std::find(skills.begin(), skills.end(), skill) - skills.begin());
     }
     static void TearDownTestSuite() {
-        model_.reset();
+        model_ = nullptr;
         scene_.reset();
     }
 
@@ -67,7 +49,7 @@ protected:
     }
 
     inline static std::unique_ptr<KitchenScene> scene_;
-    inline static std::unique_ptr<VqCnmp> model_;
+    inline static const VqCnmp* model_ = nullptr;
     inline static int pick_ = 0;   // the code of pick(left of stove)
     inline static int place_ = 0;  // the code of place(left of stove)
 };

@@ -1,0 +1,41 @@
+// One planning model of the ten kitchen skills for the plan tests: 4 demos per skill (100
+// samples at 10 Hz, demonstrator seed 5), code k = skill k of kitchenSkills as the
+// self-supervised retraining assigns them, the planning model's settings, 6000 iterations.
+// Trained once per test binary, on first use.
+#pragma once
+
+#include <algorithm>
+
+#include "core/data/importer.h"
+#include "core/model/trainer.h"
+#include "core/sim/demonstrator.h"
+#include "tests/support/temp_dir.h"
+
+namespace sb::test {
+
+inline const VqCnmp& kitchenPlanningModel() {
+    static const VqCnmp model = [] {
+        const KitchenScene scene = loadDefaultScene();
+        const std::vector<SkillSpec> skills = kitchenSkills(scene);
+        DemoOptions demo;
+        demo.samples = 100;
+        demo.rate = 10.0;
+        const std::vector<GeneratedDemo> demos = generateDemos(scene, skills, 4, 5, demo);
+        TempDir dir;
+        const std::vector<std::string> ids = writeDemoDataset(dir.path(), demos, 5);
+        const Dataset data = importDataset(dir.path()).dataset;
+        ModelConfig config;
+        config.codes = static_cast<int>(skills.size());
+        TrainConfig train;
+        train.iterations = 6000;
+        for (const Demonstration& d : data.demos) {
+            const auto at = std::find(ids.begin(), ids.end(), d.id) - ids.begin();
+            train.assignment.push_back(static_cast<int>(at) / 4);
+        }
+        usePlanningModel(config, train);
+        return sb::train(data, config, train, 1).model;
+    }();
+    return model;
+}
+
+}  // namespace sb::test
