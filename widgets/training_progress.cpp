@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/discovery/discovery.h"
 #include "widgets/loss_chart.h"
 
 namespace sb {
@@ -51,7 +52,7 @@ void TrainingProgress::begin(const std::vector<RunKey>& keys, int iterations, in
     jobOfRun_.assign(size_t(runs), -1);
     finishedRuns_ = std::min(finished, runs);
     retrainIteration_ = 0;
-    retrainBudget_ = iterations;  // the retraining runs the same budget
+    retrainBudget_ = retrainIterations(iterations);
     retraining_ = false;
     doneAtStart_ = static_cast<long long>(finishedRuns_) * iterationsPerRun_;
     clock_.start();

@@ -208,10 +208,7 @@ bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::u
     model.codes = int(report.skills.size());
     TrainConfig train = report.settings.train;
     usePlanningModel(model, train);
-    // Its decoder learns each skill's variations, not only its mean: given three times the
-    // discovery's budget (about 4 s more per 10,000 iterations on 2 cores), it plans better;
-    // see docs/planning.md.
-    train.iterations = int(std::min<long long>(3LL * train.iterations, INT_MAX));
+    train.iterations = retrainIterations(train.iterations);
     std::map<std::string, int> skillOfDemo;
     for (const DiscoveredSkill& s : report.skills)
         for (const std::string& m : s.members) skillOfDemo[m] = s.id;
@@ -226,6 +223,10 @@ bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::u
 }
 
 }  // namespace
+
+int retrainIterations(int discoveryIterations) {
+    return int(std::min<long long>(3LL * discoveryIterations, INT_MAX));
+}
 
 DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& settings,
                              const std::filesystem::path& dir, bool resume,

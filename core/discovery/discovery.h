@@ -74,6 +74,10 @@ struct DiscoveryCallbacks {
     std::function<void(const std::string&)> log;                // calling thread
 };
 
+// The self-supervised retraining's iteration budget: three times a discovery run's. Its decoder
+// learns each skill's variations, not only its mean (see docs/planning.md).
+int retrainIterations(int discoveryIterations);
+
 // Runs (or, with resume, continues) the fold in `dir`, writing report.json after every finished
 // run (atomically) and the run models; then estimates the skill count, selects, writes
 // selected.model, retrains self-supervised (skills.model) and writes the final report.
