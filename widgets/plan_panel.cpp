@@ -2,10 +2,8 @@
 #include "widgets/plan_panel.h"
 
 #include <QAbstractItemView>
-#include <QButtonGroup>
 #include <QComboBox>
 #include <QCompleter>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -30,7 +28,6 @@
 
 namespace sb {
 namespace {
-
 
 // Combos for the action, object and location of a step; a choice is one undoable edit.
 class StepDelegate : public QStyledItemDelegate {

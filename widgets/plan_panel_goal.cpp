@@ -8,25 +8,17 @@
 #include <QCompleter>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
 #include <QStringListModel>
-#include <QStyledItemDelegate>
-#include <QTableView>
-#include <QUndoStack>
 #include <QVBoxLayout>
-#include <cmath>
+#include <algorithm>
 
 #include "core/data/diagnostic.h"
-#include "core/plan/plan_file.h"
-#include "core/plan/skill_library.h"
 #include "widgets/plan_step_model.h"
-#include "widgets/plan_task.h"
 #include "widgets/qt_text.h"
 
 namespace sb {

@@ -25,7 +25,7 @@ struct NetLayout {
     int codes = 0;
     int timeFeatures = 0;  // decoder input [z; t; sin(pi k t); cos(pi k t)], k = 1..timeFeatures
     std::vector<DenseLayout> encoder;  // (1 + D) -> ... -> latent; ReLU after all but the last
-    std::vector<DenseLayout> decoder;  // (latent + 1) -> ... -> 2D; input is [z; time features]
+    std::vector<DenseLayout> decoder;  // (latent + 1 + 2F) -> ... -> 2D; [z; time features]
     Eigen::Index codebook = 0;         // latent x codes, column-major: column k is code k
     Eigen::Index size = 0;             // total number of parameters
 };

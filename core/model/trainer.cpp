@@ -108,7 +108,7 @@ void Trainer::sampleBatch() {
         batch_.forced.push_back(forced.empty() ? -1 : forced[size_t(d)]);
     }
     batch_.quantize = !inWarmup();
-    batch_.decodeEncoding = config_.decodeEncoding;
+    batch_.decodeEncoding = config_.decodeEncoding && !config_.assignment.empty();
 }
 
 LossTerms Trainer::step() {

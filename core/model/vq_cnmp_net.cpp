@@ -112,7 +112,7 @@ template <typename S>
 void VqCnmpNet<S>::quantize(const S* params, const NetBatch<S>& batch, NetWorkspace<S>& ws) const {
     const Eigen::Map<const Matrix> codebook(params + layout_.codebook, layout_.latent,
                                             layout_.codes);
-    ws.decodeZe = batch.quantize && batch.decodeEncoding && !batch.forced.empty();
+    ws.decodeZe = batch.quantize && batch.decodeEncoding;
     for (int b = 0; b < batch.demos; ++b) {
         ws.dist.col(b) = (codebook.colwise() - ws.ze.col(b)).colwise().squaredNorm().transpose();
         if (!batch.quantize) {
@@ -144,7 +144,7 @@ void VqCnmpNet<S>::forwardDecoder(const S* params, const Matrix& times,
     }
     const auto w = weight(params, dec[0]);
     auto zPart = ws.zPart.leftCols(demos);
-    zPart.noalias() = w.leftCols(layout_.latent) * (ws.decodeZe ? ws.ze : ws.zq).leftCols(demos);
+    zPart.noalias() = w.leftCols(layout_.latent) * ws.decoderInput().leftCols(demos);
     zPart.colwise() += bias(params, dec[0]);
     auto first = ws.decAct[0].leftCols(m);
     first.noalias() = w.middleCols(layout_.latent, 1 + 2 * f) * feat;
@@ -197,8 +197,7 @@ void VqCnmpNet<S>::backwardDecoder(const S* params, const std::vector<int>& star
     const int latent = layout_.latent;
     if (grad) {
         Eigen::Map<Matrix> gw(grad + dec[0].weight, dec[0].out, dec[0].in);
-        gw.leftCols(latent).noalias() =
-            dz * (ws.decodeZe ? ws.ze : ws.zq).leftCols(demos).transpose();
+        gw.leftCols(latent).noalias() = dz * ws.decoderInput().leftCols(demos).transpose();
         gw.middleCols(latent, 1 + 2 * layout_.timeFeatures).noalias() =
             ws.decDelta[0].leftCols(m) * ws.timeFeat.leftCols(m).transpose();
         Eigen::Map<Vector>(grad + dec[0].bias, dec[0].out) = dz.rowwise().sum();
@@ -245,7 +244,8 @@ LossTerms VqCnmpNet<S>::lossAndGradient(const S* params, const NetBatch<S>& batc
     // ||sg(z_e) - z_q||^2 moves the code, beta ||z_e - sg(z_q)||^2 the encoder. With the nearest
     // code the decoder's gradient at z_q is passed straight through to z_e. With a forced code
     // z_q does not depend on z_e at all, so the exact gradient applies: the decoder's gradient
-    // goes to the code itself and the encoder only commits to it.
+    // goes to the code itself and the encoder only commits to it. When the decoder sees z_e
+    // (decodeEncoding), its gradient goes to z_e, as straight-through passes it.
     Eigen::Map<Matrix> gCodes(grad + layout_.codebook, layout_.latent, layout_.codes);
     gCodes.setZero();
     const S scale = S(2) / S(layout_.latent * demos);

@@ -28,8 +28,8 @@ struct NetBatch {
     MatrixX<S> targetValue;        // D x capacity, standardized
     std::vector<int> forced;       // code per demo, -1 = nearest
     bool quantize = true;          // false in the warm-up: the decoder sees z_e itself
-    // With forced codes: the decoder sees z_e, which the commitment term keeps near its code,
-    // so the latents around a code decode to that skill's variations (where the object is).
+    // After the warm-up too, the decoder sees z_e; the commitment term keeps it near its code.
+    // The trainer sets it only with a forced assignment (TrainConfig::decodeEncoding).
     bool decodeEncoding = false;
 
     void reserve(int channels, int maxDemos, int obsCapacity, int targetCapacity);
@@ -61,6 +61,7 @@ struct NetWorkspace {
     MatrixX<S> sigma, diff;                    // D x targets
 
     void reserve(const NetLayout& layout, int demos, int points, int targets);
+    const MatrixX<S>& decoderInput() const { return decodeZe ? ze : zq; }
 };
 
 template <typename S>
