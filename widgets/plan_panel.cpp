@@ -72,7 +72,7 @@ QStringList goalWords(const KitchenScene& scene) {
 }
 
 StepSummary summaryOf(const StepResult& r) {
-    return {r.success, r.reason, r.latent.residual, r.latent.iterations, r.skillId};
+    return {r.success, r.reason, r.latent.residual, r.latent.iterations, r.skillId, r.candidate};
 }
 
 }  // namespace

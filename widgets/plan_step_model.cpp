@@ -190,7 +190,10 @@ QVariant PlanStepModel::display(int row, int column) const {
             return toQString(scene_.regions[static_cast<std::size_t>(step.skill.region)].name);
         case Result:
             if (!result) return {};
-            return result->success ? tr("✓ done") : tr("✗ %1").arg(toQString(result->reason));
+            if (!result->success) return tr("✗ %1").arg(toQString(result->reason));
+            return result->candidate > 0
+                       ? tr("✓ done (candidate plan %1)").arg(result->candidate + 1)
+                       : tr("✓ done");
         case Residual:
             if (!result || result->iterations == 0) return {};
             return tr("%1 cm").arg(result->residual * 100.0, 0, 'f', 1);

@@ -12,6 +12,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/plan_options.h"
 #include "core/plan/low_level_eval.h"
 
 namespace sb::cli {
@@ -45,6 +46,7 @@ CommandSpec evalLowLevelSpec() {
         {"jobs", "J", "discovery runs side by side (default: one per core)"},
         {"tolerance", "M", "latent planning stops this close to the target, m (default 0.01)"},
         {"path-weight", "W", "weight of the planner's path term (default 0.03; 0 = contact only)"},
+        candidatesOption(),
         {"work", "DIR", "keep datasets and models here (default: a temporary folder)"},
     };
     return spec;
@@ -86,15 +88,16 @@ LowLevelEvalSettings settingsFrom(const ParsedArgs& args) {
     s.discoverySeeds = args.intValue("discovery-seeds", s.discoverySeeds, 1, 1000);
     s.iterations = args.intValue("iterations", s.iterations, 1, 2000000000);
     s.jobs = args.intValue("jobs", 0, 0, 1024);
-    s.plan.tolerance = args.positiveValue("tolerance", s.plan.tolerance);
+    s.step.candidates = args.intValue("candidates", s.step.candidates, 1, 10000);
+    s.step.latent.tolerance = args.positiveValue("tolerance", s.step.latent.tolerance);
     if (args.has("path-weight")) {
         try {
-            s.plan.pathWeight = std::stod(args.required("path-weight"));
+            s.step.latent.pathWeight = std::stod(args.required("path-weight"));
         } catch (const std::exception&) {
             throw UsageError("option --path-weight: '" + args.required("path-weight") +
                              "' is not a number");
         }
-        if (!(s.plan.pathWeight >= 0)) throw UsageError("option --path-weight must be >= 0");
+        if (!(s.step.latent.pathWeight >= 0)) throw UsageError("option --path-weight must be >= 0");
     }
     return s;
 }

@@ -34,6 +34,7 @@ CommandSpec evalTasksSpec() {
         "then each failed trial with its reason.";
     for (const OptionSpec& o : skillOptions()) spec.options.push_back(o);
     for (const OptionSpec& o : plannerOptions()) spec.options.push_back(o);
+    spec.options.push_back(candidatesOption());
     spec.options.push_back({"trials", "N", "initial kitchens per task (default 10)"});
     spec.options.push_back({"tasks", "DIR", "the task folder (default: the built-in suite)"});
     spec.options.push_back({"task", "ID", "only this task (file stem; repeatable)", true});
@@ -105,7 +106,7 @@ int evalTasksCommand(const ParsedArgs& args) {
             ++t.valid;
             ++c.valid;
             const SkillLibrary library(kitchen, *skills.model, skills.labels, skills.codeOfSkill);
-            PlanExecutor executor(kitchen, *skills.model, library, *arm);
+            PlanExecutor executor(kitchen, *skills.model, library, *arm, executorOptions(args));
             const PlanRun run =
                 executor.run(start, plan.plan, [&](const std::vector<WorldState>& worlds) {
                     return runFailure(kitchen, worlds, goal);

@@ -31,6 +31,7 @@ CommandSpec runSpec() {
         "trajectory, joint path and events) as JSON.";
     spec.options.push_back({"goal", "GOAL", "the goal, in the goal language"});
     for (const OptionSpec& o : plannerOptions()) spec.options.push_back(o);
+    spec.options.push_back(candidatesOption());
     for (const OptionSpec& o : skillOptions()) spec.options.push_back(o);
     spec.options.push_back({"out", "FILE", "where the trace JSON is written"});
     return spec;
@@ -52,7 +53,7 @@ int runCommandBody(const ParsedArgs& args) {
     const SkillLibrary library(scene, *skills.model, skills.labels, skills.codeOfSkill);
     for (const std::string& note : library.ignored()) std::cerr << "note: " << note << '\n';
     const auto arm = kitchenArm();
-    PlanExecutor executor(scene, *skills.model, library, *arm);
+    PlanExecutor executor(scene, *skills.model, library, *arm, executorOptions(args));
     const PlanRun run = executor.run(
         start, plan.plan,
         [&](const std::vector<WorldState>& worlds) { return runFailure(scene, worlds, goal); },

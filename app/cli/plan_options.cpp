@@ -48,6 +48,18 @@ std::vector<OptionSpec> skillOptions() {
             {"accept-proposals", "", "take the labels file's machine proposals as labels too"}};
 }
 
+OptionSpec candidatesOption() {
+    return {"candidates", "N",
+            "latent plans a step may try, each checked by IK and collisions before it runs "
+            "(default 20; 1: the skill's code only)"};
+}
+
+ExecutorOptions executorOptions(const ParsedArgs& args) {
+    ExecutorOptions options;
+    options.candidates = args.intValue("candidates", options.candidates, 1, 10000);
+    return options;
+}
+
 HighLevelPlan planGoal(const ParsedArgs& args, const KitchenScene& scene, const WorldState& start,
                        const Goal& goal) {
     const std::string planner = args.valueOr("planner", "symbolic");

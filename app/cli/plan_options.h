@@ -9,6 +9,7 @@
 
 #include "app/cli/args.h"
 #include "core/model/vq_cnmp.h"
+#include "core/plan/executor.h"
 #include "core/plan/goal.h"
 #include "core/plan/plan_step.h"
 #include "core/project/labels.h"
@@ -21,6 +22,9 @@ namespace sb::cli {
 std::vector<OptionSpec> plannerOptions();
 // --project, --model, --labels, --accept-proposals.
 std::vector<OptionSpec> skillOptions();
+// --candidates N of `run` and the evals: latent plans a step may try (ExecutorOptions).
+OptionSpec candidatesOption();
+ExecutorOptions executorOptions(const ParsedArgs& args);
 
 // The high-level plan for a goal, or why there is none.
 struct HighLevelPlan {

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/util/rng.h"
+
 namespace sb {
 namespace {
 
@@ -106,6 +108,8 @@ nlohmann::json stepJson(const KitchenScene& scene, const StepResult& s) {
             {"residual", s.latent.residual},
             {"initialResidual", s.latent.initialResidual},
             {"iterations", s.latent.iterations},
+            {"candidate", s.candidate + 1},
+            {"candidatesTried", s.candidatesTried},
             {"reached", s.latent.reached},
             {"contactTime", s.latent.contactTime},
             {"trajectory", trajectoryJson(s.latent.trajectory)},
@@ -117,7 +121,102 @@ nlohmann::json stepJson(const KitchenScene& scene, const StepResult& s) {
             {"removed", factsJson(scene, s.trace.diff.removed)}};
 }
 
+// The mean distance between the model's codes: the scale of the restarts' offsets.
+double meanCodeDistance(const VqCnmp& model) {
+    double sum = 0.0;
+    int pairs = 0;
+    for (int a = 0; a < model.codes(); ++a) {
+        for (int b = a + 1; b < model.codes(); ++b, ++pairs)
+            sum += (model.code(a) - model.code(b)).norm();
+    }
+    return pairs > 0 ? sum / pairs : 0.0;
+}
+
+// Candidate `c`'s start: the skill's code, then fixed pseudo-random offsets around it, the
+// same for every step (a plan's run is reproducible).
+Eigen::VectorXd candidateStart(const Eigen::VectorXd& code, int c, double scale) {
+    Eigen::VectorXd z = code;
+    if (c == 0) return z;
+    Rng rng(0x5eedULL + static_cast<std::uint64_t>(c));
+    const double perDim = scale / std::sqrt(static_cast<double>(z.size()));
+    for (Eigen::Index i = 0; i < z.size(); ++i)
+        z[i] += perDim * rng.uniform(-std::sqrt(3.0), std::sqrt(3.0));
+    return z;
+}
+
+// One candidate: its latent plan, IK, execution in `world` and the effect check.
+StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
+                        const KinematicChain& chain, const VqCnmp& model,
+                        const Eigen::VectorXd& start, const PlanStep& step,
+                        const Eigen::Vector3d& target, const WorldState& state,
+                        const ExecutorOptions& options) {
+    StepResult r;
+    r.step = step;
+    r.target = target;
+    r.trace.before = r.trace.after = state;
+    try {
+        r.latent = planLatent(model, start, step.skill.action, target, options.latent);
+    } catch (const std::invalid_argument& e) {
+        r.reason = std::string("the model cannot be planned with: ") + e.what();
+        return r;
+    }
+    const std::string offTarget =
+        r.latent.reached
+            ? ""
+            : format(" (the latent plan ended %.3f m from its target)", r.latent.residual);
+    const TrajectoryIk ik =
+        solveTrajectoryIk(chain, r.latent.trajectory, homePosture(chain), options.ik);
+    r.joints = ik.joints;
+    r.unreachable = ik.unreachable;
+    if (!ik.unreachable.empty()) {
+        const int i = ik.unreachable.front();
+        r.reason = "unreachable at " +
+                   format("t=%.2f s", r.latent.trajectory.samples[static_cast<std::size_t>(i)].t) +
+                   " (sample " + std::to_string(i) + ", " + std::to_string(ik.unreachable.size()) +
+                   " of " + std::to_string(r.latent.trajectory.size()) + " samples)" + offTarget;
+        return r;
+    }
+    r.trace = execute(scene, world, state, r.latent.trajectory, options.execution);
+    if (!r.trace.success) {
+        const ExecutionEvent& e = r.trace.events.back();
+        r.reason = std::string(eventKindName(e.kind)) + " at " + format("t=%.2f s", e.time) + ": " +
+                   e.text + offTarget;
+        return r;
+    }
+    r.reason = effectFailure(scene, step, r.trace);
+    if (!r.reason.empty()) r.reason += offTarget;
+    r.success = r.reason.empty();
+    return r;
+}
+
 }  // namespace
+
+StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
+                       const KinematicChain& chain, const VqCnmp& model,
+                       const Eigen::VectorXd& start, const PlanStep& step,
+                       const Eigen::Vector3d& target, const WorldState& state,
+                       const ExecutorOptions& options) {
+    const double scale = options.restartSpread * meanCodeDistance(model);
+    // Without a spread every restart would repeat the first plan.
+    const int candidates = scale > 0.0 ? std::max(1, options.candidates) : 1;
+    StepResult first;
+    for (int c = 0; c < candidates; ++c) {
+        StepResult r = tryCandidate(scene, world, chain, model, candidateStart(start, c, scale),
+                                    step, target, state, options);
+        r.candidate = c;
+        r.candidatesTried = c + 1;
+        if (r.success) return r;
+        if (c == 0) first = std::move(r);
+        // A model that cannot be planned with fails the same way from every start.
+        if (first.latent.trajectory.samples.empty()) break;
+        first.candidatesTried = c + 1;
+    }
+    if (first.candidatesTried > 1) {
+        first.reason +=
+            " [all " + std::to_string(first.candidatesTried) + " candidate plans failed]";
+    }
+    return first;
+}
 
 PlanExecutor::PlanExecutor(const KitchenScene& scene, const VqCnmp& model,
                            const SkillLibrary& library, const KinematicChain& chain,
@@ -178,41 +277,13 @@ StepResult PlanExecutor::runStep(const WorldState& state, const PlanStep& step) 
         return r;
     }
     r.skillId = skill->skillId;
-    r.target = stepTarget(state, step, r.reason);
+    const Eigen::Vector3d target = stepTarget(state, step, r.reason);
     if (!r.reason.empty()) return r;
-    try {
-        r.latent = planLatent(model_, skill->latent, step.skill.action, r.target, options_.latent);
-    } catch (const std::invalid_argument& e) {
-        r.reason = std::string("the model cannot be planned with: ") + e.what();
-        return r;
-    }
-    const std::string offTarget =
-        r.latent.reached
-            ? ""
-            : format(" (the latent plan ended %.3f m from its target)", r.latent.residual);
-    const TrajectoryIk ik =
-        solveTrajectoryIk(chain_, r.latent.trajectory, homePosture(chain_), options_.ik);
-    r.joints = ik.joints;
-    r.unreachable = ik.unreachable;
-    if (!ik.unreachable.empty()) {
-        const int i = ik.unreachable.front();
-        r.reason = "unreachable at " +
-                   format("t=%.2f s", r.latent.trajectory.samples[static_cast<std::size_t>(i)].t) +
-                   " (sample " + std::to_string(i) + ", " + std::to_string(ik.unreachable.size()) +
-                   " of " + std::to_string(r.latent.trajectory.size()) + " samples)" + offTarget;
-        return r;
-    }
-    r.trace = execute(scene_, *world_, state, r.latent.trajectory, options_.execution);
-    if (!r.trace.success) {
-        const ExecutionEvent& e = r.trace.events.back();
-        r.reason = std::string(eventKindName(e.kind)) + " at " + format("t=%.2f s", e.time) + ": " +
-                   e.text + offTarget;
-        return r;
-    }
-    r.reason = effectFailure(scene_, step, r.trace);
-    if (!r.reason.empty()) r.reason += offTarget;
-    r.success = r.reason.empty();
-    return r;
+    StepResult checked =
+        checkedStep(scene_, *world_, chain_, model_, skill->latent, step, target, state, options_);
+    checked.text = std::move(r.text);
+    checked.skillId = r.skillId;
+    return checked;
 }
 
 PlanRun PlanExecutor::run(const WorldState& start, const Plan& plan, const GoalCheck& goal,
@@ -284,6 +355,7 @@ std::string stepLine(const StepResult& s) {
     if (s.skillId >= 0) {
         out += format("  residual %.3f m", s.latent.residual) + ", " +
                std::to_string(s.latent.iterations) + " iterations";
+        if (s.success && s.candidate > 0) out += ", candidate " + std::to_string(s.candidate + 1);
     }
     if (!s.success) out += ": " + s.reason;
     return out;

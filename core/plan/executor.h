@@ -29,6 +29,12 @@ struct ExecutorOptions {
     LatentPlanOptions latent;
     ExecutionOptions execution;
     IkOptions ik;
+    // Latent plans a step may try: the skill's code first, then restarts from offsets around it
+    // of about restartSpread times the mean distance between the model's codes. Each is checked
+    // in the scene model (IK, execution with collisions, the step's effect) before it counts;
+    // the first that passes is the step. 1: the code alone, as in the paper.
+    int candidates = 20;
+    double restartSpread = 0.3;
 };
 
 struct StepResult {
@@ -37,7 +43,9 @@ struct StepResult {
     std::string text;                                  // "pick(tomato, right cupboard)"
     int skillId = -1;                                  // the labeled skill it used; -1 when none
     Eigen::Vector3d target = Eigen::Vector3d::Zero();  // of the latent plan, robot base frame
-    LatentPlan latent;                    // residual, iterations, the decoded trajectory
+    LatentPlan latent;  // residual, iterations, the decoded trajectory
+    int candidate = 0;  // which latent plan this is: 0 from the skill's code
+    int candidatesTried = 0;
     std::vector<Eigen::VectorXd> joints;  // the robot's joint path, one per trajectory sample
     std::vector<int> unreachable;         // sample indices IK could not solve
     ExecutionTrace trace;
@@ -62,6 +70,16 @@ using GoalCheck = std::function<std::string(const std::vector<WorldState>&)>;
 
 // Called after every step (on the calling thread), with its index and the plan's length.
 using StepCallback = std::function<void(const StepResult&, int index, int total)>;
+
+// One step's low level in `state`: the latent plans of ExecutorOptions::candidates from `start`
+// toward `target` (robot base frame), each solved by IK and executed in `world` until one runs
+// without collision and has the step's effect. Returns that one, or the first candidate with its
+// reason when none does. Fills everything of StepResult but index, text and skillId.
+StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
+                       const KinematicChain& chain, const VqCnmp& model,
+                       const Eigen::VectorXd& start, const PlanStep& step,
+                       const Eigen::Vector3d& target, const WorldState& state,
+                       const ExecutorOptions& options);
 
 // Holds references to the scene, model, library and chain; they must outlive it. Not
 // thread-safe (it owns a collision world): one per thread.

@@ -43,7 +43,7 @@ struct Trial {
 };
 
 // The skills one mode plans with: a model and the latent each labeled skill starts from.
-struct SkillLibrary {
+struct TrialSkills {
     const VqCnmp* model = nullptr;
     std::vector<std::pair<SkillSpec, Eigen::VectorXd>> starts;
 };
@@ -57,7 +57,7 @@ struct Context {
     const KitchenScene& scene;
     CollisionWorld& world;
     const KinematicChain& chain;
-    const LatentPlanOptions& plan;
+    const ExecutorOptions& step;
 };
 
 double potRim(const KitchenScene& scene) {
@@ -220,7 +220,7 @@ struct StepOutcome {
     std::optional<double> residual;
 };
 
-StepOutcome runStep(const Context& c, const SkillLibrary& skills, const WorldState& start,
+StepOutcome runStep(const Context& c, const TrialSkills& skills, const WorldState& start,
                     const Step& step) {
     StepOutcome out;
     const std::string label = skillLabel(c.scene, step.skill);
@@ -231,30 +231,11 @@ StepOutcome runStep(const Context& c, const SkillLibrary& skills, const WorldSta
         return out;
     }
     const Eigen::Vector3d target = c.scene.baseToWorld().inverse() * step.tcp;
-    const LatentPlan plan =
-        planLatent(*skills.model, it->second, step.skill.action, target, c.plan);
-    out.residual = plan.residual;
-    char miss[64];
-    std::snprintf(miss, sizeof miss, " (residual %.1f cm)", 100.0 * plan.residual);
-    const TrajectoryIk ik = solveTrajectoryIk(c.chain, plan.trajectory, homePosture(c.chain));
-    if (!ik.unreachable.empty()) {
-        out.failure = label + ": " + std::to_string(ik.unreachable.size()) +
-                      " samples out of the robot's reach" + miss;
-        return out;
-    }
-    const ExecutionTrace trace = execute(c.scene, c.world, start, plan.trajectory);
-    if (!trace.success) {
-        out.failure = label + ": " + trace.failure + miss;
-        return out;
-    }
-    const SymbolicState state = symbolicState(c.scene, trace.after);
-    for (const Fact& f : skillEffect(c.scene, step.skill, step.object)) {
-        if (!state.holds(f)) {
-            out.failure = label + ": " + factText(c.scene, f) + " does not hold after it" + miss;
-            return out;
-        }
-    }
-    out.after = trace.after;
+    const StepResult r = checkedStep(c.scene, c.world, c.chain, *skills.model, it->second,
+                                     {step.skill, step.object}, target, start, c.step);
+    out.residual = r.latent.residual;
+    if (!r.success) out.failure = label + ": " + r.reason;
+    out.after = r.trace.after;
     return out;
 }
 
@@ -286,10 +267,10 @@ std::vector<std::pair<SkillSpec, int>> labelSkills(const KitchenScene& scene,
     return out;
 }
 
-SkillLibrary library(SkillModelMode mode, const VqCnmp& selected, const VqCnmp& retrained,
+TrialSkills library(SkillModelMode mode, const VqCnmp& selected, const VqCnmp& retrained,
                      const std::vector<DiscoveredSkill>& skills,
                      const std::vector<std::pair<SkillSpec, int>>& labels) {
-    SkillLibrary lib;
+    TrialSkills lib;
     lib.model = mode == SkillModelMode::Unsupervised ? &selected : &retrained;
     for (const auto& [spec, id] : labels) {
         const int code = mode == SkillModelMode::Unsupervised ? skills[id].code : id;
@@ -298,7 +279,7 @@ SkillLibrary library(SkillModelMode mode, const VqCnmp& selected, const VqCnmp& 
     return lib;
 }
 
-void runTrials(const Context& c, const SkillLibrary& lib, LowLevelCell& cell, int trials,
+void runTrials(const Context& c, const TrialSkills& lib, LowLevelCell& cell, int trials,
                std::uint64_t seed, const std::stop_token& stop) {
     for (int k = 0; k < trials && !stop.stop_requested(); ++k) {
         Rng rng(seed * 1000003ULL + std::uint64_t(cell.task) * 7919ULL + std::uint64_t(k));
@@ -381,7 +362,7 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
     const RobotModel robot = loadUrdf(defaultRobotPath());
     const KinematicChain chain(robot, robot.root, defaultTipLink(robot));
     CollisionWorld world(scene);
-    const Context context{scene, world, chain, settings.plan};
+    const Context context{scene, world, chain, settings.step};
     const auto say = [&](const std::string& line) {
         if (log) log(line);
     };
@@ -401,11 +382,11 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
         const VqCnmp selected = loadModel(files.selected());
         const VqCnmp retrained = loadModel(files.skills());
         std::string note = "n=" + std::to_string(n) + " labels:";
-        const auto labels = labelSkills(scene, selected, found.skills, settings.plan, note);
+        const auto labels = labelSkills(scene, selected, found.skills, settings.step.latent, note);
         say(note);
         report.notes.push_back(note);
         for (SkillModelMode mode : settings.modes) {
-            const SkillLibrary lib = library(mode, selected, retrained, found.skills, labels);
+            const TrialSkills lib = library(mode, selected, retrained, found.skills, labels);
             for (LowLevelTask task : lowLevelTasks()) {
                 LowLevelCell cell;
                 cell.demosPerSkill = n;

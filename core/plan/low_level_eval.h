@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/plan/latent_planner.h"
+#include "core/plan/executor.h"
 
 namespace sb {
 
@@ -29,9 +29,10 @@ struct LowLevelEvalSettings {
     int discoverySeeds = 2;  // runs of the discovery fold (K = the kitchen's ten skills)
     int iterations = 6000;   // per discovery run and for the self-supervised retrain
     int jobs = 0;            // discovery runs side by side; 0 = one per core
-    LatentPlanOptions plan = [] {
-        LatentPlanOptions o;
-        o.tolerance = 0.01;  // half the grasp tolerance: the executed grasp keeps a margin
+    // How each step is planned and checked: the executor's candidates, IK and execution.
+    ExecutorOptions step = [] {
+        ExecutorOptions o;
+        o.latent.tolerance = 0.01;  // half the grasp tolerance: the executed grasp keeps a margin
         return o;
     }();
     std::filesystem::path workDir;  // datasets and discoveries are written under it (required)

@@ -15,6 +15,7 @@ nlohmann::json summaryJson(const StepSummary& s) {
         out["residual"] = s.residual;
         out["iterations"] = s.iterations;
     }
+    if (s.candidate > 0) out["candidate"] = s.candidate;
     return out;
 }
 
@@ -27,6 +28,7 @@ StepSummary readSummary(const JsonFields& f) {
         s.iterations = f.count("iterations");
         s.residual = f.number("residual");
     }
+    if (f.has("candidate")) s.candidate = f.count("candidate");
     return s;
 }
 

@@ -19,6 +19,7 @@ struct StepSummary {
     double residual = 0.0;  // m, of the latent plan; meaningful with iterations > 0
     int iterations = 0;     // of the latent plan; 0 when none ran
     int skillId = -1;       // the labeled skill used; -1 when none
+    int candidate = 0;      // which of the step's candidate latent plans ran (0: the skill's code)
 };
 
 // Which kitchen the steps refer to: a variation of a suite task, or the project's own kitchen

@@ -183,6 +183,34 @@ TEST_F(ExecutorTest, SomethingInTheWayIsACollisionNamingIt) {
     EXPECT_EQ(run.failure.rfind("step 1 pick(tomato, left of stove): collision", 0), 0u);
 }
 
+TEST_F(ExecutorTest, AStepFailsOnlyOnceEveryCandidatePlanFailedItsCheck) {
+    // The potato above the tomato again: no latent plan gets the fingers past it.
+    WorldState start = tomatoInTheMiddle();
+    start.objects[static_cast<std::size_t>(object("potato"))].pose.position =
+        start.objects[static_cast<std::size_t>(object("tomato"))].pose.position +
+        Eigen::Vector3d(0.0, 0.0, 0.2);
+    const SkillLibrary library(scene(), *model_, labels_);
+    const Plan plan = {step("pick(left of stove)", "tomato")};
+    PlanExecutor executor(scene(), *model_, library, *chain_);
+    const PlanRun run = executor.run(start, plan);
+    ASSERT_EQ(run.steps.size(), 1u);
+    const StepResult& all = run.steps[0];
+    EXPECT_EQ(all.candidatesTried, ExecutorOptions().candidates);
+    EXPECT_EQ(all.candidate, 0);  // the failure reported is that of the skill's own code
+    EXPECT_NE(all.reason.find("[all 20 candidate plans failed]"), std::string::npos) << all.reason;
+
+    ExecutorOptions one;
+    one.candidates = 1;
+    PlanExecutor single(scene(), *model_, library, *chain_, one);
+    const PlanRun alone = single.run(start, plan);
+    ASSERT_EQ(alone.steps.size(), 1u);
+    EXPECT_EQ(alone.steps[0].candidatesTried, 1);
+    EXPECT_EQ(alone.steps[0].reason.find("candidate"), std::string::npos);
+    // The first candidate is the same plan either way, and a rerun repeats the run exactly.
+    EXPECT_EQ(alone.steps[0].latent.z, all.latent.z);
+    EXPECT_EQ(executor.run(start, plan).steps[0].reason, all.reason);
+}
+
 TEST_F(ExecutorTest, AMislabeledSkillHasTheWrongEffect) {
     // Someone labeled the place-into-pot skill "pour(pot)": it lets go of the salt.
     std::vector<SkillLabel> labels;
@@ -238,6 +266,8 @@ TEST_F(ExecutorTest, TraceJsonHoldsEveryStepsPlanPathAndEvents) {
     EXPECT_EQ(s["joints"].size(), s["trajectory"].size());
     EXPECT_EQ(s["events"][0]["kind"], "grasp");
     EXPECT_EQ(s["added"][0], "holding(tomato)");
+    EXPECT_EQ(s["candidate"], run.steps[0].candidate + 1);
+    EXPECT_EQ(s["candidatesTried"], run.steps[0].candidatesTried);
 }
 
 TEST_F(ExecutorTest, LibraryMapsLabelsToCodesAndSaysWhatItIgnored) {

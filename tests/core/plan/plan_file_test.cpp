@@ -35,7 +35,7 @@ TEST_F(PlanFileTest, PlanWithItsLastRunRoundTrips) {
     plan.planner = "symbolic";
     plan.steps = {step("pick(left of stove)", "tomato"), step("place(pot)", "tomato")};
     plan.ran = true;
-    plan.results = {{true, "", 0.004, 17, 2}, {false, "missed grasp", 0.03, 300, 7}};
+    plan.results = {{true, "", 0.004, 17, 2, 3}, {false, "missed grasp", 0.03, 300, 7}};
     plan.failure = "step 2 place(tomato, pot): missed grasp";
     const nlohmann::json json = planToJson(scene_, plan);
     EXPECT_EQ(json["steps"][0]["object"], "tomato");
@@ -54,6 +54,8 @@ TEST_F(PlanFileTest, PlanWithItsLastRunRoundTrips) {
     ASSERT_EQ(back.results.size(), 2u);
     EXPECT_TRUE(back.results[0].success);
     EXPECT_DOUBLE_EQ(back.results[0].residual, 0.004);
+    EXPECT_EQ(back.results[0].candidate, 3);
+    EXPECT_EQ(back.results[1].candidate, 0);
     EXPECT_EQ(back.results[1].reason, "missed grasp");
     EXPECT_EQ(back.results[1].skillId, 7);
 }
