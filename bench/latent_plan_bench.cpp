@@ -95,6 +95,24 @@ void BM_LatentPlanCall(benchmark::State& state) {
 }
 BENCHMARK(BM_LatentPlanCall)->Arg(30)->Arg(0)->Unit(benchmark::kMillisecond);
 
+// The same calls with the clearance term, as the executor plans: the kitchen's fixtures as
+// obstacles (the objects taken away, since the targets come from other scenes' demos).
+void BM_LatentPlanCallInScene(benchmark::State& state) {
+    const sb::VqCnmp& m = model();
+    const auto& all = cases();
+    sb::WorldState empty = sb::initialState(scene());
+    for (sb::ObjectState& o : empty.objects) o.status = sb::ObjectStatus::Absent;
+    const sb::PlanScene planned = sb::planScene(scene(), empty);
+    std::size_t i = 0;
+    double reached = 0;
+    for (auto _ : state) {
+        const Case& c = all[i++ % all.size()];
+        reached += sb::planLatent(m, m.code(c.code), c.action, c.target, {}, &planned).reached;
+    }
+    state.counters["reached"] = benchmark::Counter(reached, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_LatentPlanCallInScene)->Unit(benchmark::kMillisecond);
+
 // The gradients of one iteration: Arg 1 = the contact point, 20 = the path term (x, y, z and
 // gripper at 20 times).
 void BM_LatentPlanGradient(benchmark::State& state) {

@@ -1033,6 +1033,10 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>Change step %1 to %2</source>
         <translation>%1. adımı %2 olarak değiştir</translation>
     </message>
+    <message>
+        <source>✓ done (candidate plan %1)</source>
+        <translation>✓ bitti (aday plan %1)</translation>
+    </message>
 </context>
 <context>
     <name>sb::ProblemTableModel</name>

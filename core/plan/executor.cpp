@@ -132,13 +132,14 @@ double meanCodeDistance(const VqCnmp& model) {
     return pairs > 0 ? sum / pairs : 0.0;
 }
 
-// Candidate `c`'s start: the skill's code, then fixed pseudo-random offsets around it, the
-// same for every step (a plan's run is reproducible).
-Eigen::VectorXd candidateStart(const Eigen::VectorXd& code, int c, double scale) {
+// Candidate `c` of `count`'s start: the skill's code, then fixed pseudo-random offsets around
+// it, of a size growing to about `scale` by the last, the same for every step (a plan's run is
+// reproducible). The near restarts keep the skill's motion; the far ones leave it more room.
+Eigen::VectorXd candidateStart(const Eigen::VectorXd& code, int c, int count, double scale) {
     Eigen::VectorXd z = code;
     if (c == 0) return z;
     Rng rng(0x5eedULL + static_cast<std::uint64_t>(c));
-    const double perDim = scale / std::sqrt(static_cast<double>(z.size()));
+    const double perDim = scale * c / (count - 1) / std::sqrt(static_cast<double>(z.size()));
     for (Eigen::Index i = 0; i < z.size(); ++i)
         z[i] += perDim * rng.uniform(-std::sqrt(3.0), std::sqrt(3.0));
     return z;
@@ -149,13 +150,13 @@ StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
                         const KinematicChain& chain, const VqCnmp& model,
                         const Eigen::VectorXd& start, const PlanStep& step,
                         const Eigen::Vector3d& target, const WorldState& state,
-                        const ExecutorOptions& options) {
+                        const PlanScene& planned, const ExecutorOptions& options) {
     StepResult r;
     r.step = step;
     r.target = target;
     r.trace.before = r.trace.after = state;
     try {
-        r.latent = planLatent(model, start, step.skill.action, target, options.latent);
+        r.latent = planLatent(model, start, step.skill.action, target, options.latent, &planned);
     } catch (const std::invalid_argument& e) {
         r.reason = std::string("the model cannot be planned with: ") + e.what();
         return r;
@@ -199,10 +200,14 @@ StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
     const double scale = options.restartSpread * meanCodeDistance(model);
     // Without a spread every restart would repeat the first plan.
     const int candidates = scale > 0.0 ? std::max(1, options.candidates) : 1;
+    const PlanScene planned = planScene(scene, state);
+
+
     StepResult first;
     for (int c = 0; c < candidates; ++c) {
-        StepResult r = tryCandidate(scene, world, chain, model, candidateStart(start, c, scale),
-                                    step, target, state, options);
+        StepResult r =
+            tryCandidate(scene, world, chain, model, candidateStart(start, c, candidates, scale),
+                         step, target, state, planned, options);
         r.candidate = c;
         r.candidatesTried = c + 1;
         if (r.success) return r;

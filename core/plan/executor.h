@@ -30,11 +30,12 @@ struct ExecutorOptions {
     ExecutionOptions execution;
     IkOptions ik;
     // Latent plans a step may try: the skill's code first, then restarts from offsets around it
-    // of about restartSpread times the mean distance between the model's codes. Each is checked
-    // in the scene model (IK, execution with collisions, the step's effect) before it counts;
-    // the first that passes is the step. 1: the code alone, as in the paper.
+    // that grow to about restartSpread times the mean distance between the model's codes by the
+    // last candidate. Each is checked in the scene model (IK, execution with collisions, the
+    // step's effect) before it counts; the first that passes is the step. 1: the code alone, as
+    // in the paper.
     int candidates = 20;
-    double restartSpread = 0.3;
+    double restartSpread = 1.0;
 };
 
 struct StepResult {

@@ -97,10 +97,97 @@ Probe probe(const VqCnmp& model, const Eigen::VectorXd& z, const Eigen::VectorXd
     return p;
 }
 
+// d/dp of max(0, r - distance(p, obstacle))^2 added to `grad`; returns that penalty.
+// An obstacle with its inverse pose and the radius of a sphere around it, for the clearance
+// term's inner loop.
+struct PlacedObstacle {
+    const Obstacle* obstacle;
+    Eigen::Isometry3d toLocal;
+    double reach;
+};
+
+double clearancePenalty(const PlacedObstacle& placed, const Eigen::Vector3d& p, double r,
+                        Eigen::Vector3d& grad) {
+    const Obstacle& o = *placed.obstacle;
+    const Eigen::Vector3d local = placed.toLocal * p;
+    // q: per axis, how far the point lies beyond the faces (negative: inside). For a cylinder
+    // the radial distance takes the first axis and the second is unused.
+    Eigen::Vector3d q, dir = Eigen::Vector3d::Zero();
+    double distance = 0.0;
+    if (o.kind == ShapeKind::Cylinder) {
+        const double radial = local.head<2>().norm();
+        q << radial - o.half.x(), -1.0, std::abs(local.z()) - o.half.z();
+        const Eigen::Vector3d out(radial > 1e-12 ? local.x() / radial : 1.0,
+                                  radial > 1e-12 ? local.y() / radial : 0.0, 0.0);
+        const Eigen::Vector3d up(0.0, 0.0, local.z() >= 0 ? 1.0 : -1.0);
+        const double qr = std::max(q.x(), 0.0), qz = std::max(q.z(), 0.0);
+        distance = std::hypot(qr, qz);
+        if (distance > 0) {
+            dir = (qr * out + qz * up) / distance;
+        } else {
+            distance = std::max(q.x(), q.z());
+            dir = q.x() > q.z() ? out : up;
+        }
+    } else {
+        q = local.cwiseAbs() - o.half;
+        const Eigen::Vector3d sign = local.unaryExpr([](double v) { return v >= 0 ? 1.0 : -1.0; });
+        const Eigen::Vector3d beyond = q.cwiseMax(0.0);
+        distance = beyond.norm();
+        if (distance > 0) {
+            dir = sign.cwiseProduct(beyond) / distance;
+        } else {
+            Eigen::Index axis = 0;
+            distance = q.maxCoeff(&axis);
+            dir[axis] = sign[axis];
+        }
+    }
+    const double depth = r - distance;
+    if (depth <= 0) return 0.0;
+    grad -= 2.0 * depth * (o.center.linear() * dir);
+    return depth * depth;
+}
+
 }  // namespace
 
+PlanScene planScene(const KitchenScene& scene, const WorldState& state) {
+    PlanScene out;
+    const Eigen::Isometry3d toBase = scene.baseToWorld().inverse();
+    auto add = [&](const Shape& shape, const Eigen::Isometry3d& center) {
+        Obstacle o;
+        o.kind = shape.kind;
+        o.center = toBase * center;
+        o.half = shape.kind == ShapeKind::Box
+                     ? Eigen::Vector3d(0.5 * shape.size)
+                     : Eigen::Vector3d(shape.radius(), shape.radius(), 0.5 * shape.height());
+        out.obstacles.push_back(o);
+    };
+    for (const Fixture& f : scene.fixtures) add(f.shape, f.pose.isometry());
+    for (std::size_t i = 0; i < state.objects.size(); ++i) {
+        const ObjectState& o = state.objects[i];
+        if (o.status != ObjectStatus::Placed) continue;
+        const Shape& shape = scene.objects[i].shape;
+        add(shape, o.pose.isometry() * Eigen::Translation3d(0.0, 0.0, 0.5 * shape.height()));
+    }
+    // The collision model's gripper: two fingers centered on the tool point across its x axis,
+    // the palm behind them along -z.
+    const GripperSpec& g = scene.gripper;
+    const double fingerX = 0.5 * (g.opening + g.finger.x());
+    const double fingerR = 0.5 * std::max(g.finger.x(), g.finger.y());
+    for (const double x : {-fingerX, fingerX}) {
+        for (const double z : {-0.5 * g.finger.z(), 0.0, 0.5 * g.finger.z()})
+            out.gripper.push_back({Eigen::Vector3d(x, 0.0, z), fingerR});
+    }
+    const double palmZ = -0.5 * (g.finger.z() + g.palm.z());
+    const double palmR = 0.5 * std::min(g.palm.y(), g.palm.z());
+    for (const double x : {-0.5 * g.palm.x() + palmR, 0.0, 0.5 * g.palm.x() - palmR})
+        out.gripper.push_back({Eigen::Vector3d(x, 0.0, palmZ), palmR});
+    out.toolOrientation = toBase.linear() * scene.robot.home.orientation.toRotationMatrix();
+    return out;
+}
+
 LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAction action,
-                      const Eigen::Vector3d& target, const LatentPlanOptions& options) {
+                      const Eigen::Vector3d& target, const LatentPlanOptions& options,
+                      const PlanScene* scene) {
     const Channels c = findChannels(model);
     if (start.size() != model.config().latent)
         throw std::invalid_argument("the start latent has " + std::to_string(start.size()) +
@@ -161,6 +248,27 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
     Eigen::VectorXd nearGrad(start.size());
     Eigen::MatrixXd nearTargets;
 
+    // The clearance term's times and the gripper's sphere offsets in the base frame.
+    const bool keepClear = scene && !scene->obstacles.empty() && options.clearanceWeight > 0 &&
+                           options.clearanceSamples >= 2 && options.clearanceInterval >= 1;
+    Eigen::VectorXd clearTimes;
+    std::vector<Eigen::Vector3d> sphereOffsets;
+    std::vector<PlacedObstacle> obstacles;
+    double gripperReach = 0.0;  // of the tool point to its spheres' far sides
+    if (keepClear) {
+        clearTimes = VqCnmp::evenTimes(options.clearanceSamples);
+        for (const GripperPoint& g : scene->gripper) {
+            sphereOffsets.push_back(scene->toolOrientation * g.offset);
+            gripperReach = std::max(gripperReach, g.offset.norm() + g.radius);
+        }
+        for (const Obstacle& o : scene->obstacles)
+            obstacles.push_back({&o, o.center.inverse(), o.half.norm()});
+    }
+    const double clearScale =
+        keepClear ? options.clearanceWeight / double(options.clearanceSamples) : 0.0;
+    Eigen::VectorXd clearGrad = Eigen::VectorXd::Zero(start.size());
+    Eigen::MatrixXd clearTargets;
+
     const Eigen::Index n = start.size();
     Adam adam(n, options.learningRate, 0.9, 0.999, 1e-8);
     Eigen::VectorXf zf = start.cast<float>(), gf(n);
@@ -220,6 +328,33 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
             model.meanLossGradient(z, nearTimes, c.position, nearTargets, nearGrad);
             grad += nearScale * nearGrad;
         }
+        // Each sample is pulled by the sum of its spheres' penetration gradients, as the squared
+        // distance to p - gradient / 2 would pull it. Between evaluations the last gradient
+        // stands in: the path moves little in a few iterations.
+        if (keepClear && plan.iterations % options.clearanceInterval == 0) {
+            const Decoding now = model.decode(z, clearTimes);
+            clearTargets.resize(clearTimes.size(), 3);
+            bool touching = false;
+            for (Eigen::Index i = 0; i < clearTimes.size(); ++i) {
+                Eigen::Vector3d p, g = Eigen::Vector3d::Zero();
+                for (int a = 0; a < 3; ++a) p[a] = now.mean(i, c.position[a]);
+                for (const PlacedObstacle& o : obstacles) {
+                    if ((p - o.obstacle->center.translation()).norm() > o.reach + gripperReach)
+                        continue;
+                    for (std::size_t k = 0; k < sphereOffsets.size(); ++k)
+                        clearancePenalty(o, p + sphereOffsets[k], scene->gripper[k].radius, g);
+                }
+                touching = touching || !g.isZero();
+                clearTargets.row(i) = (p - 0.5 * g).transpose();
+            }
+            if (touching) {
+                model.meanLossGradient(z, clearTimes, c.position, clearTargets, clearGrad);
+                clearGrad *= clearScale;
+            } else {
+                clearGrad.setZero();
+            }
+        }
+        if (keepClear) grad += clearGrad;
         if (options.endWeight > 0) {
             model.meanLossGradient(z, endTimes, c.position, ends, endGrad);
             grad += options.endWeight * endGrad;

@@ -5,10 +5,14 @@
 #include "core/model/eigen_gcc12.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
 
 #include "core/model/vq_cnmp.h"
 #include "core/sim/demonstrator.h"
+#include "core/sim/scene.h"
 #include "core/sim/trajectory.h"
+#include "core/sim/world_state.h"
 
 namespace sb {
 
@@ -37,7 +41,39 @@ struct LatentPlanOptions {
     // the approach where the contact's pull dragged it.
     int settleIterations = 100;
     double settleContactWeight = 10.0;
+    // Weight of the clearance term (with a PlanScene): at clearanceSamples even times, the
+    // squared depth by which points on the gripper come closer than their radius to an obstacle,
+    // evaluated every clearanceInterval iterations (the last gradient is reused in between).
+    double clearanceWeight = 30.0;
+    int clearanceSamples = 40;
+    int clearanceInterval = 2;
 };
+
+// A solid the planned gripper keeps clear of, robot base frame: a box (half extents) or a
+// cylinder along its z axis (half = radius, radius, half height).
+struct Obstacle {
+    ShapeKind kind = ShapeKind::Box;
+    Eigen::Isometry3d center = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();
+};
+
+// A sphere on the gripper, tool frame.
+struct GripperPoint {
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+};
+
+// What the latent planner knows of the scene: the obstacles, and the gripper as spheres placed
+// with the tool orientation the skills keep (the home orientation).
+struct PlanScene {
+    std::vector<Obstacle> obstacles;
+    std::vector<GripperPoint> gripper;
+    Eigen::Quaterniond toolOrientation = Eigen::Quaterniond::Identity();  // base frame
+};
+
+// The kitchen's fixtures and the objects standing in `state` (not the held one), robot base
+// frame; the gripper's fingers and palm as spheres of their half width.
+PlanScene planScene(const KitchenScene& scene, const WorldState& state);
 
 struct LatentPlan {
     Eigen::VectorXd z;             // the adjusted latent
@@ -53,8 +89,10 @@ struct LatentPlan {
 // Starts from `start` (a skill's code vector) and moves the decoded mean position at the contact
 // time onto `target` (robot base frame): the object's grasp point for a pick, the tool point over
 // the place position for a place, the pour point for a pour. Throws std::invalid_argument when
-// the model lacks the position or gripper channels.
+// the model lacks the position or gripper channels. With `scene`, the path also keeps the
+// gripper clear of its obstacles (LatentPlanOptions::clearanceWeight).
 LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAction action,
-                      const Eigen::Vector3d& target, const LatentPlanOptions& options = {});
+                      const Eigen::Vector3d& target, const LatentPlanOptions& options = {},
+                      const PlanScene* scene = nullptr);
 
 }  // namespace sb

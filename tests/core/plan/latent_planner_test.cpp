@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/sim/collision.h"
 #include "tests/core/plan/kitchen_model.h"
 
 namespace sb {
@@ -158,6 +159,57 @@ TEST_F(LatentPlannerTest, KeepsTheApproachOverTheObject) {
     const double kept = drift(with), loose = drift(without);
     EXPECT_LT(kept, 0.015) << "without the approach term: " << loose;
     EXPECT_LT(kept, 0.75 * loose);
+}
+
+TEST_F(LatentPlannerTest, KeepsTheGripperClearOfAnObstacleOnItsWay) {
+    // A 3 cm block beside the outer finger's tip where the gripper hovers over the object before
+    // it comes down: the plain plan clips it all the way down, the plan that knows the scene
+    // less (with the default weight) or hardly (ten times that).
+    const Eigen::VectorXd code = model_->code(pick_);
+    const Eigen::Vector3d target = pickTarget(106, Eigen::Vector3d::Zero());
+    LatentPlanOptions options;
+    options.tolerance = 0.005;
+    const LatentPlan plain = planLatent(*model_, code, SkillAction::Pick, target, options);
+    const Eigen::Isometry3d toWorld = scene_->baseToWorld();
+    const Eigen::Matrix3d tool = scene_->robot.home.orientation.toRotationMatrix();
+    const GripperSpec& g = scene_->gripper;
+    const double fingerX = 0.5 * (g.opening + g.finger.x());
+    const std::size_t at = plain.trajectory.size() / 3;
+    KitchenScene blocked = *scene_;
+    Fixture block;
+    block.name = "block";
+    block.shape.size = Eigen::Vector3d::Constant(0.03);
+    block.pose.position = toWorld * plain.trajectory.samples[at].position +
+                          tool * Eigen::Vector3d(fingerX + 0.015, 0.0, 0.5 * g.finger.z());
+    blocked.fixtures.push_back(block);
+    const CollisionWorld world(blocked);
+    auto hits = [&](const LatentPlan& plan) {
+        int n = 0;
+        for (const EeSample& s : plan.trajectory.samples) {
+            Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
+            tcp.linear() = s.orientation.normalized().toRotationMatrix();
+            tcp.translation() = s.position;
+            const auto hit = world.gripperHit(toWorld * tcp);
+            n += hit && hit->name == "block";
+        }
+        return n;
+    };
+    ASSERT_GT(hits(plain), 0);
+    WorldState empty = initialState(blocked);
+    for (ObjectState& o : empty.objects) o.status = ObjectStatus::Absent;
+    const PlanScene planned = planScene(blocked, empty);
+    EXPECT_EQ(planned.obstacles.size(), blocked.fixtures.size());
+    const LatentPlan clear =
+        planLatent(*model_, code, SkillAction::Pick, target, options, &planned);
+    EXPECT_TRUE(clear.reached) << clear.residual;
+    EXPECT_LT(hits(clear), hits(plain));
+    LatentPlanOptions strong = options;
+    strong.clearanceWeight = 10.0 * options.clearanceWeight;
+    const LatentPlan clearer =
+        planLatent(*model_, code, SkillAction::Pick, target, strong, &planned);
+    EXPECT_TRUE(clearer.reached) << clearer.residual;
+    EXPECT_LE(4 * hits(clearer), hits(plain))
+        << hits(clearer) << " of the plain plan's " << hits(plain) << " samples in the block";
 }
 
 TEST_F(LatentPlannerTest, ReportsTheResidualHonestlyWhenUnreachable) {
