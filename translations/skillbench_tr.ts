@@ -766,8 +766,8 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <translation>Planlar çalıştırılamıyor: %1</translation>
     </message>
     <message>
-        <source>The saved plan was not restored: %1</source>
-        <translation>Kaydedilen plan geri yüklenmedi: %1</translation>
+        <source>The saved plans were not restored: %1</source>
+        <translation>Kayıtlı planlar geri yüklenemedi: %1</translation>
     </message>
 </context>
 <context>
@@ -967,8 +967,44 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <translation>%1: plans: dizi bekleniyordu</translation>
     </message>
     <message>
-        <source>%1: plans[0].task: unknown task &apos;%2&apos;</source>
-        <translation>%1: plans[0].task: bilinmeyen görev &apos;%2&apos;</translation>
+        <source>Plan:</source>
+        <translation>Plan:</translation>
+    </message>
+    <message>
+        <source>The plans saved in the project; each keeps its last run</source>
+        <translation>Projede kayıtlı planlar; her biri son çalıştırmasını saklar</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>Ye&amp;ni</translation>
+    </message>
+    <message>
+        <source>Start another plan; the shown one stays in the list</source>
+        <translation>Yeni bir plan başlat; gösterilen plan listede kalır</translation>
+    </message>
+    <message>
+        <source>Dele&amp;te</source>
+        <translation>S&amp;il</translation>
+    </message>
+    <message>
+        <source>Remove the shown plan from the project</source>
+        <translation>Gösterilen planı projeden kaldır</translation>
+    </message>
+    <message>
+        <source>%1: %2.task: unknown task &apos;%3&apos;</source>
+        <translation>%1: %2.task: bilinmeyen görev &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <source>(new plan)</source>
+        <translation>(yeni plan)</translation>
+    </message>
+    <message>
+        <source>(no goal)</source>
+        <translation>(hedef yok)</translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
     </message>
 </context>
 <context>

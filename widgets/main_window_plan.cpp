@@ -60,9 +60,12 @@ void MainWindow::restorePlans() {
     plan_->stopAndWait();
     restoringPlans_ = true;
     const QString error = plan_->setPlansJson(project_.plans, toPath(projectFile_));
+    // Not another project's plans: the panel starts empty (the project keeps its own until a
+    // plan is edited).
+    if (!error.isEmpty()) plan_->setPlansJson(nlohmann::json::array(), {});
     restoringPlans_ = false;
     if (!error.isEmpty())
-        log(LogView::Level::Warning, tr("The saved plan was not restored: %1").arg(error));
+        log(LogView::Level::Warning, tr("The saved plans were not restored: %1").arg(error));
     updatePlanSkills();
 }
 

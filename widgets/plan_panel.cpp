@@ -92,13 +92,18 @@ PlanPanel::PlanPanel(QWidget* parent)
     connect(task_, &PlanTask::stepFinished, this, &PlanPanel::onStepFinished);
     connect(task_, &PlanTask::ran, this, &PlanPanel::onRan);
     connect(steps_, &PlanStepModel::planChanged, this, [this] {
-        ran_ = false;
-        planner_ = QStringLiteral("edited");
         problem_->setText(steps_->problem());
         problem_->setVisible(!steps_->problem().isEmpty());
         updateButtons();
+        if (showingPlan_) return;
+        ran_ = false;
+        planner_ = QStringLiteral("edited");
         emit plansChanged();
     });
+    // The list names each plan by its goal.
+    connect(goal_, &QLineEdit::textChanged, this, &PlanPanel::refreshPlanList);
+    connect(this, &PlanPanel::plansChanged, this, &PlanPanel::refreshPlanList);
+    refreshPlanList();
     showStatus(tr("Type a goal or pick a task, then press Plan."));
     try {
         setScene(loadDefaultScene());
@@ -415,68 +420,5 @@ void PlanPanel::showStatus(const QString& text, bool error) {
 }
 
 QString PlanPanel::statusText() const { return status_->text(); }
-
-nlohmann::json PlanPanel::plansJson() const {
-    nlohmann::json out = nlohmann::json::array();
-    if (goal_->text().trimmed().isEmpty() && steps_->plan().empty()) return out;
-    PlanRecord record;
-    const int t = taskCombo_->currentIndex() - 1;
-    if (t >= 0) record.source = {tasks_[static_cast<std::size_t>(t)].id, variation_->value() - 1};
-    record.goal = goal_->text().toStdString();
-    record.planner = planner_.toStdString();
-    record.steps = steps_->plan();
-    record.ran = ran_;
-    if (ran_) {
-        record.results = steps_->results();
-        record.success = runSuccess_;
-        record.failure = runFailure_.toStdString();
-    }
-    out.push_back(planToJson(kitchen(), record));
-    return out;
-}
-
-QString PlanPanel::setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file) {
-    if (!plans.is_array()) return tr("%1: plans: expected an array").arg(toQString(file));
-    if (plans.empty()) {
-        const QSignalBlocker block(taskCombo_);
-        taskCombo_->setCurrentIndex(0);
-        goal_->clear();
-        chooseTask();
-        return {};
-    }
-    try {
-        const PlanSource source = planSourceFromJson(plans[0], file, "plans[0]");
-        int t = -1;
-        for (std::size_t i = 0; i < tasks_.size(); ++i) {
-            if (tasks_[i].id == source.task) t = static_cast<int>(i);
-        }
-        if (!source.task.empty() && t < 0)
-            return tr("%1: plans[0].task: unknown task '%2'")
-                .arg(toQString(file), toQString(source.task));
-        KitchenScene kitchen = base_;
-        if (t >= 0) kitchen = variationScene(base_, tasks_[std::size_t(t)], source.variation);
-        const PlanRecord record = planFromJson(kitchen, plans[0], file, "plans[0]");
-        {
-            const QSignalBlocker blockTask(taskCombo_);
-            const QSignalBlocker blockVariation(variation_);
-            taskCombo_->setCurrentIndex(t + 1);
-            if (t >= 0) {
-                variation_->setRange(1, static_cast<int>(tasks_[std::size_t(t)].variations.size()));
-                variation_->setValue(source.variation + 1);
-            }
-        }
-        applyKitchen(std::move(kitchen));
-        goal_->setText(toQString(record.goal));
-        steps_->setPlan(record.steps, record.ran ? record.results : std::vector<StepSummary>{});
-        planner_ = toQString(record.planner);
-        ran_ = record.ran;
-        runSuccess_ = record.success;
-        runFailure_ = toQString(record.failure);
-        updateButtons();
-    } catch (const InputError& e) {
-        return toQString(e.diagnostic().text());
-    }
-    return {};
-}
 
 }  // namespace sb

@@ -21,6 +21,7 @@
 class QComboBox;
 class QCompleter;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QProgressBar;
 class QPushButton;
@@ -61,12 +62,17 @@ public:
     // Offers the LLM planner while set.
     void setLlmProvider(std::optional<ProviderConfig> provider);
 
-    // For Project::plans: the current plan (goal, task, steps, last run) as a one-element
-    // array; empty when there is no goal.
+    // For Project::plans: every plan of the Plan list (goal, task, steps, last run), the shown
+    // one as it is now; plans with neither goal nor steps are left out.
     nlohmann::json plansJson() const;
-    // Restores what plansJson wrote; an empty array clears. Returns the error naming the field
-    // (and nothing changes) when the JSON does not fit this kitchen.
+    // Restores what plansJson wrote and shows the first plan; an empty array clears. Returns the
+    // error naming the field (and nothing changes) when a plan does not fit its kitchen.
     QString setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file);
+    // The Plan list: shows plan `index` (the shown one is kept as it is), starts an empty one,
+    // or deletes the shown one.
+    void selectPlan(int index);
+    void newPlan();
+    void deletePlan();
 
     // Plans the goal on a worker thread; false (with the reason shown) when it cannot start.
     bool plan();
@@ -82,6 +88,7 @@ public:
     QLineEdit* goalEdit() const { return goal_; }
     QLabel* goalError() const { return goalError_; }
     QCompleter* completer() const { return completer_; }
+    QComboBox* planCombo() const { return planCombo_; }
     QComboBox* taskCombo() const { return taskCombo_; }
     QSpinBox* variationSpin() const { return variation_; }
     QRadioButton* llmRadio() const { return llm_; }
@@ -102,6 +109,17 @@ signals:
 
 private:
     QWidget* createGoalBox();
+    QLayout* createPlanList(QWidget* box);  // the Plan row of the goal box
+    // The shown plan as a plan file entry; null with neither goal nor steps.
+    nlohmann::json shownPlanJson() const;
+    // Checks one entry of Project::plans and finds its kitchen; the error names the field.
+    struct LoadedPlan;
+    QString readPlan(const nlohmann::json& plan, const std::filesystem::path& file,
+                     const std::string& field, LoadedPlan& out) const;
+    void showPlan(const nlohmann::json& plan);  // null: an empty plan
+    void fillPlan(const nlohmann::json& plan);
+    void refreshPlanList();
+    QString planListText(int index) const;
     QWidget* createSteps();
     void chooseTask();
     void applyKitchen(KitchenScene kitchen);
@@ -129,9 +147,17 @@ private:
     bool ran_ = false;
     bool runSuccess_ = false;
     QString runFailure_;
+    // The Plan list: entries as Project::plans holds them (null: a new, empty plan); the shown
+    // one's entry is refreshed from the widgets when another is shown or the list is saved.
+    std::vector<nlohmann::json> plans_{nlohmann::json()};
+    int shown_ = 0;
+    bool showingPlan_ = false;  // showPlan is filling the widgets: not an edit
 
     PlanStepModel* steps_;
     PlanTask* task_;
+    QComboBox* planCombo_ = nullptr;
+    QPushButton* newPlan_ = nullptr;
+    QPushButton* deletePlan_ = nullptr;
     QComboBox* taskCombo_ = nullptr;
     QSpinBox* variation_ = nullptr;
     QLineEdit* goal_ = nullptr;

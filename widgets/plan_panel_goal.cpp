@@ -27,6 +27,7 @@ QWidget* PlanPanel::createGoalBox() {
     auto* box = new QWidget(this);
     auto* form = new QFormLayout(box);
     form->setContentsMargins(0, 0, 0, 0);
+    form->addRow(tr("Plan:"), createPlanList(box));
 
     taskCombo_ = new QComboBox(box);
     taskCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);

@@ -1,15 +1,18 @@
 // The Plan panel (issue #8): a typed goal with a parse error shown inline, the symbolic planner's
 // two steps, undoable edits re-validated (an invalid step marked with its reason), Run disabled
 // until skills are labeled, then Run on a trained model marking both steps done and handing a
-// replay to the 3D view, and the plan saved to JSON and restored. Runs under xvfb-run; with
+// replay to the 3D view, and the plan saved to JSON and restored; then a project's several
+// plans: switching, a new plan, deleting, a broken entry named. Runs under xvfb-run; with
 // SKILLBENCH_SHOTS=<dir> it also saves screenshots of the panel there.
 #include <QApplication>
+#include <QComboBox>
 #include <QCompleter>
 #include <QDir>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableView>
 #include <QTest>
 #include <QUndoStack>
@@ -18,6 +21,7 @@
 
 #include "core/data/importer.h"
 #include "core/model/trainer.h"
+#include "core/plan/plan_file.h"
 #include "core/sim/demonstrator.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/plan_panel.h"
@@ -98,6 +102,7 @@ class PlanPanelTest : public QObject {
 private slots:
     void goalErrorsShowInline();
     void planEditUndoRun();
+    void severalPlansInTheProject();
 };
 
 void PlanPanelTest::goalErrorsShowInline() {
@@ -222,6 +227,80 @@ void PlanPanelTest::planEditUndoRun() {
     bad[0]["steps"][0]["object"] = "banana";
     QVERIFY(reopened.setPlansJson(bad, "p.sbproj").contains("plans[0].steps[0].object"));
     QCOMPARE(reopened.stepModel()->plan(), steps.plan());
+}
+
+void PlanPanelTest::severalPlansInTheProject() {
+    // Two saved plans: a typed goal in the project's kitchen that ran, and a suite task's
+    // kitchen 4 never run.
+    const sb::KitchenScene kitchen = sb::loadDefaultScene();
+    auto step = [&](const char* label, const char* object) {
+        return sb::PlanStep{*sb::parseSkillLabel(kitchen, label), kitchen.findObject(object)};
+    };
+    sb::PlanRecord typed;
+    typed.goal = "holding(salt)";
+    typed.planner = "symbolic";
+    typed.steps = {step("pick(right cupboard)", "salt")};
+    typed.ran = true;
+    typed.success = true;
+    typed.results = {{true, "", 0.004, 17, 2, 3}};
+    sb::PlanRecord task;
+    task.source = {"09_tomato_into_pot", 3};
+    task.goal = "in(tomato, pot)";
+    task.planner = "edited";
+    task.steps = {step("pick(left of stove)", "tomato"), step("place(pot)", "tomato")};
+    const nlohmann::json plans = {sb::planToJson(kitchen, typed), sb::planToJson(kitchen, task)};
+
+    sb::PlanPanel panel;
+    panel.resize(900, 420);
+    panel.show();
+    QCOMPARE(panel.planCombo()->count(), 1);
+    QCOMPARE(panel.planCombo()->itemText(0), QString("1. (new plan)"));
+    QCOMPARE(panel.setPlansJson(plans, "p.sbproj"), QString());
+    QCOMPARE(panel.planCombo()->count(), 2);
+    QCOMPARE(panel.planCombo()->itemText(0), QString("1. holding(salt)"));
+    QCOMPARE(panel.planCombo()->itemText(1), QString("2. in(tomato, pot)"));
+    QCOMPARE(panel.goalEdit()->text(), QString("holding(salt)"));
+    QVERIFY(cell(*panel.stepModel(), 0, sb::PlanStepModel::Result).contains("candidate plan 4"));
+    const nlohmann::json saved = panel.plansJson();
+    QCOMPARE(saved.size(), std::size_t(2));
+    QCOMPARE(saved[0]["lastRun"]["steps"][0]["candidate"].get<int>(), 3);
+
+    // Switching shows the other plan in its own kitchen and keeps the first as it was.
+    QSignalSpy changed(&panel, &sb::PlanPanel::plansChanged);
+    panel.selectPlan(1);
+    QCOMPARE(panel.goalEdit()->text(), QString("in(tomato, pot)"));
+    QCOMPARE(panel.taskCombo()->currentData().toString(), QString("09_tomato_into_pot"));
+    QCOMPARE(panel.variationSpin()->value(), 4);
+    QCOMPARE(panel.stepModel()->plan(), task.steps);
+    shoot(panel, "plan-list");
+    panel.selectPlan(0);
+    QCOMPARE(panel.stepModel()->plan(), typed.steps);
+    QVERIFY(panel.plansJson() == saved);
+    QCOMPARE(changed.count(), 0);  // showing a plan is not an edit
+
+    // A new plan is left out until it has a goal or steps; Delete removes the shown one.
+    panel.newPlan();
+    QCOMPARE(panel.planCombo()->count(), 3);
+    QCOMPARE(panel.planCombo()->currentText(), QString("3. (new plan)"));
+    QVERIFY(panel.goalEdit()->text().isEmpty());
+    QCOMPARE(panel.plansJson().size(), std::size_t(2));
+    QTest::keyClicks(panel.goalEdit(), "holding(milk)");
+    QCOMPARE(panel.planCombo()->currentText(), QString("3. holding(milk)"));
+    QCOMPARE(panel.plansJson().size(), std::size_t(3));
+    QVERIFY(changed.count() > 0);  // typing a goal is an edit
+    changed.clear();
+    panel.deletePlan();
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(panel.planCombo()->count(), 2);
+    QCOMPARE(panel.goalEdit()->text(), QString("in(tomato, pot)"));
+    QVERIFY(panel.plansJson() == saved);
+
+    // A broken entry is named, and nothing changes.
+    nlohmann::json bad = saved;
+    bad[1]["steps"][0]["object"] = "banana";
+    QVERIFY(panel.setPlansJson(bad, "p.sbproj").contains("plans[1].steps[0].object"));
+    QCOMPARE(panel.planCombo()->count(), 2);
+    QVERIFY(panel.plansJson() == saved);
 }
 
 QTEST_MAIN(PlanPanelTest)
