@@ -108,7 +108,7 @@ nlohmann::json stepJson(const KitchenScene& scene, const StepResult& s) {
             {"residual", s.latent.residual},
             {"initialResidual", s.latent.initialResidual},
             {"iterations", s.latent.iterations},
-            {"candidate", s.candidate + 1},
+            {"candidate", s.candidate},  // 0: planned from the skill's code
             {"candidatesTried", s.candidatesTried},
             {"reached", s.latent.reached},
             {"contactTime", s.latent.contactTime},
@@ -201,8 +201,6 @@ StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
     // Without a spread every restart would repeat the first plan.
     const int candidates = scale > 0.0 ? std::max(1, options.candidates) : 1;
     const PlanScene planned = planScene(scene, state);
-
-
     StepResult first;
     for (int c = 0; c < candidates; ++c) {
         StepResult r =

@@ -97,7 +97,6 @@ Probe probe(const VqCnmp& model, const Eigen::VectorXd& z, const Eigen::VectorXd
     return p;
 }
 
-// d/dp of max(0, r - distance(p, obstacle))^2 added to `grad`; returns that penalty.
 // An obstacle with its inverse pose and the radius of a sphere around it, for the clearance
 // term's inner loop.
 struct PlacedObstacle {
@@ -106,30 +105,32 @@ struct PlacedObstacle {
     double reach;
 };
 
-double clearancePenalty(const PlacedObstacle& placed, const Eigen::Vector3d& p, double r,
-                        Eigen::Vector3d& grad) {
+// Adds to `grad` the gradient in p of max(0, r - distance(p, obstacle))^2, the distance negative
+// inside: pushes a sphere of radius r at p out of the obstacle along its nearest way out.
+void addClearanceGradient(const PlacedObstacle& placed, const Eigen::Vector3d& p, double r,
+                          Eigen::Vector3d& grad) {
     const Obstacle& o = *placed.obstacle;
     const Eigen::Vector3d local = placed.toLocal * p;
-    // q: per axis, how far the point lies beyond the faces (negative: inside). For a cylinder
-    // the radial distance takes the first axis and the second is unused.
-    Eigen::Vector3d q, dir = Eigen::Vector3d::Zero();
+    Eigen::Vector3d dir = Eigen::Vector3d::Zero();  // of increasing distance, obstacle frame
     double distance = 0.0;
     if (o.kind == ShapeKind::Cylinder) {
+        // How far beyond the side and beyond the top or bottom (negative: inside).
         const double radial = local.head<2>().norm();
-        q << radial - o.half.x(), -1.0, std::abs(local.z()) - o.half.z();
-        const Eigen::Vector3d out(radial > 1e-12 ? local.x() / radial : 1.0,
-                                  radial > 1e-12 ? local.y() / radial : 0.0, 0.0);
+        const double side = radial - o.half.x(), cap = std::abs(local.z()) - o.half.z();
+        const Eigen::Vector3d out = radial > 1e-12
+                                        ? Eigen::Vector3d(local.x() / radial, local.y() / radial, 0)
+                                        : Eigen::Vector3d::UnitX();
         const Eigen::Vector3d up(0.0, 0.0, local.z() >= 0 ? 1.0 : -1.0);
-        const double qr = std::max(q.x(), 0.0), qz = std::max(q.z(), 0.0);
+        const double qr = std::max(side, 0.0), qz = std::max(cap, 0.0);
         distance = std::hypot(qr, qz);
         if (distance > 0) {
             dir = (qr * out + qz * up) / distance;
         } else {
-            distance = std::max(q.x(), q.z());
-            dir = q.x() > q.z() ? out : up;
+            distance = std::max(side, cap);
+            dir = side > cap ? out : up;
         }
     } else {
-        q = local.cwiseAbs() - o.half;
+        const Eigen::Vector3d q = local.cwiseAbs() - o.half;  // beyond each pair of faces
         const Eigen::Vector3d sign = local.unaryExpr([](double v) { return v >= 0 ? 1.0 : -1.0; });
         const Eigen::Vector3d beyond = q.cwiseMax(0.0);
         distance = beyond.norm();
@@ -142,9 +143,7 @@ double clearancePenalty(const PlacedObstacle& placed, const Eigen::Vector3d& p, 
         }
     }
     const double depth = r - distance;
-    if (depth <= 0) return 0.0;
-    grad -= 2.0 * depth * (o.center.linear() * dir);
-    return depth * depth;
+    if (depth > 0) grad -= 2.0 * depth * (o.center.linear() * dir);
 }
 
 }  // namespace
@@ -342,7 +341,7 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
                     if ((p - o.obstacle->center.translation()).norm() > o.reach + gripperReach)
                         continue;
                     for (std::size_t k = 0; k < sphereOffsets.size(); ++k)
-                        clearancePenalty(o, p + sphereOffsets[k], scene->gripper[k].radius, g);
+                        addClearanceGradient(o, p + sphereOffsets[k], scene->gripper[k].radius, g);
                 }
                 touching = touching || !g.isZero();
                 clearTargets.row(i) = (p - 0.5 * g).transpose();

@@ -46,7 +46,7 @@ struct LatentPlanOptions {
     // evaluated every clearanceInterval iterations (the last gradient is reused in between).
     double clearanceWeight = 30.0;
     int clearanceSamples = 40;
-    int clearanceInterval = 2;
+    int clearanceInterval = 4;
 };
 
 // A solid the planned gripper keeps clear of, robot base frame: a box (half extents) or a

@@ -266,7 +266,7 @@ TEST_F(ExecutorTest, TraceJsonHoldsEveryStepsPlanPathAndEvents) {
     EXPECT_EQ(s["joints"].size(), s["trajectory"].size());
     EXPECT_EQ(s["events"][0]["kind"], "grasp");
     EXPECT_EQ(s["added"][0], "holding(tomato)");
-    EXPECT_EQ(s["candidate"], run.steps[0].candidate + 1);
+    EXPECT_EQ(s["candidate"], run.steps[0].candidate);
     EXPECT_EQ(s["candidatesTried"], run.steps[0].candidatesTried);
 }
 
