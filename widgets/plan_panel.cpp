@@ -342,6 +342,9 @@ void PlanPanel::updateButtons() {
     taskCombo_->setEnabled(!busy);
     variation_->setEnabled(!busy && taskCombo_->currentIndex() > 0);
     goal_->setEnabled(!busy);
+    planCombo_->setEnabled(!busy);
+    newPlan_->setEnabled(!busy);
+    deletePlan_->setEnabled(!busy && (plans_.size() > 1 || !shownPlanJson().is_null()));
 }
 
 bool PlanPanel::run() {

@@ -89,6 +89,7 @@ public:
     QLabel* goalError() const { return goalError_; }
     QCompleter* completer() const { return completer_; }
     QComboBox* planCombo() const { return planCombo_; }
+    QPushButton* deletePlanButton() const { return deletePlan_; }
     QComboBox* taskCombo() const { return taskCombo_; }
     QSpinBox* variationSpin() const { return variation_; }
     QRadioButton* llmRadio() const { return llm_; }

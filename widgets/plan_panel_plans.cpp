@@ -136,7 +136,6 @@ void PlanPanel::refreshPlanList() {
     planCombo_->clear();
     for (int i = 0; i < static_cast<int>(plans_.size()); ++i) planCombo_->addItem(planListText(i));
     planCombo_->setCurrentIndex(shown_);
-    deletePlan_->setEnabled(plans_.size() > 1 || !shownPlanJson().is_null());
 }
 
 void PlanPanel::selectPlan(int index) {

@@ -282,6 +282,7 @@ void PlanPanelTest::severalPlansInTheProject() {
     panel.newPlan();
     QCOMPARE(panel.planCombo()->count(), 3);
     QCOMPARE(panel.planCombo()->currentText(), QString("3. (new plan)"));
+    QVERIFY(panel.deletePlanButton()->isEnabled());  // three in the list
     QVERIFY(panel.goalEdit()->text().isEmpty());
     QCOMPARE(panel.plansJson().size(), std::size_t(2));
     QTest::keyClicks(panel.goalEdit(), "holding(milk)");
@@ -301,6 +302,11 @@ void PlanPanelTest::severalPlansInTheProject() {
     QVERIFY(panel.setPlansJson(bad, "p.sbproj").contains("plans[1].steps[0].object"));
     QCOMPARE(panel.planCombo()->count(), 2);
     QVERIFY(panel.plansJson() == saved);
+
+    // Nothing to delete in an empty list.
+    QCOMPARE(panel.setPlansJson(nlohmann::json::array(), "p.sbproj"), QString());
+    QCOMPARE(panel.planCombo()->count(), 1);
+    QVERIFY(!panel.deletePlanButton()->isEnabled());
 }
 
 QTEST_MAIN(PlanPanelTest)
