@@ -344,7 +344,7 @@ void PlanPanel::updateButtons() {
     goal_->setEnabled(!busy);
     planCombo_->setEnabled(!busy);
     newPlan_->setEnabled(!busy);
-    deletePlan_->setEnabled(!busy && (plans_.size() > 1 || !shownPlanJson().is_null()));
+    deletePlan_->setEnabled(!busy && (plans_.size() > 1 || !shownPlanEmpty()));
 }
 
 bool PlanPanel::run() {

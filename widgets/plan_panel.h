@@ -113,6 +113,7 @@ private:
     QLayout* createPlanList(QWidget* box);  // the Plan row of the goal box
     // The shown plan as a plan file entry; null with neither goal nor steps.
     nlohmann::json shownPlanJson() const;
+    bool shownPlanEmpty() const;  // neither goal nor steps
     // Checks one entry of Project::plans and finds its kitchen; the error names the field.
     struct LoadedPlan;
     QString readPlan(const nlohmann::json& plan, const std::filesystem::path& file,

@@ -40,7 +40,7 @@ QLayout* PlanPanel::createPlanList(QWidget* box) {
 }
 
 nlohmann::json PlanPanel::shownPlanJson() const {
-    if (goal_->text().trimmed().isEmpty() && steps_->plan().empty()) return {};
+    if (shownPlanEmpty()) return {};
     PlanRecord record;
     const int t = taskCombo_->currentIndex() - 1;
     if (t >= 0) record.source = {tasks_[static_cast<std::size_t>(t)].id, variation_->value() - 1};
@@ -120,13 +120,21 @@ void PlanPanel::fillPlan(const nlohmann::json& plan) {
     runFailure_ = toQString(record.failure);
 }
 
+bool PlanPanel::shownPlanEmpty() const {
+    return goal_->text().trimmed().isEmpty() && steps_->plan().empty();
+}
+
 QString PlanPanel::planListText(int index) const {
-    const nlohmann::json& plan =
-        index == shown_ ? shownPlanJson() : plans_[static_cast<std::size_t>(index)];
-    QString goal;
-    if (plan.is_object() && plan.contains("goal") && plan["goal"].is_string())
-        goal = toQString(plan["goal"].get<std::string>()).trimmed();
-    if (goal.isEmpty()) goal = plan.is_null() ? tr("(new plan)") : tr("(no goal)");
+    // The shown plan from the widgets (no serializing per keystroke), the others as saved.
+    const nlohmann::json& saved = plans_[static_cast<std::size_t>(index)];
+    const bool shown = index == shown_;
+    QString goal = shown             ? goal_->text().trimmed()
+                   : saved.is_null() ? QString()
+                                     : toQString(saved.value("goal", std::string())).trimmed();
+    if (goal.isEmpty()) {
+        const bool empty = shown ? shownPlanEmpty() : saved.is_null();
+        goal = empty ? tr("(new plan)") : tr("(no goal)");
+    }
     return tr("%1. %2").arg(index + 1).arg(goal);
 }
 
