@@ -11,13 +11,8 @@
 namespace sb {
 namespace {
 
-// The demonstrator lets a held object go this far above its support (the executor aims at the
-// same height so the object lands as in the demos), and over the pot this far above the rim.
-constexpr double kReleaseHeight = 0.02;
-constexpr double kPotClearance = 0.03;
-// The middle of the demonstrator's pour tilts (100-115 degrees), and how far its tool rises
-// while pouring: the latent pour plans aim where the demos held the mouth over the pot.
-constexpr double kPourDegrees = 107.5;
+// How far the demonstrator's tool rises while pouring: the latent pour plans aim where the
+// demos held the mouth over the pot.
 constexpr double kPourRise = 0.01;
 // A pick aims this far above the grasp point: a decoded mean keeps sinking a few millimetres
 // after its gripper closes, which would press the grasped object into its support.
@@ -27,11 +22,6 @@ std::string format(const char* pattern, double value) {
     char buf[64];
     std::snprintf(buf, sizeof buf, pattern, value);
     return buf;
-}
-
-double potRim(const KitchenScene& scene, const Region& pot) {
-    const Fixture& f = scene.fixtures[static_cast<std::size_t>(scene.findFixture(pot.fixture))];
-    return f.pose.position.z() + 0.5 * f.shape.height();
 }
 
 // The tool point (world) that puts the held object's bottom center at `bottom`, the tool at the
@@ -249,18 +239,17 @@ Eigen::Vector3d PlanExecutor::stepTarget(const WorldState& state, const PlanStep
             return world;
         }
         Eigen::Vector3d bottom = pose->position;
-        bottom.z() =
-            region.container ? potRim(scene_, region) + kPotClearance : bottom.z() + kReleaseHeight;
+        bottom.z() = releaseBottom(scene_, region);
         world = toolFor(scene_, state, bottom);
     } else {
         const Eigen::Vector3d bottom(region.demoCenter.x(), region.demoCenter.y(),
-                                     potRim(scene_, region) + kPotClearance);
+                                     releaseBottom(scene_, region));
         world = toolFor(scene_, state, bottom);
         // Shift the tool so the tilted object's mouth, not its axis, ends over the pot.
         const Eigen::Quaterniond home = scene_.robot.home.orientation;
         const Eigen::Vector3d mouth =
             home * (state.heldOffset.isometry() * Eigen::Vector3d(0, 0, object.shape.height()));
-        const Eigen::AngleAxisd tilt(kPourDegrees * M_PI / 180.0, home * Eigen::Vector3d::UnitZ());
+        const Eigen::AngleAxisd tilt(kPourDegreesMean * M_PI / 180.0, home * Eigen::Vector3d::UnitZ());
         world.head<2>() -= (tilt * mouth).head<2>();
         world.z() += kPourRise;
     }

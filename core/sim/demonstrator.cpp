@@ -17,6 +17,7 @@ constexpr double kReleaseHeight = 0.02;   // m an object is let go above its sup
 constexpr double kPotClearance = 0.03;    // m between a held object's bottom and the pot rim
 constexpr double kPourDegreesMin = 100.0;
 constexpr double kPourDegreesMax = 115.0;
+static_assert(kPourDegreesMean == 0.5 * (kPourDegreesMin + kPourDegreesMax));
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64 finalizer
     x += 0x9e3779b97f4a7c15ULL;
@@ -47,10 +48,6 @@ double potRim(const KitchenScene& scene, const Region& pot) {
     return f.pose.position.z() + 0.5 * f.shape.height();
 }
 
-// z of a held object's bottom where a place at (or a pour into) this region lets go of it.
-double releaseBottom(const KitchenScene& scene, const Region& r) {
-    return r.container ? potRim(scene, r) + kPotClearance : r.support + kReleaseHeight;
-}
 
 // Objects of the scene that a demo of this skill may handle.
 std::vector<int> candidates(const KitchenScene& scene, const SkillSpec& skill) {
@@ -159,6 +156,10 @@ void addNoise(EeTrajectory& traj, double sigma, Rng& rng) {
 }
 
 }  // namespace
+
+double releaseBottom(const KitchenScene& scene, const Region& r) {
+    return r.container ? potRim(scene, r) + kPotClearance : r.support + kReleaseHeight;
+}
 
 const char* actionName(SkillAction action) {
     switch (action) {

@@ -76,6 +76,13 @@ void writeKitchenDataset(const std::filesystem::path& dir, int perSkill, std::ui
 // (in the pot for the container) and hand-empty; pour -> poured and still holding.
 std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill, int object);
 
+// Where the demonstrator lets go: z of a held object's bottom when a place at (or a pour into)
+// region r releases (or tips) it, just above the support or above the pot's rim. Planners aim
+// their place and pour targets the same way.
+double releaseBottom(const KitchenScene& scene, const Region& r);
+// The middle of the demonstrator's pour tilts (degrees about the gripper's approach axis).
+constexpr double kPourDegreesMean = 107.5;
+
 // The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
 Pose canonicalHeldOffset(const KitchenScene& scene, int object);
 
