@@ -9,10 +9,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/plan_options.h"
-#include "core/plan/executor.h"
-#include "core/plan/skill_library.h"
-#include "core/plan/symbolic_planner.h"
-#include "core/plan/task_suite.h"
+#include "core/plan/task_eval.h"
 
 namespace sb::cli {
 namespace {
@@ -71,6 +68,12 @@ int evalTasksCommand(const ParsedArgs& args) {
         scene);
     const std::vector<std::string> only = args.values("task");
     const auto arm = kitchenArm();
+    const GoalPlanner planner = [&](const KitchenScene& kitchen, const WorldState& start,
+                                    const Goal& goal) {
+        const HighLevelPlan p = planGoal(args, kitchen, start, goal);
+        return PlanResult{p.found, p.plan, p.failure};
+    };
+    const TaskSkills taskSkills{*skills.model, skills.labels, skills.codeOfSkill};
     std::array<Tally, 3> byClass{};
     Tally all;
     std::vector<std::string> failures;
@@ -80,48 +83,21 @@ int evalTasksCommand(const ParsedArgs& args) {
         if (!only.empty() && std::find(only.begin(), only.end(), task.id) == only.end()) continue;
         Tally t;
         std::string classes;  // of its trials: "short", or "short+medium" when they differ
-        const int n = std::min(trials, static_cast<int>(task.variations.size()));
-        for (int v = 0; v < n; ++v) {
-            const KitchenScene kitchen = variationScene(scene, task, v);
-            const Goal goal = taskGoal(kitchen, task);
-            const WorldState start = initialState(kitchen);
-            const std::string trial = task.id + " #" + std::to_string(v + 1) + ": ";
-            // A trial's class comes from its shortest plan, whichever planner is asked.
-            const PlanResult shortest = planSymbolic(kitchen, start, goal);
-            const LengthClass cls =
-                lengthClass(shortest.found ? static_cast<int>(shortest.plan.size()) : 0);
-            const std::string name = lengthClassName(cls);
+        for (const TaskTrial& trial :
+             runTaskTrials(scene, task, trials, planner, taskSkills, *arm, executorOptions(args))) {
+            const std::string name = lengthClassName(trial.length);
             if (classes.find(name) == std::string::npos)
                 classes += (classes.empty() ? "" : "+") + name;
-            Tally& c = byClass[static_cast<std::size_t>(cls)];
-            ++t.trials;
-            ++c.trials;
-            const HighLevelPlan plan = planGoal(args, kitchen, start, goal);
-            const std::string invalid =
-                plan.found ? planFailure(kitchen, start, plan.plan, goal) : plan.failure;
-            if (!invalid.empty()) {
-                failures.push_back(trial + "no valid plan: " + invalid);
-                continue;
+            for (Tally* tally : {&t, &byClass[std::size_t(trial.length)], &all}) {
+                ++tally->trials;
+                tally->valid += trial.valid;
+                tally->executed += trial.executed;
             }
-            ++t.valid;
-            ++c.valid;
-            const SkillLibrary library(kitchen, *skills.model, skills.labels, skills.codeOfSkill);
-            PlanExecutor executor(kitchen, *skills.model, library, *arm, executorOptions(args));
-            const PlanRun run =
-                executor.run(start, plan.plan, [&](const std::vector<WorldState>& worlds) {
-                    return runFailure(kitchen, worlds, goal);
-                });
-            if (run.success) {
-                ++t.executed;
-                ++c.executed;
-            } else {
-                failures.push_back(trial + run.failure);
-            }
+            if (!trial.executed)
+                failures.push_back(task.id + " #" + std::to_string(trial.variation + 1) + ": " +
+                                   trial.failure);
         }
         printRow(task.id, classes, t);
-        all.trials += t.trials;
-        all.valid += t.valid;
-        all.executed += t.executed;
     }
     std::cout << '\n';
     for (LengthClass c : {LengthClass::Short, LengthClass::Medium, LengthClass::Long})
