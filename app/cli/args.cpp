@@ -78,6 +78,20 @@ std::vector<std::string> ParsedArgs::list(const std::string& name) const {
     return items;
 }
 
+std::vector<int> ParsedArgs::positiveList(const std::string& name) const {
+    std::vector<int> out;
+    for (const std::string& item : list(name)) {
+        int n = 0;
+        const char* end = item.data() + item.size();
+        const auto [ptr, ec] = std::from_chars(item.data(), end, n);
+        if (ec != std::errc() || ptr != end || n < 1)
+            throw UsageError("option --" + name + ": '" + item + "' is not a positive integer");
+        out.push_back(n);
+    }
+    if (has(name) && out.empty()) throw UsageError("option --" + name + " is empty");
+    return out;
+}
+
 int ParsedArgs::intValue(const std::string& name, int fallback, int min, int max) const {
     auto v = value(name);
     if (!v) return fallback;

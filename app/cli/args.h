@@ -49,6 +49,9 @@ public:
     std::vector<std::string> values(const std::string& name) const;
     // Every value split at commas, empty items dropped: "--channels a,b --channels c" -> a,b,c.
     std::vector<std::string> list(const std::string& name) const;
+    // list() as positive integers ("3,5,10"); throws UsageError naming the option and the bad
+    // item, or when the option is given with no item. Empty when not given.
+    std::vector<int> positiveList(const std::string& name) const;
     // Throws UsageError when the value is not an integer within [min, max].
     int intValue(const std::string& name, int fallback, int min, int max) const;
     // Throws UsageError when the value is not a number greater than 0.

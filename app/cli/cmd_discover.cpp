@@ -1,7 +1,6 @@
 // `skillbench-cli discover`: a resumable fold over skill-space sizes and seeds, the skill count,
 // the selected model, the discovered skills and the self-supervised model.
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -68,37 +67,25 @@ CommandSpec discoverSpec() {
     spec.options.push_back({"latent", "N", "size of the latent and code vectors (default 128)"});
     spec.options.push_back(
         {"hidden", "LIST", "hidden layer sizes of encoder and decoder, e.g. 64,64"});
+    spec.options.push_back(
+        {"time-features", "F", "sin/cos time features the decoder sees (default 0)"});
     spec.options.push_back({"truth", "FILE", "ground-truth labels (JSON demo id -> skill)"});
     spec.options.push_back({"resume", "", "continue the discovery in DIR"});
     spec.options.push_back({"out", "DIR", "the discovery folder (created if missing)"});
     return spec;
 }
 
-// "3,5,10" -> {3, 5, 10}; names the option and the bad item otherwise.
-std::vector<int> positiveList(const ParsedArgs& args, const std::string& name) {
-    std::vector<int> out;
-    for (const std::string& item : args.list(name)) {
-        int n = 0;
-        const char* end = item.data() + item.size();
-        const auto [ptr, ec] = std::from_chars(item.data(), end, n);
-        if (ec != std::errc() || ptr != end || n < 1)
-            throw UsageError("option --" + name + ": '" + item + "' is not a positive integer");
-        out.push_back(n);
-    }
-    if (args.has(name) && out.empty()) throw UsageError("option --" + name + " is empty");
-    return out;
-}
-
 FoldSettings settingsFrom(const ParsedArgs& args) {
     FoldSettings s;
-    if (args.has("sizes")) s.sizes = positiveList(args, "sizes");
+    if (args.has("sizes")) s.sizes = args.positiveList("sizes");
     s.seeds = args.intValue("seeds", s.seeds, 1, 1000000);
     s.firstSeed = std::uint64_t(args.intValue("first-seed", int(s.firstSeed), 0, 2147483647));
     s.train.iterations = args.intValue("iterations", s.train.iterations, 1, 2000000000);
     s.train.batch = args.intValue("batch", s.train.batch, 1, 100000);
     s.model.latent = args.intValue("latent", s.model.latent, 1, 100000);
     if (args.has("hidden"))
-        s.model.encoderHidden = s.model.decoderHidden = positiveList(args, "hidden");
+        s.model.encoderHidden = s.model.decoderHidden = args.positiveList("hidden");
+    s.model.timeFeatures = args.intValue("time-features", s.model.timeFeatures, 0, 64);
     s.jobs = args.intValue("jobs", 0, 0, 1024);
     return s;
 }

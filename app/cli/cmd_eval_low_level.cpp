@@ -2,7 +2,6 @@
 // demos, per number of demos per skill and per model mode.
 #include <unistd.h>
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -44,6 +43,8 @@ CommandSpec evalLowLevelSpec() {
         {"discovery-seeds", "N", "discovery runs per n (default 2)"},
         {"iterations", "N", "training iterations per run (default 6000)"},
         {"jobs", "J", "discovery runs side by side (default: one per core)"},
+        {"time-features", "F",
+         "time features of the unsupervised model (default 8; 0 = the discovery's model)"},
         {"tolerance", "M", "latent planning stops this close to the target, m (default 0.01)"},
         {"path-weight", "W", "weight of the planner's path term (default 0.03; 0 = contact only)"},
         candidatesOption(),
@@ -52,23 +53,9 @@ CommandSpec evalLowLevelSpec() {
     return spec;
 }
 
-std::vector<int> positiveList(const ParsedArgs& args, const std::string& name) {
-    std::vector<int> out;
-    for (const std::string& item : args.list(name)) {
-        int n = 0;
-        const char* end = item.data() + item.size();
-        const auto [ptr, ec] = std::from_chars(item.data(), end, n);
-        if (ec != std::errc() || ptr != end || n < 1)
-            throw UsageError("option --" + name + ": '" + item + "' is not a positive integer");
-        out.push_back(n);
-    }
-    if (out.empty()) throw UsageError("option --" + name + " is empty");
-    return out;
-}
-
 LowLevelEvalSettings settingsFrom(const ParsedArgs& args) {
     LowLevelEvalSettings s;
-    if (args.has("demos-per-skill")) s.demosPerSkill = positiveList(args, "demos-per-skill");
+    if (args.has("demos-per-skill")) s.demosPerSkill = args.positiveList("demos-per-skill");
     s.trials = args.intValue("trials", s.trials, 1, 100000);
     if (args.has("mode")) {
         s.modes.clear();
@@ -88,6 +75,7 @@ LowLevelEvalSettings settingsFrom(const ParsedArgs& args) {
     s.discoverySeeds = args.intValue("discovery-seeds", s.discoverySeeds, 1, 1000);
     s.iterations = args.intValue("iterations", s.iterations, 1, 2000000000);
     s.jobs = args.intValue("jobs", 0, 0, 1024);
+    s.unsupervisedTimeFeatures = args.intValue("time-features", s.unsupervisedTimeFeatures, 0, 64);
     s.step.candidates = args.intValue("candidates", s.step.candidates, 1, 10000);
     s.step.latent.tolerance = args.positiveValue("tolerance", s.step.latent.tolerance);
     if (args.has("path-weight")) {

@@ -109,6 +109,8 @@ void checkResumable(const DiscoveryReport& old, const DiscoveryReport& now,
     same("settings.encoderHidden", joined(a.model.encoderHidden), joined(b.model.encoderHidden));
     same("settings.decoderHidden", joined(a.model.decoderHidden), joined(b.model.decoderHidden));
     same("settings.beta", std::to_string(a.model.beta), std::to_string(b.model.beta));
+    same("settings.timeFeatures", std::to_string(a.model.timeFeatures),
+         std::to_string(b.model.timeFeatures));
 }
 
 std::vector<SizeMetrics> metricsOf(const std::vector<RunResult>& runs,

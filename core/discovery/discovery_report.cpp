@@ -58,7 +58,8 @@ json settingsJson(const FoldSettings& s) {
             {"decoderHidden", s.model.decoderHidden},
             {"beta", s.model.beta},
             {"sigmaMin", s.model.sigmaMin},
-            {"sigmaFloorRel", s.model.sigmaFloorRel}};
+            {"sigmaFloorRel", s.model.sigmaFloorRel},
+            {"timeFeatures", s.model.timeFeatures}};
 }
 
 FoldSettings settingsFrom(const Fields& f) {
@@ -78,6 +79,8 @@ FoldSettings settingsFrom(const Fields& f) {
     s.model.beta = f.number("beta");
     s.model.sigmaMin = f.number("sigmaMin");
     s.model.sigmaFloorRel = f.number("sigmaFloorRel");
+    // Reports written before the decoder could see time features have none.
+    s.model.timeFeatures = f.has("timeFeatures") ? f.count("timeFeatures") : 0;
     return s;
 }
 

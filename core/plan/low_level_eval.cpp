@@ -10,6 +10,8 @@
 
 #include "core/data/importer.h"
 #include "core/discovery/discovery.h"
+#include "core/discovery/fold.h"
+#include "core/discovery/selection.h"
 #include "core/model/checkpoint.h"
 #include "core/render/skill_replay.h"
 #include "core/robot/kinematics.h"
@@ -21,11 +23,6 @@
 namespace sb {
 namespace {
 
-// The demonstrator's geometry, which the trials' targets follow: a place lets go this far
-// above the support (pot: above the rim), a pour tilts about this far.
-constexpr double kReleaseHeight = 0.02;
-constexpr double kPotClearance = 0.03;
-constexpr double kPourDegrees = 107.5;
 // Trial positions keep this much room between an object's footprint and its region's sides,
 // so that the open fingers fit beside it.
 constexpr double kSideRoom = 0.05;
@@ -48,23 +45,12 @@ struct TrialSkills {
     std::vector<std::pair<SkillSpec, Eigen::VectorXd>> starts;
 };
 
-struct Robot {
-    RobotModel model;
-    KinematicChain chain;
-};
-
 struct Context {
     const KitchenScene& scene;
     CollisionWorld& world;
     const KinematicChain& chain;
     const ExecutorOptions& step;
 };
-
-double potRim(const KitchenScene& scene) {
-    const Region& pot = scene.regions[scene.potRegion()];
-    const Fixture& f = scene.fixtures[scene.findFixture(pot.fixture)];
-    return f.pose.position.z() + 0.5 * f.shape.height();
-}
 
 std::vector<int> regionsWhere(const KitchenScene& scene, bool (*keep)(const Region&)) {
     std::vector<int> out;
@@ -116,20 +102,20 @@ void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
 
 Step placeStep(const KitchenScene& scene, int object, int region, const Eigen::Vector2d& xy) {
     const Region& r = scene.regions[region];
-    const double bottom = r.container ? potRim(scene) + kPotClearance : r.support + kReleaseHeight;
     return {{SkillAction::Place, region},
             object,
-            Eigen::Vector3d(xy.x(), xy.y(), bottom) + scene.objects[object].grasp};
+            Eigen::Vector3d(xy.x(), xy.y(), releaseBottom(scene, r)) + scene.objects[object].grasp};
 }
 
 // The tool point while pouring with the object's mouth over xy, as the demonstrator holds it.
 Step pourStep(const KitchenScene& scene, int object, const Eigen::Vector2d& xy) {
     const SceneObject& obj = scene.objects[object];
-    const Eigen::AngleAxisd tilt(kPourDegrees * M_PI / 180.0,
+    const Eigen::AngleAxisd tilt(kPourDegreesMean * M_PI / 180.0,
                                  scene.robot.home.orientation * Eigen::Vector3d::UnitZ());
     const Eigen::Vector3d mouth = tilt * Eigen::Vector3d(0, 0, obj.shape.height() - obj.grasp.z());
     Eigen::Vector3d tcp =
-        Eigen::Vector3d(xy.x(), xy.y(), potRim(scene) + kPotClearance) + obj.grasp;
+        Eigen::Vector3d(xy.x(), xy.y(), releaseBottom(scene, scene.regions[scene.potRegion()])) +
+        obj.grasp;
     tcp.head<2>() -= mouth.head<2>();
     tcp.z() += 0.01;
     return {{SkillAction::Pour, scene.potRegion()}, object, tcp};
@@ -267,15 +253,14 @@ std::vector<std::pair<SkillSpec, int>> labelSkills(const KitchenScene& scene,
     return out;
 }
 
-TrialSkills library(SkillModelMode mode, const VqCnmp& selected, const VqCnmp& retrained,
-                     const std::vector<DiscoveredSkill>& skills,
-                     const std::vector<std::pair<SkillSpec, int>>& labels) {
+// The trials' skills from a model: each label's skill starts at its code, which is the skill's
+// code in a discovery model (`skills`) or the skill id itself (the self-supervised model).
+TrialSkills library(const VqCnmp& model, const std::vector<std::pair<SkillSpec, int>>& labels,
+                    const std::vector<DiscoveredSkill>* skills) {
     TrialSkills lib;
-    lib.model = mode == SkillModelMode::Unsupervised ? &selected : &retrained;
-    for (const auto& [spec, id] : labels) {
-        const int code = mode == SkillModelMode::Unsupervised ? skills[id].code : id;
-        lib.starts.push_back({spec, lib.model->code(code)});
-    }
+    lib.model = &model;
+    for (const auto& [spec, id] : labels)
+        lib.starts.push_back({spec, model.code(skills ? (*skills)[id].code : id)});
     return lib;
 }
 
@@ -307,22 +292,53 @@ void runTrials(const Context& c, const TrialSkills& lib, LowLevelCell& cell, int
     }
 }
 
-// Writes the dataset, discovers and labels; returns false when stopped.
-bool discover(const LowLevelEvalSettings& settings, const KitchenScene& scene, int n,
-              const LowLevelLog& log, std::stop_token stop, DiscoveryReport& report,
-              const std::filesystem::path& dir) {
-    writeKitchenDataset(dir / "data", n, settings.seed);
-    const Dataset dataset = importDataset(dir / "data").dataset;
+// The discovery's fold: the kitchen's skill count, the evaluation's seeds and budget.
+FoldSettings discoveryFold(const LowLevelEvalSettings& settings, const KitchenScene& scene) {
     FoldSettings fold;
     fold.sizes = {int(kitchenSkills(scene).size())};
     fold.seeds = settings.discoverySeeds;
     fold.firstSeed = settings.seed;
     fold.train.iterations = settings.iterations;
     fold.jobs = settings.jobs;
+    return fold;
+}
+
+// Discovers in dir/discovery as `discover` does; returns false when stopped.
+bool discover(const LowLevelEvalSettings& settings, const KitchenScene& scene,
+              const Dataset& dataset, const LowLevelLog& log, std::stop_token stop,
+              DiscoveryReport& report, const std::filesystem::path& dir) {
     DiscoveryCallbacks callbacks;
     callbacks.log = log;
-    report = runDiscovery(dataset, fold, dir / "discovery", false, nullptr, callbacks, stop);
+    report = runDiscovery(dataset, discoveryFold(settings, scene), dir / "discovery", false,
+                          nullptr, callbacks, stop);
     return !stop.stop_requested() && report.retrained;
+}
+
+// A discovery model and its skills: each skill's code and offline label.
+struct LabeledModel {
+    VqCnmp model;
+    std::vector<DiscoveredSkill> skills;
+    std::vector<std::pair<SkillSpec, int>> labels;  // skill id
+};
+
+// The unsupervised model with time features: the discovery's fold again, with
+// settings.unsupervisedTimeFeatures in the decoders, the consensus run kept in memory.
+// nullopt when stopped.
+std::optional<LabeledModel> trainUnsupervised(const LowLevelEvalSettings& settings,
+                                              const KitchenScene& scene, const Dataset& dataset,
+                                              std::stop_token stop) {
+    FoldSettings fold = discoveryFold(settings, scene);
+    fold.model.timeFeatures = settings.unsupervisedTimeFeatures;
+    std::vector<std::optional<VqCnmp>> models(foldRuns(fold).size());
+    FoldCallbacks callbacks;
+    callbacks.finished = [&](int run, const RunResult&, const VqCnmp& model) {
+        models[std::size_t(run)] = model;  // each worker writes only its own run's slot
+    };
+    const std::vector<RunResult> runs = runFold(dataset, fold, {}, callbacks, stop);
+    if (stop.stop_requested()) return std::nullopt;
+    const Selection chosen = selectRun(runs, fold.sizes[0], SelectionRule::Consensus);
+    const VqCnmp& model = *models[std::size_t(chosen.run)];
+    return LabeledModel{model, discoveredSkills(model, dataset, runs[std::size_t(chosen.run)].assignment), {}};
 }
 
 }  // namespace
@@ -373,20 +389,41 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
         std::filesystem::remove_all(dir);
         say("n=" + std::to_string(n) + ": discovering from " + std::to_string(n) +
             " demos per skill");
+        writeKitchenDataset(dir / "data", n, settings.seed);
+        const Dataset dataset = importDataset(dir / "data").dataset;
         DiscoveryReport found;
-        if (!discover(settings, scene, n, say, stop, found, dir)) {
+        if (!discover(settings, scene, dataset, say, stop, found, dir)) {
             report.stopped = true;
             return report;
         }
         const DiscoveryFiles files{dir / "discovery"};
-        const VqCnmp selected = loadModel(files.selected());
         const VqCnmp retrained = loadModel(files.skills());
-        std::string note = "n=" + std::to_string(n) + " labels:";
-        const auto labels = labelSkills(scene, selected, found.skills, settings.step.latent, note);
-        say(note);
-        report.notes.push_back(note);
+        LabeledModel discovered{loadModel(files.selected()), found.skills, {}};
+        std::optional<LabeledModel> unsupervised;
+        const bool wantUnsupervised = std::find(settings.modes.begin(), settings.modes.end(),
+                                                SkillModelMode::Unsupervised) != settings.modes.end();
+        if (wantUnsupervised && settings.unsupervisedTimeFeatures > 0) {
+            say("n=" + std::to_string(n) + ": training the unsupervised model with " +
+                std::to_string(settings.unsupervisedTimeFeatures) + " time features");
+            unsupervised = trainUnsupervised(settings, scene, dataset, stop);
+            if (!unsupervised) {
+                report.stopped = true;
+                return report;
+            }
+        }
+        const auto labelAll = [&](LabeledModel& m, const std::string& what) {
+            std::string note = "n=" + std::to_string(n) + " " + what + ":";
+            m.labels = labelSkills(scene, m.model, m.skills, settings.step.latent, note);
+            say(note);
+            report.notes.push_back(note);
+        };
+        labelAll(discovered, "labels");
+        if (unsupervised) labelAll(*unsupervised, "unsupervised model labels");
+        const LabeledModel& plain = unsupervised ? *unsupervised : discovered;
         for (SkillModelMode mode : settings.modes) {
-            const TrialSkills lib = library(mode, selected, retrained, found.skills, labels);
+            const TrialSkills lib = mode == SkillModelMode::Unsupervised
+                                        ? library(plain.model, plain.labels, &plain.skills)
+                                        : library(retrained, discovered.labels, nullptr);
             for (LowLevelTask task : lowLevelTasks()) {
                 LowLevelCell cell;
                 cell.demosPerSkill = n;

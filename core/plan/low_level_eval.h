@@ -29,6 +29,12 @@ struct LowLevelEvalSettings {
     int discoverySeeds = 2;  // runs of the discovery fold (K = the kitchen's ten skills)
     int iterations = 6000;   // per discovery run and for the self-supervised retrain
     int jobs = 0;            // discovery runs side by side; 0 = one per core
+    // The unsupervised mode plans on a discovery model, of the same fold as the discovery but
+    // with this many time features in its decoders (ModelConfig::timeFeatures), trained
+    // separately so the self-supervised model still comes from the discovery `discover` runs
+    // (the time features would break its skill count; docs/discovery.md). 0: the discovery's
+    // selected model itself, whose decoder sees t alone.
+    int unsupervisedTimeFeatures = 8;
     // How each step is planned and checked: the executor's candidates, IK and execution.
     ExecutorOptions step = [] {
         ExecutorOptions o;

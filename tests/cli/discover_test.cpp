@@ -95,6 +95,12 @@ TEST(DiscoverCli, ResumingAFinishedFolderRedoesNothing) {
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_TRUE(contains(bad.err, "report.json")) << bad.err;
     EXPECT_TRUE(contains(bad.err, "settings.sizes")) << bad.err;
+    // So cannot other decoder time features.
+    std::vector<std::string> timed = args;
+    timed.insert(timed.end(), {"--time-features", "8"});
+    const CliResult badTimed = runCli(timed);
+    EXPECT_EQ(badTimed.exitCode, 1);
+    EXPECT_TRUE(contains(badTimed.err, "settings.timeFeatures")) << badTimed.err;
 }
 
 TEST(DiscoverCli, BadInputIsAClearError) {
@@ -106,6 +112,11 @@ TEST(DiscoverCli, BadInputIsAClearError) {
     const CliResult twice = runCli(tinyDiscover(dir, "3,3"));
     EXPECT_EQ(twice.exitCode, 2);
     EXPECT_TRUE(contains(twice.err, "3 is given twice")) << twice.err;
+    std::vector<std::string> features = tinyDiscover(dir);
+    features.insert(features.end(), {"--time-features", "65"});
+    const CliResult many = runCli(features);
+    EXPECT_EQ(many.exitCode, 2);
+    EXPECT_TRUE(contains(many.err, "--time-features")) << many.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 
     writeFile(dir / "partial.json", R"({"s0_0": "bump"})");

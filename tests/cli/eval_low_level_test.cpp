@@ -22,6 +22,26 @@ TEST(EvalLowLevelCli, TinyRunPrintsTheTableAndKeepsTheWorkFolder) {
     EXPECT_TRUE(std::filesystem::exists(dir / "work/n1/data/labels.json"));
 }
 
+// The unsupervised mode plans on its own discovery model with time features; --time-features 0
+// plans on the discovery's selected model instead.
+TEST(EvalLowLevelCli, UnsupervisedModelHasItsOwnTimeFeatures) {
+    for (const char* features : {"8", "0"}) {
+        const CliResult r = runCli({"eval", "low-level", "--demos-per-skill", "1", "--trials", "1",
+                                    "--mode", "unsupervised", "--discovery-seeds", "1",
+                                    "--iterations", "300", "--jobs", "1", "--seed", "3",
+                                    "--time-features", features});
+        ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+        const bool own = std::string(features) == "8";
+        EXPECT_EQ(r.out.find("n=1: training the unsupervised model with 8 time features") !=
+                      std::string::npos,
+                  own)
+            << r.out;
+        EXPECT_EQ(r.out.find("n=1 unsupervised model labels:") != std::string::npos, own) << r.out;
+        EXPECT_NE(r.out.find("n=1 unsupervised cook: "), std::string::npos) << r.out;
+        EXPECT_EQ(r.out.find("\nself-supervised "), std::string::npos) << r.out;
+    }
+}
+
 TEST(EvalLowLevelCli, BadOptionsAreUsageErrors) {
     const CliResult mode = runCli({"eval", "low-level", "--mode", "supervised"});
     EXPECT_EQ(mode.exitCode, 2);
@@ -32,6 +52,9 @@ TEST(EvalLowLevelCli, BadOptionsAreUsageErrors) {
     const CliResult weight = runCli({"eval", "low-level", "--path-weight", "-1"});
     EXPECT_EQ(weight.exitCode, 2);
     EXPECT_NE(weight.err.find("--path-weight"), std::string::npos) << weight.err;
+    const CliResult features = runCli({"eval", "low-level", "--time-features", "-1"});
+    EXPECT_EQ(features.exitCode, 2);
+    EXPECT_NE(features.err.find("--time-features"), std::string::npos) << features.err;
 }
 
 }  // namespace

@@ -185,6 +185,14 @@ TEST(Discovery, ResumingWithOtherSettingsNamesReportAndField) {
     } catch (const InputError& e) {
         EXPECT_EQ(e.diagnostic().field, "demoIds");
     }
+    FoldSettings timed = test::tinyFold({2, 3}, 2);
+    timed.model.timeFeatures = 4;
+    try {
+        runDiscovery(data, timed, dir.path(), true, nullptr, {});
+        FAIL() << "resumed with other time features";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.diagnostic().field, "settings.timeFeatures");
+    }
 }
 
 TEST(Discovery, ADemoMissingFromTheTruthFailsBeforeTraining) {
@@ -208,6 +216,7 @@ DiscoveryReport handMadeReport() {
     r.channels = {"x", "y"};
     r.settings = test::tinyFold({2, 3}, 1);
     r.settings.firstSeed = 7;
+    r.settings.model.timeFeatures = 8;
     RunResult run;
     run.size = 2;
     run.seed = 7;
@@ -252,6 +261,7 @@ TEST(DiscoveryReport, JsonRoundTrip) {
     EXPECT_EQ(back.settings.train.iterations, r.settings.train.iterations);
     EXPECT_EQ(back.settings.model.encoderHidden, r.settings.model.encoderHidden);
     EXPECT_EQ(back.settings.model.latent, r.settings.model.latent);
+    EXPECT_EQ(back.settings.model.timeFeatures, 8);
     ASSERT_EQ(back.runs.size(), 2u);
     expectSameRun(back.runs[0], r.runs[0]);
     EXPECT_TRUE(std::isnan(back.runs[1].loss.total));
@@ -271,6 +281,12 @@ TEST(DiscoveryReport, JsonRoundTrip) {
     EXPECT_FALSE(back.metrics[0].lowestLossPerfect);
     EXPECT_EQ(back.truth, "/data/labels.json");
     EXPECT_TRUE(back.retrained);
+}
+
+TEST(DiscoveryReport, AReportFromBeforeTimeFeaturesHasNone) {
+    nlohmann::json j = reportToJson(handMadeReport());
+    j["settings"].erase("timeFeatures");
+    EXPECT_EQ(reportFromJson(j, "report.json").settings.model.timeFeatures, 0);
 }
 
 TEST(DiscoveryReport, ErrorsNameTheFileAndTheField) {
