@@ -303,17 +303,6 @@ FoldSettings discoveryFold(const LowLevelEvalSettings& settings, const KitchenSc
     return fold;
 }
 
-// Discovers in dir/discovery as `discover` does; returns false when stopped.
-bool discover(const LowLevelEvalSettings& settings, const KitchenScene& scene,
-              const Dataset& dataset, const LowLevelLog& log, std::stop_token stop,
-              DiscoveryReport& report, const std::filesystem::path& dir) {
-    DiscoveryCallbacks callbacks;
-    callbacks.log = log;
-    report = runDiscovery(dataset, discoveryFold(settings, scene), dir / "discovery", false,
-                          nullptr, callbacks, stop);
-    return !stop.stop_requested() && report.retrained;
-}
-
 // A discovery model and its skills: each skill's code and offline label.
 struct LabeledModel {
     VqCnmp model;
@@ -338,7 +327,8 @@ std::optional<LabeledModel> trainUnsupervised(const LowLevelEvalSettings& settin
     if (stop.stop_requested()) return std::nullopt;
     const Selection chosen = selectRun(runs, fold.sizes[0], SelectionRule::Consensus);
     const VqCnmp& model = *models[std::size_t(chosen.run)];
-    return LabeledModel{model, discoveredSkills(model, dataset, runs[std::size_t(chosen.run)].assignment), {}};
+    return LabeledModel{
+        model, discoveredSkills(model, dataset, runs[std::size_t(chosen.run)].assignment), {}};
 }
 
 }  // namespace
@@ -391,8 +381,12 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
             " demos per skill");
         writeKitchenDataset(dir / "data", n, settings.seed);
         const Dataset dataset = importDataset(dir / "data").dataset;
-        DiscoveryReport found;
-        if (!discover(settings, scene, dataset, say, stop, found, dir)) {
+        DiscoveryCallbacks callbacks;
+        callbacks.log = say;
+        const DiscoveryReport found =
+            runDiscovery(dataset, discoveryFold(settings, scene), dir / "discovery", false, nullptr,
+                         callbacks, stop);
+        if (stop.stop_requested() || !found.retrained) {
             report.stopped = true;
             return report;
         }
@@ -400,8 +394,9 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
         const VqCnmp retrained = loadModel(files.skills());
         LabeledModel discovered{loadModel(files.selected()), found.skills, {}};
         std::optional<LabeledModel> unsupervised;
-        const bool wantUnsupervised = std::find(settings.modes.begin(), settings.modes.end(),
-                                                SkillModelMode::Unsupervised) != settings.modes.end();
+        const bool wantUnsupervised =
+            std::find(settings.modes.begin(), settings.modes.end(), SkillModelMode::Unsupervised) !=
+            settings.modes.end();
         if (wantUnsupervised && settings.unsupervisedTimeFeatures > 0) {
             say("n=" + std::to_string(n) + ": training the unsupervised model with " +
                 std::to_string(settings.unsupervisedTimeFeatures) + " time features");

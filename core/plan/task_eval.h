@@ -38,6 +38,7 @@ struct TaskTrial {
 // a variation the scene cannot hold (see variationScene).
 std::vector<TaskTrial> runTaskTrials(const KitchenScene& scene, const Task& task, int trials,
                                      const GoalPlanner& planner, const TaskSkills& skills,
-                                     const KinematicChain& arm, const ExecutorOptions& options = {});
+                                     const KinematicChain& arm,
+                                     const ExecutorOptions& options = {});
 
 }  // namespace sb

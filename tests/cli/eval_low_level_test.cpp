@@ -26,10 +26,10 @@ TEST(EvalLowLevelCli, TinyRunPrintsTheTableAndKeepsTheWorkFolder) {
 // plans on the discovery's selected model instead.
 TEST(EvalLowLevelCli, UnsupervisedModelHasItsOwnTimeFeatures) {
     for (const char* features : {"8", "0"}) {
-        const CliResult r = runCli({"eval", "low-level", "--demos-per-skill", "1", "--trials", "1",
-                                    "--mode", "unsupervised", "--discovery-seeds", "1",
-                                    "--iterations", "300", "--jobs", "1", "--seed", "3",
-                                    "--time-features", features});
+        const CliResult r =
+            runCli({"eval", "low-level", "--demos-per-skill", "1", "--trials", "1", "--mode",
+                    "unsupervised", "--discovery-seeds", "1", "--iterations", "300", "--jobs", "1",
+                    "--seed", "3", "--time-features", features});
         ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
         const bool own = std::string(features) == "8";
         EXPECT_EQ(r.out.find("n=1: training the unsupervised model with 8 time features") !=
