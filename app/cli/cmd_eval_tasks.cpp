@@ -68,11 +68,12 @@ int evalTasksCommand(const ParsedArgs& args) {
         scene);
     const std::vector<std::string> only = args.values("task");
     const auto arm = kitchenArm();
-    const GoalPlanner planner = [&](const KitchenScene& kitchen, const WorldState& start,
-                                    const Goal& goal) {
-        const HighLevelPlan p = planGoal(args, kitchen, start, goal);
-        return PlanResult{p.found, p.plan, p.failure};
-    };
+    GoalPlanner planner;  // empty: symbolic, whose plan runTaskTrials makes anyway
+    if (args.valueOr("planner", "symbolic") != "symbolic")
+        planner = [&](const KitchenScene& kitchen, const WorldState& start, const Goal& goal) {
+            const HighLevelPlan p = planGoal(args, kitchen, start, goal);
+            return PlanResult{p.found, p.plan, p.failure};
+        };
     const TaskSkills taskSkills{*skills.model, skills.labels, skills.codeOfSkill};
     std::array<Tally, 3> byClass{};
     Tally all;

@@ -326,9 +326,10 @@ std::optional<LabeledModel> trainUnsupervised(const LowLevelEvalSettings& settin
     const std::vector<RunResult> runs = runFold(dataset, fold, {}, callbacks, stop);
     if (stop.stop_requested()) return std::nullopt;
     const Selection chosen = selectRun(runs, fold.sizes[0], SelectionRule::Consensus);
-    const VqCnmp& model = *models[std::size_t(chosen.run)];
-    return LabeledModel{
-        model, discoveredSkills(model, dataset, runs[std::size_t(chosen.run)].assignment), {}};
+    VqCnmp& model = *models[std::size_t(chosen.run)];
+    std::vector<DiscoveredSkill> skills =
+        discoveredSkills(model, dataset, runs[std::size_t(chosen.run)].assignment);
+    return LabeledModel{std::move(model), std::move(skills), {}};
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ std::vector<TaskTrial> runTaskTrials(const KitchenScene& scene, const Task& task
         trial.variation = v;
         const PlanResult shortest = planSymbolic(kitchen, start, goal);
         trial.length = lengthClass(shortest.found ? int(shortest.plan.size()) : 0);
-        const PlanResult plan = planner(kitchen, start, goal);
+        const PlanResult plan = planner ? planner(kitchen, start, goal) : shortest;
         const std::string invalid =
             plan.found ? planFailure(kitchen, start, plan.plan, goal) : plan.failure;
         if (!invalid.empty()) {

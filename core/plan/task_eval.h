@@ -34,7 +34,9 @@ struct TaskTrial {
     std::string failure;  // "no valid plan: ..." or the executor's reason; empty on success
 };
 
-// The task in its first `trials` kitchens (all of them when it has fewer). Throws InputError for
+// The task in its first `trials` kitchens (all of them when it has fewer). An empty `planner`
+// is the symbolic one: the shortest plan, already made for the length class, is the plan.
+// Throws InputError for
 // a variation the scene cannot hold (see variationScene).
 std::vector<TaskTrial> runTaskTrials(const KitchenScene& scene, const Task& task, int trials,
                                      const GoalPlanner& planner, const TaskSkills& skills,

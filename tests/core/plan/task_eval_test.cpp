@@ -54,6 +54,10 @@ TEST_F(TaskEvalTest, ASymbolicPlanIsValidAndRunsToTheGoal) {
         EXPECT_TRUE(t.executed) << t.failure;
         EXPECT_EQ(t.failure, "");
     }
+    // No planner: the symbolic one, through the shortest plan the trial makes anyway.
+    const std::vector<TaskTrial> again = run(task("02_pick_tomato"), 2, {});
+    ASSERT_EQ(again.size(), 2u);
+    for (const TaskTrial& t : again) EXPECT_TRUE(t.executed) << t.failure;
 }
 
 TEST_F(TaskEvalTest, APlanThatMissesTheGoalIsInvalidAndNeverRuns) {
