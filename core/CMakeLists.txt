@@ -28,6 +28,12 @@ endforeach()
 target_include_directories(skillbench_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR})
 target_link_libraries(skillbench_core PUBLIC ${opencv_libraries} ${CMAKE_DL_LIBS})
 
+# core/data: robomimic HDF5 through libhdf5 (Debian's serial build, found by pkg-config: CMake's
+# FindHDF5 wants the C language, which this project does not enable).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+target_link_libraries(skillbench_core PUBLIC PkgConfig::HDF5)
+
 # core/vlm: HTTP through libcurl.
 find_package(CURL REQUIRED)
 target_link_libraries(skillbench_core PUBLIC CURL::libcurl)

@@ -28,6 +28,11 @@ foreach(dir ${core_test_dirs})
     endif()
 endforeach()
 
+# The second demonstration generator as a program, for evaluations outside the tests.
+add_executable(foreign-demos tools/foreign_demos.cpp)
+target_link_libraries(foreign-demos PRIVATE skillbench_core)
+set_target_properties(foreign-demos PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
 if(NOT SKILLBENCH_SANITIZE)
     # CLI tests run the real skillbench-cli binary on files on disk.
     file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)

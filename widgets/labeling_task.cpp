@@ -40,7 +40,8 @@ bool playedTrajectory(const Dataset& dataset, const DiscoveredSkill& skill,
     }
     duration = members > 0 ? duration / members : 1.0;
     try {
-        played = trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean, channels);
+        played = trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean, channels,
+                                      &dataset.poseMap);
     } catch (const std::invalid_argument& e) {
         why = toQString(std::string(e.what()));
         return false;

@@ -163,6 +163,7 @@ void MainWindow::finishImport() {
                                   .arg(done, toQString(outcome.source))
                                   .arg(outcome.seconds, 0, 'f', 2));
     statusBar()->showMessage(done, kStatusTimeoutMs);
+    log(LogView::Level::Info, toQString(describePoseMap(outcome.dataset->poseMap)));
     if (!outcome.problems.empty() && !problems_->isVisible()) {
         log(LogView::Level::Info, tr("See View › Import problems for the full list."));
     }
@@ -170,6 +171,8 @@ void MainWindow::finishImport() {
         recentData_.add(toQString(outcome.source));
         project_.datasetSource = outcome.source;
         project_.importOptions = pendingOptions_;
+        // The map as decided, so reopening the project reads the columns alike.
+        project_.importOptions.pose = poseMapSpecOf(outcome.dataset->poseMap);
         project_.groundTruth = outcome.groundTruth;
         // Skills found in other data do not describe these demonstrations.
         project_.discoveryDir.clear();

@@ -12,8 +12,9 @@ namespace {
 CommandSpec decodeSpec() {
     CommandSpec spec{"decode", "--model MODEL --code K [--samples N]", "", {}, "", 0, 0};
     spec.description =
-        "Prints CSV: t,<channels>,sigma_<channels>, N rows at evenly spaced normalized times,\n"
-        "in the data's original units.";
+        "Prints CSV: t,<columns>,sigma_<channels>, N rows at evenly spaced normalized times.\n"
+        "The mean is in the data's own columns and units (the model's pose map); sigma is per\n"
+        "pose channel (x,y,z in metres in the robot base frame, qx..qw, gripper 0..1).";
     spec.options.push_back({"model", "MODEL", "a model file written by `train`"});
     spec.options.push_back({"code", "K", "the codebook vector to decode"});
     spec.options.push_back({"samples", "N", "number of rows (default 100)"});

@@ -158,7 +158,7 @@ void printSummary(const DiscoveryReport& report, const DiscoveryFiles& files) {
 int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& words) {
     const DiscoveryFiles files{args.required("out")};
     const FoldSettings settings = settingsFrom(args);
-    const ImportResult imported = importAndReport(args.required("data"), importOptionsFrom(args));
+    const ImportResult imported = importAndReport(args.required("data"), importOptionsFrom(args), std::cerr);
     const Dataset& data = imported.dataset;
     if (const std::string e = validateFoldSettings(settings, int(data.demos.size())); !e.empty())
         throw UsageError(e);

@@ -12,8 +12,8 @@ namespace {
 CommandSpec encodeSpec() {
     CommandSpec spec{"encode", "--model MODEL --data PATH [options]", "", {}, "", 0, 0};
     spec.description =
-        "Prints `<demo id> <code>` per demonstration. The model's channels are read unless\n"
-        "--channels says otherwise.";
+        "Prints `<demo id> <code>` per demonstration. The model's columns and pose map are\n"
+        "read unless --channels or the pose options say otherwise.";
     spec.options.push_back({"model", "MODEL", "a model file written by `train`"});
     spec.options.push_back({"data", "PATH", "a folder or file of demonstrations"});
     for (OptionSpec& o : importOptionSpecs()) spec.options.push_back(std::move(o));
@@ -23,8 +23,12 @@ CommandSpec encodeSpec() {
 int encodeCommand(const ParsedArgs& args) {
     const VqCnmp model = loadModel(args.required("model"));
     ImportOptions options = importOptionsFrom(args);
-    if (options.channels.empty()) options.channels = model.channels();
-    const ImportResult imported = importAndReport(args.required("data"), options);
+    // The model's own pose map reads the data as the training did, unless told otherwise.
+    const PoseMap& map = model.poseMap();
+    if (map.known() && options.pose.empty()) options.pose = poseMapSpecOf(map);
+    if (options.channels.empty())
+        options.channels = map.known() ? sourceColumns(map) : model.channels();
+    const ImportResult imported = importAndReport(args.required("data"), options, std::cerr);
     if (imported.dataset.channels != model.channels()) {
         std::string names;
         for (const std::string& c : model.channels()) {

@@ -40,7 +40,9 @@ int importCommand(const ParsedArgs& args) {
         project.groundTruth = fs::absolute(*truth);
         loadGroundTruth(project.groundTruth);  // fail now rather than at evaluation time
     }
-    const ImportResult result = importAndReport(data, project.importOptions);
+    const ImportResult result = importAndReport(data, project.importOptions, std::cerr);
+    // The project keeps the map as it was decided, so reopening reads the columns alike.
+    project.importOptions.pose = poseMapSpecOf(result.dataset.poseMap);
     saveProject(project, out);
     const Dataset& ds = result.dataset;
     std::cout << "imported " << ds.demos.size() << " demonstrations, " << ds.channelCount()

@@ -13,7 +13,8 @@ namespace {
 CommandSpec infoSpec() {
     CommandSpec spec{"info", "--data PATH [options] | --project FILE", "", {}, "", 0, 0};
     spec.description =
-        "Prints, per demonstration: id, samples, duration, then each channel as name[min,max].\n"
+        "Prints the pose map used (which columns are position, orientation, gripper, time), then\n"
+        "per demonstration: id, samples, duration, then each channel as name[min,max].\n"
         "With --project the dataset is re-imported from the project's source and options.";
     spec.options.push_back({"data", "PATH", "a folder or file of demonstrations"});
     for (OptionSpec& o : importOptionSpecs()) spec.options.push_back(std::move(o));
@@ -32,9 +33,9 @@ int infoCommand(const ParsedArgs& args) {
     ImportResult result;
     if (fromProject) {
         const Project project = loadProject(args.required("project"));
-        result = importAndReport(project.datasetSource, project.importOptions);
+        result = importAndReport(project.datasetSource, project.importOptions, std::cout);
     } else {
-        result = importAndReport(args.required("data"), importOptionsFrom(args));
+        result = importAndReport(args.required("data"), importOptionsFrom(args), std::cout);
     }
     std::cout << summarizeDataset(result.dataset);
     return kExitOk;

@@ -9,7 +9,8 @@
 
 namespace sb::cli {
 
-// --channels, --demo-column, --time-column, --time-file and --resample (not --data itself).
+// --channels, --demo-column, --time-column, --time-file, --resample and the pose map's options
+// (--position, --orientation, --gripper, --time-unit, --frame, --pose-map ...); not --data.
 std::vector<OptionSpec> importOptionSpecs();
 
 // True when any of the options above was given.
@@ -22,7 +23,9 @@ ImportOptions importOptionsFrom(const ParsedArgs& args);
 // were skipped, listed by name. Returns the number of errors.
 int printProblems(const std::vector<Diagnostic>& problems, std::ostream& out);
 
-// Imports path with options, printing problems to stderr. Throws when no demonstration loaded.
-ImportResult importAndReport(const std::filesystem::path& path, const ImportOptions& options);
+// Imports path with options, printing problems to stderr and the pose map it used to `mapOut`.
+// Throws when no demonstration loaded.
+ImportResult importAndReport(const std::filesystem::path& path, const ImportOptions& options,
+                             std::ostream& mapOut);
 
 }  // namespace sb::cli

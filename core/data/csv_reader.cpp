@@ -21,6 +21,7 @@ struct CsvHeader {
 // Which header column plays which role.
 struct Layout {
     int time = 0;
+    int nanos = -1;  // a nanoseconds column added to `time` (ROS secs + nsecs), -1 = none
     int id = -1;  // demo-id column, -1 = one demo per file
     std::vector<int> channels;
 };
@@ -70,12 +71,50 @@ int findColumn(const CsvHeader& header, const std::string& name, const std::stri
     return static_cast<int>(it - header.names.begin());
 }
 
-int detectTimeColumn(const CsvHeader& header) {
+// Lower case without spaces, '_' or '.', so "ROS secs" and "header.stamp.secs" compare plainly.
+std::string squeezed(const std::string& name) {
+    std::string out;
+    for (char c : lower(name))
+        if (c != ' ' && c != '_' && c != '.') out += c;
+    return out;
+}
+
+bool timeLike(const std::string& name) {
+    const std::string n = squeezed(name);
+    return n == "t" || n == "time" || n == "stamp" || n == "timestamp";
+}
+
+// A seconds column and a nanoseconds column of one stamp ("ROS secs" + "ROS nsecs",
+// "header.stamp.secs" + "header.stamp.nsecs"): {secs, nsecs}, or {-1, -1}.
+std::pair<int, int> secondsAndNanos(const CsvHeader& header) {
     for (std::size_t i = 0; i < header.names.size(); ++i) {
-        const std::string n = lower(header.names[i]);
-        if (n == "t" || n == "time" || n == "stamp" || n == "timestamp") return static_cast<int>(i);
+        const std::string n = squeezed(header.names[i]);
+        for (const char* suffix : {"nsecs", "nsec"}) {
+            const std::string s(suffix);
+            if (n.size() < s.size() || n.compare(n.size() - s.size(), s.size(), s) != 0) continue;
+            const std::string secs = n.substr(0, n.size() - s.size()) + s.substr(1);
+            for (std::size_t j = 0; j < header.names.size(); ++j)
+                if (squeezed(header.names[j]) == secs) return {int(j), int(i)};
+        }
     }
-    return 0;
+    return {-1, -1};
+}
+
+// The time: a seconds + nanoseconds pair, else t/time/stamp/timestamp, else the first column.
+void detectTime(const CsvHeader& header, Layout& layout) {
+    const auto [secs, nanos] = secondsAndNanos(header);
+    if (secs >= 0) {
+        layout.time = secs;
+        layout.nanos = nanos;
+        return;
+    }
+    layout.time = 0;
+    for (std::size_t i = 0; i < header.names.size(); ++i) {
+        if (timeLike(header.names[i])) {
+            layout.time = static_cast<int>(i);
+            return;
+        }
+    }
 }
 
 std::vector<int> defaultChannels(const CsvHeader& header, const CsvLine& firstRow,
@@ -84,7 +123,9 @@ std::vector<int> defaultChannels(const CsvHeader& header, const CsvLine& firstRo
     splitCsvCells(firstRow.text, header.delimiter, cells);
     std::vector<int> channels;
     for (int i = 0; i < static_cast<int>(header.names.size()); ++i) {
-        if (i == layout.time || i == layout.id) continue;
+        if (i == layout.time || i == layout.id || i == layout.nanos) continue;
+        // Another clock (a millisecond counter beside the ROS stamps) is no channel.
+        if (timeLike(header.names[i])) continue;
         double v = 0;
         // Text such as a frame id leaves the column out; a bad number is reported later.
         if (i < static_cast<int>(cells.size()) &&
@@ -99,9 +140,11 @@ std::vector<int> defaultChannels(const CsvHeader& header, const CsvLine& firstRo
 Layout planColumns(const CsvHeader& header, const CsvLine& firstRow, const ImportOptions& options,
                    const fs::path& file) {
     Layout layout;
-    layout.time = options.timeColumn.empty()
-                      ? detectTimeColumn(header)
-                      : findColumn(header, options.timeColumn, "time column", file);
+    if (options.timeColumn.empty()) {
+        detectTime(header, layout);
+    } else {
+        layout.time = findColumn(header, options.timeColumn, "time column", file);
+    }
     if (!options.demoColumn.empty()) {
         layout.id = findColumn(header, options.demoColumn, "demo column", file);
         if (layout.id == layout.time) {
@@ -114,7 +157,7 @@ Layout planColumns(const CsvHeader& header, const CsvLine& firstRow, const Impor
     } else {
         layout.channels = selectChannels(header.names, options.channels, file);
         for (int c : layout.channels) {
-            if (c == layout.time || c == layout.id) {
+            if (c == layout.time || c == layout.id || c == layout.nanos) {
                 failAt(file, header.line, 0,
                        "channel '" + header.names[c] + "' is the " +
                            (c == layout.time ? "time" : "demo id") + " column");
@@ -188,7 +231,12 @@ std::vector<DemoRows> readRows(const std::vector<CsvLine>& lines, const CsvHeade
             if (added) demos.push_back({std::move(id), {}, {}, {}, {}});
             demo = &demos[it->second];
         }
-        demo->time.push_back(cellNumber(cells[layout.time], line.number, timeName, file));
+        double t = cellNumber(cells[layout.time], line.number, timeName, file);
+        if (layout.nanos >= 0) {
+            t += 1e-9 * cellNumber(cells[layout.nanos], line.number, header.names[layout.nanos],
+                                   file);
+        }
+        demo->time.push_back(t);
         for (int c : layout.channels) {
             demo->values.push_back(cellNumber(cells[c], line.number, header.names[c], file));
         }
@@ -214,6 +262,13 @@ FileContents readCsvFile(const fs::path& file, const ImportOptions& options) {
 
     FileContents contents;
     for (int c : layout.channels) contents.channels.push_back(header.names[c]);
+    contents.time = header.names[layout.time];
+    if (layout.nanos >= 0) contents.time += "+" + header.names[layout.nanos];
+    for (int i = 0; i < static_cast<int>(header.names.size()); ++i) {
+        if (i != layout.time && i != layout.nanos && timeLike(header.names[i]) &&
+            std::find(layout.channels.begin(), layout.channels.end(), i) == layout.channels.end())
+            contents.ignored.push_back(header.names[i]);
+    }
     const Eigen::Index width = static_cast<Eigen::Index>(layout.channels.size());
     for (DemoRows& rows : readRows(lines, header, layout, file)) {
         const Eigen::Index n = static_cast<Eigen::Index>(rows.time.size());
@@ -222,6 +277,7 @@ FileContents readCsvFile(const fs::path& file, const ImportOptions& options) {
         demo.source = file;
         demo.time = Eigen::Map<const Eigen::VectorXd>(rows.time.data(), n);
         demo.values = Eigen::Map<const RowMajor>(rows.values.data(), n, width);
+        demo.lines = rows.lines;
         auto where = [&](int i, Diagnostic& d) {
             d.line = rows.lines[i];
             d.column = rows.timeColumns[i];

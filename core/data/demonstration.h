@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/data/diagnostic.h"
+#include "core/data/pose_map.h"
 
 namespace sb {
 
@@ -17,7 +18,8 @@ struct Demonstration {
     Eigen::VectorXd time;          // normalized to [0, 1] after import
     Eigen::MatrixXd values;        // samples x channels, original units
     double startTime = 0.0;        // original time of the first sample (e.g. a Unix stamp)
-    double duration = 0.0;         // original time span in seconds (or the file's unit)
+    double duration = 0.0;         // original time span in seconds
+    std::vector<int> lines;        // CSV line of each sample as read (empty otherwise): messages
 
     int samples() const { return static_cast<int>(values.rows()); }
 };
@@ -28,7 +30,9 @@ struct ImportOptions {
     std::string demoColumn;             // split one CSV into demos by this column; empty = off
     std::string timeColumn;             // override time-column detection; empty = detect
     std::filesystem::path timeFile;     // npy only: time vector (T,) or (N, T); empty = none
+    std::string hdf5Filter;             // robomimic HDF5 only: read the demos of mask/<filter>
     int resample = 0;                   // resample every demo to this many samples; 0 = keep
+    PoseMapSpec pose;                   // what the user said of the pose columns; rest detected
 };
 
 // Per-channel standardization: models see (x - mean) / scale, users see x.
@@ -41,6 +45,7 @@ struct Dataset {
     std::filesystem::path source;  // the folder or file given to the importer
     ImportOptions options;
     std::vector<std::string> channels;  // the same for every demonstration
+    PoseMap poseMap;                    // how the pose channels were made from the files' columns
     std::vector<Demonstration> demos;
     Standardization stats;
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <set>
 
 #include "core/data/readers.h"
 
@@ -31,8 +32,10 @@ FileContents readAnyFile(const fs::path& file, const ImportOptions& options) {
     if (ext == ".csv" || ext == ".tsv" || ext == ".txt") return readCsvFile(file, options);
     if (ext == ".json") return readJsonFile(file, options);
     if (ext == ".npy") return readNpyFile(file, options);
+    if (ext == ".hdf5" || ext == ".h5") return readHdf5File(file, options);
     failAt(file, 0, 0,
-           "unsupported file type '" + ext + "' (expected .csv, .tsv, .txt, .json or .npy)");
+           "unsupported file type '" + ext +
+               "' (expected .csv, .tsv, .txt, .json, .npy, .hdf5 or .h5)");
 }
 
 // "demo_2" before "demo_10": digit runs compare by value.
@@ -69,7 +72,8 @@ std::vector<fs::path> demoFilesIn(const fs::path& folder) {
         const std::string ext = extensionOf(entry.path());
         const std::string name = entry.path().filename().string();
         if (name.empty() || name[0] == '.') continue;
-        if (ext != ".csv" && ext != ".tsv" && ext != ".json") continue;
+        if (ext != ".csv" && ext != ".tsv" && ext != ".json" && ext != ".hdf5" && ext != ".h5")
+            continue;
         // The ground-truth file the kitchen demonstrator writes beside its demos is not a demo.
         if (name == "labels.json") continue;
         if (entry.is_directory(ec)) continue;  // a dangling link stays in and is reported
@@ -103,11 +107,16 @@ public:
         if (data.channels.empty()) {
             data.channels = contents.channels;
             firstFile_ = file;
+            time_ = contents.time;
+            ignored_ = contents.ignored;
         } else if (!reorder(file, contents)) {
             return;
         }
         for (Demonstration& demo : contents.demos) addDemo(std::move(demo));
     }
+
+    const std::string& time() const { return time_; }
+    const std::vector<std::string>& ignored() const { return ignored_; }
 
 private:
     static void append(std::vector<Diagnostic>& to, const std::vector<Diagnostic>& from) {
@@ -167,6 +176,8 @@ private:
 
     ImportResult& result_;
     fs::path firstFile_;
+    std::string time_;
+    std::vector<std::string> ignored_;
     std::map<std::string, fs::path> sources_;  // demo id -> file it came from
 };
 
@@ -182,6 +193,39 @@ private:
         what += "\n  ... and " + std::to_string(problems.size() - kListed) + " more";
     }
     failAt(path, 0, 0, what);
+}
+
+// Resolves the pose map on the merged columns and converts every demo to the pose channels; a
+// demo that cannot be converted is skipped and listed. The time-like columns the reader left out
+// are listed in the map too, so it shows every column's fate.
+void applyPoseMap(ImportResult& result, const ImportOptions& options, const Merger& merger) {
+    Dataset& data = result.dataset;
+    std::vector<const Eigen::MatrixXd*> values;
+    for (const Demonstration& demo : data.demos) values.push_back(&demo.values);
+    PoseMap map = resolvePoseMap(options.pose, data.channels, values, merger.time(),
+                                 data.demos.front().startTime, data.source);
+    map.otherClocks = merger.ignored();
+    const double seconds = secondsPer(map.timeUnit);
+    std::vector<Demonstration> kept;
+    std::set<fs::path> warned;  // the gripper-range warning, once per file
+    for (Demonstration& demo : data.demos) {
+        std::vector<Diagnostic> notes;
+        try {
+            demo.values =
+                toPoseChannels(map, data.channels, demo.values, demo.source, demo.lines, notes);
+        } catch (const InputError& e) {
+            result.problems.push_back(e.diagnostic());
+            continue;
+        }
+        if (!notes.empty() && warned.insert(demo.source).second)
+            result.problems.insert(result.problems.end(), notes.begin(), notes.end());
+        demo.startTime *= seconds;
+        demo.duration *= seconds;
+        kept.push_back(std::move(demo));
+    }
+    data.demos = std::move(kept);
+    data.channels = convertedChannels(map);
+    data.poseMap = std::move(map);
 }
 
 }  // namespace
@@ -201,13 +245,16 @@ ImportResult importDataset(const fs::path& path, const ImportOptions& options) {
     std::vector<fs::path> files{path};
     if (fs::is_directory(path, ec)) {
         files = demoFilesIn(path);
-        if (files.empty()) failAt(path, 0, 0, "folder has no .csv, .tsv or .json files");
+        if (files.empty()) failAt(path, 0, 0, "folder has no .csv, .tsv, .json or .hdf5 files");
     }
     for (const fs::path& file : files) merger.add(file, options);
+    if (result.dataset.demos.empty()) failNothingUsable(path, files.size(), result.problems);
+    applyPoseMap(result, options, merger);
     if (result.dataset.demos.empty()) failNothingUsable(path, files.size(), result.problems);
     if (options.resample > 0) {
         for (Demonstration& demo : result.dataset.demos) {
             resampleDemonstration(demo, options.resample);
+            demo.lines.clear();
         }
     }
     for (Diagnostic& w : computeStandardization(result.dataset)) {

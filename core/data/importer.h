@@ -1,4 +1,5 @@
-// Reading demonstrations from disk: CSV folders, id-column CSV, JSON and NumPy .npy.
+// Reading demonstrations from disk: CSV folders, id-column CSV, JSON, NumPy .npy and robomimic
+// HDF5, through the pose map.
 #pragma once
 
 #include <filesystem>
@@ -8,10 +9,13 @@
 
 namespace sb {
 
-// Imports a folder (every .csv/.tsv/.json file in it, one or more demos each) or one file
-// (.csv/.tsv/.txt, .json, .npy). Good files are loaded and bad ones listed in problems.
+// Imports a folder (every .csv/.tsv/.json/.hdf5/.h5 file in it, one or more demos each) or one
+// file (.csv/.tsv/.txt, .json, .npy, .hdf5/.h5). Good files are loaded and bad ones listed in
+// problems. The pose map (options.pose, the rest detected; resolvePoseMap) then turns the
+// mapped columns into the pose channels, and the time into seconds.
 // Throws InputError when nothing usable was found (missing path, empty folder, every file bad,
-// channels differing between all files...). After loading: time normalized to [0, 1] per demo,
+// channels differing between all files, a pose map that names a missing column or stays
+// ambiguous...). After loading: time normalized to [0, 1] per demo,
 // optional resampling, standardization statistics computed, zero-variance channels warned about.
 ImportResult importDataset(const std::filesystem::path& path, const ImportOptions& options = {});
 

@@ -157,6 +157,7 @@ FileContents readJsonFile(const fs::path& file, const ImportOptions& options) {
     const std::vector<std::string> available = channelNames(doc, "", file);
     const std::vector<int> pick = pickChannels(available, options, "", file);
     FileContents contents;
+    contents.time = "time";
     for (int c : pick) contents.channels.push_back(available[c]);
     const std::string stem = file.stem().string();
     if (!doc.contains("demonstrations")) {

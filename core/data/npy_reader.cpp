@@ -86,6 +86,7 @@ FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
     const Eigen::MatrixXd time = loadTime(timeFile, demos, samples, file);
 
     FileContents contents;
+    contents.time = timeFile.empty() ? "sample index" : timeFile.filename().string();
     for (int c : pick) contents.channels.push_back(names[c]);
     const std::string stem = file.stem().string();
     for (std::size_t n = 0; n < demos; ++n) {

@@ -1,4 +1,4 @@
-// The per-format file readers behind importDataset. Each reads one file into demonstrations
+// The per-format file readers behind importDataset (CSV, JSON, npy, robomimic HDF5). Each reads one file into demonstrations
 // whose time is still in the file's units.
 #pragma once
 
@@ -18,12 +18,15 @@ namespace sb {
 struct FileContents {
     std::vector<std::string> channels;
     std::vector<Demonstration> demos;  // time in file units; source set to the file
+    std::string time;                  // the time column(s) used, e.g. "t", "secs+nsecs"
+    std::vector<std::string> ignored;  // time-like columns left out of the channels
     std::vector<Diagnostic> problems;
 };
 
 FileContents readCsvFile(const std::filesystem::path& file, const ImportOptions& options);
 FileContents readJsonFile(const std::filesystem::path& file, const ImportOptions& options);
 FileContents readNpyFile(const std::filesystem::path& file, const ImportOptions& options);
+FileContents readHdf5File(const std::filesystem::path& file, const ImportOptions& options);
 
 // Checks a demo's raw time: at least 2 samples, strictly increasing. `where(i)` fills in the
 // position of sample i (line/column or field) of a diagnostic. Returns false and appends an

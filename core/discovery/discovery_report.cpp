@@ -162,6 +162,7 @@ json countJson(const SkillCountEstimate& c) {
     return {{"skills", c.skills},
             {"size", c.size},
             {"paperSkills", c.paperSkills},
+            {"thinEvidence", c.thin},
             {"reason", c.reason},
             {"evidence", arrayOf(c.evidence, evidenceJson)}};
 }
@@ -171,6 +172,7 @@ SkillCountEstimate countFrom(const Fields& f) {
     c.skills = f.count("skills");
     c.size = f.count("size");
     c.paperSkills = f.count("paperSkills");
+    c.thin = f.flagOr("thinEvidence", false);
     c.reason = f.text("reason");
     f.forEach("evidence", [&](const Fields& e) {
         c.evidence.push_back({e.count("size"), e.count("runs"), numberOrNan(e, "meanTotal"),

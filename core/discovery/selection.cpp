@@ -25,13 +25,22 @@ std::vector<int> runsOfSize(const std::vector<RunResult>& runs, int size) {
     return out;
 }
 
-// Mean ARI of run `i` against every other run in `group`; 1 when it is alone.
+// A run that put every demo under one code has found nothing to agree on.
+bool collapsed(const RunResult& r) {
+    const auto& a = r.assignment;
+    return a.empty() || std::all_of(a.begin(), a.end(), [&](int c) { return c == a.front(); });
+}
+
+// Mean ARI of run `i` against every other run in `group`; 1 when it is alone (selection among
+// one), and 0 for a pair where either run collapsed: two collapsed partitions are equal (ARI 1)
+// without being evidence of anything.
 double agreementOf(const std::vector<RunResult>& runs, const std::vector<int>& group, int i) {
     if (group.size() < 2) return 1.0;
     double sum = 0;
-    for (int j : group)
-        if (j != i)
-            sum += adjustedRandIndex(runs[size_t(i)].assignment, runs[size_t(j)].assignment);
+    for (int j : group) {
+        if (j == i || collapsed(runs[size_t(i)]) || collapsed(runs[size_t(j)])) continue;
+        sum += adjustedRandIndex(runs[size_t(i)].assignment, runs[size_t(j)].assignment);
+    }
     return sum / double(group.size() - 1);
 }
 
@@ -111,13 +120,29 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
         est.evidence.push_back(e);
     }
 
+    double minVq = INFINITY;  // a diverged size (NaN loss) takes no part
+    for (const SizeEvidence& e : est.evidence)
+        if (std::isfinite(e.meanVq)) minVq = std::min(minVq, e.meanVq);
+    for (const SizeEvidence& e : est.evidence) {
+        if (e.meanVq <= minVq + kVqTolerance * std::abs(minVq)) {
+            est.paperSkills = e.size;
+            break;
+        }
+    }
+
+    // Agreement needs two runs: a size with one run says nothing about its stability.
     const SizeEvidence* chosen = nullptr;
     for (const SizeEvidence& e : est.evidence)
-        if (e.agreement >= kStableAgreement) chosen = &e;  // ascending: the largest stable one
+        if (e.runs >= 2 && e.agreement >= kStableAgreement) chosen = &e;  // the largest stable
     const bool stable = chosen != nullptr;
     if (!stable) {
         for (const SizeEvidence& e : est.evidence)
-            if (!chosen || e.agreement > chosen->agreement) chosen = &e;
+            if (e.runs >= 2 && (!chosen || e.agreement > chosen->agreement)) chosen = &e;
+    }
+    est.thin = chosen == nullptr;
+    if (est.thin) {  // no size has two runs: fall back on the paper's rule
+        for (const SizeEvidence& e : est.evidence)
+            if (e.size == est.paperSkills || !chosen) chosen = &e;
     }
     est.size = chosen->size;
     std::map<int, int> codesCount;
@@ -134,20 +159,21 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
             if (c->second == mostRuns) est.skills = c->first;
     }
 
-    double minVq = INFINITY;  // a diverged size (NaN loss) takes no part
-    for (const SizeEvidence& e : est.evidence)
-        if (std::isfinite(e.meanVq)) minVq = std::min(minVq, e.meanVq);
-    for (const SizeEvidence& e : est.evidence) {
-        if (e.meanVq <= minVq + kVqTolerance * std::abs(minVq)) {
-            est.paperSkills = e.size;
-            break;
-        }
-    }
-
     std::string sizesText;
     for (const SizeEvidence& e : est.evidence) {
         if (!sizesText.empty()) sizesText += ", ";
         sizesText += "K=" + std::to_string(e.size) + " " + numberText("%.2f", e.agreement);
+    }
+    const std::string paper = "the paper's rule (the smallest K whose mean VQ loss is within 10% "
+                              "of the lowest, " + numberText("%.4g", minVq) + ") says " +
+                              std::to_string(est.paperSkills);
+    if (est.thin) {
+        est.reason = std::to_string(est.skills) + " skills, on thin evidence: no size has two "
+                     "runs, and agreement between runs is what tells a stable size (run 2 or "
+                     "more seeds per size); " + paper + ", and its K=" +
+                     std::to_string(est.size) + " run uses " + std::to_string(est.skills) +
+                     " codes";
+        return est;
     }
     est.reason =
         std::to_string(est.skills) + " skills: " +
@@ -156,9 +182,7 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
                 : "no size reaches a mean pairwise ARI of 0.9, K=" + std::to_string(est.size) +
                       " agrees best") +
         " (" + sizesText + ") and its runs most often use " + std::to_string(est.skills) +
-        " codes; the paper's rule (the smallest K whose " +
-        "mean VQ loss is within 10% of the lowest, " + numberText("%.4g", minVq) + ") says " +
-        std::to_string(est.paperSkills);
+        " codes; " + paper;
     return est;
 }
 

@@ -36,10 +36,14 @@ struct SkillCountEstimate {
     int skills = 0;       // the estimate
     int size = 0;         // the size whose runs give it (discovery selects among these)
     int paperSkills = 0;  // what the paper's rule (comparing VQ losses over sizes) would say
+    bool thin = false;    // no size had two runs: the estimate follows the paper's rule
     std::vector<SizeEvidence> evidence;  // one per size, ascending
     std::string reason;
 };
 
+// The largest size whose runs agree (mean pairwise ARI >= 0.9; a collapsed run agrees with
+// nothing), else the best-agreeing size; sizes with a single run take no part, and when no size
+// has two runs the paper's rule chooses (thin evidence, said in the reason).
 SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs);
 
 const char* selectionRuleName(SelectionRule rule);  // "lowest-loss", "consensus"

@@ -129,6 +129,7 @@ void writePayload(const VqCnmp& model, Writer& w) {
     w.vec(model.standardization().mean);
     w.vec(model.standardization().scale);
     w.vec(model.sigmaFloor());
+    w.text(model.poseMap().known() ? poseMapJson(model.poseMap()).dump() : std::string());
     const TrainingRecord& r = model.record();
     w.u64(r.seed);
     w.i32(r.iterations);
@@ -161,6 +162,17 @@ VqCnmp readPayload(Reader& r, std::uint32_t version) {
     stats.mean = r.vec(d, "standardization mean");
     stats.scale = r.vec(d, "standardization scale");
     const Eigen::VectorXd floor = r.vec(d, "sigma floor");
+    PoseMap poseMap;
+    if (version >= 3) {
+        const std::string text = r.text("pose map");
+        if (!text.empty()) {
+            try {
+                poseMap = parsePoseMap(nlohmann::json::parse(text), "pose map");
+            } catch (const std::exception& e) {
+                r.fail(std::string("pose map: ") + e.what());
+            }
+        }
+    }
     TrainingRecord rec;
     rec.seed = r.u64("seed");
     rec.iterations = r.i32("iterations");
@@ -177,7 +189,9 @@ VqCnmp readPayload(Reader& r, std::uint32_t version) {
     for (float& p : params) p = r.f32("parameters");
     if (!r.atEnd()) r.fail("unexpected bytes after the parameters");
     try {
-        return VqCnmp(c, std::move(channels), std::move(stats), floor, std::move(params), rec);
+        VqCnmp model(c, std::move(channels), std::move(stats), floor, std::move(params), rec);
+        model.setPoseMap(std::move(poseMap));
+        return model;
     } catch (const std::exception& e) {
         r.fail(e.what());
     }

@@ -10,12 +10,12 @@
 
 namespace sb {
 
-FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, const Eigen::VectorXd& range,
+FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, const Eigen::VectorXd& span,
                     int samples, float tolerance) {
     FitGrid grid;
     grid.tolerance = tolerance;
     grid.times = Eigen::VectorXf::LinSpaced(samples, 0.0f, 1.0f);
-    grid.unit = range.cast<float>().unaryExpr([](float r) { return r > 1e-6f ? 1.0f / r : 1.0f; });
+    grid.unit = span.cast<float>().unaryExpr([](float r) { return r > 1e-6f ? 1.0f / r : 1.0f; });
     for (const Eigen::MatrixXf& demo : demos) {
         const Eigen::Index n = demo.cols(), d = demo.rows() - 1;
         Eigen::MatrixXf values(d, samples);

@@ -17,28 +17,29 @@ namespace sb {
 // Every demo resampled (linear interpolation in normalized time) at the same even grid, so one
 // decoding per code scores all demos.
 //
-// Both the clustering and the fit measure a channel in units of its range over the dataset, and
-// the fit treats differences below `tolerance` of the range as noise. In standardized units a
+// Both the clustering and the fit measure a channel in units of its span (channelSpan in
+// training_data.h: poses physically, plain channels by their own robust range), and the fit
+// treats differences below `tolerance` of a span as noise. In standardized units a
 // channel that moves in one skill only (a quaternion part while pouring) reaches 6-7 standard
 // deviations, and a likelihood that rewards precision without bound then splits that skill by
 // the timing of its tilt and merges pick with place, which differ in the gripper alone.
 struct FitGrid {
     Eigen::VectorXf times;               // T even times in [0, 1]
     std::vector<Eigen::MatrixXf> demos;  // D x T standardized values per demo
-    Eigen::VectorXf unit;                // per channel: 1 / range, in standardized units
+    Eigen::VectorXf unit;                // per channel: 1 / span, in standardized units
     float tolerance = 0.1f;
 };
 
-// demos: (1 + D) x samples, [t; standardized values], t ascending in [0, 1]; range: per channel,
-// as channelRange (training_data.h) gives it.
-FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, const Eigen::VectorXd& range,
+// demos: (1 + D) x samples, [t; standardized values], t ascending in [0, 1]; span: per channel,
+// as channelSpan (training_data.h) gives it.
+FitGrid makeFitGrid(const std::vector<Eigen::MatrixXf>& demos, const Eigen::VectorXd& span,
                     int samples, float tolerance);
 
-// codes x demos: Gaussian NLL of each demo under each code's decoding, in range units with
+// codes x demos: Gaussian NLL of each demo under each code's decoding, in span units with
 // sigma at least the tolerance; mean over the grid, summed over channels.
 Eigen::MatrixXd codeFit(const VqCnmpNet<float>& net, const float* params, const FitGrid& grid);
 
-// (D * T) x demos: every demo on the grid, in range units. The space the initial clustering
+// (D * T) x demos: every demo on the grid, in span units. The space the initial clustering
 // and the splits run in: trajectories, not latents, whose distances mix what was done with where
 // (FINDINGS.md). Raw data rather than the network's reconstructions: after a short warm-up the
 // reconstructions have not yet learnt the gripper events that tell pick from place.

@@ -45,7 +45,7 @@ std::string validateTrainConfig(const TrainConfig& c, const ModelConfig& model, 
         if (!e.empty()) return e;
     }
     if (c.warmup < 0) return "warmup must not be negative";
-    if (c.fitDelay < 0) return "fitDelay must not be negative";
+    if (c.fitDelay < -1) return "fitDelay must be -1 (a quarter of the budget) or >= 0";
     if (c.fitSamples < 2) return "fitSamples must be at least 2";
     if (!(c.fitTolerance > 0)) return "fitTolerance must be positive";
     if (!(c.fitMargin >= 0)) return "fitMargin must not be negative";

@@ -14,8 +14,9 @@ struct ModelConfig {
     int codes = 10;                            // K, the size of the skill space
     double beta = 0.25;                        // weight of the commitment term
     double sigmaMin = 1e-3;                    // sigma = softplus(raw) + floor, floor >= sigmaMin
-    // Per-channel sigma floor, relative to the channel's range in the training data (in
-    // standardized units): floor_c = sigmaMin + sigmaFloorRel * range_c.
+    // Per-channel sigma floor, relative to the channel's span in the training data (in
+    // standardized units, channelSpan in training_data.h): floor_c = sigmaMin + sigmaFloorRel *
+    // span_c.
     // Keeps channels that are predictable almost exactly (a quaternion part that moves only in
     // one skill) from dominating the likelihood. 0 reproduces the paper's sigma_min only.
     double sigmaFloorRel = 0.05;
@@ -62,13 +63,13 @@ struct TrainConfig {
     // one. Replaces dead-code restart. Off = plain nearest-code VQ. Ignored with a forced
     // assignment.
     bool fitAssignment = true;
-    int fitDelay = 2500;
+    int fitDelay = -1;          // -1 = a quarter of the budget (2,500 of 10,000)
     int fitInterval = 1000;
     int fitUntil = -1;          // no reassignment after this iteration; -1 = 60 % of the budget
     int fitRestarts = 40;       // k-means restarts (cheap: demos x grid points)
     double fitMargin = 0.5;     // a demo moves only for a fit better by this (NLL per point)
     int fitSamples = 50;        // grid points per demo for the fit
-    double fitTolerance = 0.1;  // differences below this fraction of a channel's range are noise
+    double fitTolerance = 0.1;  // differences below this fraction of a channel's span are noise
 
     int progressInterval = 100;  // iterations between progress reports (and plateau checks)
     // Plateau stop: end when the interval-mean loss has not improved by plateauTolerance

@@ -27,15 +27,20 @@ std::string formatProgress(const TrainProgress& p) {
 }
 
 std::string decodingToCsv(const VqCnmp& model, const Decoding& d) {
+    // The mean in the log's own columns and units when the model knows its pose map.
+    const PoseMap& map = model.poseMap();
+    const bool source = map.known() && convertedChannels(map) == model.channels();
+    const std::vector<std::string> names = source ? sourceColumns(map) : model.channels();
+    const Eigen::MatrixXd mean = source ? toSourceUnits(map, d.mean) : d.mean;
     std::ostringstream out;
     out.precision(9);
     out << 't';
-    for (const std::string& c : model.channels()) out << ',' << c;
+    for (const std::string& c : names) out << ',' << c;
     for (const std::string& c : model.channels()) out << ",sigma_" << c;
     out << '\n';
     for (Eigen::Index i = 0; i < d.times.size(); ++i) {
         out << d.times(i);
-        for (Eigen::Index c = 0; c < d.mean.cols(); ++c) out << ',' << d.mean(i, c);
+        for (Eigen::Index c = 0; c < mean.cols(); ++c) out << ',' << mean(i, c);
         for (Eigen::Index c = 0; c < d.sigma.cols(); ++c) out << ',' << d.sigma(i, c);
         out << '\n';
     }

@@ -55,7 +55,7 @@ Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, s
     if (config_.codebookInit && warmup_ == 0) initCodebook();
     if (fitting()) {
         fitGrid_ =
-            makeFitGrid(data_.demos, data_.range, config_.fitSamples, float(config_.fitTolerance));
+            makeFitGrid(data_.demos, data_.span, config_.fitSamples, float(config_.fitTolerance));
         fitFeatures_ = gridFeatures(fitGrid_);
         if (fitStart() == 0) startFit();
     }
@@ -125,7 +125,10 @@ LossTerms Trainer::step() {
     if (fitting()) {
         const int fitUntil =
             config_.fitUntil >= 0 ? config_.fitUntil : int(0.6 * config_.iterations);
-        const int since = iteration_ - fitStart() - config_.fitDelay;
+        // Relative by default, so a short budget still reassigns (2,500 fixed iterations never
+        // came within a 3,000-iteration run).
+        const int delay = config_.fitDelay >= 0 ? config_.fitDelay : config_.iterations / 4;
+        const int since = iteration_ - fitStart() - delay;
         if (iteration_ == fitStart())
             startFit();
         else if (since >= 0 && iteration_ <= fitUntil && since % config_.fitInterval == 0)
@@ -227,8 +230,10 @@ void Trainer::refit() {
 }
 
 VqCnmp Trainer::model(const TrainingRecord& record) const {
-    return VqCnmp(modelConfig_, data_.channels, data_.stats, data_.sigmaFloor,
-                  std::vector<float>(params_.begin(), params_.end()), record);
+    VqCnmp model(modelConfig_, data_.channels, data_.stats, data_.sigmaFloor,
+                 std::vector<float>(params_.begin(), params_.end()), record);
+    model.setPoseMap(data_.poseMap);
+    return model;
 }
 
 }  // namespace sb

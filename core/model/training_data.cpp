@@ -1,6 +1,7 @@
 // Checking and standardizing a dataset for training, and the per-channel sigma floor.
 #include "core/model/training_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -72,13 +73,79 @@ TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& conf
         data.demos.push_back(std::move(columns));
         data.ids.push_back(demo.id);
     }
-    // The floor follows each channel's range: a channel that moves in one skill only (a
+    // The floor follows each channel's span: a channel that moves in one skill only (a
     // quaternion part while pouring) has a small standard deviation but a wide range, and a
     // floor that small lets the likelihood reward predicting its flat stretches almost exactly,
-    // whose gradients then drown the other channels for thousands of iterations.
-    data.range = channelRange(data.demos);
-    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * data.range.array();
+    // whose gradients then drown the other channels for thousands of iterations. Measured
+    // physically, a few degrees of wrist yaw that differ from demo to demo stay under the floor
+    // instead of counting like half a metre.
+    data.poseMap = dataset.poseMap;
+    data.span = channelSpan(dataset, data.stats);
+    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * data.span.array();
     return data;
+}
+
+namespace {
+
+// The 5th to 95th percentile range of channel c over every sample (0 without samples).
+double robustRange(const std::vector<Demonstration>& demos, Eigen::Index c) {
+    std::vector<double> v;
+    for (const Demonstration& d : demos)
+        for (Eigen::Index r = 0; r < d.values.rows(); ++r) v.push_back(d.values(r, c));
+    if (v.empty()) return 0.0;
+    auto at = [&](double q) {
+        const auto k = std::size_t(q * double(v.size() - 1));
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+        return v[k];
+    };
+    const double lo = at(0.05), hi = at(0.95);
+    return hi - lo;
+}
+
+// The full range, where the robust one is (nearly) zero: a channel that moves in few samples.
+double spread(const std::vector<Demonstration>& demos, Eigen::Index c) {
+    const double robust = robustRange(demos, c);
+    if (robust > 1e-9) return robust;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Demonstration& d : demos)
+        for (Eigen::Index r = 0; r < d.values.rows(); ++r)
+            lo = std::min(lo, d.values(r, c)), hi = std::max(hi, d.values(r, c));
+    return hi > lo ? hi - lo : 1.0;
+}
+
+}  // namespace
+
+Eigen::VectorXd channelSpan(const Dataset& dataset, const Standardization& stats) {
+    const Eigen::Index channels = stats.scale.size();
+    const PoseLayout pose = poseLayout(dataset.channels);
+    std::vector<int> kind(std::size_t(channels), 0);  // 0 plain, 1 position, 2 orientation, 3 grip
+    auto mark = [&](int first, int count, int k) {
+        for (int i = 0; first >= 0 && i < count; ++i) kind[std::size_t(first + i)] = k;
+    };
+    mark(pose.position, 3, 1);
+    mark(pose.orientation, 4, 2);
+    mark(pose.gripper, 1, 3);
+    double extent = 1.0;  // metres
+    if (pose.position >= 0) {
+        extent = 0.01;
+        for (int a = 0; a < 3; ++a) extent = std::max(extent, spread(dataset.demos, pose.position + a));
+    }
+    const auto plain = std::count(kind.begin(), kind.end(), 0);
+    const bool anyPose = plain < channels;
+    const double plainWeight = anyPose ? 0.5 / std::sqrt(double(std::max<long>(plain, 1))) : 1.0;
+    Eigen::VectorXd span(channels);
+    for (Eigen::Index c = 0; c < channels; ++c) {
+        // The raw amount that counts as one unit of distance, then in standardized units.
+        double raw = 0;
+        switch (kind[std::size_t(c)]) {
+            case 1: raw = extent; break;
+            case 2: raw = extent / (2.0 * kOrientationLever); break;
+            case 3: raw = 1.0; break;
+            default: raw = spread(dataset.demos, c) / plainWeight; break;
+        }
+        span[c] = raw / stats.scale[c];
+    }
+    return span;
 }
 
 Eigen::VectorXd channelRange(const std::vector<Eigen::MatrixXf>& demos) {

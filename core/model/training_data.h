@@ -16,7 +16,8 @@ struct TrainingData {
     std::vector<std::string> channels;
     std::vector<std::string> ids;
     Standardization stats;               // the dataset's, or computed here when it has none
-    Eigen::VectorXd range;               // per channel: max - min, standardized units
+    PoseMap poseMap;                     // the dataset's, handed on to the model
+    Eigen::VectorXd span;                // per channel: see channelSpan
     Eigen::VectorXd sigmaFloor;          // per channel, standardized units
     std::vector<Eigen::MatrixXf> demos;  // (1 + D) x samples: [t; standardized values]
 };
@@ -27,6 +28,18 @@ TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& conf
 
 // max - min of each channel over all samples of the demos ((1 + D) x samples: [t; values]).
 Eigen::VectorXd channelRange(const std::vector<Eigen::MatrixXf>& demos);
+
+// How the discovery measures a difference in each channel: the standardized amount that counts
+// as one unit of distance. Poses are measured physically, over the workspace's extent L (the
+// largest position range, in metres): position in metres; orientation as the angle between two
+// orientations times a lever arm of kOrientationLever (a quaternion part moves by about half
+// the angle); the gripper by its travel (0 closed .. 1 open, so closing weighs as much as a move
+// across the workspace). A plain channel is measured over its own robust range (5th to 95th
+// percentile) and weighted so that all of them together weigh at most half of one position
+// axis: a force or a joint reading cannot outweigh the pose. Without pose channels every
+// channel is measured over its own robust range.
+Eigen::VectorXd channelSpan(const Dataset& dataset, const Standardization& stats);
+inline constexpr double kOrientationLever = 0.1;  // metres
 
 // Mean and standard deviation per channel over all samples; a (near-)constant channel gets
 // scale 1 so it is only shifted.

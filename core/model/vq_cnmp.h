@@ -51,6 +51,10 @@ public:
     const Eigen::VectorXd& sigmaFloor() const { return floor_; }
     const std::vector<float>& parameters() const { return params_; }
     const TrainingRecord& record() const { return record_; }
+    // How the pose channels were made from the data's columns (empty for models from before
+    // pose maps): lets results be shown in the log's units and be re-imported alike.
+    const PoseMap& poseMap() const { return poseMap_; }
+    void setPoseMap(PoseMap map) { poseMap_ = std::move(map); }
     int codes() const { return config_.codes; }
     Eigen::VectorXd code(int k) const;  // codebook vector k; throws std::out_of_range
 
@@ -81,6 +85,7 @@ private:
     std::vector<float> params_;  // the trained float32 weights, as checkpointed
     Eigen::VectorXd exact_;      // the same values in double (Eigen-aligned), for inference
     TrainingRecord record_;
+    PoseMap poseMap_;
     VqCnmpNet<double> net_;
 };
 

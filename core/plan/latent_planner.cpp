@@ -20,23 +20,24 @@ constexpr double kFullPull = 0.1;     // m
 struct Channels {
     std::vector<int> position;  // x, y, z
     int gripper = -1;
-    std::vector<int> orientation;  // qx, qy, qz, qw
+    std::vector<int> orientation;  // qx, qy, qz, qw; empty when the pose map had none
 };
 
+// The pose channels through the model's pose map. The contact of a pick or a place is where the
+// gripper closes or opens, so latent planning needs a position and a gripper.
 Channels findChannels(const VqCnmp& model) {
-    const std::vector<std::string>& names = model.channels();
-    auto index = [&](const std::string& name) {
-        const auto it = std::find(names.begin(), names.end(), name);
-        if (it != names.end()) return int(it - names.begin());
+    const PoseLayout pose = poseLayout(model.channels(), &model.poseMap());
+    if (pose.position < 0 || pose.gripper < 0) {
         std::string have;
-        for (const std::string& c : names) have += (have.empty() ? "" : ",") + c;
-        throw std::invalid_argument("the model has no '" + name + "' channel (it has " + have +
-                                    "); latent planning needs x,y,z,qx,qy,qz,qw,gripper");
-    };
+        for (const std::string& c : model.channels()) have += (have.empty() ? "" : ",") + c;
+        throw std::invalid_argument(
+            "latent planning needs the position and the gripper among the model's channels (it "
+            "has " + have + "); map them when importing: --position A,B,C --gripper NAME");
+    }
     Channels c;
-    for (const char* n : {"x", "y", "z"}) c.position.push_back(index(n));
-    for (const char* n : {"qx", "qy", "qz", "qw"}) c.orientation.push_back(index(n));
-    c.gripper = index("gripper");
+    for (int a = 0; a < 3; ++a) c.position.push_back(pose.position + a);
+    for (int a = 0; pose.orientation >= 0 && a < 4; ++a) c.orientation.push_back(pose.orientation + a);
+    c.gripper = pose.gripper;
     return c;
 }
 
@@ -48,6 +49,7 @@ int contactSample(const Decoding& d, const Channels& c, SkillAction action) {
     const Eigen::Index n = d.mean.rows();
     const Eigen::VectorXd g = d.mean.col(c.gripper);
     if (action == SkillAction::Pour) {
+        if (c.orientation.empty()) return int(n / 2);  // a fixed orientation never tilts
         auto axis = [&](Eigen::Index i) {
             Eigen::Quaterniond q(d.mean(i, c.orientation[3]), d.mean(i, c.orientation[0]),
                                  d.mean(i, c.orientation[1]), d.mean(i, c.orientation[2]));
@@ -376,8 +378,8 @@ LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAc
     plan.contactTime = times[contact.sample];
     plan.residual = (contact.point - target).norm();
     plan.reached = plan.residual <= options.tolerance;
-    plan.trajectory =
-        trajectoryFromMatrix(decoded.times * options.duration, decoded.mean, model.channels());
+    plan.trajectory = trajectoryFromMatrix(decoded.times * options.duration, decoded.mean,
+                                           model.channels(), &model.poseMap());
     return plan;
 }
 

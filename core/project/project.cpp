@@ -158,6 +158,13 @@ void checkFormatAndVersion(const json& doc, const fs::path& file) {
     failAt(file, line, column, "invalid JSON: " + message);
 }
 
+const json* optionsObject(const json& doc) {
+    const auto dataset = doc.find("dataset");
+    if (dataset == doc.end() || !dataset->is_object()) return nullptr;
+    const auto options = dataset->find("options");
+    return options != dataset->end() && options->is_object() ? &*options : nullptr;
+}
+
 }  // namespace
 
 json projectToJson(const Project& project, const fs::path& baseDir) {
@@ -166,7 +173,9 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                     {"demoColumn", o.demoColumn},
                     {"timeColumn", o.timeColumn},
                     {"timeFile", storedPath(o.timeFile, baseDir)},
-                    {"resample", o.resample}};
+                    {"resample", o.resample},
+                    {"hdf5Filter", o.hdf5Filter},
+                    {"poseMap", poseMapSpecJson(o.pose)}};
     json j;
     j["format"] = kFormat;
     j["version"] = kProjectVersion;
@@ -202,9 +211,14 @@ Project projectFromJson(const json& doc, const fs::path& file) {
     p.importOptions.timeColumn = options.string("timeColumn", false);
     p.importOptions.timeFile = restoredPath(options.optionalPath("timeFile"), baseDir);
     p.importOptions.resample = options.integer("resample", false);
+    p.importOptions.hdf5Filter = options.string("hdf5Filter", false);
     if (p.importOptions.resample < 0) {
         failAt(file, 0, 0, "must be 0 (keep) or a sample count", "dataset.options.resample");
     }
+    // Optional, so version 1 holds it: projects from before pose maps detect theirs.
+    if (const json* dsOptions = optionsObject(doc); dsOptions && dsOptions->contains("poseMap"))
+        p.importOptions.pose =
+            parsePoseMapSpec(dsOptions->at("poseMap"), file, "dataset.options.poseMap");
     p.groundTruth = restoredPath(top.optionalPath("groundTruth"), baseDir);
     p.discoveryDir = restoredPath(top.optionalPath("discovery"), baseDir);
     p.models = top.array("models");

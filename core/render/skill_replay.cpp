@@ -14,14 +14,11 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
                                                  const std::vector<std::string>& channels,
                                                  std::string& why,
                                                  std::shared_ptr<const RobotModel> robot) {
-    auto has = [](const std::vector<std::string>& names, const std::string& name) {
-        return std::find(names.begin(), names.end(), name) != names.end();
-    };
-    for (const std::string& column : trajectoryColumns()) {
-        if (column != "t" && (!has(channels, column) || !has(dataset.channels, column))) {
-            why = "the data has no '" + column + "' channel, so the gripper cannot be posed";
-            return nullptr;
-        }
+    const PoseLayout pose = poseLayout(channels);
+    if (pose.position < 0 || poseLayout(dataset.channels).position < 0) {
+        why = "the data has no position channels, so the gripper cannot be posed (map them "
+              "when importing: --position A,B,C)";
+        return nullptr;
     }
     if (skill.decoded.times.size() == 0) {
         why = "the skill has no decoded trajectory";
@@ -34,28 +31,22 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
         const Demonstration* demo = dataset.find(id);
         if (!demo) continue;
         const double seconds = demo->duration > 0 ? demo->duration : 1.0;
-        paths.demos.push_back(
-            trajectoryFromMatrix(demo->time * seconds, demo->values, dataset.channels));
+        paths.demos.push_back(trajectoryFromMatrix(demo->time * seconds, demo->values,
+                                                   dataset.channels, &dataset.poseMap));
         duration += seconds;
         ++members;
     }
     duration = members > 0 ? duration / members : 1.0;
     try {
-        paths.mean =
-            trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean, channels);
+        paths.mean = trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean,
+                                          channels, &dataset.poseMap);
     } catch (const std::invalid_argument& e) {
         why = e.what();
         return nullptr;
     }
     // The band's radius: the positional sigma's length at each sample.
-    std::vector<Eigen::Index> xyz;
-    for (const char* name : {"x", "y", "z"})
-        xyz.push_back(std::find(channels.begin(), channels.end(), name) - channels.begin());
-    for (Eigen::Index i = 0; i < skill.decoded.sigma.rows(); ++i) {
-        double sq = 0;
-        for (Eigen::Index c : xyz) sq += skill.decoded.sigma(i, c) * skill.decoded.sigma(i, c);
-        paths.sigma.push_back(std::sqrt(sq));
-    }
+    for (Eigen::Index i = 0; i < skill.decoded.sigma.rows(); ++i)
+        paths.sigma.push_back(skill.decoded.sigma.row(i).segment<3>(pose.position).norm());
     EeTrajectory played = paths.mean;
     const WorldState start = replayStart(scene, played);
     return std::make_shared<const KitchenReplay>(scene, start, std::move(played),
@@ -63,19 +54,13 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
 }
 
 EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration) {
-    const std::vector<std::string>& channels = model.channels();
-    for (const std::string& column : trajectoryColumns()) {
-        if (column == "t" ||
-            std::find(channels.begin(), channels.end(), column) != channels.end()) {
-            continue;
-        }
-        std::string have;
-        for (const std::string& c : channels) have += (have.empty() ? "" : ",") + c;
-        throw std::invalid_argument("the model has no '" + column + "' channel (it has " + have +
-                                    "); a replay needs x,y,z,qx,qy,qz,qw,gripper");
-    }
     const Decoding decoded = model.decode(code, VqCnmp::evenTimes(samples));
-    return trajectoryFromMatrix(decoded.times * duration, decoded.mean, channels);
+    try {
+        return trajectoryFromMatrix(decoded.times * duration, decoded.mean, model.channels(),
+                                    &model.poseMap());
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("the model cannot be replayed: ") + e.what());
+    }
 }
 
 }  // namespace sb

@@ -13,8 +13,8 @@
 
 namespace sb {
 
-// Null when the dataset lacks the demonstrator's nine columns (t,x,y,z,qx,qy,qz,qw,gripper are
-// needed to pose the gripper); `why` then says what is missing. `channels`: the model's, which
+// Null when the model or the dataset has no position channels (the pose map made none); `why`
+// then says so. Without orientation the map's fixed one is used. `channels`: the model's, which
 // the decoded mean's columns follow. The decoded mean is played over the members' mean
 // duration, from sb::replayStart (holding an object for a place or a pour), by `robot` (null:
 // the bundled UR10).
@@ -25,8 +25,8 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
                                                  std::shared_ptr<const RobotModel> robot = nullptr);
 
 // The decoded mean of `code` as a base-frame trajectory of `samples` samples over `duration`
-// seconds (models store no time span). Throws std::invalid_argument naming the first pose
-// channel the model lacks and the channels it has.
+// seconds (models store no time span), through the model's pose map. Throws
+// std::invalid_argument naming the channels when the model has no position.
 EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration);
 
 }  // namespace sb

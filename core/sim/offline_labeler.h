@@ -23,7 +23,8 @@ struct OfflineLabel {
 // degrees over it. The confidence falls when the event lies outside the region, the motion
 // disagrees with the action (not lifted, opened again, tilted while placing) or a simulated
 // execution does not show the action or fails. It starts from replayStart(); for a pick, with the
-// region cleared and a fitting object standing where the gripper closes.
+// region cleared and a fitting object standing where the gripper closes. A trajectory without a
+// gripper gets no label: the reason says so.
 OfflineLabel labelOffline(const KitchenScene& scene, const EeTrajectory& trajectory);
 
 }  // namespace sb

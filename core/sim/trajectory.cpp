@@ -129,24 +129,30 @@ EeTrajectory loadTrajectoryCsv(const std::filesystem::path& file) {
 }
 
 EeTrajectory trajectoryFromMatrix(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
-                                  const std::vector<std::string>& channels) {
-    const auto& names = trajectoryColumns();
-    std::array<int, 9> columnOf{};
-    for (std::size_t c = 1; c < names.size(); ++c) {
-        const auto it = std::find(channels.begin(), channels.end(), names[c]);
-        if (it == channels.end()) throw std::invalid_argument("missing channel '" + names[c] + "'");
-        columnOf[c] = static_cast<int>(it - channels.begin());
+                                  const std::vector<std::string>& channels, const PoseMap* map) {
+    const PoseLayout pose = poseLayout(channels, map);
+    if (pose.position < 0) {
+        std::string have;
+        for (const std::string& c : channels) have += (have.empty() ? "" : ",") + c;
+        throw std::invalid_argument("no position among the channels " + have +
+                                    " (import maps the position with --position)");
     }
     if (time.size() != values.rows())
         throw std::invalid_argument("time and values differ in length");
     EeTrajectory traj;
+    traj.hasGripper = pose.gripper >= 0;
     for (Eigen::Index i = 0; i < values.rows(); ++i) {
-        std::array<double, 9> v{};
-        v[0] = time[i];
-        for (std::size_t c = 1; c < names.size(); ++c) v[c] = values(i, columnOf[c]);
-        EeSample s = sampleFrom(v);
-        if (s.orientation.norm() < 1e-9) s.orientation = Eigen::Quaterniond::Identity();
+        EeSample s;
+        s.t = time[i];
+        s.position = values.row(i).segment<3>(pose.position).transpose();
+        s.orientation = pose.fixedOrientation;
+        if (pose.orientation >= 0) {
+            const auto q = values.row(i).segment<4>(pose.orientation);
+            s.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
+            if (s.orientation.norm() < 1e-9) s.orientation = Eigen::Quaterniond::Identity();
+        }
         s.orientation.normalize();
+        if (pose.gripper >= 0) s.gripper = values(i, pose.gripper);
         traj.samples.push_back(s);
     }
     return traj;

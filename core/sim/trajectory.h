@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/data/pose_map.h"
+
 namespace sb {
 
 // One sample, in the robot base frame. gripper: 1 = open ... 0 = closed.
@@ -19,6 +21,7 @@ struct EeSample {
 
 struct EeTrajectory {
     std::vector<EeSample> samples;
+    bool hasGripper = true;  // false: made from data without a gripper (every sample open)
 
     std::size_t size() const { return samples.size(); }
 };
@@ -35,8 +38,11 @@ EeTrajectory parseTrajectoryCsv(std::string_view text, const std::filesystem::pa
 EeTrajectory loadTrajectoryCsv(const std::filesystem::path& file);
 
 // Builds a trajectory from a samples x channels matrix with the given channel names (as models
-// decode it); the names must include the nine columns. Throws std::invalid_argument otherwise.
+// decode it), reading the pose channels import made (poseLayout): a position is needed; without
+// an orientation every sample has the map's fixed one (identity without a map), without a
+// gripper it stays open. Throws std::invalid_argument when there is no position.
 EeTrajectory trajectoryFromMatrix(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
-                                  const std::vector<std::string>& channels);
+                                  const std::vector<std::string>& channels,
+                                  const PoseMap* map = nullptr);
 
 }  // namespace sb

@@ -1,0 +1,536 @@
+// The pose map's conversions (log units <-> pose channels), its JSON form and its description.
+#include "core/data/pose_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/data/text_file.h"
+#include "core/util/json_fields.h"
+#include "core/util/number_text.h"
+
+namespace sb {
+namespace {
+
+using nlohmann::json;
+
+template <typename E>
+struct Named {
+    E value;
+    const char* name;
+};
+
+constexpr Named<LengthUnit> kLengthUnits[] = {
+    {LengthUnit::Metre, "m"}, {LengthUnit::Centimetre, "cm"}, {LengthUnit::Millimetre, "mm"}};
+constexpr Named<TimeUnit> kTimeUnits[] = {{TimeUnit::Second, "s"},
+                                          {TimeUnit::Millisecond, "ms"},
+                                          {TimeUnit::Microsecond, "us"},
+                                          {TimeUnit::Nanosecond, "ns"}};
+constexpr Named<OrientationForm> kForms[] = {{OrientationForm::None, "none"},
+                                             {OrientationForm::QuatXyzw, "quat-xyzw"},
+                                             {OrientationForm::QuatWxyz, "quat-wxyz"},
+                                             {OrientationForm::RpyRad, "rpy-rad"},
+                                             {OrientationForm::RpyDeg, "rpy-deg"},
+                                             {OrientationForm::RotationVector, "rotvec"}};
+
+template <typename E, std::size_t N>
+std::optional<E> valueNamed(const Named<E> (&table)[N], const std::string& name) {
+    for (const Named<E>& n : table)
+        if (name == n.name) return n.value;
+    return std::nullopt;
+}
+
+template <typename E, std::size_t N>
+std::string nameIn(const Named<E> (&table)[N], E value) {
+    for (const Named<E>& n : table)
+        if (n.value == value) return n.name;
+    return "?";
+}
+
+template <typename E, std::size_t N>
+std::string choices(const Named<E> (&table)[N]) {
+    std::string out;
+    for (const Named<E>& n : table) out += (out.empty() ? "" : ", ") + std::string(n.name);
+    return out;
+}
+
+int formWidth(OrientationForm form) {
+    switch (form) {
+        case OrientationForm::None: return 0;
+        case OrientationForm::QuatXyzw:
+        case OrientationForm::QuatWxyz: return 4;
+        default: return 3;
+    }
+}
+
+int columnIndex(const std::vector<std::string>& columns, const std::string& name) {
+    return int(std::find(columns.begin(), columns.end(), name) - columns.begin());
+}
+
+// A quaternion (x, y, z, w order in the array) as Eigen's.
+Eigen::Quaterniond quat(const std::vector<double>& xyzw) {
+    return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+}
+
+std::vector<double> xyzw(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+
+// Fixed axes X, then Y, then Z (ROS's roll-pitch-yaw): R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Quaterniond fromRpy(double roll, double pitch, double yaw) {
+    return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+}
+
+Eigen::Vector3d toRpy(const Eigen::Quaterniond& q) {
+    const Eigen::Matrix3d r = q.toRotationMatrix();
+    const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+    return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+}
+
+// The orientation of one sample in the data frame; `bad` names the column at fault.
+std::optional<Eigen::Quaterniond> readOrientation(OrientationForm form, const double* v,
+                                                  int& bad) {
+    for (int i = 0; i < formWidth(form); ++i) {
+        if (!std::isfinite(v[i])) {
+            bad = i;
+            return std::nullopt;
+        }
+    }
+    const double deg = M_PI / 180.0;
+    switch (form) {
+        case OrientationForm::QuatXyzw:
+        case OrientationForm::QuatWxyz: {
+            Eigen::Quaterniond q = form == OrientationForm::QuatXyzw
+                                       ? Eigen::Quaterniond(v[3], v[0], v[1], v[2])
+                                       : Eigen::Quaterniond(v[0], v[1], v[2], v[3]);
+            if (q.norm() < 1e-9) {
+                bad = form == OrientationForm::QuatXyzw ? 3 : 0;
+                return std::nullopt;
+            }
+            return q.normalized();
+        }
+        case OrientationForm::RpyRad: return fromRpy(v[0], v[1], v[2]);
+        case OrientationForm::RpyDeg: return fromRpy(v[0] * deg, v[1] * deg, v[2] * deg);
+        case OrientationForm::RotationVector: {
+            const Eigen::Vector3d r(v[0], v[1], v[2]);
+            const double angle = r.norm();
+            if (angle < 1e-12) return Eigen::Quaterniond::Identity();
+            return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
+        }
+        case OrientationForm::None: break;
+    }
+    return Eigen::Quaterniond::Identity();
+}
+
+void writeOrientation(OrientationForm form, const Eigen::Quaterniond& q, double* out) {
+    switch (form) {
+        case OrientationForm::QuatXyzw:
+            out[0] = q.x(), out[1] = q.y(), out[2] = q.z(), out[3] = q.w();
+            return;
+        case OrientationForm::QuatWxyz:
+            out[0] = q.w(), out[1] = q.x(), out[2] = q.y(), out[3] = q.z();
+            return;
+        case OrientationForm::RpyRad:
+        case OrientationForm::RpyDeg: {
+            const Eigen::Vector3d rpy =
+                toRpy(q) * (form == OrientationForm::RpyDeg ? 180.0 / M_PI : 1.0);
+            for (int i = 0; i < 3; ++i) out[i] = rpy[i];
+            return;
+        }
+        case OrientationForm::RotationVector: {
+            const Eigen::AngleAxisd aa(q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q);
+            const Eigen::Vector3d r = aa.axis() * aa.angle();
+            for (int i = 0; i < 3; ++i) out[i] = r[i];
+            return;
+        }
+        case OrientationForm::None: return;
+    }
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+    return out;
+}
+
+}  // namespace
+
+bool PoseMapSpec::empty() const { return poseMapSpecJson(*this).empty(); }
+
+const std::vector<std::string>& poseChannelNames() {
+    static const std::vector<std::string> kNames = {"x",  "y",  "z",  "qx",
+                                                    "qy", "qz", "qw", "gripper"};
+    return kNames;
+}
+
+PoseLayout poseLayout(const std::vector<std::string>& channels, const PoseMap* map) {
+    PoseLayout layout;
+    auto run = [&](std::size_t first, std::size_t count) {
+        const int at = columnIndex(channels, poseChannelNames()[first]);
+        if (at + int(count) > int(channels.size())) return -1;
+        for (std::size_t k = 1; k < count; ++k)
+            if (channels[std::size_t(at) + k] != poseChannelNames()[first + k]) return -1;
+        return at;
+    };
+    layout.position = run(0, 3);
+    layout.orientation = run(3, 4);
+    layout.gripper = run(7, 1);
+    if (map) layout.fixedOrientation = map->fixedOrientation;
+    return layout;
+}
+
+std::vector<std::string> convertedChannels(const PoseMap& map) {
+    const auto& names = poseChannelNames();
+    std::vector<std::string> out;
+    if (map.hasPosition()) out.insert(out.end(), names.begin(), names.begin() + 3);
+    if (map.hasOrientation()) out.insert(out.end(), names.begin() + 3, names.begin() + 7);
+    if (map.hasGripper()) out.push_back(names[7]);
+    out.insert(out.end(), map.plain.begin(), map.plain.end());
+    return out;
+}
+
+std::vector<std::string> sourceColumns(const PoseMap& map) {
+    std::vector<std::string> out = map.position;
+    out.insert(out.end(), map.orientation.begin(), map.orientation.end());
+    if (map.hasGripper()) out.push_back(map.gripper);
+    out.insert(out.end(), map.plain.begin(), map.plain.end());
+    return out;
+}
+
+double secondsPer(TimeUnit unit) {
+    switch (unit) {
+        case TimeUnit::Millisecond: return 1e-3;
+        case TimeUnit::Microsecond: return 1e-6;
+        case TimeUnit::Nanosecond: return 1e-9;
+        case TimeUnit::Second: break;
+    }
+    return 1.0;
+}
+
+double metresPer(LengthUnit unit) {
+    switch (unit) {
+        case LengthUnit::Centimetre: return 0.01;
+        case LengthUnit::Millimetre: return 0.001;
+        case LengthUnit::Metre: break;
+    }
+    return 1.0;
+}
+
+Eigen::MatrixXd toPoseChannels(const PoseMap& map, const std::vector<std::string>& columns,
+                               const Eigen::MatrixXd& values, const std::filesystem::path& file,
+                               const std::vector<int>& lines, std::vector<Diagnostic>& problems) {
+    const std::vector<std::string> sources = sourceColumns(map);
+    std::vector<int> from;
+    for (const std::string& name : sources) from.push_back(columnIndex(columns, name));
+    const Eigen::Index n = values.rows();
+    Eigen::MatrixXd out(n, Eigen::Index(sources.size()) +
+                               (map.hasOrientation() && formWidth(map.orientationForm) == 3));
+    auto fail = [&](Eigen::Index row, int column, const std::string& what) {
+        if (lines.empty()) {
+            failAt(file, 0, 0, what + " at sample " + std::to_string(row + 1), sources[column]);
+        }
+        failAt(file, lines[std::size_t(row)], 0, what, sources[column]);
+    };
+    const double metres = metresPer(map.positionUnit);
+    const double travel = map.gripperOpen - map.gripperClosed;
+    double gripLo = INFINITY, gripHi = -INFINITY;
+    Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+    for (Eigen::Index r = 0; r < n; ++r) {
+        int in = 0, at = 0;
+        if (map.hasPosition()) {
+            const Eigen::Vector3d p(values(r, from[0]), values(r, from[1]), values(r, from[2]));
+            out.row(r).segment<3>(0) = map.frameRotation * (p * metres) + map.frameTranslation;
+            in = at = 3;
+        }
+        if (map.hasOrientation()) {
+            const int width = formWidth(map.orientationForm);
+            double v[4] = {0, 0, 0, 0};
+            for (int k = 0; k < width; ++k) v[k] = values(r, from[std::size_t(in + k)]);
+            int bad = 0;
+            const auto local = readOrientation(map.orientationForm, v, bad);
+            if (!local) {
+                fail(r, in + bad,
+                     std::isfinite(v[bad]) ? "zero-norm quaternion" : "non-finite angle");
+            }
+            Eigen::Quaterniond q = (map.frameRotation * *local).normalized();
+            if (r > 0 ? q.dot(previous) < 0 : q.w() < 0) q.coeffs() *= -1;
+            previous = q;
+            out.row(r).segment<4>(at) = Eigen::Vector4d(q.x(), q.y(), q.z(), q.w());
+            in += width;
+            at += 4;
+        }
+        if (map.hasGripper()) {
+            const double g = values(r, from[std::size_t(in)]);
+            gripLo = std::min(gripLo, g);
+            gripHi = std::max(gripHi, g);
+            out(r, at) = travel != 0 ? (g - map.gripperClosed) / travel : 1.0;
+            ++in, ++at;
+        }
+        for (; in < int(sources.size()); ++in, ++at) out(r, at) = values(r, from[std::size_t(in)]);
+    }
+    const double lo = std::min(map.gripperOpen, map.gripperClosed);
+    const double hi = std::max(map.gripperOpen, map.gripperClosed);
+    const double slack = 0.1 * std::abs(travel);
+    if (map.hasGripper() && n > 0 && (gripLo < lo - slack || gripHi > hi + slack)) {
+        Diagnostic w;
+        w.severity = Severity::Warning;
+        w.file = file;
+        w.field = map.gripper;
+        w.message = "gripper values " + formatNumber(gripLo) + ".." + formatNumber(gripHi) +
+                    " leave closed=" + formatNumber(map.gripperClosed) +
+                    " .. open=" + formatNumber(map.gripperOpen) + " by more than 10 %";
+        problems.push_back(std::move(w));
+    }
+    return out;
+}
+
+Eigen::MatrixXd toSourceUnits(const PoseMap& map, const Eigen::MatrixXd& converted) {
+    const std::vector<std::string> sources = sourceColumns(map);
+    Eigen::MatrixXd out(converted.rows(), Eigen::Index(sources.size()));
+    const double metres = metresPer(map.positionUnit);
+    for (Eigen::Index r = 0; r < converted.rows(); ++r) {
+        int in = 0, at = 0;
+        if (map.hasPosition()) {
+            const Eigen::Vector3d p = converted.row(r).segment<3>(0).transpose();
+            out.row(r).segment<3>(0) =
+                map.frameRotation.conjugate() * (p - map.frameTranslation) / metres;
+            in = at = 3;
+        }
+        if (map.hasOrientation()) {
+            const Eigen::Vector4d c = converted.row(r).segment<4>(in).transpose();
+            Eigen::Quaterniond q(c[3], c[0], c[1], c[2]);
+            q = q.norm() > 1e-9 ? q.normalized() : Eigen::Quaterniond::Identity();
+            double v[4];
+            writeOrientation(map.orientationForm, map.frameRotation.conjugate() * q, v);
+            for (int k = 0; k < formWidth(map.orientationForm); ++k) out(r, at + k) = v[k];
+            in += 4;
+            at += formWidth(map.orientationForm);
+        }
+        if (map.hasGripper()) {
+            out(r, at++) = map.gripperClosed +
+                           converted(r, in++) * (map.gripperOpen - map.gripperClosed);
+        }
+        for (; at < out.cols(); ++at, ++in) out(r, at) = converted(r, in);
+    }
+    return out;
+}
+
+std::string describePoseMap(const PoseMap& map) {
+    std::string out = "pose map: position ";
+    out += map.hasPosition() ? joined(map.position) + " (" + nameOf(map.positionUnit) + ")"
+                             : "none";
+    out += " · orientation " + nameOf(map.orientationForm);
+    if (map.hasOrientation()) {
+        out += " " + joined(map.orientation);
+    } else {
+        const Eigen::Quaterniond& q = map.fixedOrientation;
+        out += " (fixed " + numberText("%.3g", q.x()) + "," + numberText("%.3g", q.y()) + "," +
+               numberText("%.3g", q.z()) + "," + numberText("%.3g", q.w()) + ")";
+    }
+    out += " · gripper ";
+    out += map.hasGripper() ? map.gripper + " open=" + formatNumber(map.gripperOpen) +
+                                  " closed=" + formatNumber(map.gripperClosed)
+                            : "none";
+    out += " · time " + map.time + " (" + nameOf(map.timeUnit) + ") · frame ";
+    if (map.frameTranslation.isZero() && map.frameRotation.angularDistance(
+                                             Eigen::Quaterniond::Identity()) < 1e-12) {
+        out += "identity";
+    } else {
+        const Eigen::Vector3d& t = map.frameTranslation;
+        const Eigen::Quaterniond& q = map.frameRotation;
+        out += formatNumber(t.x()) + "," + formatNumber(t.y()) + "," + formatNumber(t.z()) + "," +
+               formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z()) + "," +
+               formatNumber(q.w());
+    }
+    if (!map.plain.empty()) out += " · plain " + joined(map.plain);
+    std::vector<std::string> left = map.dropped;
+    left.insert(left.end(), map.otherClocks.begin(), map.otherClocks.end());
+    if (!left.empty()) out += " · dropped " + joined(left);
+    out += map.detected.empty() ? " (as given)" : " (detected: " + joined(map.detected) + ")";
+    return out;
+}
+
+std::optional<LengthUnit> lengthUnitNamed(const std::string& name) {
+    return valueNamed(kLengthUnits, name);
+}
+std::optional<TimeUnit> timeUnitNamed(const std::string& name) {
+    return valueNamed(kTimeUnits, name);
+}
+std::optional<OrientationForm> orientationFormNamed(const std::string& name) {
+    return valueNamed(kForms, name);
+}
+std::string nameOf(LengthUnit unit) { return nameIn(kLengthUnits, unit); }
+std::string nameOf(TimeUnit unit) { return nameIn(kTimeUnits, unit); }
+std::string nameOf(OrientationForm form) { return nameIn(kForms, form); }
+
+json poseMapSpecJson(const PoseMapSpec& spec) {
+    json j = json::object();
+    if (!spec.position.empty() || spec.positionUnit) {
+        json& p = j["position"] = json::object();
+        if (!spec.position.empty()) p["columns"] = spec.position;
+        if (spec.positionUnit) p["unit"] = nameOf(*spec.positionUnit);
+    }
+    if (spec.orientationForm || !spec.orientation.empty() || spec.fixedOrientation) {
+        json& o = j["orientation"] = json::object();
+        if (spec.orientationForm) o["form"] = nameOf(*spec.orientationForm);
+        if (!spec.orientation.empty()) o["columns"] = spec.orientation;
+        if (spec.fixedOrientation) o["fixed"] = xyzw(*spec.fixedOrientation);
+    }
+    if (spec.gripper && spec.gripper->empty()) {
+        j["gripper"] = nullptr;
+    } else if (spec.gripper || spec.gripperOpen || spec.gripperClosed) {
+        json& g = j["gripper"] = json::object();
+        if (spec.gripper) g["column"] = *spec.gripper;
+        if (spec.gripperOpen) g["open"] = *spec.gripperOpen;
+        if (spec.gripperClosed) g["closed"] = *spec.gripperClosed;
+    }
+    if (spec.timeUnit) j["time"] = {{"unit", nameOf(*spec.timeUnit)}};
+    if (spec.frameTranslation || spec.frameRotation) {
+        json& f = j["frame"] = json::object();
+        if (spec.frameTranslation) {
+            const Eigen::Vector3d& t = *spec.frameTranslation;
+            f["translation"] = {t.x(), t.y(), t.z()};
+        }
+        if (spec.frameRotation) f["rotation"] = xyzw(*spec.frameRotation);
+    }
+    if (!spec.drop.empty()) j["drop"] = spec.drop;
+    return j;
+}
+
+PoseMapSpec poseMapSpecOf(const PoseMap& map) {
+    PoseMapSpec spec;
+    spec.position = map.position;
+    spec.positionUnit = map.positionUnit;
+    spec.orientationForm = map.orientationForm;
+    spec.orientation = map.orientation;
+    if (!map.hasOrientation()) spec.fixedOrientation = map.fixedOrientation;
+    spec.gripper = map.gripper;
+    if (map.hasGripper()) spec.gripperOpen = map.gripperOpen, spec.gripperClosed = map.gripperClosed;
+    spec.timeUnit = map.timeUnit;
+    spec.frameTranslation = map.frameTranslation;
+    spec.frameRotation = map.frameRotation;
+    spec.drop = map.dropped;
+    return spec;
+}
+
+json poseMapJson(const PoseMap& map) {
+    json j = poseMapSpecJson(poseMapSpecOf(map));
+    j["time"]["columns"] = map.time;
+    j["time"]["otherClocks"] = map.otherClocks;
+    j["plain"] = map.plain;
+    j["detected"] = map.detected;
+    return j;
+}
+
+namespace {
+
+std::vector<std::string> names(const JsonFields& f, const std::string& key, std::size_t n1,
+                               std::size_t n2) {
+    std::vector<std::string> out = f.texts(key);
+    if (out.size() != n1 && out.size() != n2) {
+        f.fail(key, "expected " + std::to_string(n1) +
+                        (n2 != n1 ? " or " + std::to_string(n2) : std::string()) +
+                        " column names, found " + std::to_string(out.size()));
+    }
+    return out;
+}
+
+Eigen::Quaterniond unitQuaternion(const JsonFields& f, const std::string& key) {
+    const Eigen::Quaterniond q = quat(f.numbers(key, 4));
+    if (std::abs(q.norm() - 1.0) > 1e-3) {
+        f.fail(key, "not a unit quaternion (norm " + formatNumber(q.norm()) +
+                        "); give x, y, z, w with x^2 + y^2 + z^2 + w^2 = 1");
+    }
+    return q.normalized();
+}
+
+template <typename E, std::size_t N>
+E word(const JsonFields& f, const std::string& key, const Named<E> (&table)[N]) {
+    const std::string text = f.text(key);
+    const auto v = valueNamed(table, text);
+    if (!v) f.fail(key, "unknown value '" + text + "'; expected one of " + choices(table));
+    return *v;
+}
+
+}  // namespace
+
+PoseMapSpec parsePoseMapSpec(const json& j, const std::filesystem::path& file,
+                             const std::string& path) {
+    const JsonFields f(j, path, file);
+    PoseMapSpec spec;
+    if (f.has("position")) {
+        const JsonFields p = f.child("position");
+        if (p.has("columns")) spec.position = names(p, "columns", 3, 3);
+        if (p.has("unit")) spec.positionUnit = word(p, "unit", kLengthUnits);
+    }
+    if (f.has("orientation")) {
+        const JsonFields o = f.child("orientation");
+        if (o.has("form")) spec.orientationForm = word(o, "form", kForms);
+        if (o.has("columns")) {
+            spec.orientation = names(o, "columns", 3, 4);
+            const int want = formWidth(spec.orientationForm.value_or(OrientationForm::QuatXyzw));
+            if (int(spec.orientation.size()) != want)
+                o.fail("columns", "the form " +
+                                      nameOf(spec.orientationForm.value_or(
+                                          OrientationForm::QuatXyzw)) +
+                                      " takes " + std::to_string(want) + " columns");
+        }
+        if (o.has("fixed")) spec.fixedOrientation = unitQuaternion(o, "fixed");
+    }
+    if (f.has("gripper")) {
+        if (f.at("gripper").is_null()) {
+            spec.gripper = "";
+        } else {
+            const JsonFields g = f.child("gripper");
+            if (g.has("column")) spec.gripper = g.text("column");
+            if (g.has("open")) spec.gripperOpen = g.number("open");
+            if (g.has("closed")) spec.gripperClosed = g.number("closed");
+            if (spec.gripperOpen && spec.gripperClosed && *spec.gripperOpen == *spec.gripperClosed)
+                g.fail("open", "open and closed must differ");
+        }
+    }
+    if (f.has("time")) {
+        const JsonFields t = f.child("time");
+        if (t.has("unit")) spec.timeUnit = word(t, "unit", kTimeUnits);
+    }
+    if (f.has("frame")) {
+        const JsonFields fr = f.child("frame");
+        if (fr.has("translation")) spec.frameTranslation = fr.vec3("translation");
+        if (fr.has("rotation")) spec.frameRotation = unitQuaternion(fr, "rotation");
+    }
+    if (f.has("drop")) spec.drop = f.texts("drop");
+    return spec;
+}
+
+PoseMap parsePoseMap(const json& j, const std::filesystem::path& file, const std::string& path) {
+    const PoseMapSpec spec = parsePoseMapSpec(j, file, path);
+    const JsonFields f(j, path, file);
+    PoseMap map;
+    map.position = spec.position;
+    map.positionUnit = spec.positionUnit.value_or(LengthUnit::Metre);
+    map.orientationForm = spec.orientationForm.value_or(OrientationForm::None);
+    map.orientation = spec.orientation;
+    map.fixedOrientation = spec.fixedOrientation.value_or(Eigen::Quaterniond::Identity());
+    map.gripper = spec.gripper.value_or("");
+    map.gripperOpen = spec.gripperOpen.value_or(1.0);
+    map.gripperClosed = spec.gripperClosed.value_or(0.0);
+    map.timeUnit = spec.timeUnit.value_or(TimeUnit::Second);
+    if (f.has("time")) {
+        const JsonFields t = f.child("time");
+        map.time = t.text("columns");
+        if (t.has("otherClocks")) map.otherClocks = t.texts("otherClocks");
+    }
+    map.frameTranslation = spec.frameTranslation.value_or(Eigen::Vector3d::Zero());
+    map.frameRotation = spec.frameRotation.value_or(Eigen::Quaterniond::Identity());
+    map.dropped = spec.drop;
+    if (f.has("plain")) map.plain = f.texts("plain");
+    if (f.has("detected")) map.detected = f.texts("detected");
+    if (int(map.orientation.size()) != formWidth(map.orientationForm))
+        f.fail("orientation", "the columns do not match the form " + nameOf(map.orientationForm));
+    return map;
+}
+
+PoseMapSpec loadPoseMapSpec(const std::filesystem::path& file) {
+    return parsePoseMapSpec(parseJson(readWholeFile(file), file), file);
+}
+
+}  // namespace sb
