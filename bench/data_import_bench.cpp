@@ -1,5 +1,6 @@
-// Benchmark: importing one real-robot-sized CSV log (3,500 rows x 13 columns, 8 channels picked).
-// Target (issue #2): well under 50 ms.
+// Benchmark: importing one real-robot-sized CSV log (3,500 rows x 13 columns, 8 channels picked),
+// through the pose map: detected, and given in full with a turned, shifted data frame and
+// millimetres. Targets: well under 50 ms; the pose map costs at most the import's time again.
 #include <benchmark/benchmark.h>
 
 #include "core/data/importer.h"
@@ -18,6 +19,28 @@ void BM_ImportRobotLog(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_ImportRobotLog)->Unit(benchmark::kMillisecond);
+
+void BM_ImportRobotLogWithGivenMap(benchmark::State& state) {
+    const sb::test::TempDir dir;
+    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
+    sb::ImportOptions options;
+    options.channels = sb::test::kRobotChannels;
+    sb::PoseMapSpec& pose = options.pose;
+    pose.position = {"p_x", "p_y", "p_z"};
+    pose.positionUnit = sb::LengthUnit::Millimetre;
+    pose.orientationForm = sb::OrientationForm::QuatXyzw;
+    pose.orientation = {"q_x", "q_y", "q_z", "q_w"};
+    pose.gripper = "gripper_position";
+    pose.gripperOpen = 1.0;
+    pose.gripperClosed = 0.0;
+    pose.frameTranslation = Eigen::Vector3d(0.1, -0.2, 0.9);
+    pose.frameRotation = Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5);
+    for (auto _ : state) {
+        const sb::ImportResult r = sb::importDataset(dir / "log.csv", options);
+        benchmark::DoNotOptimize(r.dataset.demos.size());
+    }
+}
+BENCHMARK(BM_ImportRobotLogWithGivenMap)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -321,10 +321,12 @@ std::string describePoseMap(const PoseMap& map) {
     out += " · orientation " + nameOf(map.orientationForm);
     if (map.hasOrientation()) {
         out += " " + joined(map.orientation);
-    } else {
-        const Eigen::Quaterniond& q = map.fixedOrientation;
+    } else if (map.fixedOrientation) {
+        const Eigen::Quaterniond& q = *map.fixedOrientation;
         out += " (fixed " + numberText("%.3g", q.x()) + "," + numberText("%.3g", q.y()) + "," +
                numberText("%.3g", q.z()) + "," + numberText("%.3g", q.w()) + ")";
+    } else {
+        out += " (fixed: the kitchen's approach from above)";
     }
     out += " · gripper ";
     out += map.hasGripper() ? map.gripper + " open=" + formatNumber(map.gripperOpen) +
@@ -509,7 +511,7 @@ PoseMap parsePoseMap(const json& j, const std::filesystem::path& file, const std
     map.positionUnit = spec.positionUnit.value_or(LengthUnit::Metre);
     map.orientationForm = spec.orientationForm.value_or(OrientationForm::None);
     map.orientation = spec.orientation;
-    map.fixedOrientation = spec.fixedOrientation.value_or(Eigen::Quaterniond::Identity());
+    map.fixedOrientation = spec.fixedOrientation;
     map.gripper = spec.gripper.value_or("");
     map.gripperOpen = spec.gripperOpen.value_or(1.0);
     map.gripperClosed = spec.gripperClosed.value_or(0.0);

@@ -44,8 +44,9 @@ struct PoseMap {
     LengthUnit positionUnit = LengthUnit::Metre;
     OrientationForm orientationForm = OrientationForm::None;
     std::vector<std::string> orientation;
-    // With OrientationForm::None. Identity is the kitchen's approach from above.
-    Eigen::Quaterniond fixedOrientation = Eigen::Quaterniond::Identity();
+    // With OrientationForm::None, in the robot base frame; unset = the default kitchen's
+    // approach from above (its robot's home orientation).
+    std::optional<Eigen::Quaterniond> fixedOrientation;
     std::string gripper;  // empty = no gripper
     double gripperOpen = 1.0, gripperClosed = 0.0;
     std::string time;  // the time column(s) as read, e.g. "t" or "ROS secs+ROS nsecs"
@@ -68,7 +69,7 @@ struct PoseLayout {
     int position = -1;     // x, y, z at position .. position + 2 (metres, base frame)
     int orientation = -1;  // qx, qy, qz, qw at orientation .. orientation + 3
     int gripper = -1;      // 0 = closed .. 1 = open
-    Eigen::Quaterniond fixedOrientation = Eigen::Quaterniond::Identity();  // when no orientation
+    std::optional<Eigen::Quaterniond> fixedOrientation;  // when no orientation; as in PoseMap
 };
 
 // The names import gives the pose channels, in this order: x,y,z, qx,qy,qz,qw, gripper.

@@ -14,6 +14,7 @@ std::string positive(const char* field, double value) {
 
 void usePlanningModel(ModelConfig& model, TrainConfig& train) {
     model.timeFeatures = 8;
+    model.physicalFloor = false;
     train.decodeEncoding = true;
 }
 

@@ -15,11 +15,16 @@ struct ModelConfig {
     double beta = 0.25;                        // weight of the commitment term
     double sigmaMin = 1e-3;                    // sigma = softplus(raw) + floor, floor >= sigmaMin
     // Per-channel sigma floor, relative to the channel's span in the training data (in
-    // standardized units, channelSpan in training_data.h): floor_c = sigmaMin + sigmaFloorRel *
-    // span_c.
+    // standardized units, channelSpan in training_data.h, or its range: physicalFloor):
+    // floor_c = sigmaMin + sigmaFloorRel * span_c.
     // Keeps channels that are predictable almost exactly (a quaternion part that moves only in
     // one skill) from dominating the likelihood. 0 reproduces the paper's sigma_min only.
     double sigmaFloorRel = 0.05;
+    // Which span the floor follows: the physical one of channelSpan (discovery: a few degrees of
+    // wrist yaw that differ from demo to demo stay under it), or each channel's own range (the
+    // planning model, whose means must be right to the centimetre in each axis; with the
+    // physical floor its cupboard entries met the walls).
+    bool physicalFloor = true;
     // Besides t, the decoder sees sin(pi k t) and cos(pi k t) for k = 1..timeFeatures. A plain
     // [z; t] input (0, the paper's) fits the sharp turns of a motion only after long training:
     // its means cut the corners into the furniture.

@@ -77,11 +77,12 @@ TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& conf
     // quaternion part while pouring) has a small standard deviation but a wide range, and a
     // floor that small lets the likelihood reward predicting its flat stretches almost exactly,
     // whose gradients then drown the other channels for thousands of iterations. Measured
-    // physically, a few degrees of wrist yaw that differ from demo to demo stay under the floor
-    // instead of counting like half a metre.
+    // physically (ModelConfig::physicalFloor), a few degrees of wrist yaw that differ from demo
+    // to demo stay under the floor instead of counting like half a metre.
     data.poseMap = dataset.poseMap;
     data.span = channelSpan(dataset, data.stats);
-    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * data.span.array();
+    const Eigen::VectorXd floorSpan = config.physicalFloor ? data.span : channelRange(data.demos);
+    data.sigmaFloor = config.sigmaMin + config.sigmaFloorRel * floorSpan.array();
     return data;
 }
 
@@ -132,7 +133,7 @@ Eigen::VectorXd channelSpan(const Dataset& dataset, const Standardization& stats
     }
     const auto plain = std::count(kind.begin(), kind.end(), 0);
     const bool anyPose = plain < channels;
-    const double plainWeight = anyPose ? 0.5 / std::sqrt(double(std::max<long>(plain, 1))) : 1.0;
+    const double plainWeight = anyPose ? kPlainWeight / std::sqrt(double(std::max<long>(plain, 1))) : 1.0;
     Eigen::VectorXd span(channels);
     for (Eigen::Index c = 0; c < channels; ++c) {
         // The raw amount that counts as one unit of distance, then in standardized units.

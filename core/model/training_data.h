@@ -35,11 +35,12 @@ Eigen::VectorXd channelRange(const std::vector<Eigen::MatrixXf>& demos);
 // orientations times a lever arm of kOrientationLever (a quaternion part moves by about half
 // the angle); the gripper by its travel (0 closed .. 1 open, so closing weighs as much as a move
 // across the workspace). A plain channel is measured over its own robust range (5th to 95th
-// percentile) and weighted so that all of them together weigh at most half of one position
-// axis: a force or a joint reading cannot outweigh the pose. Without pose channels every
-// channel is measured over its own robust range.
+// percentile) and weighted so that all of them together weigh at most kPlainWeight of one
+// position axis: a force, a temperature or a joint reading cannot outweigh the pose. Without pose
+// channels every channel is measured over its own robust range.
 Eigen::VectorXd channelSpan(const Dataset& dataset, const Standardization& stats);
 inline constexpr double kOrientationLever = 0.1;  // metres
+inline constexpr double kPlainWeight = 0.1;
 
 // Mean and standard deviation per channel over all samples; a (near-)constant channel gets
 // scale 1 so it is only shifted.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/data/diagnostic.h"
+#include "core/sim/scene.h"
 #include "core/data/text_file.h"
 
 namespace sb {
@@ -128,6 +129,19 @@ EeTrajectory loadTrajectoryCsv(const std::filesystem::path& file) {
     return parseTrajectoryCsv(readWholeFile(file), file);
 }
 
+const Eigen::Quaterniond& defaultApproach() {
+    static const Eigen::Quaterniond kApproach = [] {
+        try {
+            const KitchenScene scene = loadDefaultScene();
+            return Eigen::Quaterniond(scene.baseToWorld().linear().transpose() *
+                                      scene.robot.home.orientation.toRotationMatrix());
+        } catch (const std::exception&) {
+            return Eigen::Quaterniond::Identity();
+        }
+    }();
+    return kApproach;
+}
+
 EeTrajectory trajectoryFromMatrix(const Eigen::VectorXd& time, const Eigen::MatrixXd& values,
                                   const std::vector<std::string>& channels, const PoseMap* map) {
     const PoseLayout pose = poseLayout(channels, map);
@@ -145,7 +159,7 @@ EeTrajectory trajectoryFromMatrix(const Eigen::VectorXd& time, const Eigen::Matr
         EeSample s;
         s.t = time[i];
         s.position = values.row(i).segment<3>(pose.position).transpose();
-        s.orientation = pose.fixedOrientation;
+        s.orientation = pose.fixedOrientation.value_or(defaultApproach());
         if (pose.orientation >= 0) {
             const auto q = values.row(i).segment<4>(pose.orientation);
             s.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);

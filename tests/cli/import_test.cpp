@@ -22,7 +22,7 @@ TEST(CliImport, ImportThenInfoProjectMatchesInfoData) {
     const CliResult imported = runCli(import);
     ASSERT_EQ(imported.exitCode, 0) << imported.err;
     EXPECT_EQ(imported.out,
-              "imported 2 demonstrations, 4 channels (p_x,p_y,p_z,gripper_position)"
+              "imported 2 demonstrations, 4 channels (x,y,z,gripper)"
               " -> " +
                   project + "\n");
     ASSERT_TRUE(fs::exists(project));
@@ -33,9 +33,18 @@ TEST(CliImport, ImportThenInfoProjectMatchesInfoData) {
     const CliResult direct = runCli(info);
     const CliResult viaProject = runCli({"info", "--project", project});
     ASSERT_EQ(viaProject.exitCode, 0) << viaProject.err;
-    EXPECT_EQ(viaProject.out, direct.out);
-    EXPECT_EQ(lines(viaProject.out).size(), 2u);
-    EXPECT_TRUE(contains(viaProject.out, "pick_01  samples=200  duration=30.000s  p_x[0.3,0.6]"))
+    // The project keeps the map import decided: the same columns, now given rather than
+    // detected, and the same demos.
+    const auto viaLines = lines(viaProject.out), directLines = lines(direct.out);
+    ASSERT_EQ(viaLines.size(), 3u) << viaProject.out;
+    ASSERT_EQ(directLines.size(), 3u) << direct.out;
+    EXPECT_EQ(viaLines[0].substr(0, viaLines[0].find(" (")),
+              directLines[0].substr(0, directLines[0].find(" (")));
+    EXPECT_TRUE(contains(viaLines[0], "(as given)")) << viaLines[0];
+    EXPECT_TRUE(contains(directLines[0], "(detected: position,gripper)")) << directLines[0];
+    EXPECT_EQ(viaLines[1], directLines[1]);
+    EXPECT_EQ(viaLines[2], directLines[2]);
+    EXPECT_TRUE(contains(viaProject.out, "pick_01  samples=200  duration=30.000s  x[0.3,0.6]"))
         << viaProject.out;
 }
 
@@ -50,7 +59,7 @@ TEST(CliImport, ProjectFollowsItsFolderWhenMoved) {
     fs::rename(dir / "work", dir / "moved");
     const CliResult r = runCli({"info", "--project", (dir / "moved" / "p.sbproj").string()});
     EXPECT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(lines(r.out).size(), 2u);
+    EXPECT_EQ(lines(r.out).size(), 3u);  // the pose map, then a line per demo
 }
 
 TEST(CliImport, BadFileIsSkippedAndListed) {

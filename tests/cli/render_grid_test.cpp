@@ -71,7 +71,9 @@ TEST_F(RenderGridCli, ModelWithoutPoseChannelsIsARuntimeErrorNamingTheChannel) {
     const CliResult r =
         runCli({"render-grid", "--model", m, "--skill", "0", "--out", path("none.png")});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(contains(r.err, m + ": the model has no 'z' channel")) << r.err;
+    EXPECT_TRUE(contains(r.err, m + ": the model cannot be replayed: no position among the "
+                                    "channels x,y")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--position")) << r.err;
 }
 
 }  // namespace

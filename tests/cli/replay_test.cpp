@@ -121,7 +121,7 @@ TEST(ReplayCliModel, MissingModelFileOrPoseChannelsAreNamed) {
     const CliResult p = runCli({"replay", "--model", shapes, "--skill", "0"});
     EXPECT_EQ(p.exitCode, 1);
     EXPECT_TRUE(r.out.empty() && p.out.empty()) << p.out;
-    EXPECT_TRUE(contains(p.err, "no 'z' channel")) << p.err;
+    EXPECT_TRUE(contains(p.err, "no position among the channels x,y")) << p.err;
     EXPECT_TRUE(contains(p.err, shapes)) << p.err;
 }
 

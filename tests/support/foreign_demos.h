@@ -2,8 +2,8 @@
 // the way other labs' loggers write them, with the nuisances real logs have. The kitchen
 // demonstrator only supplies the key poses of each skill (where it starts, grasps, releases or
 // tilts); everything about how the motion is recorded is this file's own:
-// - via-point cubic splines (Catmull-Rom) through those key poses, segment times drawn at random,
-//   instead of the demonstrator's minimum-jerk segments;
+// - via-point cubic splines (Catmull-Rom) through those key poses, each segment's time drawn at
+//   random (0.75..1.25 of the mean), instead of the demonstrator's minimum-jerk segments;
 // - 180..420 samples per demo at a jittered rate, absolute stamps;
 // - the gripper held with a constant per-demo yaw of 5..10 degrees either way;
 // - 1..2 mm position noise; positions in millimetres (Lab) or metres in a turned, shifted frame
@@ -149,8 +149,10 @@ inline void writeForeignDemos(const std::filesystem::path& dir, ForeignStyle sty
         std::snprintf(name, sizeof name, "rec_%03d", order[d]);
         labels.push_back({name, demos[d].label});
         const std::vector<foreign::KeyPose> keys = foreign::keyPoses(demos[d].trajectory);
-        std::vector<double> at{0.0};  // key times: random segment lengths
-        for (std::size_t k = 1; k < keys.size(); ++k) at.push_back(at.back() + 0.5 + unit(rng));
+        // Key times: each segment 0.75..1.25 of the mean, as a person's phases vary (0.5..1.5
+        // defeats discovery's same-time comparison even on position and gripper alone).
+        std::vector<double> at{0.0};
+        for (std::size_t k = 1; k < keys.size(); ++k) at.push_back(at.back() + 0.75 + 0.5 * unit(rng));
         for (double& a : at) a /= at.back();
         const int samples = 180 + int(unit(rng) * 240);
         const double duration = 8.0 + 4.0 * unit(rng);
@@ -178,7 +180,7 @@ inline void writeForeignDemos(const std::filesystem::path& dir, ForeignStyle sty
             Eigen::Quaterniond q = frame.rotation.conjugate() * (pose.orientation * held);
             if (q.w() < 0) q.coeffs() *= -1;
             const bool closed = pose.gripper < 0.5;
-            stamp += duration / (samples - 1) * (0.8 + 0.4 * unit(rng));
+            if (i > 0) stamp += duration / (samples - 1) * (0.8 + 0.4 * unit(rng));
             temp += 0.05 * gauss(rng);
             const double force = closed ? 12 + gauss(rng) : 0.3 * std::abs(gauss(rng));
             if (style == ForeignStyle::Lab) {

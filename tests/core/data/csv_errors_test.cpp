@@ -115,8 +115,8 @@ TEST_F(CsvErrors, UnsupportedExtension) {
     const auto file = dir_.write("demo.xlsx", "t,x\n0,1\n1,2\n");
     EXPECT_EQ(errorText([&] { importDataset(file); }),
               file.string() +
-                  ": error: unsupported file type '.xlsx' (expected .csv, .tsv, .txt, .json or "
-                  ".npy)");
+                  ": error: unsupported file type '.xlsx' (expected .csv, .tsv, .txt, .json, "
+                  ".npy, .hdf5 or .h5)");
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ TEST(ImportFolder, MissingPathAndEmptyFolder) {
               (dir / "nowhere").string() + ": error: no such file or folder");
     dir.write("readme.txt", "not a demo folder file");
     EXPECT_EQ(errorText([&] { importDataset(dir.path()); }),
-              dir.path().string() + ": error: folder has no .csv, .tsv or .json files");
+              dir.path().string() + ": error: folder has no .csv, .tsv, .json or .hdf5 files");
 }
 
 TEST(ImportFolder, BadFilesAreSkippedAndReported) {

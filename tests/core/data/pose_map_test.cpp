@@ -232,7 +232,7 @@ TEST(PoseMapConversion, GripperOutsideItsRangeWarnsWithTheRangeSeen) {
     map.gripperOpen = 96;
     map.gripperClosed = 55;
     Eigen::MatrixXd values(2, 1);
-    values << 50, 100;  // 5 below closed is within 10 % of the travel, 4 above open too
+    values << 52, 99;  // 3 below closed and 3 above open: within 10 % of the 41 of travel
     std::vector<Diagnostic> problems;
     toPoseChannels(map, {"g"}, values, "f.csv", {}, problems);
     EXPECT_TRUE(problems.empty());

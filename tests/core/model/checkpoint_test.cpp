@@ -114,11 +114,16 @@ TEST_F(Checkpoint, TimeFeaturesRoundTripAndVersionOneFilesStillLoad) {
     EXPECT_EQ(deserializeModel(serializeModel(withFeatures), "f").config().timeFeatures, 5);
 
     // A version 1 file is this one without the timeFeatures field (after latent, both layer
-    // lists, codes and three doubles), under a version 1 header.
+    // lists, codes and three doubles) and without the pose map (an empty text after the
+    // channels, the standardization and the sigma floor), under a version 1 header.
     const std::string now = bytes();
     const ModelConfig& c = model().config();
     const size_t at = 4 + 4 + 4 * c.encoderHidden.size() + 4 + 4 * c.decoderHidden.size() + 4 + 24;
     std::string payload = now.substr(24);
+    size_t poseMapAt = at + 4 + 4 + 3 * 8 * model().channels().size();
+    for (const std::string& name : model().channels()) poseMapAt += 4 + name.size();
+    ASSERT_EQ(payload.substr(poseMapAt, 4), std::string(4, '\0'));  // an empty pose map
+    payload.erase(poseMapAt, 4);
     payload.erase(at, 4);
     auto put = [](std::string& out, size_t pos, std::uint64_t v, int n) {
         for (int i = 0; i < n; ++i) out[pos + size_t(i)] = char((v >> (8 * i)) & 0xff);
@@ -130,6 +135,21 @@ TEST_F(Checkpoint, TimeFeaturesRoundTripAndVersionOneFilesStillLoad) {
     const VqCnmp loaded = loadModel(write(old, "v1.sbmodel"));
     EXPECT_EQ(loaded.config().timeFeatures, 0);
     EXPECT_EQ(loaded.parameters(), model().parameters());
+}
+
+TEST_F(Checkpoint, ThePoseMapRoundTrips) {
+    VqCnmp withMap = model();
+    PoseMap map;
+    map.position = {"pos_x", "pos_y", "pos_z"};
+    map.positionUnit = LengthUnit::Millimetre;
+    map.gripper = "g";
+    map.gripperOpen = 96;
+    map.gripperClosed = 55;
+    map.time = "stamp";
+    withMap.setPoseMap(map);
+    const VqCnmp back = deserializeModel(serializeModel(withMap), "m");
+    EXPECT_EQ(describePoseMap(back.poseMap()), describePoseMap(map));
+    EXPECT_FALSE(deserializeModel(bytes(), "m").poseMap().known());
 }
 
 TEST_F(Checkpoint, Crc32MatchesTheStandardCheckValue) {

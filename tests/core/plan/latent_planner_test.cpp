@@ -228,7 +228,8 @@ TEST_F(LatentPlannerTest, BadChannelsAndLatentsAreClearErrors) {
         planLatent(renamed, renamed.code(pick_), SkillAction::Pick, Eigen::Vector3d::Zero());
         FAIL() << "no error";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("no 'gripper' channel"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("needs the position and the gripper"),
+                  std::string::npos)
             << e.what();
         EXPECT_NE(std::string(e.what()).find("grip"), std::string::npos);
     }

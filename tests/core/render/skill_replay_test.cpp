@@ -86,8 +86,8 @@ TEST(SkillReplay, MembersMissingFromTheDataAreLeftOut) {
     EXPECT_NEAR(replay->duration(), (data.demos[0].duration + data.demos[1].duration) / 2, 1e-9);
 }
 
-TEST(SkillReplay, WithoutThePoseChannelsTheReasonIsNamed) {
-    const Dataset narrowed = selectChannels(kitchenData(), {"x", "y", "z"});
+TEST(SkillReplay, WithoutThePositionTheReasonIsNamed) {
+    const Dataset narrowed = selectChannels(kitchenData(), {"y", "z", "gripper"});
     DiscoveredSkill skill;
     skill.members = {narrowed.demos[0].id};
     skill.decoded.times = narrowed.demos[0].time;
@@ -95,7 +95,22 @@ TEST(SkillReplay, WithoutThePoseChannelsTheReasonIsNamed) {
     skill.decoded.sigma = Eigen::MatrixXd::Zero(narrowed.demos[0].samples(), 3);
     std::string why;
     EXPECT_EQ(skillReplay(kitchen(), narrowed, skill, narrowed.channels, why), nullptr);
-    EXPECT_NE(why.find("'qx'"), std::string::npos) << why;
+    EXPECT_NE(why.find("no position channels"), std::string::npos) << why;
+    EXPECT_NE(why.find("--position"), std::string::npos) << why;
+}
+
+// A log without orientation still replays (with the fixed orientation: trajectory_test).
+TEST(SkillReplay, APositionOnlyDatasetReplays) {
+    const Dataset narrowed = selectChannels(kitchenData(), {"x", "y", "z", "gripper"});
+    DiscoveredSkill skill;
+    skill.members = {narrowed.demos[0].id};
+    skill.decoded.times = narrowed.demos[0].time;
+    skill.decoded.mean = narrowed.demos[0].values;
+    skill.decoded.sigma = Eigen::MatrixXd::Zero(narrowed.demos[0].samples(), 4);
+    std::string why;
+    const auto replay = skillReplay(kitchen(), narrowed, skill, narrowed.channels, why);
+    ASSERT_NE(replay, nullptr) << why;
+    EXPECT_EQ(replay->samples(), std::size_t(narrowed.demos[0].samples()));
 }
 
 TEST(SkillReplay, WithoutADecodedTrajectoryTheReasonIsNamed) {

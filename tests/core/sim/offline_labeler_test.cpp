@@ -176,6 +176,33 @@ TEST_F(OfflineLabelerTest, AGripperThatNeverClosesSaysNothing) {
     EXPECT_EQ(labelOffline(scene, EeTrajectory{}).label, "");
 }
 
+// Data without a gripper: the trajectory stays open and the labeler says why it gives no label
+// instead of guessing; without an orientation every sample has the kitchen's approach.
+TEST(OfflineLabelerPoseMap, WithoutAGripperItSaysSoAndWithoutOrientationTheApproachIsFixed) {
+    Eigen::MatrixXd xyz(3, 3);
+    xyz << 0.5, 0.1, 0.3, 0.5, 0.2, 0.2, 0.5, 0.1, 0.3;
+    const EeTrajectory t =
+        trajectoryFromMatrix(Eigen::Vector3d(0, 1, 2), xyz, {"x", "y", "z"});
+    EXPECT_FALSE(t.hasGripper);
+    for (const EeSample& s : t.samples) {
+        EXPECT_DOUBLE_EQ(s.gripper, 1.0);
+        EXPECT_LT(s.orientation.angularDistance(defaultApproach()), 1e-12);
+    }
+    // The default kitchen's home orientation in its base frame, not identity.
+    EXPECT_GT(defaultApproach().angularDistance(Eigen::Quaterniond::Identity()), 0.1);
+    const OfflineLabel label = labelOffline(loadDefaultScene(), t);
+    EXPECT_TRUE(label.label.empty());
+    EXPECT_NE(label.reason.find("no gripper channel"), std::string::npos) << label.reason;
+    PoseMap map;
+    map.fixedOrientation = Eigen::Quaterniond(0, 1, 0, 0);
+    EXPECT_LT(trajectoryFromMatrix(Eigen::Vector3d(0, 1, 2), xyz, {"x", "y", "z"}, &map)
+                  .samples[0]
+                  .orientation.angularDistance(*map.fixedOrientation),
+              1e-12);
+    EXPECT_THROW(trajectoryFromMatrix(Eigen::Vector3d(0, 1, 2), xyz, {"a", "b", "c"}),
+                 std::invalid_argument);
+}
+
 TEST_F(OfflineLabelerTest, CarryingWithoutTiltingSaysNothing) {
     EeTrajectory t = generateDemo(scene, {SkillAction::Pour, scene.potRegion()}, 3).trajectory;
     for (EeSample& s : t.samples) s.orientation = t.samples.front().orientation;
