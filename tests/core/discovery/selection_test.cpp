@@ -133,5 +133,40 @@ TEST(EstimateSkillCount, ATieInCodeCountsGoesToTheConsensusRun) {
     EXPECT_EQ(e.skills, 3);
 }
 
+TEST(EstimateSkillCount, ALoneRunPerSizeIsThinEvidenceAndThePapersRuleDecides) {
+    // One run per size: no size can show that seeds agree. The K=4 run uses all its codes and
+    // would have "agreed with itself"; the paper's rule picks K=3 (VQ 0.105 within 10 % of 0.1).
+    const std::vector<RunResult> runs = {
+        run(2, 1, 0.0, {0, 0, 1, 1, 1, 1}, 1.0),
+        run(3, 1, 0.0, {0, 0, 1, 1, 2, 2}, 0.105),
+        run(4, 1, 0.0, {0, 3, 1, 1, 2, 2}, 0.1),
+    };
+    const SkillCountEstimate e = estimateSkillCount(runs);
+    EXPECT_TRUE(e.thin);
+    EXPECT_EQ(e.size, 3);
+    EXPECT_EQ(e.skills, 3);
+    EXPECT_NE(e.reason.find("thin evidence"), std::string::npos) << e.reason;
+    EXPECT_NE(e.reason.find("2 or more seeds"), std::string::npos) << e.reason;
+    // A second run at K=2 is evidence again, and sizes with one run still take no part.
+    std::vector<RunResult> more = runs;
+    more.push_back(run(2, 2, 0.0, {1, 1, 0, 0, 0, 0}, 1.0));
+    const SkillCountEstimate f = estimateSkillCount(more);
+    EXPECT_FALSE(f.thin);
+    EXPECT_EQ(f.size, 2);
+}
+
+TEST(EstimateSkillCount, CollapsedRunsAgreeWithNothing) {
+    // Both K=5 runs put every demo under one code: equal partitions, no evidence.
+    const std::vector<RunResult> runs = {
+        run(3, 1, 0.0, {0, 0, 1, 1, 2, 2}), run(3, 2, 0.0, {1, 1, 2, 2, 0, 0}),
+        run(5, 1, 0.0, {4, 4, 4, 4, 4, 4}), run(5, 2, 0.0, {2, 2, 2, 2, 2, 2}),
+    };
+    const SkillCountEstimate e = estimateSkillCount(runs);
+    ASSERT_EQ(e.evidence.size(), 2u);
+    EXPECT_DOUBLE_EQ(e.evidence[1].agreement, 0.0);
+    EXPECT_EQ(e.size, 3);
+    EXPECT_EQ(e.skills, 3);
+}
+
 }  // namespace
 }  // namespace sb
