@@ -15,12 +15,12 @@
 #include "widgets/channel_plot.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/plan_panel.h"
-#include "widgets/start_view.h"
 #include "widgets/problem_table_model.h"
 #include "widgets/problems_dialog.h"
 #include "widgets/qt_text.h"
 #include "widgets/robot_view_panel.h"
 #include "widgets/skills_panel.h"
+#include "widgets/start_view.h"
 #include "widgets/training_panel.h"
 
 namespace sb {
@@ -47,8 +47,7 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(center_);
     connect(startView_, &StartView::openFolderRequested, this,
             &MainWindow::openDataFolderWithDialog);
-    connect(startView_, &StartView::openProjectRequested, this,
-            &MainWindow::openProjectWithDialog);
+    connect(startView_, &StartView::openProjectRequested, this, &MainWindow::openProjectWithDialog);
     problems_ = new ProblemsDialog(this);
     connect(watcher_, &QFutureWatcher<ImportOutcome>::finished, this, &MainWindow::finishImport);
     connect(robotWatcher_, &QFutureWatcher<RobotLoadOutcome>::finished, this,

@@ -115,9 +115,9 @@ public:
         const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
         const double left = elapsed / double(newRuns_) * double(total_ - finished_);
         std::cout << "run " << finished_ << '/' << total_ << " K=" << r.size << " seed=" << r.seed
-                  << ": loss=" << numberText("%.4g", r.loss.total) << " codes=" << r.codesUsed << " ("
-                  << numberText("%.1f", r.seconds) << " s), about " << numberText("%.0f", left) << " s left"
-                  << std::endl;
+                  << ": loss=" << numberText("%.4g", r.loss.total) << " codes=" << r.codesUsed
+                  << " (" << numberText("%.1f", r.seconds) << " s), about "
+                  << numberText("%.0f", left) << " s left" << std::endl;
     }
 
 private:
@@ -158,7 +158,8 @@ void printSummary(const DiscoveryReport& report, const DiscoveryFiles& files) {
 int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& words) {
     const DiscoveryFiles files{args.required("out")};
     const FoldSettings settings = settingsFrom(args);
-    const ImportResult imported = importAndReport(args.required("data"), importOptionsFrom(args), std::cerr);
+    const ImportResult imported =
+        importAndReport(args.required("data"), importOptionsFrom(args), std::cerr);
     const Dataset& data = imported.dataset;
     if (const std::string e = validateFoldSettings(settings, int(data.demos.size())); !e.empty())
         throw UsageError(e);

@@ -37,7 +37,8 @@ CommandSpec trainSpec() {
 
 int trainCommand(const ParsedArgs& args) {
     const std::string out = args.required("out");
-    const ImportResult imported = importAndReport(args.required("data"), importOptionsFrom(args), std::cerr);
+    const ImportResult imported =
+        importAndReport(args.required("data"), importOptionsFrom(args), std::cerr);
     const Dataset& data = imported.dataset;
     ModelConfig model;
     model.codes = args.intValue("codes", model.codes, 1, 100000);

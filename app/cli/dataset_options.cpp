@@ -82,10 +82,11 @@ void readOrientation(const std::string& text, PoseMapSpec& spec) {
         if (comma > at) spec.orientation.push_back(rest.substr(at, comma - at));
         at = comma + 1;
     }
-    const std::size_t want = (*f == OrientationForm::QuatXyzw || *f == OrientationForm::QuatWxyz) ? 4 : 3;
+    const std::size_t want =
+        (*f == OrientationForm::QuatXyzw || *f == OrientationForm::QuatWxyz) ? 4 : 3;
     if (spec.orientation.size() != want) {
-        throw UsageError("--orientation " + text + ": " + form + " takes " +
-                         std::to_string(want) + " columns");
+        throw UsageError("--orientation " + text + ": " + form + " takes " + std::to_string(want) +
+                         " columns");
     }
 }
 
@@ -98,7 +99,8 @@ PoseMapSpec poseSpecFrom(const ParsedArgs& args) {
     }
     if (auto u = args.value("position-unit")) {
         spec.positionUnit = lengthUnitNamed(*u);
-        if (!spec.positionUnit) throw UsageError("--position-unit " + *u + ": expected m, cm or mm");
+        if (!spec.positionUnit)
+            throw UsageError("--position-unit " + *u + ": expected m, cm or mm");
     }
     if (auto o = args.value("orientation")) readOrientation(*o, spec);
     if (auto g = args.value("gripper")) spec.gripper = *g == "none" ? "" : *g;
@@ -118,8 +120,9 @@ PoseMapSpec poseSpecFrom(const ParsedArgs& args) {
         if (f.size() == 7) {
             const Eigen::Quaterniond q(f[6], f[3], f[4], f[5]);
             if (std::abs(q.norm() - 1.0) > 1e-3)
-                throw UsageError("--frame: the rotation QX,QY,QZ,QW is not a unit quaternion (norm " +
-                                 std::to_string(q.norm()) + ")");
+                throw UsageError(
+                    "--frame: the rotation QX,QY,QZ,QW is not a unit quaternion (norm " +
+                    std::to_string(q.norm()) + ")");
             spec.frameRotation = q.normalized();
         }
     }

@@ -22,7 +22,7 @@ struct CsvHeader {
 struct Layout {
     int time = 0;
     int nanos = -1;  // a nanoseconds column added to `time` (ROS secs + nsecs), -1 = none
-    int id = -1;  // demo-id column, -1 = one demo per file
+    int id = -1;     // demo-id column, -1 = one demo per file
     std::vector<int> channels;
 };
 
@@ -233,8 +233,8 @@ std::vector<DemoRows> readRows(const std::vector<CsvLine>& lines, const CsvHeade
         }
         double t = cellNumber(cells[layout.time], line.number, timeName, file);
         if (layout.nanos >= 0) {
-            t += 1e-9 * cellNumber(cells[layout.nanos], line.number, header.names[layout.nanos],
-                                   file);
+            t += 1e-9 *
+                 cellNumber(cells[layout.nanos], line.number, header.names[layout.nanos], file);
         }
         demo->time.push_back(t);
         for (int c : layout.channels) {

@@ -67,11 +67,12 @@ std::vector<std::string> maskNames(hid_t file, const std::string& filter, const 
         std::string have;
         if (hasChild(file, "mask")) {
             const Handle mask(H5Gopen2(file, "mask", H5P_DEFAULT), H5Gclose);
-            for (const std::string& n : childNames(mask.get())) have += (have.empty() ? "" : ", ") + n;
+            for (const std::string& n : childNames(mask.get()))
+                have += (have.empty() ? "" : ", ") + n;
         }
         failAt(path, 0, 0,
-               "no filter '" + filter + "' in the file (filters: " +
-                   (have.empty() ? std::string("none") : have) + ")",
+               "no filter '" + filter +
+                   "' in the file (filters: " + (have.empty() ? std::string("none") : have) + ")",
                where);
     }
     const Handle set(H5Dopen2(file, where.c_str(), H5P_DEFAULT), H5Dclose);
@@ -130,8 +131,8 @@ std::vector<Observation> readObservations(hid_t file, const std::string& obsPath
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
         Observation o{key, dims[0], rank == 2 ? dims[1] : 1, {}};
         o.values.resize(o.rows * o.width);
-        if (H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                    o.values.data()) < 0)
+        if (H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, o.values.data()) <
+            0)
             failAt(path, 0, 0, "cannot read the dataset", where);
         for (double v : o.values)
             if (!std::isfinite(v)) failAt(path, 0, 0, "non-finite value", where);
@@ -142,6 +143,54 @@ std::vector<Observation> readObservations(hid_t file, const std::string& obsPath
         return o.key.find("eef") != std::string::npos || o.key.find("gripper") != std::string::npos;
     });
     return out;
+}
+
+// One demo's observations side by side as channels <key>_<i>, picked by options.channels.
+// `channels`: the first demo's, which every later one must match (set by the first).
+Demonstration readDemo(hid_t file, const std::string& demo, const ImportOptions& options,
+                       const fs::path& path, std::vector<std::string>& channels) {
+    const std::string group = "data/" + demo;
+    const std::vector<Observation> obs = readObservations(file, group + "/obs", path);
+    if (obs.empty()) failAt(path, 0, 0, "no numeric observations", group + "/obs");
+    std::vector<std::string> names;
+    for (const Observation& o : obs) {
+        if (o.rows != obs.front().rows) {
+            failAt(path, 0, 0,
+                   "demo '" + demo + "': " + std::to_string(o.rows) + " rows, but " + group +
+                       "/obs/" + obs.front().key + " has " + std::to_string(obs.front().rows),
+                   group + "/obs/" + o.key);
+        }
+        for (hsize_t c = 0; c < o.width; ++c)
+            names.push_back(o.width == 1 ? o.key : o.key + "_" + std::to_string(c));
+    }
+    std::vector<int> columns;
+    if (options.channels.empty()) {
+        for (int c = 0; c < int(names.size()); ++c) columns.push_back(c);
+    } else {
+        columns = selectChannels(names, options.channels, path);
+    }
+    std::vector<std::string> picked;
+    for (int c : columns) picked.push_back(names[std::size_t(c)]);
+    if (channels.empty()) channels = picked;
+    if (picked != channels)
+        failAt(path, 0, 0, "demo '" + demo + "' has other observations than the first",
+               group + "/obs");
+    const Eigen::Index rows = Eigen::Index(obs.front().rows);
+    Eigen::MatrixXd all(rows, Eigen::Index(names.size()));
+    Eigen::Index at = 0;
+    for (const Observation& o : obs) {
+        for (hsize_t c = 0; c < o.width; ++c, ++at)
+            for (Eigen::Index r = 0; r < rows; ++r)
+                all(r, at) = o.values[std::size_t(r) * o.width + c];
+    }
+    Demonstration d;
+    d.id = demo;
+    d.source = path;
+    d.time = Eigen::VectorXd::LinSpaced(rows, 0.0, double(rows - 1) / kRobomimicRate);
+    d.values.resize(rows, Eigen::Index(columns.size()));
+    for (std::size_t k = 0; k < columns.size(); ++k)
+        d.values.col(Eigen::Index(k)) = all.col(columns[k]);
+    return d;
 }
 
 }  // namespace
@@ -164,54 +213,13 @@ FileContents readHdf5File(const fs::path& path, const ImportOptions& options) {
     FileContents contents;
     contents.time = "sample index at 20 Hz";
     for (const std::string& demo : demos) {
-        const std::string group = "data/" + demo;
-        if (!hasChild(data.get(), demo)) failAt(path, 0, 0, "the filter names a missing demo", group);
-        const std::vector<Observation> obs = readObservations(file.get(), group + "/obs", path);
-        if (obs.empty()) failAt(path, 0, 0, "no numeric observations", group + "/obs");
-        std::vector<std::string> names;
-        for (const Observation& o : obs) {
-            if (o.rows != obs.front().rows) {
-                failAt(path, 0, 0,
-                       "demo '" + demo + "': " + std::to_string(o.rows) + " rows, but " +
-                           group + "/obs/" + obs.front().key + " has " +
-                           std::to_string(obs.front().rows),
-                       group + "/obs/" + o.key);
-            }
-            for (hsize_t c = 0; c < o.width; ++c)
-                names.push_back(o.width == 1 ? o.key : o.key + "_" + std::to_string(c));
-        }
-        const std::vector<int> pick =
-            options.channels.empty() ? std::vector<int>() : selectChannels(names, options.channels, path);
-        std::vector<int> columns = pick;
-        if (columns.empty())
-            for (int c = 0; c < int(names.size()); ++c) columns.push_back(c);
-        if (contents.channels.empty()) {
-            for (int c : columns) contents.channels.push_back(names[std::size_t(c)]);
-        } else {
-            std::vector<std::string> these;
-            for (int c : columns) these.push_back(names[std::size_t(c)]);
-            if (these != contents.channels)
-                failAt(path, 0, 0, "demo '" + demo + "' has other observations than the first",
-                       group + "/obs");
-        }
-        const Eigen::Index rows = Eigen::Index(obs.front().rows);
-        Eigen::MatrixXd all(rows, Eigen::Index(names.size()));
-        Eigen::Index at = 0;
-        for (const Observation& o : obs) {
-            for (hsize_t c = 0; c < o.width; ++c, ++at)
-                for (Eigen::Index r = 0; r < rows; ++r)
-                    all(r, at) = o.values[std::size_t(r) * o.width + c];
-        }
-        Demonstration d;
-        d.id = demo;
-        d.source = path;
-        d.time = Eigen::VectorXd::LinSpaced(rows, 0.0, double(rows - 1) / kRobomimicRate);
-        d.values.resize(rows, Eigen::Index(columns.size()));
-        for (std::size_t k = 0; k < columns.size(); ++k)
-            d.values.col(Eigen::Index(k)) = all.col(columns[k]);
-        auto where = [&](int, Diagnostic& diag) { diag.field = group; };
+        if (!hasChild(data.get(), demo))
+            failAt(path, 0, 0, "the filter names a missing demo", "data/" + demo);
+        Demonstration d = readDemo(file.get(), demo, options, path, contents.channels);
+        auto where = [&](int, Diagnostic& diag) { diag.field = "data/" + demo; };
         auto describe = [&](int i) { return "sample " + std::to_string(i + 1); };
-        if (checkDemoTime(d, where, describe, contents.problems)) contents.demos.push_back(std::move(d));
+        if (checkDemoTime(d, where, describe, contents.problems))
+            contents.demos.push_back(std::move(d));
     }
     return contents;
 }

@@ -48,8 +48,8 @@ bool hasToken(const std::string& stem, std::initializer_list<const char*> words)
 
 // Words that say a column is not the measured end-effector pose.
 bool nuisance(const std::string& stem) {
-    return hasToken(stem, {"vel", "velocity", "force", "torque", "effort", "target", "goal",
-                           "cmd", "command", "desired", "des", "object", "obj", "error", "acc"});
+    return hasToken(stem, {"vel", "velocity", "force", "torque", "effort", "target", "goal", "cmd",
+                           "command", "desired", "des", "object", "obj", "error", "acc"});
 }
 
 // "pos_x" -> {"pos", "x"}; "qx" -> {"q", "x"}; "x" -> {"", "x"}.
@@ -107,7 +107,7 @@ std::string listCandidates(const std::vector<Candidate>& found) {
 // Keeps the candidates without nuisance words when there are any; more than one left is
 // ambiguous.
 std::optional<Candidate> only(std::vector<Candidate> found, const std::string& what,
-                             const std::string& flag, const fs::path& source) {
+                              const std::string& flag, const fs::path& source) {
     std::vector<Candidate> clean;
     for (const Candidate& c : found)
         if (!nuisance(c.stem)) clean.push_back(c);
@@ -181,8 +181,10 @@ std::vector<std::string> gripperCandidates(const std::vector<std::string>& colum
                            n.find("grip") != std::string::npos || n.rfind("finger", 0) == 0;
         if (!named || nuisance(n) || hasToken(n, {"joint", "state", "status"})) continue;
         int rank = 2;
-        if (n == "gripper") rank = 0;
-        else if (hasToken(n, {"position", "pos", "width", "qpos", "opening", "0"})) rank = 1;
+        if (n == "gripper")
+            rank = 0;
+        else if (hasToken(n, {"position", "pos", "width", "qpos", "opening", "0"}))
+            rank = 1;
         ranked.push_back({rank, c});
     }
     std::stable_sort(ranked.begin(), ranked.end(),
@@ -192,15 +194,18 @@ std::vector<std::string> gripperCandidates(const std::vector<std::string>& colum
     return out;
 }
 
-void requireColumns(const std::vector<std::string>& wanted,
-                    const std::vector<std::string>& columns, const std::string& field,
-                    const fs::path& source) {
+void requireColumns(const std::vector<std::string>& wanted, const std::vector<std::string>& columns,
+                    const std::string& field, const fs::path& source) {
     for (const std::string& w : wanted) {
         if (std::find(columns.begin(), columns.end(), w) == columns.end()) {
             std::string have;
             for (const std::string& c : columns) have += (have.empty() ? "" : ", ") + c;
-            failAt(source, 0, 0, "the pose map names column '" + w + "', which the data does "
-                                 "not have; columns: " + have, field);
+            failAt(source, 0, 0,
+                   "the pose map names column '" + w +
+                       "', which the data does "
+                       "not have; columns: " +
+                       have,
+                   field);
         }
     }
 }
@@ -263,8 +268,8 @@ TimeUnit detectTimeUnit(const std::string& time, double firstStamp) {
 }
 
 void resolvePosition(const PoseMapSpec& spec, const Groups& groups, PoseMap& map,
-                     const std::vector<std::string>& columns,
-                     const Demos& demos, const fs::path& source) {
+                     const std::vector<std::string>& columns, const Demos& demos,
+                     const fs::path& source) {
     if (!spec.position.empty()) {
         requireColumns(spec.position, columns, "position", source);
         map.position = spec.position;
@@ -283,8 +288,8 @@ void resolvePosition(const PoseMapSpec& spec, const Groups& groups, PoseMap& map
 }
 
 void resolveOrientation(const PoseMapSpec& spec, const Groups& groups, PoseMap& map,
-                        const std::vector<std::string>& columns,
-                        const Demos& demos, const fs::path& source) {
+                        const std::vector<std::string>& columns, const Demos& demos,
+                        const fs::path& source) {
     if (spec.fixedOrientation) map.fixedOrientation = *spec.fixedOrientation;
     if (spec.orientationForm == OrientationForm::None) return;
     if (!spec.orientation.empty()) {
@@ -293,15 +298,17 @@ void resolveOrientation(const PoseMapSpec& spec, const Groups& groups, PoseMap& 
         map.orientationForm = spec.orientationForm.value_or(OrientationForm::QuatXyzw);
         return;
     }
-    const auto c = only(orientationCandidates(groups), "orientation",
-                        "--orientation FORM:A,B,C[,D]", source);
+    const auto c =
+        only(orientationCandidates(groups), "orientation", "--orientation FORM:A,B,C[,D]", source);
     if (!c) {
         const auto three = threeAngleColumns(groups);
         if (!three.empty()) {
             const std::string cols = three[0] + "," + three[1] + "," + three[2];
             failAt(source, 0, 0,
-                   "the columns " + cols + " could be roll-pitch-yaw or a rotation vector; give "
-                   "--orientation rpy-rad:" + cols + ", rpy-deg:" + cols + " or rotvec:" + cols +
+                   "the columns " + cols +
+                       " could be roll-pitch-yaw or a rotation vector; give "
+                       "--orientation rpy-rad:" +
+                       cols + ", rpy-deg:" + cols + " or rotvec:" + cols +
                        " (or --orientation none)");
         }
         return;  // no orientation: a fixed one
@@ -378,11 +385,13 @@ void checkNames(const PoseMap& map, const fs::path& source) {
         const auto& reserved = poseChannelNames();
         const bool taken = std::count(channels.begin(), channels.end(), c) > 1;
         if (taken || (clash && std::find(reserved.begin(), reserved.end(), c) != reserved.end())) {
-            failAt(source, 0, 0,
-                   "column '" + c + "' is not part of the pose map, but its name is one the pose "
-                   "channels take; map it (--position, --orientation, --gripper) or leave it out "
-                   "with --channels",
-                   c);
+            failAt(
+                source, 0, 0,
+                "column '" + c +
+                    "' is not part of the pose map, but its name is one the pose "
+                    "channels take; map it (--position, --orientation, --gripper) or leave it out "
+                    "with --channels",
+                c);
         }
     }
 }
@@ -395,7 +404,8 @@ PoseMap resolvePoseMap(const PoseMapSpec& spec, const std::vector<std::string>& 
     requireColumns(spec.drop, columns, "drop", source);
     std::vector<std::string> usable;
     for (const std::string& c : columns)
-        if (std::find(spec.drop.begin(), spec.drop.end(), c) == spec.drop.end()) usable.push_back(c);
+        if (std::find(spec.drop.begin(), spec.drop.end(), c) == spec.drop.end())
+            usable.push_back(c);
     const Groups groups = groupColumns(usable);
     PoseMap map;
     map.dropped = spec.drop;

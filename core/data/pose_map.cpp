@@ -25,12 +25,10 @@ constexpr Named<TimeUnit> kTimeUnits[] = {{TimeUnit::Second, "s"},
                                           {TimeUnit::Millisecond, "ms"},
                                           {TimeUnit::Microsecond, "us"},
                                           {TimeUnit::Nanosecond, "ns"}};
-constexpr Named<OrientationForm> kForms[] = {{OrientationForm::None, "none"},
-                                             {OrientationForm::QuatXyzw, "quat-xyzw"},
-                                             {OrientationForm::QuatWxyz, "quat-wxyz"},
-                                             {OrientationForm::RpyRad, "rpy-rad"},
-                                             {OrientationForm::RpyDeg, "rpy-deg"},
-                                             {OrientationForm::RotationVector, "rotvec"}};
+constexpr Named<OrientationForm> kForms[] = {
+    {OrientationForm::None, "none"},          {OrientationForm::QuatXyzw, "quat-xyzw"},
+    {OrientationForm::QuatWxyz, "quat-wxyz"}, {OrientationForm::RpyRad, "rpy-rad"},
+    {OrientationForm::RpyDeg, "rpy-deg"},     {OrientationForm::RotationVector, "rotvec"}};
 
 template <typename E, std::size_t N>
 std::optional<E> valueNamed(const Named<E> (&table)[N], const std::string& name) {
@@ -55,10 +53,13 @@ std::string choices(const Named<E> (&table)[N]) {
 
 int formWidth(OrientationForm form) {
     switch (form) {
-        case OrientationForm::None: return 0;
+        case OrientationForm::None:
+            return 0;
         case OrientationForm::QuatXyzw:
-        case OrientationForm::QuatWxyz: return 4;
-        default: return 3;
+        case OrientationForm::QuatWxyz:
+            return 4;
+        default:
+            return 3;
     }
 }
 
@@ -87,8 +88,7 @@ Eigen::Vector3d toRpy(const Eigen::Quaterniond& q) {
 }
 
 // The orientation of one sample in the data frame; `bad` names the column at fault.
-std::optional<Eigen::Quaterniond> readOrientation(OrientationForm form, const double* v,
-                                                  int& bad) {
+std::optional<Eigen::Quaterniond> readOrientation(OrientationForm form, const double* v, int& bad) {
     for (int i = 0; i < formWidth(form); ++i) {
         if (!std::isfinite(v[i])) {
             bad = i;
@@ -108,15 +108,18 @@ std::optional<Eigen::Quaterniond> readOrientation(OrientationForm form, const do
             }
             return q.normalized();
         }
-        case OrientationForm::RpyRad: return fromRpy(v[0], v[1], v[2]);
-        case OrientationForm::RpyDeg: return fromRpy(v[0] * deg, v[1] * deg, v[2] * deg);
+        case OrientationForm::RpyRad:
+            return fromRpy(v[0], v[1], v[2]);
+        case OrientationForm::RpyDeg:
+            return fromRpy(v[0] * deg, v[1] * deg, v[2] * deg);
         case OrientationForm::RotationVector: {
             const Eigen::Vector3d r(v[0], v[1], v[2]);
             const double angle = r.norm();
             if (angle < 1e-12) return Eigen::Quaterniond::Identity();
             return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
         }
-        case OrientationForm::None: break;
+        case OrientationForm::None:
+            break;
     }
     return Eigen::Quaterniond::Identity();
 }
@@ -142,7 +145,8 @@ void writeOrientation(OrientationForm form, const Eigen::Quaterniond& q, double*
             for (int i = 0; i < 3; ++i) out[i] = r[i];
             return;
         }
-        case OrientationForm::None: return;
+        case OrientationForm::None:
+            return;
     }
 }
 
@@ -198,19 +202,26 @@ std::vector<std::string> sourceColumns(const PoseMap& map) {
 
 double secondsPer(TimeUnit unit) {
     switch (unit) {
-        case TimeUnit::Millisecond: return 1e-3;
-        case TimeUnit::Microsecond: return 1e-6;
-        case TimeUnit::Nanosecond: return 1e-9;
-        case TimeUnit::Second: break;
+        case TimeUnit::Millisecond:
+            return 1e-3;
+        case TimeUnit::Microsecond:
+            return 1e-6;
+        case TimeUnit::Nanosecond:
+            return 1e-9;
+        case TimeUnit::Second:
+            break;
     }
     return 1.0;
 }
 
 double metresPer(LengthUnit unit) {
     switch (unit) {
-        case LengthUnit::Centimetre: return 0.01;
-        case LengthUnit::Millimetre: return 0.001;
-        case LengthUnit::Metre: break;
+        case LengthUnit::Centimetre:
+            return 0.01;
+        case LengthUnit::Millimetre:
+            return 0.001;
+        case LengthUnit::Metre:
+            break;
     }
     return 1.0;
 }
@@ -306,8 +317,8 @@ Eigen::MatrixXd toSourceUnits(const PoseMap& map, const Eigen::MatrixXd& convert
             at += formWidth(map.orientationForm);
         }
         if (map.hasGripper()) {
-            out(r, at++) = map.gripperClosed +
-                           converted(r, in++) * (map.gripperOpen - map.gripperClosed);
+            out(r, at++) =
+                map.gripperClosed + converted(r, in++) * (map.gripperOpen - map.gripperClosed);
         }
         for (; at < out.cols(); ++at, ++in) out(r, at) = converted(r, in);
     }
@@ -316,8 +327,8 @@ Eigen::MatrixXd toSourceUnits(const PoseMap& map, const Eigen::MatrixXd& convert
 
 std::string describePoseMap(const PoseMap& map) {
     std::string out = "pose map: position ";
-    out += map.hasPosition() ? joined(map.position) + " (" + nameOf(map.positionUnit) + ")"
-                             : "none";
+    out +=
+        map.hasPosition() ? joined(map.position) + " (" + nameOf(map.positionUnit) + ")" : "none";
     out += " · orientation " + nameOf(map.orientationForm);
     if (map.hasOrientation()) {
         out += " " + joined(map.orientation);
@@ -333,8 +344,8 @@ std::string describePoseMap(const PoseMap& map) {
                                   " closed=" + formatNumber(map.gripperClosed)
                             : "none";
     out += " · time " + map.time + " (" + nameOf(map.timeUnit) + ") · frame ";
-    if (map.frameTranslation.isZero() && map.frameRotation.angularDistance(
-                                             Eigen::Quaterniond::Identity()) < 1e-12) {
+    if (map.frameTranslation.isZero() &&
+        map.frameRotation.angularDistance(Eigen::Quaterniond::Identity()) < 1e-12) {
         out += "identity";
     } else {
         const Eigen::Vector3d& t = map.frameTranslation;
@@ -406,7 +417,8 @@ PoseMapSpec poseMapSpecOf(const PoseMap& map) {
     spec.orientation = map.orientation;
     if (!map.hasOrientation()) spec.fixedOrientation = map.fixedOrientation;
     spec.gripper = map.gripper;
-    if (map.hasGripper()) spec.gripperOpen = map.gripperOpen, spec.gripperClosed = map.gripperClosed;
+    if (map.hasGripper())
+        spec.gripperOpen = map.gripperOpen, spec.gripperClosed = map.gripperClosed;
     spec.timeUnit = map.timeUnit;
     spec.frameTranslation = map.frameTranslation;
     spec.frameRotation = map.frameRotation;
@@ -471,10 +483,10 @@ PoseMapSpec parsePoseMapSpec(const json& j, const std::filesystem::path& file,
             spec.orientation = names(o, "columns", 3, 4);
             const int want = formWidth(spec.orientationForm.value_or(OrientationForm::QuatXyzw));
             if (int(spec.orientation.size()) != want)
-                o.fail("columns", "the form " +
-                                      nameOf(spec.orientationForm.value_or(
-                                          OrientationForm::QuatXyzw)) +
-                                      " takes " + std::to_string(want) + " columns");
+                o.fail("columns",
+                       "the form " +
+                           nameOf(spec.orientationForm.value_or(OrientationForm::QuatXyzw)) +
+                           " takes " + std::to_string(want) + " columns");
         }
         if (o.has("fixed")) spec.fixedOrientation = unitQuaternion(o, "fixed");
     }

@@ -54,8 +54,8 @@ struct PoseMap {
     std::vector<std::string> otherClocks;  // time-like columns besides the time, not read
     Eigen::Vector3d frameTranslation = Eigen::Vector3d::Zero();
     Eigen::Quaterniond frameRotation = Eigen::Quaterniond::Identity();
-    std::vector<std::string> plain;    // other columns, kept as they are
-    std::vector<std::string> dropped;  // columns left out
+    std::vector<std::string> plain;     // other columns, kept as they are
+    std::vector<std::string> dropped;   // columns left out
     std::vector<std::string> detected;  // the parts that were detected: "position", "gripper"...
 
     bool known() const { return !time.empty(); }  // made by an import (older models have none)
@@ -127,8 +127,8 @@ PoseMap parsePoseMap(const nlohmann::json& j, const std::filesystem::path& file,
 PoseMapSpec loadPoseMapSpec(const std::filesystem::path& file);
 
 // Parsers for the CLI's words; std::nullopt for an unknown word.
-std::optional<LengthUnit> lengthUnitNamed(const std::string& name);     // m, cm, mm
-std::optional<TimeUnit> timeUnitNamed(const std::string& name);         // s, ms, us, ns
+std::optional<LengthUnit> lengthUnitNamed(const std::string& name);            // m, cm, mm
+std::optional<TimeUnit> timeUnitNamed(const std::string& name);                // s, ms, us, ns
 std::optional<OrientationForm> orientationFormNamed(const std::string& name);  // quat-xyzw...
 std::string nameOf(LengthUnit unit);
 std::string nameOf(TimeUnit unit);

@@ -1,5 +1,5 @@
-// The per-format file readers behind importDataset (CSV, JSON, npy, robomimic HDF5). Each reads one file into demonstrations
-// whose time is still in the file's units.
+// The per-format file readers behind importDataset (CSV, JSON, npy, robomimic HDF5). Each reads one
+// file into demonstrations whose time is still in the file's units.
 #pragma once
 
 #include <Eigen/Core>

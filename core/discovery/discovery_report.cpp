@@ -159,12 +159,9 @@ json evidenceJson(const SizeEvidence& e) {
 }
 
 json countJson(const SkillCountEstimate& c) {
-    return {{"skills", c.skills},
-            {"size", c.size},
-            {"paperSkills", c.paperSkills},
-            {"thinEvidence", c.thin},
-            {"reason", c.reason},
-            {"evidence", arrayOf(c.evidence, evidenceJson)}};
+    return {{"skills", c.skills},           {"size", c.size},
+            {"paperSkills", c.paperSkills}, {"thinEvidence", c.thin},
+            {"reason", c.reason},           {"evidence", arrayOf(c.evidence, evidenceJson)}};
 }
 
 SkillCountEstimate countFrom(const Fields& f) {

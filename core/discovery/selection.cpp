@@ -90,10 +90,94 @@ Selection selectRun(const std::vector<RunResult>& runs, int size, SelectionRule 
         s.reason = runName(runs, s.run) + " agrees best with the " +
                    (group.size() == 2 ? std::string("other run")
                                       : "other " + std::to_string(group.size() - 1) + " runs") +
-                   " of K=" + std::to_string(size) + ": mean ARI " + numberText("%.3f", s.agreement) +
-                   ", " + loss;
+                   " of K=" + std::to_string(size) + ": mean ARI " +
+                   numberText("%.3f", s.agreement) + ", " + loss;
     return s;
 }
+
+namespace {
+
+SizeEvidence evidenceOf(const std::vector<RunResult>& runs, int size) {
+    const std::vector<int> group = runsOfSize(runs, size);
+    SizeEvidence e;
+    e.size = size;
+    e.runs = int(group.size());
+    for (int i : group) {
+        const RunResult& r = runs[size_t(i)];
+        e.meanTotal += r.loss.total / e.runs;
+        e.meanNll += r.loss.nll / e.runs;
+        e.meanVq += r.loss.vq / e.runs;
+        e.meanCodesUsed += double(r.codesUsed) / e.runs;
+    }
+    // The mean over runs of each run's agreement with the others is the mean pairwise ARI.
+    for (int i : group) e.agreement += agreementOf(runs, group, i) / e.runs;
+    return e;
+}
+
+// The size the estimate reads: the largest stable one, else the best-agreeing one, among sizes
+// with two runs or more (agreement needs two); with none, the paper's choice (thin evidence).
+const SizeEvidence& chooseSize(SkillCountEstimate& est, bool& stable) {
+    const SizeEvidence* chosen = nullptr;
+    for (const SizeEvidence& e : est.evidence)
+        if (e.runs >= 2 && e.agreement >= kStableAgreement) chosen = &e;  // ascending
+    stable = chosen != nullptr;
+    if (!stable) {
+        for (const SizeEvidence& e : est.evidence)
+            if (e.runs >= 2 && (!chosen || e.agreement > chosen->agreement)) chosen = &e;
+    }
+    est.thin = chosen == nullptr;
+    if (est.thin) {
+        for (const SizeEvidence& e : est.evidence)
+            if (e.size == est.paperSkills || !chosen) chosen = &e;
+    }
+    return *chosen;
+}
+
+// The most common number of used codes among the runs of `size`. A tie goes to the count of
+// the run that agrees best with the others (the consensus selection), otherwise to the smaller.
+int commonCodeCount(const std::vector<RunResult>& runs, int size) {
+    std::map<int, int> codesCount;
+    for (int i : runsOfSize(runs, size)) ++codesCount[runs[size_t(i)].codesUsed];
+    int mostRuns = 0;
+    for (const auto& c : codesCount) mostRuns = std::max(mostRuns, c.second);
+    const int consensus =
+        runs[size_t(selectRun(runs, size, SelectionRule::Consensus).run)].codesUsed;
+    int skills = consensus;
+    if (codesCount[consensus] != mostRuns) {
+        for (auto c = codesCount.rbegin(); c != codesCount.rend(); ++c)
+            if (c->second == mostRuns) skills = c->first;
+    }
+    return skills;
+}
+
+std::string countReason(const SkillCountEstimate& est, bool stable, double minVq) {
+    std::string sizesText;
+    for (const SizeEvidence& e : est.evidence) {
+        if (!sizesText.empty()) sizesText += ", ";
+        sizesText += "K=" + std::to_string(e.size) + " " + numberText("%.2f", e.agreement);
+    }
+    const std::string paper =
+        "the paper's rule (the smallest K whose mean VQ loss is within 10% "
+        "of the lowest, " +
+        numberText("%.4g", minVq) + ") says " + std::to_string(est.paperSkills);
+    const std::string skills = std::to_string(est.skills) + " skills";
+    if (est.thin) {
+        return skills +
+               ", on thin evidence: no size has two runs, and agreement between runs "
+               "is what tells a stable size (run 2 or more seeds per size); " +
+               paper + ", and its K=" + std::to_string(est.size) + " run uses " +
+               std::to_string(est.skills) + " codes";
+    }
+    return skills + ": " +
+           (stable ? "K=" + std::to_string(est.size) +
+                         " is the largest size whose runs agree (mean pairwise ARI >= 0.9)"
+                   : "no size reaches a mean pairwise ARI of 0.9, K=" + std::to_string(est.size) +
+                         " agrees best") +
+           " (" + sizesText + ") and its runs most often use " + std::to_string(est.skills) +
+           " codes; " + paper;
+}
+
+}  // namespace
 
 SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
     SkillCountEstimate est;
@@ -103,23 +187,7 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
         est.reason = "no runs to estimate the skill count from";
         return est;
     }
-    for (int size : sizes) {
-        const std::vector<int> group = runsOfSize(runs, size);
-        SizeEvidence e;
-        e.size = size;
-        e.runs = int(group.size());
-        for (int i : group) {
-            const RunResult& r = runs[size_t(i)];
-            e.meanTotal += r.loss.total / e.runs;
-            e.meanNll += r.loss.nll / e.runs;
-            e.meanVq += r.loss.vq / e.runs;
-            e.meanCodesUsed += double(r.codesUsed) / e.runs;
-        }
-        // The mean over runs of each run's agreement with the others is the mean pairwise ARI.
-        for (int i : group) e.agreement += agreementOf(runs, group, i) / e.runs;
-        est.evidence.push_back(e);
-    }
-
+    for (int size : sizes) est.evidence.push_back(evidenceOf(runs, size));
     double minVq = INFINITY;  // a diverged size (NaN loss) takes no part
     for (const SizeEvidence& e : est.evidence)
         if (std::isfinite(e.meanVq)) minVq = std::min(minVq, e.meanVq);
@@ -129,60 +197,10 @@ SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
             break;
         }
     }
-
-    // Agreement needs two runs: a size with one run says nothing about its stability.
-    const SizeEvidence* chosen = nullptr;
-    for (const SizeEvidence& e : est.evidence)
-        if (e.runs >= 2 && e.agreement >= kStableAgreement) chosen = &e;  // the largest stable
-    const bool stable = chosen != nullptr;
-    if (!stable) {
-        for (const SizeEvidence& e : est.evidence)
-            if (e.runs >= 2 && (!chosen || e.agreement > chosen->agreement)) chosen = &e;
-    }
-    est.thin = chosen == nullptr;
-    if (est.thin) {  // no size has two runs: fall back on the paper's rule
-        for (const SizeEvidence& e : est.evidence)
-            if (e.size == est.paperSkills || !chosen) chosen = &e;
-    }
-    est.size = chosen->size;
-    std::map<int, int> codesCount;
-    for (int i : runsOfSize(runs, est.size)) ++codesCount[runs[size_t(i)].codesUsed];
-    // The most common number of used codes. A tie goes to the count of the run that agrees best
-    // with the others (the consensus selection), otherwise to the smaller count.
-    int mostRuns = 0;
-    for (const auto& c : codesCount) mostRuns = std::max(mostRuns, c.second);
-    const int consensus =
-        runs[size_t(selectRun(runs, est.size, SelectionRule::Consensus).run)].codesUsed;
-    est.skills = consensus;
-    if (codesCount[consensus] != mostRuns) {
-        for (auto c = codesCount.rbegin(); c != codesCount.rend(); ++c)
-            if (c->second == mostRuns) est.skills = c->first;
-    }
-
-    std::string sizesText;
-    for (const SizeEvidence& e : est.evidence) {
-        if (!sizesText.empty()) sizesText += ", ";
-        sizesText += "K=" + std::to_string(e.size) + " " + numberText("%.2f", e.agreement);
-    }
-    const std::string paper = "the paper's rule (the smallest K whose mean VQ loss is within 10% "
-                              "of the lowest, " + numberText("%.4g", minVq) + ") says " +
-                              std::to_string(est.paperSkills);
-    if (est.thin) {
-        est.reason = std::to_string(est.skills) + " skills, on thin evidence: no size has two "
-                     "runs, and agreement between runs is what tells a stable size (run 2 or "
-                     "more seeds per size); " + paper + ", and its K=" +
-                     std::to_string(est.size) + " run uses " + std::to_string(est.skills) +
-                     " codes";
-        return est;
-    }
-    est.reason =
-        std::to_string(est.skills) + " skills: " +
-        (stable ? "K=" + std::to_string(est.size) +
-                      " is the largest size whose runs agree (mean pairwise ARI >= 0.9)"
-                : "no size reaches a mean pairwise ARI of 0.9, K=" + std::to_string(est.size) +
-                      " agrees best") +
-        " (" + sizesText + ") and its runs most often use " + std::to_string(est.skills) +
-        " codes; " + paper;
+    bool stable = false;
+    est.size = chooseSize(est, stable).size;
+    est.skills = commonCodeCount(runs, est.size);
+    est.reason = countReason(est, stable, minVq);
     return est;
 }
 

@@ -68,7 +68,7 @@ struct TrainConfig {
     // one. Replaces dead-code restart. Off = plain nearest-code VQ. Ignored with a forced
     // assignment.
     bool fitAssignment = true;
-    int fitDelay = -1;          // -1 = a quarter of the budget (2,500 of 10,000)
+    int fitDelay = -1;  // -1 = a quarter of the budget (2,500 of 10,000)
     int fitInterval = 1000;
     int fitUntil = -1;          // no reassignment after this iteration; -1 = 60 % of the budget
     int fitRestarts = 40;       // k-means restarts (cheap: demos x grid points)

@@ -129,20 +129,30 @@ Eigen::VectorXd channelSpan(const Dataset& dataset, const Standardization& stats
     double extent = 1.0;  // metres
     if (pose.position >= 0) {
         extent = 0.01;
-        for (int a = 0; a < 3; ++a) extent = std::max(extent, spread(dataset.demos, pose.position + a));
+        for (int a = 0; a < 3; ++a)
+            extent = std::max(extent, spread(dataset.demos, pose.position + a));
     }
     const auto plain = std::count(kind.begin(), kind.end(), 0);
     const bool anyPose = plain < channels;
-    const double plainWeight = anyPose ? kPlainWeight / std::sqrt(double(std::max<long>(plain, 1))) : 1.0;
+    const double plainWeight =
+        anyPose ? kPlainWeight / std::sqrt(double(std::max<long>(plain, 1))) : 1.0;
     Eigen::VectorXd span(channels);
     for (Eigen::Index c = 0; c < channels; ++c) {
         // The raw amount that counts as one unit of distance, then in standardized units.
         double raw = 0;
         switch (kind[std::size_t(c)]) {
-            case 1: raw = extent; break;
-            case 2: raw = extent / (2.0 * kOrientationLever); break;
-            case 3: raw = 1.0; break;
-            default: raw = spread(dataset.demos, c) / plainWeight; break;
+            case 1:
+                raw = extent;
+                break;
+            case 2:
+                raw = extent / (2.0 * kOrientationLever);
+                break;
+            case 3:
+                raw = 1.0;
+                break;
+            default:
+                raw = spread(dataset.demos, c) / plainWeight;
+                break;
         }
         span[c] = raw / stats.scale[c];
     }

@@ -32,11 +32,13 @@ Channels findChannels(const VqCnmp& model) {
         for (const std::string& c : model.channels()) have += (have.empty() ? "" : ",") + c;
         throw std::invalid_argument(
             "latent planning needs the position and the gripper among the model's channels (it "
-            "has " + have + "); map them when importing: --position A,B,C --gripper NAME");
+            "has " +
+            have + "); map them when importing: --position A,B,C --gripper NAME");
     }
     Channels c;
     for (int a = 0; a < 3; ++a) c.position.push_back(pose.position + a);
-    for (int a = 0; pose.orientation >= 0 && a < 4; ++a) c.orientation.push_back(pose.orientation + a);
+    for (int a = 0; pose.orientation >= 0 && a < 4; ++a)
+        c.orientation.push_back(pose.orientation + a);
     c.gripper = pose.gripper;
     return c;
 }

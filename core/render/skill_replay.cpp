@@ -16,8 +16,9 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
                                                  std::shared_ptr<const RobotModel> robot) {
     const PoseLayout pose = poseLayout(channels);
     if (pose.position < 0 || poseLayout(dataset.channels).position < 0) {
-        why = "the data has no position channels, so the gripper cannot be posed (map them "
-              "when importing: --position A,B,C)";
+        why =
+            "the data has no position channels, so the gripper cannot be posed (map them "
+            "when importing: --position A,B,C)";
         return nullptr;
     }
     if (skill.decoded.times.size() == 0) {
@@ -49,8 +50,8 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
         paths.sigma.push_back(skill.decoded.sigma.row(i).segment<3>(pose.position).norm());
     EeTrajectory played = paths.mean;
     const WorldState start = replayStart(scene, played);
-    return std::make_shared<const KitchenReplay>(scene, start, std::move(played),
-                                                 std::move(paths), std::move(robot));
+    return std::make_shared<const KitchenReplay>(scene, start, std::move(played), std::move(paths),
+                                                 std::move(robot));
 }
 
 EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration) {

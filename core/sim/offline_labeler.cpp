@@ -308,8 +308,9 @@ Reading readEvents(const KitchenScene& scene, const std::vector<WorldSample>& s,
 OfflineLabel labelOffline(const KitchenScene& scene, const EeTrajectory& trajectory) {
     if (trajectory.samples.empty()) return nothing("the trajectory has no samples.");
     if (!trajectory.hasGripper) {
-        return nothing("the data has no gripper channel, and picks, places and pours differ by "
-                       "what the gripper does; label this skill by hand.");
+        return nothing(
+            "the data has no gripper channel, and picks, places and pours differ by "
+            "what the gripper does; label this skill by hand.");
     }
     const std::vector<WorldSample> s = worldSamples(scene, trajectory);
     std::string why;

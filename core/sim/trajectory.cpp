@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "core/data/diagnostic.h"
-#include "core/sim/scene.h"
 #include "core/data/text_file.h"
+#include "core/sim/scene.h"
 
 namespace sb {
 

@@ -24,9 +24,9 @@ protected:
     static void SetUpTestSuite() {
         dir_ = std::make_unique<TempDir>();
         writeForeignDemos(data(), ForeignStyle::Baxter, 4, 3, kSkills);
-        const CliResult t = runCli({"train", "--data", data(), "--frame", baxterFrameArgument(),
-                                    "--codes", "3", "--iterations", "6000", "--seed", "1", "--out",
-                                    model()});
+        const CliResult t =
+            runCli({"train", "--data", data(), "--frame", baxterFrameArgument(), "--codes", "3",
+                    "--iterations", "6000", "--seed", "1", "--out", model()});
         ASSERT_EQ(t.exitCode, 0) << t.err;
         // Each code's skill, from the demos it encodes (the model's own map reads the folder).
         const CliResult e = runCli({"encode", "--model", model(), "--data", data()});
@@ -50,8 +50,9 @@ TEST_F(ForeignLogCli, InfoReportsTheDetectedMapFirst) {
     const CliResult r = runCli({"info", "--data", data(), "--frame", baxterFrameArgument()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string first = lines(r.out).front();
-    EXPECT_TRUE(contains(first, "pose map: position ________p_x________,________p_y________,"
-                                "________p_z________ (m)"))
+    EXPECT_TRUE(contains(first,
+                         "pose map: position ________p_x________,________p_y________,"
+                         "________p_z________ (m)"))
         << first;
     EXPECT_TRUE(contains(first, "orientation quat-xyzw ________o_x________")) << first;
     EXPECT_TRUE(contains(first, "gripper gripper_position open=9")) << first;  // ~96
@@ -67,9 +68,7 @@ TEST_F(ForeignLogCli, InfoReportsTheDetectedMapFirst) {
     EXPECT_LT(std::stod(m[1]), 12.5);
 }
 
-TEST_F(ForeignLogCli, EveryCodeIsOneSkill) {
-    ASSERT_EQ(skillOfCode_.size(), 3u);
-}
+TEST_F(ForeignLogCli, EveryCodeIsOneSkill) { ASSERT_EQ(skillOfCode_.size(), 3u); }
 
 TEST_F(ForeignLogCli, DecodeWritesTheLogsOwnColumnsAndFrame) {
     const CliResult r = runCli({"decode", "--model", model(), "--code", "0", "--samples", "5"});

@@ -38,15 +38,15 @@ TEST(CliInfo, RobotLogWithChosenChannels) {
               "secs+ROS nsecs (s) · frame identity · dropped Time (detected: position,gripper)");
     const std::string ranges = "x[0.3,0.6] y[-0.2,-0.1] z[0.2,0.3] gripper[0,1]";
     EXPECT_EQ(afterMap(r.out), "pick_01  samples=3001  duration=30.000s  " + ranges + "\n" +
-                         "pick_02  samples=3201  duration=32.000s  " + ranges + "\n");
+                                   "pick_02  samples=3201  duration=32.000s  " + ranges + "\n");
 }
 
 TEST(CliInfo, ChannelOrderAndRepeatedFlagFollowTheCommandLine) {
     TempDir dir;
     writeRobotLog(dir / "log.csv", 3001, 1700148724.640);
     // Two position parts without the third are plain channels, kept in the order asked for.
-    const CliResult r = runCli({"info", "--data", (dir / "log.csv").string(), "--channels",
-                                "p_z", "--channels", "p_x"});
+    const CliResult r = runCli(
+        {"info", "--data", (dir / "log.csv").string(), "--channels", "p_z", "--channels", "p_x"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(afterMap(r.out), "log  samples=3001  duration=30.000s  p_z[0.2,0.3] p_x[0.3,0.6]\n");
 }

@@ -72,7 +72,8 @@ TEST_F(RenderGridCli, ModelWithoutPoseChannelsIsARuntimeErrorNamingTheChannel) {
         runCli({"render-grid", "--model", m, "--skill", "0", "--out", path("none.png")});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, m + ": the model cannot be replayed: no position among the "
-                                    "channels x,y")) << r.err;
+                                    "channels x,y"))
+        << r.err;
     EXPECT_TRUE(contains(r.err, "--position")) << r.err;
 }
 

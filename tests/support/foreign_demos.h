@@ -46,9 +46,9 @@ inline DataFrame baxterFrame() {
 inline std::string baxterFrameArgument() {
     const DataFrame f = baxterFrame();
     char text[160];
-    std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
-                  f.translation.x(), f.translation.y(), f.translation.z(), f.rotation.x(),
-                  f.rotation.y(), f.rotation.z(), f.rotation.w());
+    std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", f.translation.x(),
+                  f.translation.y(), f.translation.z(), f.rotation.x(), f.rotation.y(),
+                  f.rotation.z(), f.rotation.w());
     return text;
 }
 
@@ -140,9 +140,10 @@ inline void writeForeignDemos(const std::filesystem::path& dir, ForeignStyle sty
     std::shuffle(order.begin(), order.end(), rng);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::normal_distribution<double> gauss(0.0, 1.0);
-    const DataFrame frame = style == ForeignStyle::Baxter
-                                ? baxterFrame()
-                                : DataFrame{Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()};
+    const DataFrame frame =
+        style == ForeignStyle::Baxter
+            ? baxterFrame()
+            : DataFrame{Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()};
     std::vector<std::pair<std::string, std::string>> labels;
     for (std::size_t d = 0; d < demos.size(); ++d) {
         char name[32];
@@ -152,7 +153,8 @@ inline void writeForeignDemos(const std::filesystem::path& dir, ForeignStyle sty
         // Key times: each segment 0.75..1.25 of the mean, as a person's phases vary (0.5..1.5
         // defeats discovery's same-time comparison even on position and gripper alone).
         std::vector<double> at{0.0};
-        for (std::size_t k = 1; k < keys.size(); ++k) at.push_back(at.back() + 0.75 + 0.5 * unit(rng));
+        for (std::size_t k = 1; k < keys.size(); ++k)
+            at.push_back(at.back() + 0.75 + 0.5 * unit(rng));
         for (double& a : at) a /= at.back();
         const int samples = 180 + int(unit(rng) * 240);
         const double duration = 8.0 + 4.0 * unit(rng);
@@ -195,9 +197,10 @@ inline void writeForeignDemos(const std::filesystem::path& dir, ForeignStyle sty
                 std::snprintf(line, sizeof line,
                               "%d,%.0f,%.0f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.2f,%.3f,%.4f,%.4f,"
                               "%.4f,%.4f,%.4f,%.4f,%.4f\n",
-                              1 + int(std::lround(1000 * (stamp - start))), secs, std::floor((stamp - secs) * 1e9), p.x(), p.y(),
-                              p.z(), q.x(), q.y(), q.z(), q.w(), grip, force, 0.3 * std::sin(t * 3),
-                              -0.5 + 0.2 * t, 1.1 * t, 0.9 - t, 0.1 * gauss(rng), 1.2 * t,
+                              1 + int(std::lround(1000 * (stamp - start))), secs,
+                              std::floor((stamp - secs) * 1e9), p.x(), p.y(), p.z(), q.x(), q.y(),
+                              q.z(), q.w(), grip, force, 0.3 * std::sin(t * 3), -0.5 + 0.2 * t,
+                              1.1 * t, 0.9 - t, 0.1 * gauss(rng), 1.2 * t,
                               -0.4 + 0.01 * gauss(rng));
             }
             text += line;

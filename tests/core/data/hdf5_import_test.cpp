@@ -19,8 +19,8 @@ void writeDoubles(hid_t file, const std::string& path, const std::vector<hsize_t
     const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
     H5Pset_create_intermediate_group(lcpl, 1);
     const hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
-    const hid_t set = H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT,
-                                 H5P_DEFAULT);
+    const hid_t set =
+        H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
     H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
     H5Dclose(set);
     H5Sclose(space);
@@ -53,8 +53,8 @@ void writeMask(hid_t file, const std::string& filter, const std::vector<std::str
     for (const std::string& d : demos) bytes += d + std::string(8 - d.size(), '\0');
     const hsize_t n = demos.size();
     const hid_t space = H5Screate_simple(1, &n, nullptr);
-    const hid_t set = H5Dcreate2(file, ("mask/" + filter).c_str(), type, space, lcpl, H5P_DEFAULT,
-                                 H5P_DEFAULT);
+    const hid_t set =
+        H5Dcreate2(file, ("mask/" + filter).c_str(), type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
     H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
     H5Dclose(set);
     H5Sclose(space);
@@ -88,9 +88,8 @@ TEST(Hdf5Import, RobomimicDemosAreNamedByGroupAndTheirPoseIsDetected) {
     EXPECT_EQ(map.gripper, "robot0_gripper_qpos_0");
     EXPECT_DOUBLE_EQ(map.gripperOpen, 0.04);
     EXPECT_DOUBLE_EQ(map.gripperClosed, 0.0);
-    EXPECT_EQ(r.dataset.channels,
-              (std::vector<std::string>{"x", "y", "z", "qx", "qy", "qz", "qw", "gripper",
-                                        "robot0_gripper_qpos_1"}));
+    EXPECT_EQ(r.dataset.channels, (std::vector<std::string>{"x", "y", "z", "qx", "qy", "qz", "qw",
+                                                            "gripper", "robot0_gripper_qpos_1"}));
     // The image (rank 4) is no channel; the quaternion (1, 0, 0, 0) in x-y-z-w is 180 degrees
     // about x, kept as read.
     const Demonstration& d = r.dataset.demos[0];

@@ -16,7 +16,8 @@ using test::TempDir;
 // Resolves a map for one demo whose columns are `columns`, all values `value`.
 PoseMap detect(const std::vector<std::string>& columns, double value = 0.1,
                const PoseMapSpec& spec = {}) {
-    const Eigen::MatrixXd values = Eigen::MatrixXd::Constant(2, Eigen::Index(columns.size()), value);
+    const Eigen::MatrixXd values =
+        Eigen::MatrixXd::Constant(2, Eigen::Index(columns.size()), value);
     return resolvePoseMap(spec, columns, {&values}, "t", 0.0, "data");
 }
 
@@ -29,34 +30,47 @@ struct HeaderCase {
 TEST(PoseMapDetection, FindsThePoseInCommonHeaders) {
     const std::vector<HeaderCase> cases = {
         {{"x", "y", "z", "qx", "qy", "qz", "qw", "gripper"},
-         {"x", "y", "z"}, {"qx", "qy", "qz", "qw"}, "gripper"},
+         {"x", "y", "z"},
+         {"qx", "qy", "qz", "qw"},
+         "gripper"},
         {{"pos_x", "pos_y", "pos_z", "ori_x", "ori_y", "ori_z", "ori_w", "gripper_position",
           "gripper_force"},
-         {"pos_x", "pos_y", "pos_z"}, {"ori_x", "ori_y", "ori_z", "ori_w"}, "gripper_position"},
+         {"pos_x", "pos_y", "pos_z"},
+         {"ori_x", "ori_y", "ori_z", "ori_w"},
+         "gripper_position"},
         {{"________p_x________", "________p_y________", "________p_z________", "right_s0",
           "gripper_position"},
-         {"________p_x________", "________p_y________", "________p_z________"}, {},
+         {"________p_x________", "________p_y________", "________p_z________"},
+         {},
          "gripper_position"},
         {{"position.x", "position.y", "position.z", "orientation.w", "orientation.x",
           "orientation.y", "orientation.z"},
          {"position.x", "position.y", "position.z"},
-         {"orientation.x", "orientation.y", "orientation.z", "orientation.w"}, ""},
+         {"orientation.x", "orientation.y", "orientation.z", "orientation.w"},
+         ""},
         {{"ee_pos_0", "ee_pos_1", "ee_pos_2", "gripper_width"},
-         {"ee_pos_0", "ee_pos_1", "ee_pos_2"}, {}, "gripper_width"},
+         {"ee_pos_0", "ee_pos_1", "ee_pos_2"},
+         {},
+         "gripper_width"},
         {{"robot0_eef_pos_0", "robot0_eef_pos_1", "robot0_eef_pos_2", "robot0_eef_quat_0",
-          "robot0_eef_quat_1", "robot0_eef_quat_2", "robot0_eef_quat_3",
-          "robot0_gripper_qpos_0", "robot0_gripper_qpos_1"},
+          "robot0_eef_quat_1", "robot0_eef_quat_2", "robot0_eef_quat_3", "robot0_gripper_qpos_0",
+          "robot0_gripper_qpos_1"},
          {"robot0_eef_pos_0", "robot0_eef_pos_1", "robot0_eef_pos_2"},
          {"robot0_eef_quat_0", "robot0_eef_quat_1", "robot0_eef_quat_2", "robot0_eef_quat_3"},
          "robot0_gripper_qpos_0"},
         {{"cartesian_position_0", "cartesian_position_1", "cartesian_position_2", "q_x", "q_y",
           "q_z", "q_w", "finger_0"},
          {"cartesian_position_0", "cartesian_position_1", "cartesian_position_2"},
-         {"q_x", "q_y", "q_z", "q_w"}, "finger_0"},
+         {"q_x", "q_y", "q_z", "q_w"},
+         "finger_0"},
         {{"position_x", "position_y", "position_z", "quat_w", "quat_x", "quat_y", "quat_z"},
-         {"position_x", "position_y", "position_z"}, {"quat_x", "quat_y", "quat_z", "quat_w"}, ""},
+         {"position_x", "position_y", "position_z"},
+         {"quat_x", "quat_y", "quat_z", "quat_w"},
+         ""},
         {{"X", "Y", "Z", "roll", "pitch", "yaw", "Gripper"},
-         {"X", "Y", "Z"}, {"roll", "pitch", "yaw"}, "Gripper"},
+         {"X", "Y", "Z"},
+         {"roll", "pitch", "yaw"},
+         "Gripper"},
     };
     for (const HeaderCase& c : cases) {
         SCOPED_TRACE(c.columns.front());
@@ -189,8 +203,8 @@ TEST(PoseMapConversion, UnitsFrameAndGripperAndBackAgain) {
     expectQuaternion(row, 0, 0, h, h);
     EXPECT_DOUBLE_EQ(row[7], 0.0);  // closed
     EXPECT_DOUBLE_EQ(row[8], 7.0);  // plain, as it was
-    EXPECT_EQ(convertedChannels(map),
-              (std::vector<std::string>{"x", "y", "z", "qx", "qy", "qz", "qw", "gripper", "force"}));
+    EXPECT_EQ(convertedChannels(map), (std::vector<std::string>{"x", "y", "z", "qx", "qy", "qz",
+                                                                "qw", "gripper", "force"}));
     const Eigen::MatrixXd back = toSourceUnits(map, row.transpose());
     EXPECT_EQ(sourceColumns(map),
               (std::vector<std::string>{"px", "py", "pz", "a", "b", "c", "g", "force"}));

@@ -158,8 +158,10 @@ TEST(EstimateSkillCount, ALoneRunPerSizeIsThinEvidenceAndThePapersRuleDecides) {
 TEST(EstimateSkillCount, CollapsedRunsAgreeWithNothing) {
     // Both K=5 runs put every demo under one code: equal partitions, no evidence.
     const std::vector<RunResult> runs = {
-        run(3, 1, 0.0, {0, 0, 1, 1, 2, 2}), run(3, 2, 0.0, {1, 1, 2, 2, 0, 0}),
-        run(5, 1, 0.0, {4, 4, 4, 4, 4, 4}), run(5, 2, 0.0, {2, 2, 2, 2, 2, 2}),
+        run(3, 1, 0.0, {0, 0, 1, 1, 2, 2}),
+        run(3, 2, 0.0, {1, 1, 2, 2, 0, 0}),
+        run(5, 1, 0.0, {4, 4, 4, 4, 4, 4}),
+        run(5, 2, 0.0, {2, 2, 2, 2, 2, 2}),
     };
     const SkillCountEstimate e = estimateSkillCount(runs);
     ASSERT_EQ(e.evidence.size(), 2u);

@@ -86,27 +86,30 @@ TEST(SkillReplay, MembersMissingFromTheDataAreLeftOut) {
     EXPECT_NEAR(replay->duration(), (data.demos[0].duration + data.demos[1].duration) / 2, 1e-9);
 }
 
-TEST(SkillReplay, WithoutThePositionTheReasonIsNamed) {
-    const Dataset narrowed = selectChannels(kitchenData(), {"y", "z", "gripper"});
+// A skill whose decoded mean is its first member demo, over the channels of `narrowed`.
+DiscoveredSkill firstDemoAsSkill(const Dataset& narrowed) {
     DiscoveredSkill skill;
     skill.members = {narrowed.demos[0].id};
     skill.decoded.times = narrowed.demos[0].time;
     skill.decoded.mean = narrowed.demos[0].values;
-    skill.decoded.sigma = Eigen::MatrixXd::Zero(narrowed.demos[0].samples(), 3);
+    skill.decoded.sigma =
+        Eigen::MatrixXd::Zero(narrowed.demos[0].samples(), narrowed.channelCount());
+    return skill;
+}
+
+TEST(SkillReplay, WithoutThePositionTheReasonIsNamed) {
+    const Dataset narrowed = selectChannels(kitchenData(), {"y", "z", "gripper"});
+    const DiscoveredSkill skill = firstDemoAsSkill(narrowed);
     std::string why;
     EXPECT_EQ(skillReplay(kitchen(), narrowed, skill, narrowed.channels, why), nullptr);
     EXPECT_NE(why.find("no position channels"), std::string::npos) << why;
     EXPECT_NE(why.find("--position"), std::string::npos) << why;
 }
 
-// A log without orientation still replays (with the fixed orientation: trajectory_test).
+// A log without orientation still replays (with the fixed orientation: offline_labeler_test).
 TEST(SkillReplay, APositionOnlyDatasetReplays) {
     const Dataset narrowed = selectChannels(kitchenData(), {"x", "y", "z", "gripper"});
-    DiscoveredSkill skill;
-    skill.members = {narrowed.demos[0].id};
-    skill.decoded.times = narrowed.demos[0].time;
-    skill.decoded.mean = narrowed.demos[0].values;
-    skill.decoded.sigma = Eigen::MatrixXd::Zero(narrowed.demos[0].samples(), 4);
+    const DiscoveredSkill skill = firstDemoAsSkill(narrowed);
     std::string why;
     const auto replay = skillReplay(kitchen(), narrowed, skill, narrowed.channels, why);
     ASSERT_NE(replay, nullptr) << why;

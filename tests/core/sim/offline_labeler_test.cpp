@@ -181,8 +181,7 @@ TEST_F(OfflineLabelerTest, AGripperThatNeverClosesSaysNothing) {
 TEST(OfflineLabelerPoseMap, WithoutAGripperItSaysSoAndWithoutOrientationTheApproachIsFixed) {
     Eigen::MatrixXd xyz(3, 3);
     xyz << 0.5, 0.1, 0.3, 0.5, 0.2, 0.2, 0.5, 0.1, 0.3;
-    const EeTrajectory t =
-        trajectoryFromMatrix(Eigen::Vector3d(0, 1, 2), xyz, {"x", "y", "z"});
+    const EeTrajectory t = trajectoryFromMatrix(Eigen::Vector3d(0, 1, 2), xyz, {"x", "y", "z"});
     EXPECT_FALSE(t.hasGripper);
     for (const EeSample& s : t.samples) {
         EXPECT_DOUBLE_EQ(s.gripper, 1.0);
