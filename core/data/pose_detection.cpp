@@ -214,11 +214,18 @@ struct Range {
     double lo = INFINITY, hi = -INFINITY;
 };
 
-Range rangeOf(const std::vector<std::string>& columns, const Demos& demos,
-              const std::string& column) {
+// Every column of the data and the demos' values in that order (the demos hold dropped columns
+// too, so ranges are looked up here, not among the columns detection may use).
+struct Table {
+    const std::vector<std::string>& columns;
+    const Demos& demos;
+};
+
+Range rangeOf(const Table& table, const std::string& column) {
+    const auto& columns = table.columns;
     const Eigen::Index c = std::find(columns.begin(), columns.end(), column) - columns.begin();
     Range r;
-    for (const Eigen::MatrixXd* d : demos) {
+    for (const Eigen::MatrixXd* d : table.demos) {
         for (Eigen::Index i = 0; i < d->rows(); ++i) {
             r.lo = std::min(r.lo, (*d)(i, c));
             r.hi = std::max(r.hi, (*d)(i, c));
@@ -235,12 +242,11 @@ std::optional<LengthUnit> unitFromName(const std::string& column) {
     return std::nullopt;
 }
 
-LengthUnit detectLengthUnit(const PoseMap& map, const std::vector<std::string>& columns,
-                            const Demos& demos, const fs::path& source) {
+LengthUnit detectLengthUnit(const PoseMap& map, const Table& table, const fs::path& source) {
     if (auto u = unitFromName(map.position.front())) return *u;
     double reach = 0;
     for (const std::string& c : map.position) {
-        const Range r = rangeOf(columns, demos, c);
+        const Range r = rangeOf(table, c);
         reach = std::max({reach, std::abs(r.lo), std::abs(r.hi)});
     }
     // A robot's workspace spans a few metres at most; 5..500 could be centimetres or
@@ -268,7 +274,7 @@ TimeUnit detectTimeUnit(const std::string& time, double firstStamp) {
 }
 
 void resolvePosition(const PoseMapSpec& spec, const Groups& groups, PoseMap& map,
-                     const std::vector<std::string>& columns, const Demos& demos,
+                     const std::vector<std::string>& columns, const Table& table,
                      const fs::path& source) {
     if (!spec.position.empty()) {
         requireColumns(spec.position, columns, "position", source);
@@ -282,13 +288,13 @@ void resolvePosition(const PoseMapSpec& spec, const Groups& groups, PoseMap& map
     if (spec.positionUnit) {
         map.positionUnit = *spec.positionUnit;
     } else {
-        map.positionUnit = detectLengthUnit(map, columns, demos, source);
+        map.positionUnit = detectLengthUnit(map, table, source);
         if (!spec.position.empty()) map.detected.push_back("position unit");
     }
 }
 
 void resolveOrientation(const PoseMapSpec& spec, const Groups& groups, PoseMap& map,
-                        const std::vector<std::string>& columns, const Demos& demos,
+                        const std::vector<std::string>& columns, const Table& table,
                         const fs::path& source) {
     if (spec.fixedOrientation) map.fixedOrientation = *spec.fixedOrientation;
     if (spec.orientationForm == OrientationForm::None) return;
@@ -329,7 +335,7 @@ void resolveOrientation(const PoseMapSpec& spec, const Groups& groups, PoseMap& 
     } else if (c->form == OrientationForm::RpyRad) {
         double reach = 0;
         for (const std::string& col : map.orientation) {
-            const Range r = rangeOf(columns, demos, col);
+            const Range r = rangeOf(table, col);
             reach = std::max({reach, std::abs(r.lo), std::abs(r.hi)});
         }
         if (reach > 2 * M_PI + 0.1) map.orientationForm = OrientationForm::RpyDeg;
@@ -338,7 +344,7 @@ void resolveOrientation(const PoseMapSpec& spec, const Groups& groups, PoseMap& 
 }
 
 void resolveGripper(const PoseMapSpec& spec, PoseMap& map, const std::vector<std::string>& columns,
-                    const Demos& demos, const fs::path& source) {
+                    const Table& table, const fs::path& source) {
     if (spec.gripper) {
         if (spec.gripper->empty()) return;
         requireColumns({*spec.gripper}, columns, "gripper", source);
@@ -349,7 +355,7 @@ void resolveGripper(const PoseMapSpec& spec, PoseMap& map, const std::vector<std
         map.gripper = found.front();
         map.detected.push_back("gripper");
     }
-    const Range r = rangeOf(columns, demos, map.gripper);
+    const Range r = rangeOf(table, map.gripper);
     // Larger reads as more open (a width or a finger position); a gripper that never moved
     // within [0, 1] is taken as the demonstrator's 1 = open.
     double open = r.hi, closed = r.lo;
@@ -409,9 +415,10 @@ PoseMap resolvePoseMap(const PoseMapSpec& spec, const std::vector<std::string>& 
     const Groups groups = groupColumns(usable);
     PoseMap map;
     map.dropped = spec.drop;
-    resolvePosition(spec, groups, map, usable, demos, source);
-    resolveOrientation(spec, groups, map, usable, demos, source);
-    resolveGripper(spec, map, usable, demos, source);
+    const Table table{columns, demos};
+    resolvePosition(spec, groups, map, usable, table, source);
+    resolveOrientation(spec, groups, map, usable, table, source);
+    resolveGripper(spec, map, usable, table, source);
     map.time = time;
     if (spec.timeUnit) {
         map.timeUnit = *spec.timeUnit;

@@ -323,5 +323,21 @@ TEST(PoseMapImport, ThePlainColumnsStayAndAClashingNameIsAnError) {
     }
 }
 
+TEST(PoseMapImport, DroppedColumnsLeaveTheRestInPlace) {
+    TempDir dir;
+    // The force reads thousands: had ranges been looked up among the remaining columns, the
+    // position would have read as millimetres and the gripper's range would be the force's.
+    dir.write("a.csv", "t,force,px,py,pz,gripper\n0,1500,0.1,0.2,0.3,0\n1,2500,0.2,0.2,0.3,0.08\n");
+    ImportOptions options;
+    options.pose.drop = {"force"};
+    const ImportResult r = importDataset(dir / "a.csv", options);
+    EXPECT_EQ(r.dataset.poseMap.positionUnit, LengthUnit::Metre);
+    EXPECT_DOUBLE_EQ(r.dataset.poseMap.gripperOpen, 0.08);
+    EXPECT_EQ(r.dataset.channels, (std::vector<std::string>{"x", "y", "z", "gripper"}));
+    EXPECT_DOUBLE_EQ(r.dataset.demos[0].values(1, 3), 1.0);
+    options.pose.drop = {"torque"};
+    EXPECT_THROW(importDataset(dir / "a.csv", options), InputError);
+}
+
 }  // namespace
 }  // namespace sb
