@@ -1763,4 +1763,94 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <translation>Koşu %1/%2 · kalan süre %3</translation>
     </message>
 </context>
+<context>
+    <name>sb::ChannelsDialog</name>
+    <message>
+        <source>Channels</source>
+        <translation>Kanallar</translation>
+    </message>
+    <message>
+        <source>Which columns of your logs are the gripper&apos;s pose. Detected from the names and values; correct what is wrong and apply to import again.</source>
+        <translation>Kayıtlarınızdaki hangi sütunların kıskacın pozu olduğu. Adlardan ve değerlerden algılandı; yanlış olanı düzeltin ve yeniden içe aktarmak için uygulayın.</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Konum</translation>
+    </message>
+    <message>
+        <source>Orientation</source>
+        <translation>Yönelim</translation>
+    </message>
+    <message>
+        <source>Gripper</source>
+        <translation>Kıskaç</translation>
+    </message>
+    <message>
+        <source>unit</source>
+        <translation>birim</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zaman</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation>Çerçeve</translation>
+    </message>
+    <message>
+        <source>Apply and import again</source>
+        <translation>Uygula ve yeniden içe aktar</translation>
+    </message>
+    <message>
+        <source>open</source>
+        <translation>açık</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>kapalı</translation>
+    </message>
+    <message>
+        <source>The data frame&apos;s origin in the robot base frame (m)</source>
+        <translation>Veri çerçevesinin robot taban çerçevesindeki orijini (m)</translation>
+    </message>
+    <message>
+        <source>The data frame&apos;s rotation as a unit quaternion</source>
+        <translation>Veri çerçevesinin birim kuaterniyon olarak dönüşü</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(yok)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s rotation is not a unit quaternion (norm %1).</source>
+        <translation>Çerçevenin dönüşü birim kuaterniyon değil (norm %1).</translation>
+    </message>
+    <message>
+        <source>The gripper&apos;s open and closed values must differ.</source>
+        <translation>Kıskacın açık ve kapalı değerleri farklı olmalı.</translation>
+    </message>
+</context>
+<context>
+    <name>sb::MainWindow</name>
+    <message>
+        <source>&amp;Channels (pose map)…</source>
+        <translation>&amp;Kanallar (poz haritası)…</translation>
+    </message>
+    <message>
+        <source>No position is mapped, so %1 cannot be shown on the robot.</source>
+        <translation>Konum eşlenmedi, bu yüzden %1 robotta gösterilemez.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
+        <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 of %2 samples of %3 lie outside the robot&apos;s workspace (the first at %4 s). Check the position unit and the frame.</source>
+        <translation>Önizleme: %3 gösteriminin %2 örneğinden %1 tanesi robotun çalışma alanının dışında (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
+    </message>
+    <message>
+        <source>Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). Check the position unit and the frame.</source>
+        <translation>Önizleme: robot %3 gösteriminin %2 örneğinden %1 tanesine ulaşamıyor (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
+    </message>
+</context>
 </TS>

@@ -13,6 +13,7 @@
 #include "core/data/diagnostic.h"
 #include "widgets/app_settings.h"
 #include "widgets/channel_plot.h"
+#include "widgets/channels_dialog.h"
 #include "widgets/demonstrations_panel.h"
 #include "widgets/plan_panel.h"
 #include "widgets/problem_table_model.h"
@@ -180,6 +181,9 @@ void MainWindow::finishImport() {
     }
     training_->setGroundTruth(project_.groundTruth);
     if (pendingForProject_) loadDiscovery();
+    if ((channels_ && channels_->isVisible()) ||
+        (!pendingForProject_ && needsChannelsStep(dataset_->poseMap)))
+        showChannels();
     rebuildRecentMenu();
     emit importFinished(true);
 }

@@ -25,6 +25,7 @@ class QUndoStack;
 namespace sb {
 
 class ChannelPlot;
+class ChannelsDialog;
 class DemoTableModel;
 class DemonstrationsPanel;
 class KitchenReplay;
@@ -104,6 +105,10 @@ public:
     ProblemsDialog* problemsDialog() const { return problems_; }
     LogView* logView() const { return log_; }
     RobotViewPanel* robotPanel() const { return robotPanel_; }
+    // File > Channels: the pose map of the loaded data as a form (null until first shown). It
+    // opens by itself after an import whose columns are not the demonstrator's own.
+    ChannelsDialog* channelsDialog() const { return channels_; }
+    void showChannels();
     TrainingPanel* trainingPanel() const { return training_; }
     SkillsPanel* skillsPanel() const { return skills_; }
     // Edit > Undo / Redo act on this stack; label edits are its commands.
@@ -150,6 +155,11 @@ private:
     void setModified(bool modified);
     void updateTitle();
     void log(LogView::Level level, const QString& text);
+
+    // The Channels step (main_window_channels.cpp).
+    static bool needsChannelsStep(const PoseMap& map);
+    // Shows the first demonstration on the robot; says what IK made of it.
+    QString previewFirstDemo();
 
     // Skill discovery (main_window_discovery.cpp).
     void createDiscoveryDocks(QDockWidget* logDock);
@@ -217,7 +227,8 @@ private:
     StartView* startView_ = nullptr;
     QStackedWidget* center_ = nullptr;      // the start view until data is loaded, then 3D
     RobotViewPanel* robotPanel_ = nullptr;  // created with the first dataset (Qt3D is costly)
-    std::unique_ptr<KitchenScene> scene_;   // the default kitchen the 3D view shows
+    ChannelsDialog* channels_ = nullptr;
+    std::unique_ptr<KitchenScene> scene_;  // the default kitchen the 3D view shows
     QFutureWatcher<RobotLoadOutcome>* robotWatcher_;
     std::shared_ptr<const RobotModel> robot_;
     bool robotBundled_ = true;

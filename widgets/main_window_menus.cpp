@@ -95,6 +95,7 @@ void MainWindow::createFileMenu() {
         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), &MainWindow::openDataFolderWithDialog);
     add(tr("Open data f&ile…"), "openDataFileAction",
         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), &MainWindow::openDataFileWithDialog);
+    add(tr("&Channels (pose map)…"), "channelsAction", QKeySequence(), [this] { showChannels(); });
     add(tr("New from built-in &kitchen"), "newFromKitchenAction", QKeySequence(), [this] {
         if (!confirmDiscardChanges()) return;
         const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);

@@ -1,0 +1,121 @@
+// The Channels step under a real display: Baxter-style logs (padded headers, a 55..96 gripper,
+// a data frame that is not the robot's base) open with the detected map shown as a form and the
+// first demo previewed on the robot; an edited gripper range and frame import again, are shown
+// by the preview, and are saved in the project and read back when it is reopened.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "tests/support/foreign_demos.h"
+#include "widgets/app_settings.h"
+#include "widgets/channels_dialog.h"
+#include "widgets/main_window.h"
+
+namespace {
+
+constexpr int kImportTimeoutMs = 60000;
+
+bool waitForImport(sb::MainWindow& window, const std::function<void()>& start) {
+    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
+    start();
+    if (!spy.wait(kImportTimeoutMs)) return false;
+    return spy.first().first().toBool();
+}
+
+}  // namespace
+
+class ChannelsTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void detectedMapIsAFormWhoseEditsImportAgainAndAreSaved();
+
+private:
+    QTemporaryDir temp_;
+    QString logs_;
+};
+
+void ChannelsTest::initTestCase() {
+    QVERIFY(temp_.isValid());
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
+    sb::configureApplication();
+    sb::setLanguageSetting("en");
+    sb::installTranslations(*QCoreApplication::instance());
+    logs_ = temp_.filePath("logs");
+    sb::test::writeForeignDemos(logs_.toStdString(), sb::test::ForeignStyle::Baxter, 2, 1,
+                                {"pick(left of stove)", "pour(pot)"});
+}
+
+void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
+    sb::MainWindow window;
+    window.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window.resize(1500, 950);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(waitForImport(window, [&] { window.importPath(logs_); }));
+
+    // The detected map, shown without being asked for: these are not the demonstrator's columns.
+    sb::ChannelsDialog* dialog = window.channelsDialog();
+    QVERIFY(dialog);
+    QVERIFY(dialog->isVisible());
+    QCOMPARE(dialog->positionColumn(0)->currentText(), QStringLiteral("________p_x________"));
+    QCOMPARE(dialog->positionColumn(2)->currentText(), QStringLiteral("________p_z________"));
+    QCOMPARE(dialog->gripperColumn()->currentText(), QStringLiteral("gripper_position"));
+    QVERIFY(std::abs(dialog->gripperOpen()->value() - 96.0) < 2.0);
+    QVERIFY(std::abs(dialog->gripperClosed()->value() - 55.0) < 2.0);
+    QVERIFY(dialog->summaryText().contains(QStringLiteral("detected")));
+    // In its own frame, 0.93 m off and turned, the log leaves the UR10's workspace.
+    QVERIFY2(
+        dialog->previewText().contains(QStringLiteral("Check the position unit and the frame")),
+        qPrintable(dialog->previewText()));
+
+    // The user gives the frame and a wider gripper range, and applies.
+    const sb::test::DataFrame frame = sb::test::baxterFrame();
+    const double values[] = {frame.translation.x(), frame.translation.y(), frame.translation.z(),
+                             frame.rotation.x(),    frame.rotation.y(),    frame.rotation.z(),
+                             frame.rotation.w()};
+    for (int i = 0; i < 7; ++i) dialog->frameValue(i)->setValue(values[i]);
+    dialog->gripperOpen()->setValue(100.0);
+    dialog->gripperClosed()->setValue(50.0);
+    QVERIFY(dialog->applyButton()->isEnabled());
+    QVERIFY(waitForImport(window, [&] { dialog->applyButton()->click(); }));
+    const sb::PoseMap& map = window.dataset()->poseMap;
+    QCOMPARE(map.gripperOpen, 100.0);
+    QCOMPARE(map.gripperClosed, 50.0);
+    QVERIFY(std::abs(map.frameTranslation.z() + 0.93) < 1e-9);
+    QVERIFY2(dialog->previewText().contains(QStringLiteral("reaches all")),
+             qPrintable(dialog->previewText()));
+    QVERIFY(window.isProjectModified());
+
+    // A rotation that is not a unit quaternion cannot be applied.
+    dialog->frameValue(6)->setValue(0.1);
+    QVERIFY(!dialog->applyButton()->isEnabled());
+    dialog->frameValue(6)->setValue(frame.rotation.w());
+    QVERIFY(dialog->applyButton()->isEnabled());
+
+    QString shots = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
+    if (shots.isEmpty()) shots = temp_.path();
+    QTest::qWait(300);
+    QVERIFY(dialog->grab().save(shots + "/channels_dialog.png"));
+    QVERIFY(window.grab().save(shots + "/channels_window.png"));
+
+    const QString file = temp_.filePath("p.sbproj");
+    QVERIFY(window.saveProjectTo(file));
+    sb::MainWindow reopened;
+    reopened.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&reopened));
+    QVERIFY(waitForImport(reopened, [&] { QVERIFY(reopened.openProject(file)); }));
+    QCOMPARE(reopened.dataset()->poseMap.gripperOpen, 100.0);
+    QVERIFY(std::abs(reopened.dataset()->poseMap.frameTranslation.z() + 0.93) < 1e-9);
+    // Reopening reads the saved map; the form is not pushed on the user again.
+    QVERIFY(!reopened.channelsDialog());
+}
+
+QTEST_MAIN(ChannelsTest)
+#include "channels_test.moc"
