@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/data/importer.h"
+#include "core/data/readers.h"
 #include "tests/core/data/robot_log.h"
 
 namespace {
@@ -41,6 +42,38 @@ void BM_ImportRobotLogWithGivenMap(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_ImportRobotLogWithGivenMap)->Unit(benchmark::kMillisecond);
+
+// The two halves of an import, apart: reading the CSV (what an import did before pose maps,
+// besides the same normalization), and detecting the map and converting the demo through it.
+void BM_ReadRobotLogCsv(benchmark::State& state) {
+    const sb::test::TempDir dir;
+    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
+    sb::ImportOptions options;
+    options.channels = sb::test::kRobotChannels;
+    for (auto _ : state) {
+        const sb::FileContents c = sb::readCsvFile(dir / "log.csv", options);
+        benchmark::DoNotOptimize(c.demos.size());
+    }
+}
+BENCHMARK(BM_ReadRobotLogCsv)->Unit(benchmark::kMillisecond);
+
+void BM_PoseMapOfRobotLog(benchmark::State& state) {
+    const sb::test::TempDir dir;
+    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
+    sb::ImportOptions options;
+    options.channels = sb::test::kRobotChannels;
+    const sb::FileContents c = sb::readCsvFile(dir / "log.csv", options);
+    const sb::Demonstration& demo = c.demos.front();
+    std::vector<sb::Diagnostic> problems;
+    for (auto _ : state) {
+        const sb::PoseMap map =
+            sb::resolvePoseMap({}, c.channels, {&demo.values}, c.time, demo.time[0], dir.path());
+        const Eigen::MatrixXd converted =
+            sb::toPoseChannels(map, c.channels, demo.values, demo.source, demo.lines, problems);
+        benchmark::DoNotOptimize(converted.data());
+    }
+}
+BENCHMARK(BM_PoseMapOfRobotLog)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -156,6 +156,24 @@ std::string joined(const std::vector<std::string>& names) {
     return out;
 }
 
+// One warning when the gripper's values [lo, hi] leave [closed, open] by more than 10 % of its
+// travel: the map's ends are likely wrong.
+void warnGripperRange(const PoseMap& map, double lo, double hi, const std::filesystem::path& file,
+                      std::vector<Diagnostic>& problems) {
+    const double slack = 0.1 * std::abs(map.gripperOpen - map.gripperClosed);
+    if (lo >= std::min(map.gripperOpen, map.gripperClosed) - slack &&
+        hi <= std::max(map.gripperOpen, map.gripperClosed) + slack)
+        return;
+    Diagnostic w;
+    w.severity = Severity::Warning;
+    w.file = file;
+    w.field = map.gripper;
+    w.message = "gripper values " + formatNumber(lo) + ".." + formatNumber(hi) +
+                " leave closed=" + formatNumber(map.gripperClosed) +
+                " .. open=" + formatNumber(map.gripperOpen) + " by more than 10 %";
+    problems.push_back(std::move(w));
+}
+
 }  // namespace
 
 bool PoseMapSpec::empty() const { return poseMapSpecJson(*this).empty(); }
@@ -278,19 +296,7 @@ Eigen::MatrixXd toPoseChannels(const PoseMap& map, const std::vector<std::string
         }
         for (; in < int(sources.size()); ++in, ++at) out(r, at) = values(r, from[std::size_t(in)]);
     }
-    const double lo = std::min(map.gripperOpen, map.gripperClosed);
-    const double hi = std::max(map.gripperOpen, map.gripperClosed);
-    const double slack = 0.1 * std::abs(travel);
-    if (map.hasGripper() && n > 0 && (gripLo < lo - slack || gripHi > hi + slack)) {
-        Diagnostic w;
-        w.severity = Severity::Warning;
-        w.file = file;
-        w.field = map.gripper;
-        w.message = "gripper values " + formatNumber(gripLo) + ".." + formatNumber(gripHi) +
-                    " leave closed=" + formatNumber(map.gripperClosed) +
-                    " .. open=" + formatNumber(map.gripperOpen) + " by more than 10 %";
-        problems.push_back(std::move(w));
-    }
+    if (map.hasGripper() && n > 0) warnGripperRange(map, gripLo, gripHi, file, problems);
     return out;
 }
 
