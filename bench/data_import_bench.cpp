@@ -9,23 +9,31 @@
 
 namespace {
 
+// One 3,500-row log on disk, and the options that pick its 8 pose channels.
+struct RobotLogFile {
+    sb::test::TempDir dir;
+    RobotLogFile() { sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640); }
+    std::filesystem::path file() const { return dir / "log.csv"; }
+    static sb::ImportOptions options() {
+        sb::ImportOptions o;
+        o.channels = sb::test::kRobotChannels;
+        return o;
+    }
+};
+
 void BM_ImportRobotLog(benchmark::State& state) {
-    const sb::test::TempDir dir;
-    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
-    sb::ImportOptions options;
-    options.channels = sb::test::kRobotChannels;
+    const RobotLogFile log;
+    sb::ImportOptions options = log.options();
     for (auto _ : state) {
-        const sb::ImportResult r = sb::importDataset(dir / "log.csv", options);
+        const sb::ImportResult r = sb::importDataset(log.file(), options);
         benchmark::DoNotOptimize(r.dataset.demos.size());
     }
 }
 BENCHMARK(BM_ImportRobotLog)->Unit(benchmark::kMillisecond);
 
 void BM_ImportRobotLogWithGivenMap(benchmark::State& state) {
-    const sb::test::TempDir dir;
-    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
-    sb::ImportOptions options;
-    options.channels = sb::test::kRobotChannels;
+    const RobotLogFile log;
+    sb::ImportOptions options = log.options();
     sb::PoseMapSpec& pose = options.pose;
     pose.position = {"p_x", "p_y", "p_z"};
     pose.positionUnit = sb::LengthUnit::Millimetre;
@@ -37,7 +45,7 @@ void BM_ImportRobotLogWithGivenMap(benchmark::State& state) {
     pose.frameTranslation = Eigen::Vector3d(0.1, -0.2, 0.9);
     pose.frameRotation = Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5);
     for (auto _ : state) {
-        const sb::ImportResult r = sb::importDataset(dir / "log.csv", options);
+        const sb::ImportResult r = sb::importDataset(log.file(), options);
         benchmark::DoNotOptimize(r.dataset.demos.size());
     }
 }
@@ -46,28 +54,24 @@ BENCHMARK(BM_ImportRobotLogWithGivenMap)->Unit(benchmark::kMillisecond);
 // The two halves of an import, apart: reading the CSV (what an import did before pose maps,
 // besides the same normalization), and detecting the map and converting the demo through it.
 void BM_ReadRobotLogCsv(benchmark::State& state) {
-    const sb::test::TempDir dir;
-    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
-    sb::ImportOptions options;
-    options.channels = sb::test::kRobotChannels;
+    const RobotLogFile log;
+    sb::ImportOptions options = log.options();
     for (auto _ : state) {
-        const sb::FileContents c = sb::readCsvFile(dir / "log.csv", options);
+        const sb::FileContents c = sb::readCsvFile(log.file(), options);
         benchmark::DoNotOptimize(c.demos.size());
     }
 }
 BENCHMARK(BM_ReadRobotLogCsv)->Unit(benchmark::kMillisecond);
 
 void BM_PoseMapOfRobotLog(benchmark::State& state) {
-    const sb::test::TempDir dir;
-    sb::test::writeRobotLog(dir, "log", 3500, 1700148724.640);
-    sb::ImportOptions options;
-    options.channels = sb::test::kRobotChannels;
-    const sb::FileContents c = sb::readCsvFile(dir / "log.csv", options);
+    const RobotLogFile log;
+    sb::ImportOptions options = log.options();
+    const sb::FileContents c = sb::readCsvFile(log.file(), options);
     const sb::Demonstration& demo = c.demos.front();
     std::vector<sb::Diagnostic> problems;
     for (auto _ : state) {
-        const sb::PoseMap map =
-            sb::resolvePoseMap({}, c.channels, {&demo.values}, c.time, demo.time[0], dir.path());
+        const sb::PoseMap map = sb::resolvePoseMap({}, c.channels, {&demo.values}, c.time,
+                                                   demo.time[0], log.dir.path());
         const Eigen::MatrixXd converted =
             sb::toPoseChannels(map, c.channels, demo.values, demo.source, demo.lines, problems);
         benchmark::DoNotOptimize(converted.data());

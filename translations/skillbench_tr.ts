@@ -769,6 +769,26 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>The saved plans were not restored: %1</source>
         <translation>Kayıtlı planlar geri yüklenemedi: %1</translation>
     </message>
+    <message>
+        <source>&amp;Channels (pose map)…</source>
+        <translation>&amp;Kanallar (poz haritası)…</translation>
+    </message>
+    <message>
+        <source>No position is mapped, so %1 cannot be shown on the robot.</source>
+        <translation>Konum eşlenmedi, bu yüzden %1 robotta gösterilemez.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
+        <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 of %2 samples of %3 lie outside the robot&apos;s workspace (the first at %4 s). Check the position unit and the frame.</source>
+        <translation>Önizleme: %3 gösteriminin %2 örneğinden %1 tanesi robotun çalışma alanının dışında (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
+    </message>
+    <message>
+        <source>Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). Check the position unit and the frame.</source>
+        <translation>Önizleme: robot %3 gösteriminin %2 örneğinden %1 tanesine ulaşamıyor (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
+    </message>
 </context>
 <context>
     <name>sb::PlanPanel</name>
@@ -1828,29 +1848,6 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>The gripper&apos;s open and closed values must differ.</source>
         <translation>Kıskacın açık ve kapalı değerleri farklı olmalı.</translation>
-    </message>
-</context>
-<context>
-    <name>sb::MainWindow</name>
-    <message>
-        <source>&amp;Channels (pose map)…</source>
-        <translation>&amp;Kanallar (poz haritası)…</translation>
-    </message>
-    <message>
-        <source>No position is mapped, so %1 cannot be shown on the robot.</source>
-        <translation>Konum eşlenmedi, bu yüzden %1 robotta gösterilemez.</translation>
-    </message>
-    <message>
-        <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
-        <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
-    </message>
-    <message>
-        <source>Preview: %1 of %2 samples of %3 lie outside the robot&apos;s workspace (the first at %4 s). Check the position unit and the frame.</source>
-        <translation>Önizleme: %3 gösteriminin %2 örneğinden %1 tanesi robotun çalışma alanının dışında (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
-    </message>
-    <message>
-        <source>Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). Check the position unit and the frame.</source>
-        <translation>Önizleme: robot %3 gösteriminin %2 örneğinden %1 tanesine ulaşamıyor (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
     </message>
 </context>
 </TS>
