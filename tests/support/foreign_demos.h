@@ -45,7 +45,7 @@ inline DataFrame baxterFrame() {
 // The --frame argument that maps the Baxter-style logs back onto the kitchen's base frame.
 inline std::string baxterFrameArgument() {
     const DataFrame f = baxterFrame();
-    char text[160];
+    char text[256];  // seven %.17g fields of at most 24 characters each, six commas
     std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", f.translation.x(),
                   f.translation.y(), f.translation.z(), f.rotation.x(), f.rotation.y(),
                   f.rotation.z(), f.rotation.w());
