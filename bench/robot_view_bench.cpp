@@ -1,4 +1,4 @@
-// The 3D view playing a 400-step kitchen replay with the bundled UR10 (issue #6: >= 30 frames
+// The 3D view playing a 400-step kitchen replay with the bundled UR10 (>= 30 frames
 // per second under Xvfb with llvmpipe). Run under xvfb-run. One iteration is one timeline step
 // whose frame Qt3D rendered and handed back (a render capture), so it counts frames really drawn.
 #include <benchmark/benchmark.h>

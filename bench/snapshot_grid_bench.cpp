@@ -1,5 +1,5 @@
 // Time to render a 4 x 4 snapshot grid of 320 x 240 cells (2x supersampled) of a pick by the
-// bundled UR10, headless through OSMesa (issue #7; target <= 2 s).
+// bundled UR10, headless through OSMesa (target <= 2 s).
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 

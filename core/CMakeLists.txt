@@ -1,39 +1,68 @@
-# skillbench_core: plain C++20, no Qt. Every .cpp under core/ belongs to it.
-file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(skillbench_core STATIC ${core_sources})
-target_include_directories(skillbench_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(skillbench_core PUBLIC
+# core/: plain C++20, no Qt. One static library per module (skillbench_<module>, every .cpp of
+# core/<module>/), each linking only the modules and third-party libraries it uses. The modules
+# come in pipeline order and a module includes only modules before it (docs/architecture.md;
+# scripts/check-module-order fails the tests otherwise):
+#   util → data → sim → robot → project → model → discovery → render → vlm → plan → eval
+# skillbench_core links them all, for programs that use the whole pipeline (the CLI, the GUI).
+function(sb_core_module name)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+    add_library(skillbench_${name} STATIC ${sources})
+    foreach(dependency ${ARGN})
+        if(TARGET skillbench_${dependency})
+            target_link_libraries(skillbench_${name} PUBLIC skillbench_${dependency})
+        else()
+            target_link_libraries(skillbench_${name} PUBLIC ${dependency})
+        endif()
+    endforeach()
+endfunction()
+
+sb_core_module(util Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(skillbench_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(skillbench_util PUBLIC
     EIGEN_DONT_PARALLELIZE
     SKILLBENCH_SOURCE_RESOURCE_DIR="${SKILLBENCH_RESOURCE_DIR}"
     SKILLBENCH_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/skillbench")
-target_link_libraries(skillbench_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fcl
-                                             Threads::Threads)
 
-# core/robot: URDF through urdfdom, meshes through assimp.
-find_package(urdfdom REQUIRED)
-find_package(assimp REQUIRED)
-target_include_directories(skillbench_core PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(skillbench_core PUBLIC ${urdfdom_LIBRARIES} assimp::assimp)
-
-# core/render: headless snapshots through OSMesa, opened at run time with dlopen (never linked,
-# so its gl* symbols cannot take the place of the GUI's libGL ones; DESIGN.md, pitfalls), images
-# through OpenCV (Debian ships only the split -dev packages, no CMake config).
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-set(opencv_libraries)
-foreach(module core imgproc imgcodecs)
-    find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
-    list(APPEND opencv_libraries ${OPENCV_${module}_LIBRARY})
-endforeach()
-target_include_directories(skillbench_core SYSTEM PUBLIC ${OPENCV_INCLUDE_DIR})
-target_link_libraries(skillbench_core PUBLIC ${opencv_libraries} ${CMAKE_DL_LIBS})
-
-# core/data: robomimic HDF5 through libhdf5 (Debian's serial build, found by pkg-config: CMake's
+# data: robomimic HDF5 through libhdf5 (Debian's serial build, found by pkg-config: CMake's
 # FindHDF5 wants the C language, which this project does not enable).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-target_link_libraries(skillbench_core PUBLIC PkgConfig::HDF5)
+sb_core_module(data util PkgConfig::HDF5)
 
-# core/vlm: HTTP through libcurl.
+# sim: collision checks through FCL.
+sb_core_module(sim data util fcl)
+
+# robot: URDF through urdfdom, meshes through assimp.
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+sb_core_module(robot sim util ${urdfdom_LIBRARIES} assimp::assimp)
+target_include_directories(skillbench_robot PRIVATE ${urdfdom_INCLUDE_DIRS})
+
+sb_core_module(project data sim util)
+sb_core_module(model data util)
+sb_core_module(discovery data model util)
+
+# render: headless snapshots through OSMesa, opened at run time with dlopen (never linked, so
+# its gl* symbols cannot take the place of the GUI's libGL ones; docs/architecture.md, platform
+# pitfalls), images through OpenCV (Debian ships only the split -dev packages, no CMake config).
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+add_library(sb_opencv INTERFACE)
+target_include_directories(sb_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+foreach(module core imgproc imgcodecs)
+    find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+    target_link_libraries(sb_opencv INTERFACE ${OPENCV_${module}_LIBRARY})
+endforeach()
+sb_core_module(render data discovery model robot sim util sb_opencv ${CMAKE_DL_LIBS})
+
+# vlm: HTTP through libcurl.
 find_package(CURL REQUIRED)
-target_link_libraries(skillbench_core PUBLIC CURL::libcurl)
+sb_core_module(vlm project render robot sim util sb_opencv CURL::libcurl)
+
+sb_core_module(plan discovery model project render robot sim util vlm sb_opencv)
+
+# eval: the evaluation harness behind the eval-* commands.
+sb_core_module(eval data discovery model plan project render robot sim util)
+
+add_library(skillbench_core INTERFACE)
+target_link_libraries(skillbench_core INTERFACE skillbench_eval)

@@ -1,13 +1,18 @@
 # Tests mirror core/ and widgets/. Each folder under tests/core becomes one GoogleTest program
 # (test_core_<folder>); files named *_slowtest.cpp go into a separate program labelled `slow`.
+# A program links only its own module's library (and what that links), so a module that needs
+# a later one fails to link here; tests that build their inputs with a later module say so.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(SKILLBENCH_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-function(sb_add_gtest name label)
+set(sb_test_links_data skillbench_data skillbench_sim)  # demos from the kitchen demonstrator
+set(sb_test_links_sim skillbench_sim skillbench_discovery)  # labeler checks use the metrics
+
+function(sb_add_gtest name label links)
     add_executable(${name} ${ARGN})
-    target_link_libraries(${name} PRIVATE skillbench_core GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE ${links} GTest::gtest GTest::gtest_main)
     set_target_properties(${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
     target_compile_definitions(${name} PRIVATE SKILLBENCH_TEST_DATA="${SKILLBENCH_TEST_DATA}")
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
@@ -19,25 +24,29 @@ foreach(dir ${core_test_dirs})
         get_filename_component(module ${dir} NAME)
         file(GLOB fast CONFIGURE_DEPENDS ${dir}/*_test.cpp)
         file(GLOB slow CONFIGURE_DEPENDS ${dir}/*_slowtest.cpp)
+        set(links skillbench_${module})
+        if(DEFINED sb_test_links_${module})
+            set(links "${sb_test_links_${module}}")
+        endif()
         if(fast)
-            sb_add_gtest(test_core_${module} unit ${fast})
+            sb_add_gtest(test_core_${module} unit "${links}" ${fast})
         endif()
         if(slow)
-            sb_add_gtest(test_core_${module}_slow slow ${slow})
+            sb_add_gtest(test_core_${module}_slow slow "${links}" ${slow})
         endif()
     endif()
 endforeach()
 
 # The second demonstration generator as a program, for evaluations outside the tests.
 add_executable(foreign-demos tools/foreign_demos.cpp)
-target_link_libraries(foreign-demos PRIVATE skillbench_core)
+target_link_libraries(foreign-demos PRIVATE skillbench_sim)
 set_target_properties(foreign-demos PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 
 if(NOT SKILLBENCH_SANITIZE)
     # CLI tests run the real skillbench-cli binary on files on disk.
     file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
     if(cli_tests)
-        sb_add_gtest(test_cli cli ${cli_tests})
+        sb_add_gtest(test_cli cli skillbench_core ${cli_tests})
         target_compile_definitions(test_cli PRIVATE
             SKILLBENCH_CLI="$<TARGET_FILE:skillbench-cli>")
         add_dependencies(test_cli skillbench-cli)
@@ -47,3 +56,8 @@ endif()
 if(SKILLBENCH_BUILD_GUI)
     add_subdirectory(widgets)
 endif()
+
+# No core module includes a later one (the order in docs/architecture.md).
+add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-module-order
+                                   ${PROJECT_SOURCE_DIR})
+set_tests_properties(module_order PROPERTIES LABELS unit)

@@ -6,7 +6,7 @@
 #include <exception>
 
 #include "core/data/channel_selection.h"
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
 
 namespace sb {

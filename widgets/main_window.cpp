@@ -10,7 +10,7 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "widgets/app_settings.h"
 #include "widgets/channel_plot.h"
 #include "widgets/channels_dialog.h"

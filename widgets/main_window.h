@@ -1,5 +1,5 @@
-// The skillbench main window: Demonstrations, Skills, Training, Labeling and Log docks, menus,
-// import, skill discovery, machine labeling and project handling.
+// The skillbench main window: the Demonstrations, Skills, Training, Labeling, Plan and Log
+// docks, menus, import, skill discovery, machine labeling and project handling.
 #pragma once
 
 #include <QFutureWatcher>

@@ -7,8 +7,8 @@
 #include <QUndoStack>
 #include <exception>
 
-#include "core/data/diagnostic.h"
-#include "core/project/atomic_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/atomic_file.h"
 #include "core/project/labels.h"
 #include "widgets/main_window.h"
 #include "widgets/plan_panel.h"

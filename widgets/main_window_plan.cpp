@@ -1,4 +1,4 @@
-// The main window's Plan dock: goals planned and run with the project's labeled skills (#8).
+// The main window's Plan dock: goals planned and run with the project's labeled skills.
 #include "core/plan/skill_library.h"
 #include "widgets/main_window.h"
 #include "widgets/plan_panel.h"

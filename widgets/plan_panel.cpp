@@ -19,7 +19,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/plan/plan_file.h"
 #include "core/plan/skill_library.h"
 #include "widgets/plan_step_model.h"

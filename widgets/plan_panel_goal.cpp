@@ -17,7 +17,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "widgets/plan_step_model.h"
 #include "widgets/qt_text.h"
 

@@ -6,7 +6,7 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/plan/plan_file.h"
 #include "widgets/plan_panel.h"
 #include "widgets/plan_step_model.h"

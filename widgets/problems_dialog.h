@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 class QLabel;
 class QTableView;

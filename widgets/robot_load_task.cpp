@@ -5,7 +5,7 @@
 #include <chrono>
 #include <exception>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "widgets/qt_text.h"
 
 namespace sb {

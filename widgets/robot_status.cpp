@@ -12,7 +12,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/robot/kinematics.h"
 #include "widgets/qt_text.h"
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb::cli {
 namespace {

@@ -1,4 +1,4 @@
-// `skillbench-cli eval`: the evaluations of issue #8, one subcommand each.
+// `skillbench-cli eval`: the planning evaluations (task suite, low-level), one subcommand each.
 #include <iostream>
 
 #include "app/cli/commands.h"

@@ -12,7 +12,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/plan_options.h"
-#include "core/plan/low_level_eval.h"
+#include "core/eval/low_level_eval.h"
 
 namespace sb::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/plan_options.h"
-#include "core/plan/task_eval.h"
+#include "core/eval/task_eval.h"
 
 namespace sb::cli {
 namespace {

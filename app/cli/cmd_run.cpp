@@ -8,7 +8,7 @@
 #include "core/plan/executor.h"
 #include "core/plan/skill_library.h"
 #include "core/plan/symbolic_planner.h"
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 namespace sb::cli {
 namespace {

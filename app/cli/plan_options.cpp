@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
 #include "core/plan/llm_planner.h"
 #include "core/plan/skill_library.h"

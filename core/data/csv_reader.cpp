@@ -5,7 +5,7 @@
 
 #include "core/data/csv_text.h"
 #include "core/data/readers.h"
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/data/pose_map.h"
 
 namespace sb {

@@ -1,8 +1,8 @@
 // Reading the evaluation-only labels file: a JSON object demo id -> skill name.
 #include "core/data/ground_truth.h"
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/data/readers.h"
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {

@@ -8,8 +8,8 @@
 #include <map>
 #include <string_view>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "core/data/pose_map.h"
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {

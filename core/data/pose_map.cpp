@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 #include "core/util/json_fields.h"
 #include "core/util/number_text.h"
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "core/data/importer.h"
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {

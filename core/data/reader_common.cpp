@@ -2,7 +2,7 @@
 #include <algorithm>
 
 #include "core/data/readers.h"
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 

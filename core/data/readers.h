@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/data/demonstration.h"
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 

@@ -12,9 +12,9 @@
 #include <system_error>
 #include <type_traits>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 namespace sb {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 #include "core/discovery/discovery.h"
 #include "core/util/json_fields.h"
 #include "core/util/number_text.h"

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 namespace sb {
 

@@ -1,6 +1,6 @@
 // Whole-demonstration assignment by decoder fit: the hard-EM step of discovery training.
 // Nearest-latent assignment groups demos by where the object was as much as by what was done
-// (FINDINGS.md); the decoder's likelihood of a whole demo under a code asks the question that
+// (docs/discovery.md, "One run"); the decoder's likelihood of a whole demo under a code asks the question that
 // matters: which skill's trajectory explains this demo best.
 #pragma once
 
@@ -41,7 +41,7 @@ Eigen::MatrixXd codeFit(const VqCnmpNet<float>& net, const float* params, const 
 
 // (D * T) x demos: every demo on the grid, in span units. The space the initial clustering
 // and the splits run in: trajectories, not latents, whose distances mix what was done with where
-// (FINDINGS.md). Raw data rather than the network's reconstructions: after a short warm-up the
+// (docs/discovery.md). Raw data rather than the network's reconstructions: after a short warm-up the
 // reconstructions have not yet learnt the gripper events that tell pick from place.
 Eigen::MatrixXd gridFeatures(const FitGrid& grid);
 

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 

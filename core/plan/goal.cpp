@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/util/json_fields.h"
 
 namespace sb {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/discovery/discovery.h"
 #include "core/model/checkpoint.h"
 

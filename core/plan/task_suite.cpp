@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 #include "core/sim/scene_validate.h"
 #include "core/util/json_fields.h"
 #include "core/util/resources.h"

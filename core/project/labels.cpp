@@ -1,7 +1,7 @@
 // Skill labels: JSON conversion with field-by-field errors, and the export document.
 #include "core/project/labels.h"
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/util/json_fields.h"
 
 namespace sb {

@@ -8,8 +8,8 @@
 #include <iterator>
 #include <limits>
 
-#include "core/data/diagnostic.h"
-#include "core/project/atomic_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/atomic_file.h"
 
 namespace sb {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/sim/collision.h"
 #include "core/sim/execution.h"
 

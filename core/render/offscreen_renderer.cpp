@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/render/osmesa_context.h"
 
 namespace sb {

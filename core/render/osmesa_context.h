@@ -1,5 +1,5 @@
 // An offscreen OpenGL context from Mesa's OSMesa, opened with dlopen at run time (never linked,
-// so its gl* symbols cannot shadow the GUI's libGL; DESIGN.md, pitfalls).
+// so its gl* symbols cannot shadow the GUI's libGL; docs/architecture.md, platform pitfalls).
 #pragma once
 
 #include <cstdint>

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/sim/trajectory.h"
 #include "core/util/rng.h"
 

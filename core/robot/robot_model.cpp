@@ -8,8 +8,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 #include "core/util/resources.h"
 
 namespace sb {

@@ -11,7 +11,7 @@
 #include <mutex>
 #include <regex>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {

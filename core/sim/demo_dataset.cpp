@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "core/sim/demonstrator.h"
 #include "core/sim/scene.h"
 #include "core/util/rng.h"

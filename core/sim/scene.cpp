@@ -5,8 +5,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 #include "core/sim/json_fields.h"
 #include "core/sim/scene_validate.h"
 #include "core/util/resources.h"

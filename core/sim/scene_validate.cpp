@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/sim/collision.h"
 
 namespace sb {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 #include "core/sim/scene.h"
 
 namespace sb {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cctype>
 
-#include "core/data/diagnostic.h"
-#include "core/data/text_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 #include "core/util/resources.h"
 
 namespace sb {

@@ -1,4 +1,4 @@
-// skillbench-cli discover (issue #5): a tiny fold end to end, resuming a finished folder, Ctrl+C,
+// skillbench-cli discover: a tiny fold end to end, resuming a finished folder, Ctrl+C,
 // and usage errors.
 #include <gtest/gtest.h>
 #include <signal.h>

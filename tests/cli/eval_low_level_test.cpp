@@ -1,4 +1,4 @@
-// skillbench-cli eval low-level (issue #8): a tiny run end to end prints the table and keeps its
+// skillbench-cli eval low-level: a tiny run end to end prints the table and keeps its
 // work folder when asked; bad options are usage errors.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `skillbench-cli label` (issue #7): offline proposals for every skill of a model trained on
+// `skillbench-cli label`: offline proposals for every skill of a model trained on
 // generated kitchen demos, the labels export they are written to, and the VLM path against a
 // loopback server.
 #include <gtest/gtest.h>

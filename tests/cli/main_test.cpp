@@ -1,6 +1,10 @@
 // Tests of skillbench-cli's dispatch: help, version, unknown commands and options, exit codes.
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "tests/cli/cli_runner.h"
 
 namespace sb::test {
@@ -38,16 +42,48 @@ TEST(CliMain, UnknownCommandIsNamed) {
     EXPECT_EQ(r.out, "");
 }
 
-TEST(CliMain, EveryCommandHasHelp) {
-    for (const char* command : {"import", "info"}) {
-        const CliResult r = runCli({command, "--help"});
-        EXPECT_EQ(r.exitCode, 0) << command;
-        EXPECT_TRUE(contains(r.out, std::string("usage: skillbench-cli ") + command)) << r.out;
-        EXPECT_TRUE(contains(r.out, "--data PATH")) << r.out;
-        EXPECT_TRUE(contains(r.out, "--help")) << r.out;
-        EXPECT_EQ(r.err, "");
-        EXPECT_EQ(runCli({"help", command}).out, r.out);
+// The commands as the top-level help lists them: the lines of its "commands:" block.
+std::vector<std::string> listedCommands() {
+    std::istringstream in(runCli({"--help"}).out);
+    std::vector<std::string> names;
+    bool inBlock = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line == "commands:") {
+            inBlock = true;
+        } else if (inBlock && line.empty()) {
+            break;
+        } else if (inBlock) {
+            std::istringstream words(line);
+            names.emplace_back();
+            words >> names.back();
+        }
     }
+    return names;
+}
+
+TEST(CliMain, EveryCommandHasHelp) {
+    const std::vector<std::string> listed = listedCommands();
+    const std::vector<std::string> expected = {
+        "import",   "info", "train",       "encode", "decode", "generate", "simulate", "discover",
+        "robot",    "replay", "render-grid", "label", "plan",   "run",      "eval"};
+    ASSERT_EQ(listed, expected);
+    std::vector<std::string> all = listed;
+    all.insert(all.end(), {"eval tasks", "eval low-level"});
+    for (const std::string& command : all) {
+        std::vector<std::string> args;
+        std::istringstream words(command);
+        for (std::string w; words >> w;) args.push_back(w);
+        std::vector<std::string> asked = args;
+        asked.push_back("--help");
+        const CliResult r = runCli(asked);
+        EXPECT_EQ(r.exitCode, 0) << command;
+        EXPECT_TRUE(contains(r.out, "usage: skillbench-cli " + command)) << command << ":\n" << r.out;
+        EXPECT_TRUE(contains(r.out, "--help")) << command << ":\n" << r.out;
+        EXPECT_EQ(r.err, "") << command;
+        if (args.size() == 1) EXPECT_EQ(runCli({"help", command}).out, r.out) << command;
+    }
+    for (const char* command : {"import", "info"})
+        EXPECT_TRUE(contains(runCli({command, "--help"}).out, "--data PATH")) << command;
 }
 
 TEST(CliMain, UnknownOptionIsNamed) {

@@ -1,4 +1,4 @@
-// skillbench-cli train / encode / decode (issue #3) on a small generated CSV dataset.
+// skillbench-cli train / encode / decode on a small generated CSV dataset.
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_runner.h"

@@ -1,4 +1,4 @@
-// `skillbench-cli plan` and `eval` (issue #8): plans printed as numbered steps, goals without a
+// `skillbench-cli plan` and `eval`: plans printed as numbered steps, goals without a
 // plan explained, steps no labeled skill can do warned about, and the eval dispatcher.
 #include <gtest/gtest.h>
 

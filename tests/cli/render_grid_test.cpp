@@ -1,4 +1,4 @@
-// `skillbench-cli render-grid` (issue #7): the grid and environment PNGs of a skill of a model
+// `skillbench-cli render-grid`: the grid and environment PNGs of a skill of a model
 // trained on generated kitchen demos, and the errors for bad options and models.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `skillbench-cli replay` (issue #6): a skill of a model trained on generated kitchen demos,
+// `skillbench-cli replay`: a skill of a model trained on generated kitchen demos,
 // solved by IK on the bundled UR10 and on a small arm written here.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `skillbench-cli robot` on the bundled UR10 and on URDF files written here (issue #6).
+// `skillbench-cli robot` on the bundled UR10 and on URDF files written here.
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_runner.h"
@@ -68,7 +68,7 @@ TEST(RobotCli, ListsMeshErrorsPerLinkAndResolvesPackages) {
     EXPECT_TRUE(contains(r.out, "link b: mesh 'package://mine/meshes/broken.stl'")) << r.out;
     EXPECT_TRUE(contains(r.out, "chain a -> b: 1 joints j")) << r.out;
 
-    // Issue #6: an unknown package is an error on each link using it; the robot still loads.
+    // an unknown package is an error on each link using it; the robot still loads.
     const CliResult noPkg = runCli({"robot", "--urdf", urdf.string()});
     ASSERT_EQ(noPkg.exitCode, 0) << noPkg.err;
     EXPECT_TRUE(contains(noPkg.out, "mesh errors: 2")) << noPkg.out;

@@ -1,4 +1,4 @@
-// `skillbench-cli run` (issue #8): a plan executed with labeled skills, one line per step, the
+// `skillbench-cli run`: a plan executed with labeled skills, one line per step, the
 // trace file, and the failures a user can act on (a missing skill, no skill source).
 #include <gtest/gtest.h>
 

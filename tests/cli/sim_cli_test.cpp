@@ -1,4 +1,4 @@
-// Tests of `skillbench-cli generate` and `skillbench-cli simulate` (issue #4).
+// Tests of `skillbench-cli generate` and `skillbench-cli simulate`.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Hand labeling in the Skills dock (issue #6): number keys for the schema entries, Enter to the
+// Hand labeling in the Skills dock: number keys for the schema entries, Enter to the
 // next unlabeled skill, edits through the model and the combo editor, undo/redo, labels saved in
 // the project and restored on open, and the JSON export (the schema itself:
 // tests/core/project/label_schema_test.cpp). Runs under xvfb-run.

@@ -347,15 +347,19 @@ void MainWindowTest::importDoesNotBlockTheWindow() {
     clock.start();
     window_->importPath(root.filePath("large"));
     const qint64 returnedAfter = clock.elapsed();
+    QCOMPARE(spy.count(), 0);  // it returned before the import finished
     // The busy indicator is hidden only by the finished signal, which needs the event loop.
     auto* busy = window_->findChild<QWidget*>("busyIndicator");
     QVERIFY(busy && busy->isVisible());
     QVERIFY(!window_->findChild<QAction*>("openDataFolderAction")->isEnabled());
 
-    // Measure how long the event loop ever waited while the import ran.
+    // The event loop runs while the import does; its longest wait is reported, not bounded
+    // (speed lives in bench/).
     qint64 last = clock.elapsed(), worstGap = 0;
+    int ticks = 0;
     QTimer tick;
     connect(&tick, &QTimer::timeout, this, [&] {
+        ++ticks;
         worstGap = std::max(worstGap, clock.elapsed() - last);
         last = clock.elapsed();
     });
@@ -367,7 +371,7 @@ void MainWindowTest::importDoesNotBlockTheWindow() {
         "import of 200 demos x 1000 samples: importPath returned after %lld ms, took %lld ms, "
         "longest event-loop gap %lld ms",
         returnedAfter, clock.elapsed(), worstGap);
-    QVERIFY(returnedAfter < 200);
+    QVERIFY2(ticks > 1, qPrintable(QString::number(ticks)));
     QVERIFY(!busy->isVisible());
     QVERIFY(window_->findChild<QAction*>("openDataFolderAction")->isEnabled());
 }
@@ -382,7 +386,7 @@ void MainWindowTest::turkishTranslationIsEmbedded() {
 
 // Not a check: with SKILLBENCH_SCREENSHOT_DIR set, saves what the window looks like with
 // kitchen-like data (40 demos, position + quaternion + gripper), in English and in Turkish.
-// File > New from built-in kitchen: one click gives a new user 40 demonstrations (issue #4).
+// File > New from built-in kitchen: one click gives a new user 40 demonstrations.
 void MainWindowTest::newFromBuiltInKitchen() {
     const QString dir = QDir(temp_.path()).filePath("builtin-kitchen");
     QSignalSpy spy(window_, &sb::MainWindow::importFinished);

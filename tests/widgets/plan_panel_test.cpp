@@ -1,4 +1,4 @@
-// The Plan panel (issue #8): a typed goal with a parse error shown inline, the symbolic planner's
+// The Plan panel: a typed goal with a parse error shown inline, the symbolic planner's
 // two steps, undoable edits re-validated (an invalid step marked with its reason), Run disabled
 // until skills are labeled, then Run on a trained model marking both steps done and handing a
 // replay to the 3D view, and the plan saved to JSON and restored; then a project's several

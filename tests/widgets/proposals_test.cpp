@@ -1,4 +1,4 @@
-// Machine labeling in the main window (issue #7): offline Label all fills the Labeling panel and
+// Machine labeling in the main window: offline Label all fills the Labeling panel and
 // the Skills dock, Accept and Reject are undoable, proposals are saved and restored; a VLM run
 // against a loopback server; Cancel mid-run; the Vision-language model settings page and its
 // key. Runs under xvfb-run; SKILLBENCH_SCREENSHOT_DIR keeps the screenshots.

@@ -1,4 +1,4 @@
-// GUI test of the user's own robot (issue #6): File > Load robot with package search paths from
+// GUI test of the user's own robot: File > Load robot with package search paths from
 // the settings, per-link mesh errors in the status strip and its details, the robot drawn in the
 // kitchen and reloaded at the next start. Runs under xvfb-run (label gui).
 #include <QDialog>

@@ -1,4 +1,4 @@
-// GUI test of the 3D view and its timeline (issue #6): the kitchen with a replayed pick, play,
+// GUI test of the 3D view and its timeline: the kitchen with a replayed pick, play,
 // step, keys, camera presets, frames captured from Qt3D, and a frame for every step.
 // Needs a real X display with OpenGL: run under xvfb-run (Qt3D crashes on the offscreen QPA).
 #include <QDir>

@@ -1,4 +1,4 @@
-// Bad CSV input gives an error naming file, line, column and header (issue #2).
+// Bad CSV input gives an error naming file, line, column and header.
 #include <gtest/gtest.h>
 
 #include "core/data/importer.h"

@@ -1,4 +1,4 @@
-// CSV formats that must import (issue #2): folders, id column, delimiters, quoting, \r\n.
+// CSV formats that must import: folders, id column, delimiters, quoting, \r\n.
 #include <gtest/gtest.h>
 
 #include "core/data/importer.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb::test {

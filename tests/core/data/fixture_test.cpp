@@ -1,5 +1,5 @@
 // The checked-in fixture tests/data/data/three_demos (kitchen demonstrator layout) and its
-// labels file import as documented in docs/formats.md (issue #2).
+// labels file import as documented in docs/formats.md.
 #include <gtest/gtest.h>
 
 #include "core/data/ground_truth.h"

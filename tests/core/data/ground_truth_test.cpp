@@ -1,4 +1,4 @@
-// Ground-truth labels file: demo id -> skill name; errors name the file and field (issue #2).
+// Ground-truth labels file: demo id -> skill name; errors name the file and field.
 #include "core/data/ground_truth.h"
 
 #include <gtest/gtest.h>

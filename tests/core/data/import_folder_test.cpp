@@ -1,4 +1,4 @@
-// Folder imports: good files load, every skipped file is reported with its reason (issue #2).
+// Folder imports: good files load, every skipped file is reported with its reason.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -41,7 +41,7 @@ TEST(ImportFolder, BadFilesAreSkippedAndReported) {
     EXPECT_EQ(r.problems[1].line, 1);
 }
 
-// The kitchen demonstrator writes labels.json (ground truth) beside its demos (issue #4).
+// The kitchen demonstrator writes labels.json (ground truth) beside its demos.
 TEST(ImportFolder, GroundTruthFileBesideDemosIsNotADemo) {
     TempDir dir;
     dir.write("demo_000.csv", kGood);

@@ -1,4 +1,4 @@
-// JSON demonstrations (docs/formats.md): good files and errors naming the field path (issue #2).
+// JSON demonstrations (docs/formats.md): good files and errors naming the field path.
 #include <gtest/gtest.h>
 
 #include "core/data/importer.h"

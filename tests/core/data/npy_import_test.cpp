@@ -1,4 +1,4 @@
-// NumPy .npy demonstrations: dtypes, versions, time files and every header error (issue #2).
+// NumPy .npy demonstrations: dtypes, versions, time files and every header error.
 #include <gtest/gtest.h>
 
 #include <limits>

@@ -1,4 +1,4 @@
-// Time normalization, resampling and standardization after import (issue #2).
+// Time normalization, resampling and standardization after import.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// summarizeDataset: one greppable line per demo (issue #2).
+// summarizeDataset: one greppable line per demo.
 #include "core/data/summary.h"
 
 #include <gtest/gtest.h>

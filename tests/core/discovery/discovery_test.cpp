@@ -1,4 +1,4 @@
-// The whole discovery (issue #5): the files it writes, discovered skills, self-supervised
+// The whole discovery: the files it writes, discovered skills, self-supervised
 // retraining, metrics, resuming an interrupted fold, and report.json round trip and errors.
 #include "core/discovery/discovery.h"
 
@@ -8,13 +8,22 @@
 #include <limits>
 #include <set>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
 #include "tests/core/discovery/tiny_fold.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {
 namespace {
+
+// A run is perfect when it puts two demos together exactly when the truth does: checked over
+// every pair here, independently of the label mapping that core/discovery/metrics.cpp uses.
+bool pairwiseSamePartition(const std::vector<int>& a, const std::vector<int>& truth) {
+    for (size_t i = 0; i < a.size(); ++i)
+        for (size_t j = i + 1; j < a.size(); ++j)
+            if ((a[i] == a[j]) != (truth[i] == truth[j])) return false;
+    return true;
+}
 
 GroundTruth shapeTruth(const Dataset& data, const std::filesystem::path& source) {
     GroundTruth truth;
@@ -101,7 +110,7 @@ TEST(Discovery, WritesTheReportTheModelsAndTheSkills) {
     for (const SizeMetrics& m : report.metrics) {
         int perfect = 0;
         for (const RunResult& r : report.runs)
-            if (r.size == m.size) perfect += scoreClustering(r.assignment, truthLabels).perfect;
+            if (r.size == m.size) perfect += pairwiseSamePartition(r.assignment, truthLabels);
         EXPECT_EQ(m.runs, 2);
         EXPECT_EQ(m.perfect, perfect) << m.size;
     }

@@ -1,4 +1,4 @@
-// Clustering metrics (issue #5) against values worked out by hand.
+// Clustering metrics against values worked out by hand.
 #include "core/discovery/metrics.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Model selection and the skill-count estimate (issue #5) on hand-made run lists, no training.
+// Model selection and the skill-count estimate on hand-made run lists, no training.
 #include "core/discovery/selection.h"
 
 #include <gtest/gtest.h>

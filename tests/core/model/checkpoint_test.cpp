@@ -1,4 +1,4 @@
-// Model files (issue #3): exact round trip, and clear errors for damaged files.
+// Model files: exact round trip, and clear errors for damaged files.
 #include <gtest/gtest.h>
 
 #include <cstring>

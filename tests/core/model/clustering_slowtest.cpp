@@ -1,4 +1,4 @@
-// Longer VQ-CNMP runs at the default layer sizes (issue #3): over several seeds, three clearly
+// Longer VQ-CNMP runs at the default layer sizes: over several seeds, three clearly
 // different movement shapes end on three codes, one per shape. Measured when written: 4 of 5
 // seeds perfect (codebook collapse is the model's known weakness); the test guards that rate.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Decoder-fit assignment (issue #5): the grid, trajectory-space k-means and the EM step that
+// Decoder-fit assignment: the grid, trajectory-space k-means and the EM step that
 // refills an emptied code by splitting the worst-fitting one.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Inference API of a trained VQ-CNMP (issue #3): units, free latents, d/dz in original units.
+// Inference API of a trained VQ-CNMP: units, free latents, d/dz in original units.
 #include <gtest/gtest.h>
 
 #include "core/model/trainer.h"

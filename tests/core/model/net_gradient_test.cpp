@@ -1,4 +1,4 @@
-// Finite-difference checks (double) of the hand-written VQ-CNMP gradients (issue #3).
+// Finite-difference checks (double) of the hand-written VQ-CNMP gradients.
 #include <gtest/gtest.h>
 
 #include <algorithm>

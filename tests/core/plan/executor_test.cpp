@@ -1,4 +1,4 @@
-// The plan executor (issue #8): a two-step plan that runs on a trained model, and each failure
+// The plan executor: a two-step plan that runs on a trained model, and each failure
 // reason a step can end with: missing skill, unreachable target, missed grasp, collision, wrong
 // effect; then the goal, the stop token and the trace JSON.
 #include "core/plan/executor.h"

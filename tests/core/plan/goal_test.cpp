@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/plan/plan_step.h"
 
 namespace sb {

@@ -1,4 +1,4 @@
-// The latent planner (issue #8) on a small model trained here on kitchen demos: targets inside
+// The latent planner on a small model trained here on kitchen demos: targets inside
 // and a few cm beyond the demonstrated area, weights untouched, honest residuals, bad channels.
 #include "core/plan/latent_planner.h"
 

@@ -1,4 +1,4 @@
-// Tests of the LLM planner (issue #8): the answer parser on well-formed and broken answers, the
+// Tests of the LLM planner: the answer parser on well-formed and broken answers, the
 // symbolic check of parsed plans, the prompt's fields, and whole requests to a loopback server.
 #include "core/plan/llm_planner.h"
 
@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "tests/support/http_test_server.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/vlm_replies.h"

@@ -1,10 +1,10 @@
-// Plans in the project file (issue #8): a plan with its last run round-trips through JSON, and
+// Plans in the project file: a plan with its last run round-trips through JSON, and
 // bad fields are errors naming the field.
 #include "core/plan/plan_file.h"
 
 #include <gtest/gtest.h>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {

@@ -1,4 +1,4 @@
-// Tests of the label schema (issue #6): the scene's skills as labels, and human labels of them.
+// Tests of the label schema: the scene's skills as labels, and human labels of them.
 #include "core/project/label_schema.h"
 
 #include <gtest/gtest.h>

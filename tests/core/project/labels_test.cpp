@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/project/project.h"
 #include "tests/core/project/test_folder.h"
 
@@ -114,7 +114,7 @@ LabelProposal vlmProposal() {
     return p;
 }
 
-// Issue #7: proposals live beside the labels, in the project and in the export.
+// proposals live beside the labels, in the project and in the export.
 TEST(Labels, ProposalsRoundTripThroughJsonAndASavedProject) {
     LabelProposal unmapped;
     unmapped.text = "the robot waves";

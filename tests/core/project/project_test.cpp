@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "tests/core/project/test_folder.h"
 
 namespace sb {
@@ -68,7 +68,7 @@ TEST(Project, RoundTripStoresSourceRelative) {
     EXPECT_EQ(back.skills, json::array());
 }
 
-// Issue #5: the project remembers its discovery folder, relative to the file, and moves with it.
+// the project remembers its discovery folder, relative to the file, and moves with it.
 TEST(Project, DiscoveryFolderRoundTripsRelative) {
     TestFolder dir;
     fs::create_directories(dir / "work");
@@ -213,7 +213,7 @@ TEST(Project, MinimalDocumentLoadsWithDefaults) {
     EXPECT_EQ(p.importOptions.resample, 0);
     EXPECT_TRUE(p.groundTruth.empty());
     EXPECT_TRUE(p.discoveryDir.empty());
-    EXPECT_TRUE(p.proposals.empty());  // version-1 files written before issue #7 have none
+    EXPECT_TRUE(p.proposals.empty());  // version-1 files written before proposals existed have none
 }
 
 TEST(Project, SaveIntoUnwritableFolderThrowsAndWritesNothing) {

@@ -67,7 +67,7 @@ TEST(KitchenReplay, PickedObjectRidesWithTheGripper) {
               1e-3);
 }
 
-// Issue #6: the bundled UR10 is drawn in the replay, posed by IK of the played trajectory.
+// the bundled UR10 is drawn in the replay, posed by IK of the played trajectory.
 TEST(KitchenReplay, Ur10FollowsAGeneratedDemoWithinAMillimetre) {
     const GeneratedDemo demo = pickDemo();
     const KitchenReplay replay(kitchen(), demo.start, demo.trajectory);

@@ -1,4 +1,4 @@
-// Tests of the OSMesa renderer (issue #7): colours where the camera maths puts known objects,
+// Tests of the OSMesa renderer: colours where the camera maths puts known objects,
 // identical bytes for identical input, no display needed, image files.
 #include "core/render/offscreen_renderer.h"
 

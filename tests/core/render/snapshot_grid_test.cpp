@@ -1,4 +1,4 @@
-// Tests of snapshot grids (issue #7): layout, numbering in execution order, frames over time.
+// Tests of snapshot grids: layout, numbering in execution order, frames over time.
 #include "core/render/snapshot_grid.h"
 
 #include <gtest/gtest.h>
@@ -64,11 +64,11 @@ TEST(SnapshotGrid, TwoByThreeGridIsLaidOutRowMajorAndNumbered) {
     const cv::Rect corner(0, 0, 20, 18), rest(40, 30, 56, 42);
     EXPECT_GT(difference(cell(corner), plain(corner)), 1000.0) << "the number is drawn";
     EXPECT_EQ(difference(cell(rest), plain(rest)), 0.0) << "and nothing else changes";
-    cv::Mat numbered = plain.clone();
-    drawCellNumber(numbered, 5);
-    EXPECT_EQ(difference(cell, numbered), 0.0);
-    drawCellNumber(plain, 6);
-    EXPECT_GT(difference(cell, plain), 0.0) << "another number looks different";
+    // Both numbers sit on the same dark box (at least 12 x 16 pixels for one digit), so there
+    // the two cells differ only where the digits 5 and 6 do.
+    const cv::Mat cell6 = grid.image(cv::Rect(2 * 96, 72, 96, 72));
+    const cv::Rect digit(0, 0, 12, 16);
+    EXPECT_GT(difference(cell(digit), cell6(digit)), 1000.0) << "another number looks different";
 }
 
 TEST(SnapshotGrid, CellsChangeOverAPickWhileTheKitchenStays) {

@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "core/util/rng.h"
 #include "tests/support/temp_dir.h"
 

@@ -1,4 +1,4 @@
-// The bundled UR10 reaches every pose the kitchen demonstrator writes (issue #6).
+// The bundled UR10 reaches every pose the kitchen demonstrator writes.
 #include <gtest/gtest.h>
 
 #include "core/robot/kinematics.h"

@@ -1,11 +1,11 @@
-// URDF loading: structure, mesh URIs and packages, per-link mesh errors (issue #6).
+// URDF loading: structure, mesh URIs and packages, per-link mesh errors.
 #include "core/robot/robot_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "tests/core/robot/mesh_fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -169,7 +169,7 @@ TEST(RobotModel, PackageUrisResolveThroughGivenRootsAndRosPackagePath) {
     EXPECT_EQ(r.links[1].visuals[0].meshFile, dir / "ros/other_pkg/m/b.obj");
 }
 
-// Issue #6: an unknown package fails its link only, like a missing mesh file.
+// an unknown package fails its link only, like a missing mesh file.
 TEST(RobotModel, UnknownPackageIsAnErrorOnItsLinkNamingPackageAndLink) {
     test::TempDir dir;
     dir.write("good.stl", test::asciiStl());

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "tests/core/robot/mesh_fixtures.h"
 #include "tests/support/temp_dir.h"
 

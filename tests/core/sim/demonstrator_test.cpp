@@ -1,5 +1,5 @@
 // Tests of the scripted demonstrator: skills, determinism, shape of the demos, files written,
-// and the intended effect of every demo over all skills and 50 seeds (issue #4).
+// and the intended effect of every demo over all skills and 50 seeds.
 #include "core/sim/demonstrator.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 #include "core/sim/execution.h"
 #include "sim_test_util.h"
 

@@ -1,5 +1,5 @@
 // Tests of the execution semantics on hand-made trajectories: grasp, release, pour, collisions,
-// blocking (issue #4).
+// blocking.
 #include "core/sim/execution.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The offline labeler on a real discovery (issue #7): the decoded mean of every skill found in
+// The offline labeler on a real discovery: the decoded mean of every skill found in
 // the default kitchen dataset gets the label of the demos that formed it.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Tests of the offline labeler on the real kitchen (issue #7): every demo of the default
+// Tests of the offline labeler on the real kitchen: every demo of the default
 // dataset, decoded-mean-like averages of each skill's demos, degraded variants, and trajectories
 // that say nothing.
 #include "core/sim/offline_labeler.h"
@@ -10,7 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 #include "core/sim/demonstrator.h"
 #include "sim_test_util.h"
 #include "tests/support/temp_dir.h"

@@ -1,9 +1,9 @@
-// Tests of the kitchen scene file reader and every scene error it reports (issue #4).
+// Tests of the kitchen scene file reader and every scene error it reports.
 #include "core/sim/scene.h"
 
 #include <gtest/gtest.h>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "sim_test_util.h"
 
 namespace sb {
@@ -51,7 +51,7 @@ TEST(Scene, DefaultKitchenHasThePapersContents) {
 }
 
 TEST(Scene, EverythingTheRobotMustReachIsWellInsideItsReach) {
-    // The bundled UR10 (issue #6) reaches about 1.3 m; regions stay within 1.1 m of its base.
+    // The bundled UR10 reaches about 1.3 m; regions stay within 1.1 m of its base.
     const KitchenScene& s = test::kitchen();
     const Eigen::Isometry3d toBase = s.baseToWorld().inverse();
     for (const Region& r : s.regions) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 #include "core/sim/motion.h"
 #include "core/sim/scene.h"
 

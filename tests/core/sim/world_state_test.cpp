@@ -1,4 +1,4 @@
-// Tests of the world state and every symbolic predicate (issue #4).
+// Tests of the world state and every symbolic predicate.
 #include "core/sim/world_state.h"
 
 #include <gtest/gtest.h>

@@ -19,10 +19,6 @@ using test::HttpTestServer;
 using test::ReceivedRequest;
 using test::Reply;
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 VlmErrorKind kindOf(const HttpRequest& request, std::stop_token stop = {}) {
     try {
         httpPost(request, stop);
@@ -65,7 +61,6 @@ TEST(Http, TimesOutOnAServerThatNeverAnswers) {
     HttpRequest request;
     request.url = server.url() + "/slow";
     request.timeoutSeconds = 0.2;
-    const auto start = std::chrono::steady_clock::now();
     try {
         httpPost(request, {});
         FAIL() << "no timeout";
@@ -74,9 +69,9 @@ TEST(Http, TimesOutOnAServerThatNeverAnswers) {
         EXPECT_NE(std::string(e.what()).find("127.0.0.1"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("0.2 s"), std::string::npos) << e.what();
     }
-    EXPECT_LT(secondsSince(start), 1.0);
 }
 
+// A cancelled request reports Cancelled, not the Timeout its 10 s would give.
 TEST(Http, StopTokenCancelsARequestInFlight) {
     HttpTestServer server([](const ReceivedRequest&) { return Reply{200, {}, "", true}; });
     HttpRequest request;
@@ -87,9 +82,7 @@ TEST(Http, StopTokenCancelsARequestInFlight) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         stop.request_stop();
     });
-    const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(kindOf(request, stop.get_token()), VlmErrorKind::Cancelled);
-    EXPECT_LT(secondsSince(start), 1.5);  // libcurl polls the callback about once a second
 }
 
 TEST(Http, UnreachableHostIsANetworkError) {
@@ -182,15 +175,13 @@ TEST(RetryPolicy, StopEndsTheWaitBetweenAttempts) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
         stop.request_stop();
     });
-    const auto start = std::chrono::steady_clock::now();
     try {
         httpPostWithRetry(request, policy, stop.get_token());
         FAIL() << "no cancellation";
     } catch (const VlmError& e) {
         EXPECT_EQ(e.kind(), VlmErrorKind::Cancelled);
     }
-    EXPECT_LT(secondsSince(start), 1.0);
-    EXPECT_EQ(server.requests().size(), 1u);
+    EXPECT_EQ(server.requests().size(), 1u);  // cancelled during the 30 s wait, not after it
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {

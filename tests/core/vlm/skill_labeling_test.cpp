@@ -1,4 +1,4 @@
-// Tests of proposeLabel (issue #7): the offline path gives the offline labeler's answer as a
+// Tests of proposeLabel: the offline path gives the offline labeler's answer as a
 // proposal; the VLM path sends the environment frame, then the grid, and keeps the model's name.
 #include "core/vlm/skill_labeling.h"
 

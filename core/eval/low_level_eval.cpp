@@ -1,6 +1,6 @@
 // The low-level evaluation: demos -> discovery -> offline labels -> random trials, each step
 // latent-planned, solved by IK on the UR10 and executed in the kitchen.
-#include "core/plan/low_level_eval.h"
+#include "core/eval/low_level_eval.h"
 
 #include <algorithm>
 #include <cmath>

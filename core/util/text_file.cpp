@@ -1,5 +1,5 @@
 // Whole-file reads with errno messages, offset-to-line mapping and JSON parsing with positions.
-#include "core/data/text_file.h"
+#include "core/util/text_file.h"
 
 #include <cerrno>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <memory>
 
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {

@@ -1,5 +1,5 @@
 // Formatting of input diagnostics in the compiler style editors know how to jump to.
-#include "core/data/diagnostic.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 

@@ -1,5 +1,5 @@
-// Diagnostic::text(): the compiler-style form editors can jump to (issue #2).
-#include "core/data/diagnostic.h"
+// Diagnostic::text(): the compiler-style form editors can jump to.
+#include "core/util/diagnostic.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests of writeFileAtomically: replacement, backup, simulated crash, refused folders.
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,5 +1,5 @@
 // One task of the suite run end to end: plan, symbolic check, execution, goal check.
-#include "core/plan/task_eval.h"
+#include "core/eval/task_eval.h"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 // One task of the suite end to end (runTaskTrials, behind `eval tasks`): a symbolic plan that
 // runs, and plans that fail their symbolic check before anything moves.
-#include "core/plan/task_eval.h"
+#include "core/eval/task_eval.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Atomic file replacement with POSIX calls: temp file, fsync, backup, rename, fsync the folder.
-#include "core/project/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
