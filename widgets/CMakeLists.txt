@@ -2,7 +2,7 @@
 # Qt3D draws the 3D view; it stays inside robot_view.cpp (deprecated from Qt 6.8).
 find_package(Qt6 REQUIRED COMPONENTS Concurrent 3DCore 3DRender 3DExtras 3DInput)
 
-file(GLOB widgets_sources CONFIGURE_DEPENDS
+file(GLOB_RECURSE widgets_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(skillbench_widgets STATIC ${widgets_sources})
 target_include_directories(skillbench_widgets PUBLIC ${PROJECT_SOURCE_DIR})

@@ -49,7 +49,7 @@ std::optional<ProviderConfig> providerConfig(const ParsedArgs& args) {
     ProviderConfig config;
     try {
         config.kind = providerFromName(name);
-    } catch (const std::invalid_argument&) {
+    } catch (const Error&) {
         throw UsageError("--provider " + name + ": expected offline, openai or gemini");
     }
     config.baseUrl = args.valueOr("base-url", "");

@@ -88,7 +88,7 @@ EeTrajectory decodedSkill(const VqCnmp& model, const std::string& file, int skil
                           int samples) {
     try {
         return decodedSkillTrajectory(model, skill, samples, duration);
-    } catch (const std::invalid_argument& e) {
+    } catch (const Error& e) {
         throw std::runtime_error(file + ": " + e.what());
     }
 }

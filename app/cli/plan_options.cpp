@@ -19,7 +19,7 @@ ProviderConfig providerConfig(const ParsedArgs& args) {
     ProviderConfig config;
     try {
         config.kind = providerFromName(name);
-    } catch (const std::invalid_argument&) {
+    } catch (const Error&) {
         throw UsageError("--provider " + name + ": expected openai or gemini");
     }
     config.baseUrl = args.valueOr("base-url", "");

@@ -1,8 +1,8 @@
 // skillbench GUI entry point: creates the application, loads translations, shows the window.
 #include <QApplication>
 
-#include "widgets/app_settings.h"
-#include "widgets/main_window.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/main_window.h"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);

@@ -1,5 +1,6 @@
 // A dataset narrowed to some of its channels.
 #include "core/data/channel_selection.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -11,7 +12,7 @@ Dataset selectChannels(const Dataset& dataset, const std::vector<std::string>& c
     for (const std::string& name : channels) {
         const auto it = std::find(dataset.channels.begin(), dataset.channels.end(), name);
         if (it == dataset.channels.end()) {
-            throw std::invalid_argument("the dataset has no channel '" + name + "'");
+            throw Error("the dataset has no channel '" + name + "'");
         }
         columns.push_back(it - dataset.channels.begin());
     }

@@ -10,7 +10,7 @@
 namespace sb {
 
 // A copy of the dataset with only these channels, in this order (statistics kept per channel,
-// they do not depend on the other channels). Throws std::invalid_argument naming a channel the
+// they do not depend on the other channels). Throws sb::Error naming a channel the
 // dataset does not have.
 Dataset selectChannels(const Dataset& dataset, const std::vector<std::string>& channels);
 

@@ -25,7 +25,7 @@ ImportResult importDataset(const std::filesystem::path& path, const ImportOption
 std::vector<Diagnostic> computeStandardization(Dataset& dataset);
 
 // Linear resampling of one demo to n >= 2 samples evenly spaced over its time span (which is
-// [0, 1] once normalized). Throws std::invalid_argument for n < 2 or a demo with < 2 samples.
+// [0, 1] once normalized). Throws sb::Error for n < 2 or a demo with < 2 samples.
 void resampleDemonstration(Demonstration& demo, int n);
 
 // Sets startTime and duration from the demo's time (file units) and maps time onto [0, 1].

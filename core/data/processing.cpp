@@ -1,5 +1,6 @@
 // What happens to demos after reading: time normalization, resampling, standardization.
 #include <algorithm>
+#include "core/util/diagnostic.h"
 #include <cmath>
 #include <stdexcept>
 
@@ -24,7 +25,7 @@ double columnSum(const Eigen::MatrixXd& m, Eigen::Index c, double shift, bool sq
 
 void normalizeTime(Demonstration& demo) {
     const Eigen::Index n = demo.time.size();
-    if (n < 2) throw std::invalid_argument("normalizeTime: fewer than 2 samples");
+    if (n < 2) throw Error("normalizeTime: fewer than 2 samples");
     demo.startTime = demo.time[0];
     demo.duration = demo.time[n - 1] - demo.time[0];
     // Subtract first: absolute stamps (~1.7e9) keep their sub-millisecond steps this way.
@@ -34,8 +35,8 @@ void normalizeTime(Demonstration& demo) {
 
 void resampleDemonstration(Demonstration& demo, int n) {
     const Eigen::Index m = demo.time.size();
-    if (n < 2) throw std::invalid_argument("resampleDemonstration: n must be at least 2");
-    if (m < 2) throw std::invalid_argument("resampleDemonstration: fewer than 2 samples");
+    if (n < 2) throw Error("resampleDemonstration: n must be at least 2");
+    if (m < 2) throw Error("resampleDemonstration: fewer than 2 samples");
     const double t0 = demo.time[0], t1 = demo.time[m - 1];
     Eigen::VectorXd time = Eigen::VectorXd::LinSpaced(n, t0, t1);
     Eigen::MatrixXd values(n, demo.values.cols());

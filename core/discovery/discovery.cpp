@@ -25,7 +25,7 @@ std::filesystem::path DiscoveryFiles::run(int size, std::uint64_t seed) const {
 std::vector<DiscoveredSkill> discoveredSkills(const VqCnmp& model, const Dataset& dataset,
                                               const std::vector<int>& assignment) {
     if (assignment.size() != dataset.demos.size())
-        throw std::invalid_argument("discovered skills: " + std::to_string(assignment.size()) +
+        throw Error("discovered skills: " + std::to_string(assignment.size()) +
                                     " codes for " + std::to_string(dataset.demos.size()) +
                                     " demonstrations");
     std::vector<DiscoveredSkill> skills;
@@ -235,14 +235,14 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
                              const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
                              std::stop_token stop) {
     if (const std::string e = validateFoldSettings(settings, int(dataset.demos.size())); !e.empty())
-        throw std::invalid_argument("discovery settings: " + e);
+        throw Error("discovery settings: " + e);
     // Checked before any training so a bad labels file does not cost a whole fold.
     const std::vector<int> truthOf = truth ? truthLabels(*truth, dataset) : std::vector<int>{};
     const DiscoveryFiles files{dir};
     std::error_code ec;
     std::filesystem::create_directories(dir / "runs", ec);
     if (ec)
-        throw std::runtime_error("cannot create " + (dir / "runs").string() + ": " + ec.message());
+        throw Error("cannot create " + (dir / "runs").string() + ": " + ec.message());
 
     DiscoveryReport report;
     for (const Demonstration& demo : dataset.demos) report.demoIds.push_back(demo.id);

@@ -82,7 +82,7 @@ int retrainIterations(int discoveryIterations);
 // run (atomically) and the run models; then estimates the skill count, selects, writes
 // selected.model, retrains self-supervised (skills.model) and writes the final report.
 // `truth` (optional) only feeds the metrics. A stop request returns the report so far with the
-// finished runs (report.json on disk lets --resume continue). Throws std::invalid_argument for bad
+// finished runs (report.json on disk lets --resume continue). Throws sb::Error for bad
 // settings, InputError for a report in `dir` that does not match the dataset or settings when
 // resuming, std::runtime_error for disk errors.
 DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& settings,

@@ -1,5 +1,6 @@
 // Running a fold: independent training runs pulled one by one by a pool of worker threads.
 #include "core/discovery/fold.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <atomic>
@@ -69,9 +70,9 @@ RunResult resultOf(const RunKey& key, const TrainResult& trained) {
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
                                const std::vector<RunResult>& done, const FoldCallbacks& callbacks,
                                std::stop_token stop) {
-    // Validating here keeps the trainer's invalid_argument out of the worker threads.
+    // Validating here keeps the trainer's errors out of the worker threads.
     if (const std::string e = validateFoldSettings(settings, int(dataset.demos.size())); !e.empty())
-        throw std::invalid_argument("fold settings: " + e);
+        throw Error("fold settings: " + e);
     const std::vector<RunKey> keys = foldRuns(settings);
     std::vector<std::optional<RunResult>> results(keys.size());
     for (const RunResult& r : done) {

@@ -54,7 +54,7 @@ struct FoldCallbacks {
 // Trains every run of foldRuns(settings) except those already in `done` (matched by size and
 // seed; used to resume; done runs that are not part of the fold are dropped). Returns done + the
 // new runs, in foldRuns order. A stop request ends the running trainings within one iteration
-// each; finished runs are kept, cancelled ones dropped. Throws std::invalid_argument for unusable
+// each; finished runs are kept, cancelled ones dropped. Throws sb::Error for unusable
 // settings (before any run starts); an exception in a run stops the others and is rethrown here.
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
                                const std::vector<RunResult>& done, const FoldCallbacks& callbacks,

@@ -1,5 +1,6 @@
 // Partition equality, adjusted Rand index and the paper's accuracy.
 #include "core/discovery/metrics.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <map>
@@ -13,7 +14,7 @@ namespace {
 
 void checkLengths(const std::vector<int>& a, const std::vector<int>& b) {
     if (a.size() != b.size())
-        throw std::invalid_argument("clustering: " + std::to_string(a.size()) + " and " +
+        throw Error("clustering: " + std::to_string(a.size()) + " and " +
                                     std::to_string(b.size()) + " labels cannot be compared");
 }
 

@@ -68,7 +68,7 @@ struct LowLevelEvalReport {
 // Progress lines (calling thread).
 using LowLevelLog = std::function<void(const std::string&)>;
 
-// Throws std::invalid_argument for unusable settings, std::runtime_error for disk errors.
+// Throws sb::Error for unusable settings, std::runtime_error for disk errors.
 LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const LowLevelLog& log,
                                    std::stop_token stop = {});
 

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/model/vq_cnmp.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 
@@ -15,9 +16,9 @@ namespace sb {
 inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 // A model file that cannot be used; the message names the file and what is wrong with it.
-class CheckpointError : public std::runtime_error {
+class CheckpointError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
 };
 
 std::string serializeModel(const VqCnmp& model);

@@ -32,6 +32,19 @@ struct Interval {
     }
 };
 
+TrainProgress report(int iteration, int iterations, bool warmup, const LossTerms& loss,
+                     const std::vector<int>& usage, double seconds) {
+    TrainProgress p;
+    p.iteration = iteration;
+    p.iterations = iterations;
+    p.warmup = warmup;
+    p.loss = loss;
+    p.usage = usage;
+    p.codesUsed = int(std::count_if(usage.begin(), usage.end(), [](int u) { return u > 0; }));
+    p.seconds = seconds;
+    return p;
+}
+
 }  // namespace
 
 TrainResult train(const Dataset& dataset, const ModelConfig& model, const TrainConfig& config,
@@ -60,18 +73,8 @@ TrainResult train(const Dataset& dataset, const ModelConfig& model, const TrainC
         const int it = trainer.iteration();
         if (it % config.progressInterval != 0 && it != config.iterations) continue;
         last = interval.mean();
-        if (progress) {
-            TrainProgress p;
-            p.iteration = it;
-            p.iterations = config.iterations;
-            p.warmup = warmup;
-            p.loss = last;
-            p.usage = interval.usage;
-            p.codesUsed =
-                int(std::count_if(p.usage.begin(), p.usage.end(), [](int u) { return u > 0; }));
-            p.seconds = seconds();
-            progress(p);
-        }
+        if (progress)
+            progress(report(it, config.iterations, warmup, last, interval.usage, seconds()));
         if (config.plateauPatience > 0 && !warmup) {
             if (last.total < best - config.plateauTolerance) {
                 best = last.total;

@@ -1,5 +1,6 @@
 // One VQ-CNMP training run: sampling, optimization, codebook upkeep, reporting.
 #include "core/model/trainer.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <limits>
@@ -15,10 +16,10 @@ namespace {
 TrainingData checkedData(const Dataset& dataset, const ModelConfig& model,
                          const TrainConfig& train) {
     if (const std::string e = validateModelConfig(model); !e.empty())
-        throw std::invalid_argument("model settings: " + e);
+        throw Error("model settings: " + e);
     if (const std::string e = validateTrainConfig(train, model, int(dataset.demos.size()));
         !e.empty())
-        throw std::invalid_argument("training settings: " + e);
+        throw Error("training settings: " + e);
     return prepareTrainingData(dataset, model);
 }
 

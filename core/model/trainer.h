@@ -39,7 +39,7 @@ struct TrainResult {
 };
 
 // One training run, stepped by the caller. No global state: runs in different threads do not
-// interact. Throws std::invalid_argument for unusable data or settings.
+// interact. Throws sb::Error for unusable data or settings.
 class Trainer {
 public:
     Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, std::uint64_t seed);

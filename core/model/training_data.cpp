@@ -1,5 +1,6 @@
 // Checking and standardizing a dataset for training, and the per-channel sigma floor.
 #include "core/model/training_data.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,17 +17,17 @@ bool usable(const Standardization& s, int channels) {
 
 void check(const Demonstration& demo, int channels) {
     const std::string name = "demonstration '" + demo.id + "'";
-    if (demo.values.rows() == 0) throw std::invalid_argument(name + " has no samples");
+    if (demo.values.rows() == 0) throw Error(name + " has no samples");
     if (demo.values.cols() != channels)
-        throw std::invalid_argument(name + " has " + std::to_string(demo.values.cols()) +
+        throw Error(name + " has " + std::to_string(demo.values.cols()) +
                                     " channels, expected " + std::to_string(channels));
     if (demo.time.size() != demo.values.rows())
-        throw std::invalid_argument(name + " has " + std::to_string(demo.time.size()) +
+        throw Error(name + " has " + std::to_string(demo.time.size()) +
                                     " times for " + std::to_string(demo.values.rows()) +
                                     " samples");
     for (Eigen::Index r = 0; r < demo.values.rows(); ++r) {
         if (!std::isfinite(demo.time(r)) || !demo.values.row(r).allFinite())
-            throw std::invalid_argument(name + " row " + std::to_string(r + 1) +
+            throw Error(name + " row " + std::to_string(r + 1) +
                                         " is not a finite number");
     }
 }
@@ -52,11 +53,11 @@ Standardization standardizationOf(const std::vector<Demonstration>& demos, int c
 }
 
 TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& config) {
-    if (dataset.demos.empty()) throw std::invalid_argument("the dataset has no demonstrations");
+    if (dataset.demos.empty()) throw Error("the dataset has no demonstrations");
     TrainingData data;
     const int channels = dataset.channels.empty() ? int(dataset.demos.front().values.cols())
                                                   : dataset.channelCount();
-    if (channels == 0) throw std::invalid_argument("the dataset has no channels");
+    if (channels == 0) throw Error("the dataset has no channels");
     data.channels = dataset.channels;
     for (int c = int(data.channels.size()); c < channels; ++c)
         data.channels.push_back("channel" + std::to_string(c));

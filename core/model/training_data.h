@@ -22,7 +22,7 @@ struct TrainingData {
     std::vector<Eigen::MatrixXf> demos;  // (1 + D) x samples: [t; standardized values]
 };
 
-// Throws std::invalid_argument naming the demo (and row) for empty, mis-shaped or non-finite
+// Throws sb::Error naming the demo (and row) for empty, mis-shaped or non-finite
 // data.
 TrainingData prepareTrainingData(const Dataset& dataset, const ModelConfig& config);
 

@@ -1,5 +1,6 @@
 // Inference on a trained VQ-CNMP: standardization applied on the way in, undone on the way out.
 #include "core/model/vq_cnmp.h"
+#include "core/util/diagnostic.h"
 
 #include <stdexcept>
 
@@ -18,10 +19,10 @@ VqCnmp::VqCnmp(ModelConfig config, std::vector<std::string> channels, Standardiz
       net_(makeNetLayout(config_, int(channels_.size())), config_.beta, floor_) {
     const Eigen::Index d = Eigen::Index(channels_.size());
     if (stats_.mean.size() != d || stats_.scale.size() != d || floor_.size() != d)
-        throw std::invalid_argument("model: standardization or sigma floor size differs from " +
+        throw Error("model: standardization or sigma floor size differs from " +
                                     std::to_string(d) + " channels");
     if (Eigen::Index(params_.size()) != net_.layout().size)
-        throw std::invalid_argument("model: " + std::to_string(params_.size()) +
+        throw Error("model: " + std::to_string(params_.size()) +
                                     " parameters, the configuration needs " +
                                     std::to_string(net_.layout().size));
 }
@@ -37,11 +38,11 @@ Eigen::VectorXd VqCnmp::code(int k) const {
 Eigen::MatrixXd VqCnmp::observations(const Eigen::VectorXd& times,
                                      const Eigen::MatrixXd& values) const {
     if (values.cols() != channelCount())
-        throw std::invalid_argument("observations have " + std::to_string(values.cols()) +
+        throw Error("observations have " + std::to_string(values.cols()) +
                                     " channels, the model expects " +
                                     std::to_string(channelCount()));
     if (values.rows() != times.size() || times.size() == 0)
-        throw std::invalid_argument("observations need one time per row and at least one row");
+        throw Error("observations need one time per row and at least one row");
     Eigen::MatrixXd obs(1 + values.cols(), values.rows());
     obs.row(0) = times.transpose();
     obs.bottomRows(values.cols()) =
@@ -68,7 +69,7 @@ Decoding VqCnmp::decode(int k, const Eigen::VectorXd& times) const {
 
 Decoding VqCnmp::decode(const Eigen::VectorXd& z, const Eigen::VectorXd& times) const {
     if (z.size() != config_.latent)
-        throw std::invalid_argument("latent has " + std::to_string(z.size()) +
+        throw Error("latent has " + std::to_string(z.size()) +
                                     " entries, the model expects " +
                                     std::to_string(config_.latent));
     Eigen::MatrixXd mean, sigma;
@@ -89,9 +90,9 @@ Eigen::VectorXd VqCnmp::evenTimes(int samples) {
 double VqCnmp::meanLossGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& times,
                                 const std::vector<int>& channels, const Eigen::MatrixXd& targets,
                                 Eigen::VectorXd& grad) const {
-    if (z.size() != config_.latent) throw std::invalid_argument("latent size differs from model");
+    if (z.size() != config_.latent) throw Error("latent size differs from model");
     if (targets.rows() != times.size() || targets.cols() != Eigen::Index(channels.size()))
-        throw std::invalid_argument("targets must be times x chosen channels");
+        throw Error("targets must be times x chosen channels");
     for (int c : channels)
         if (c < 0 || c >= channelCount())
             throw std::out_of_range("channel index " + std::to_string(c) + " outside 0.." +

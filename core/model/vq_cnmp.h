@@ -58,7 +58,7 @@ public:
     int codes() const { return config_.codes; }
     Eigen::VectorXd code(int k) const;  // codebook vector k; throws std::out_of_range
 
-    // All samples of the demo are the observations. Throws std::invalid_argument when the
+    // All samples of the demo are the observations. Throws sb::Error when the
     // channel count differs from the model's.
     Encoding encode(const Demonstration& demo) const;
     // An observation set: times in [0, 1], values (points x channels) in original units.

@@ -147,7 +147,7 @@ StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
     r.trace.before = r.trace.after = state;
     try {
         r.latent = planLatent(model, start, step.skill.action, target, options.latent, &planned);
-    } catch (const std::invalid_argument& e) {
+    } catch (const Error& e) {
         r.reason = std::string("the model cannot be planned with: ") + e.what();
         return r;
     }

@@ -88,7 +88,7 @@ struct LatentPlan {
 
 // Starts from `start` (a skill's code vector) and moves the decoded mean position at the contact
 // time onto `target` (robot base frame): the object's grasp point for a pick, the tool point over
-// the place position for a place, the pour point for a pour. Throws std::invalid_argument when
+// the place position for a place, the pour point for a pour. Throws sb::Error when
 // the model lacks the position or gripper channels. With `scene`, the path also keeps the
 // gripper clear of its obstacles (LatentPlanOptions::clearanceWeight).
 LatentPlan planLatent(const VqCnmp& model, const Eigen::VectorXd& start, SkillAction action,

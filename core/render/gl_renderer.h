@@ -12,13 +12,14 @@
 #include <tuple>
 
 #include "core/render/scene_description.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 
 // Offscreen rendering failed: no OSMesa library, no context, a shader error, a bad size.
-class RenderError : public std::runtime_error {
+class RenderError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    using Error::Error;
 };
 
 using GlProc = void (*)();

@@ -1,5 +1,6 @@
 // Building the replay of a discovered skill from its decoded mean and member demos.
 #include "core/render/skill_replay.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,27 @@
 #include "core/sim/demonstrator.h"
 
 namespace sb {
+namespace {
+
+double seconds(const Demonstration& demo) { return demo.duration > 0 ? demo.duration : 1.0; }
+
+}  // namespace
+
+EeTrajectory playedSkillTrajectory(const Dataset& dataset, const DiscoveredSkill& skill,
+                                   const std::vector<std::string>& channels) {
+    if (skill.decoded.times.size() == 0) throw Error("the skill has no decoded trajectory");
+    double duration = 0;
+    int members = 0;
+    for (const std::string& id : skill.members) {
+        if (const Demonstration* demo = dataset.find(id)) {
+            duration += seconds(*demo);
+            ++members;
+        }
+    }
+    duration = members > 0 ? duration / members : 1.0;
+    return trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean, channels,
+                                &dataset.poseMap);
+}
 
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
                                                  const DiscoveredSkill& skill,
@@ -21,29 +43,17 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
             "when importing: --position A,B,C)";
         return nullptr;
     }
-    if (skill.decoded.times.size() == 0) {
-        why = "the skill has no decoded trajectory";
-        return nullptr;
-    }
     ReplayPaths paths;
-    double duration = 0;
-    int members = 0;
-    for (const std::string& id : skill.members) {
-        const Demonstration* demo = dataset.find(id);
-        if (!demo) continue;
-        const double seconds = demo->duration > 0 ? demo->duration : 1.0;
-        paths.demos.push_back(trajectoryFromMatrix(demo->time * seconds, demo->values,
-                                                   dataset.channels, &dataset.poseMap));
-        duration += seconds;
-        ++members;
-    }
-    duration = members > 0 ? duration / members : 1.0;
     try {
-        paths.mean = trajectoryFromMatrix(skill.decoded.times * duration, skill.decoded.mean,
-                                          channels, &dataset.poseMap);
-    } catch (const std::invalid_argument& e) {
+        paths.mean = playedSkillTrajectory(dataset, skill, channels);
+    } catch (const Error& e) {
         why = e.what();
         return nullptr;
+    }
+    for (const std::string& id : skill.members) {
+        if (const Demonstration* demo = dataset.find(id))
+            paths.demos.push_back(trajectoryFromMatrix(demo->time * seconds(*demo), demo->values,
+                                                       dataset.channels, &dataset.poseMap));
     }
     // The band's radius: the positional sigma's length at each sample.
     for (Eigen::Index i = 0; i < skill.decoded.sigma.rows(); ++i)
@@ -59,8 +69,8 @@ EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, 
     try {
         return trajectoryFromMatrix(decoded.times * duration, decoded.mean, model.channels(),
                                     &model.poseMap());
-    } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("the model cannot be replayed: ") + e.what());
+    } catch (const Error& e) {
+        throw Error(std::string("the model cannot be replayed: ") + e.what());
     }
 }
 

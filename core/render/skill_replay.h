@@ -24,9 +24,15 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
                                                  std::string& why,
                                                  std::shared_ptr<const RobotModel> robot = nullptr);
 
+// The skill's decoded mean as a base-frame trajectory over its members' mean duration (1 s for
+// a member without one), as the replay, the snapshot grid and the labelers play it. Throws
+// sb::Error when the skill has no decoding or `channels` (the model's) hold no position.
+EeTrajectory playedSkillTrajectory(const Dataset& dataset, const DiscoveredSkill& skill,
+                                   const std::vector<std::string>& channels);
+
 // The decoded mean of `code` as a base-frame trajectory of `samples` samples over `duration`
 // seconds (models store no time span), through the model's pose map. Throws
-// std::invalid_argument naming the channels when the model has no position.
+// sb::Error naming the channels when the model has no position.
 EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration);
 
 }  // namespace sb

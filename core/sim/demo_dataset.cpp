@@ -1,5 +1,6 @@
 // Writing generated demonstrations as a dataset folder: shuffled demo_NNN.csv plus labels.json.
 #include <cstdio>
+#include "core/util/diagnostic.h"
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
@@ -17,7 +18,7 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
                                           std::uint64_t seed) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    if (ec) throw Error("cannot create " + dir.string() + ": " + ec.message());
 
     // Fisher-Yates with our own Rng so the order is the same on every platform.
     std::vector<std::size_t> order(demos.size());

@@ -1,5 +1,6 @@
 // Scripted demonstrations: keyframes per skill, minimum-jerk motion, seeded variation.
 #include "core/sim/demonstrator.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <cmath>
@@ -245,12 +246,12 @@ GeneratedDemo generateDemo(const KitchenScene& scene, const SkillSpec& skill, st
                            const DemoOptions& options) {
     if (skill.region < 0 || skill.region >= static_cast<int>(scene.regions.size()) ||
         !parseSkillLabel(scene, skillLabel(scene, skill))) {
-        throw std::invalid_argument("the scene has no such skill");
+        throw Error("the scene has no such skill");
     }
     Rng rng(seed);
     const Region& r = scene.regions[skill.region];
     const std::vector<int> objects = candidates(scene, skill);
-    if (objects.empty()) throw std::invalid_argument("no object can be used for this skill");
+    if (objects.empty()) throw Error("no object can be used for this skill");
     GeneratedDemo demo;
     demo.skill = skill;
     demo.label = skillLabel(scene, skill);

@@ -51,7 +51,7 @@ struct GeneratedDemo {
 
 // One demonstration; the same (scene, skill, seed, options) always gives the same demo. The
 // object and its position (pick) or the target position (place, pour) are sampled inside the
-// region's demo area. Throws std::invalid_argument for a skill the scene cannot do.
+// region's demo area. Throws sb::Error for a skill the scene cannot do.
 GeneratedDemo generateDemo(const KitchenScene& scene, const SkillSpec& skill, std::uint64_t seed,
                            const DemoOptions& options = {});
 

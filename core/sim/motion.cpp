@@ -1,5 +1,6 @@
 // Minimum-jerk keyframe interpolation.
 #include "core/sim/motion.h"
+#include "core/util/diagnostic.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -13,7 +14,7 @@ double minimumJerk(double s) {
 
 EeTrajectory sampleMotion(const std::vector<MotionKey>& keys, int samples, double rate) {
     if (keys.size() < 2 || samples < 2 || rate <= 0.0) {
-        throw std::invalid_argument("sampleMotion needs two keys, two samples and a rate > 0");
+        throw Error("sampleMotion needs two keys, two samples and a rate > 0");
     }
     double total = 0.0;
     for (std::size_t k = 1; k < keys.size(); ++k) total += keys[k].duration;

@@ -130,14 +130,12 @@ EeTrajectory loadTrajectoryCsv(const std::filesystem::path& file) {
 }
 
 const Eigen::Quaterniond& defaultApproach() {
+    // A missing or broken bundled scene is an InputError naming it: an installation without
+    // its resources cannot pose position-only data, and says so instead of guessing.
     static const Eigen::Quaterniond kApproach = [] {
-        try {
-            const KitchenScene scene = loadDefaultScene();
-            return Eigen::Quaterniond(scene.baseToWorld().linear().transpose() *
-                                      scene.robot.home.orientation.toRotationMatrix());
-        } catch (const std::exception&) {
-            return Eigen::Quaterniond::Identity();
-        }
+        const KitchenScene scene = loadDefaultScene();
+        return Eigen::Quaterniond(scene.baseToWorld().linear().transpose() *
+                                  scene.robot.home.orientation.toRotationMatrix());
     }();
     return kApproach;
 }
@@ -148,11 +146,11 @@ EeTrajectory trajectoryFromMatrix(const Eigen::VectorXd& time, const Eigen::Matr
     if (pose.position < 0) {
         std::string have;
         for (const std::string& c : channels) have += (have.empty() ? "" : ",") + c;
-        throw std::invalid_argument("no position among the channels " + have +
+        throw Error("no position among the channels " + have +
                                     " (import maps the position with --position)");
     }
     if (time.size() != values.rows())
-        throw std::invalid_argument("time and values differ in length");
+        throw Error("time and values differ in length");
     EeTrajectory traj;
     traj.hasGripper = pose.gripper >= 0;
     for (Eigen::Index i = 0; i < values.rows(); ++i) {

@@ -40,7 +40,7 @@ EeTrajectory loadTrajectoryCsv(const std::filesystem::path& file);
 // Builds a trajectory from a samples x channels matrix with the given channel names (as models
 // decode it), reading the pose channels import made (poseLayout): a position is needed; without
 // an orientation every sample has the map's fixed one (defaultApproach() when it gives none),
-// without a gripper it stays open. Throws std::invalid_argument when there is no position.
+// without a gripper it stays open. Throws sb::Error when there is no position.
 // The default kitchen's robot home orientation in its base frame: the approach from above that a
 // position-only log is replayed with (identity when the scene cannot be read).
 const Eigen::Quaterniond& defaultApproach();

@@ -1,5 +1,6 @@
 // Atomic file replacement with POSIX calls: temp file, fsync, backup, rename, fsync the folder.
 #include "core/util/atomic_file.h"
+#include "core/util/diagnostic.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -19,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what, int err) {
-    throw std::runtime_error("cannot save " + file.string() + ": " + what + ": " +
+    throw Error("cannot save " + file.string() + ": " + what + ": " +
                              std::strerror(err));
 }
 

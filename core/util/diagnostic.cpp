@@ -24,7 +24,10 @@ std::string Diagnostic::text() const {
     return out;
 }
 
-InputError::InputError(Diagnostic d) : std::runtime_error(d.text()), diagnostic_(std::move(d)) {}
+Error::Error(Diagnostic d) : std::runtime_error(d.text()), diagnostic_(std::move(d)) {}
+
+Error::Error(const std::string& message)
+    : std::runtime_error(message), diagnostic_{Severity::Error, {}, 0, 0, {}, message} {}
 
 void failAt(const std::filesystem::path& file, int line, int column, const std::string& message,
             const std::string& field) {

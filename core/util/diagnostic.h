@@ -25,14 +25,23 @@ struct Diagnostic {
     std::string text() const;
 };
 
-// Thrown by readers when a file cannot be used; carries the diagnostic.
-class InputError : public std::runtime_error {
+// The one exception family of core (docs/architecture.md, "Errors"): everything core throws
+// about what a user gave it, or a caller asked of it, is an Error carrying a Diagnostic.
+// what() is the diagnostic's text; an Error made from a bare message reads as that message.
+class Error : public std::runtime_error {
 public:
-    explicit InputError(Diagnostic d);
+    explicit Error(Diagnostic d);
+    explicit Error(const std::string& message);
     const Diagnostic& diagnostic() const { return diagnostic_; }
 
 private:
     Diagnostic diagnostic_;
+};
+
+// A file that cannot be used: readers, scenes, projects, labels, goals, robots.
+class InputError : public Error {
+public:
+    using Error::Error;
 };
 
 // Shorthand for readers: throw an InputError at a place in a file.

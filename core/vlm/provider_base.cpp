@@ -1,5 +1,6 @@
 // Shared provider plumbing: retries, status mapping, key hygiene.
 #include "core/vlm/provider_base.h"
+#include "core/util/diagnostic.h"
 
 #include <cctype>
 #include <cstdlib>
@@ -16,7 +17,7 @@ std::string providerName(ProviderKind kind) {
 ProviderKind providerFromName(const std::string& name) {
     if (name == "openai") return ProviderKind::OpenAi;
     if (name == "gemini") return ProviderKind::Gemini;
-    throw std::invalid_argument("unknown VLM provider '" + name +
+    throw Error("unknown VLM provider '" + name +
                                 "'; expected 'openai' (any OpenAI-compatible server) or 'gemini'");
 }
 

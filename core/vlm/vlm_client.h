@@ -17,7 +17,7 @@ enum class ProviderKind { OpenAi, Gemini };
 
 // "openai" / "gemini", as settings and the CLI spell them.
 std::string providerName(ProviderKind kind);
-// Throws std::invalid_argument naming the accepted values.
+// Throws sb::Error naming the accepted values.
 ProviderKind providerFromName(const std::string& name);
 
 struct ProviderConfig {

@@ -2,17 +2,17 @@
 // kind the GUI can act on (ask for a key, wait, retry) and a message that never holds the key.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "core/util/diagnostic.h"
 
 namespace sb {
 
 enum class VlmErrorKind { Auth, RateLimit, Server, BadAnswer, Timeout, Cancelled, Network };
 
-class VlmError : public std::runtime_error {
+class VlmError : public Error {
 public:
-    VlmError(VlmErrorKind kind, const std::string& message)
-        : std::runtime_error(message), kind_(kind) {}
+    VlmError(VlmErrorKind kind, const std::string& message) : Error(message), kind_(kind) {}
     VlmErrorKind kind() const { return kind_; }
 
 private:

@@ -11,9 +11,9 @@
 #include <QTest>
 
 #include "tests/support/foreign_demos.h"
-#include "widgets/app_settings.h"
-#include "widgets/channels_dialog.h"
-#include "widgets/main_window.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/data/channels_dialog.h"
+#include "widgets/shell/main_window.h"
 
 namespace {
 

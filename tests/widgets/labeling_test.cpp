@@ -22,12 +22,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/sim/demonstrator.h"
-#include "widgets/app_settings.h"
-#include "widgets/log_view.h"
-#include "widgets/main_window.h"
-#include "widgets/skill_table_model.h"
-#include "widgets/skills_panel.h"
-#include "widgets/training_panel.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/log_view.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_panel.h"
+#include "widgets/training/training_panel.h"
 
 namespace {
 

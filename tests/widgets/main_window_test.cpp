@@ -20,13 +20,13 @@
 #include <QValueAxis>
 #include <cmath>
 
-#include "widgets/app_settings.h"
-#include "widgets/channel_plot.h"
-#include "widgets/demo_table_model.h"
-#include "widgets/demonstrations_panel.h"
-#include "widgets/main_window.h"
-#include "widgets/problem_table_model.h"
-#include "widgets/problems_dialog.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/data/channel_plot.h"
+#include "widgets/data/demo_table_model.h"
+#include "widgets/data/demonstrations_panel.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/shell/problem_table_model.h"
+#include "widgets/shell/problems_dialog.h"
 
 namespace {
 

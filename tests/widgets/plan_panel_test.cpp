@@ -24,8 +24,8 @@
 #include "core/plan/plan_file.h"
 #include "core/sim/demonstrator.h"
 #include "tests/support/temp_dir.h"
-#include "widgets/plan_panel.h"
-#include "widgets/plan_step_model.h"
+#include "widgets/planning/plan_panel.h"
+#include "widgets/planning/plan_step_model.h"
 
 namespace {
 

@@ -29,14 +29,14 @@
 #include "core/sim/demonstrator.h"
 #include "tests/support/http_test_server.h"
 #include "tests/support/vlm_replies.h"
-#include "widgets/app_settings.h"
-#include "widgets/labeling_panel.h"
-#include "widgets/main_window.h"
-#include "widgets/proposal_table_model.h"
-#include "widgets/settings_dialog.h"
-#include "widgets/skill_table_model.h"
-#include "widgets/skills_panel.h"
-#include "widgets/training_panel.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/labeling/labeling_panel.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/labeling/proposal_table_model.h"
+#include "widgets/shell/settings_dialog.h"
+#include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_panel.h"
+#include "widgets/training/training_panel.h"
 
 namespace {
 

@@ -15,12 +15,12 @@
 
 #include "tests/core/robot/mesh_fixtures.h"
 #include "tests/support/temp_dir.h"
-#include "widgets/app_settings.h"
-#include "widgets/log_view.h"
-#include "widgets/main_window.h"
-#include "widgets/robot_status.h"
-#include "widgets/robot_view_panel.h"
-#include "widgets/settings_dialog.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/log_view.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/robot_view/robot_status.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/shell/settings_dialog.h"
 
 namespace {
 

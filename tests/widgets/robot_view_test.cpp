@@ -13,9 +13,9 @@
 
 #include "core/render/kitchen_replay.h"
 #include "core/sim/demonstrator.h"
-#include "widgets/robot_view.h"
-#include "widgets/robot_view_panel.h"
-#include "widgets/timeline.h"
+#include "widgets/robot_view/robot_view.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/robot_view/timeline.h"
 
 namespace {
 

@@ -23,17 +23,17 @@
 
 #include "core/discovery/discovery.h"
 #include "core/sim/demonstrator.h"
-#include "widgets/app_settings.h"
-#include "widgets/channel_plot.h"
-#include "widgets/demo_table_model.h"
-#include "widgets/demonstrations_panel.h"
-#include "widgets/loss_chart.h"
-#include "widgets/main_window.h"
-#include "widgets/robot_view.h"
-#include "widgets/robot_view_panel.h"
-#include "widgets/skill_table_model.h"
-#include "widgets/skills_panel.h"
-#include "widgets/training_panel.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/data/channel_plot.h"
+#include "widgets/data/demo_table_model.h"
+#include "widgets/data/demonstrations_panel.h"
+#include "widgets/training/loss_chart.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/robot_view/robot_view.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_panel.h"
+#include "widgets/training/training_panel.h"
 
 namespace {
 

@@ -1,4 +1,5 @@
 // A dataset narrowed to some of its channels in memory (the Training panel's channel ticks).
+#include "core/util/diagnostic.h"
 #include "core/data/channel_selection.h"
 
 #include <gtest/gtest.h>
@@ -27,7 +28,7 @@ TEST(ChannelSelection, KeepsColumnsAndStats) {
     // Statistics are per channel, so the selected ones keep theirs.
     EXPECT_EQ(some.stats.mean(0), full.stats.mean(7));
     EXPECT_EQ(some.stats.scale(1), full.stats.scale(0));
-    EXPECT_THROW(selectChannels(full, {"nope"}), std::invalid_argument);
+    EXPECT_THROW(selectChannels(full, {"nope"}), sb::Error);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/util/diagnostic.h"
 #include "core/data/importer.h"
 #include "data_test_util.h"
 
@@ -40,7 +41,7 @@ TEST(Processing, ResampleInterpolatesLinearly) {
     resampleDemonstration(d, 2);
     EXPECT_DOUBLE_EQ(d.values(0, 0), 0.0);
     EXPECT_DOUBLE_EQ(d.values(1, 0), 4.0);
-    EXPECT_THROW(resampleDemonstration(d, 1), std::invalid_argument);
+    EXPECT_THROW(resampleDemonstration(d, 1), sb::Error);
 }
 
 TEST(Processing, ResampleOptionGivesCommonLength) {

@@ -1,5 +1,6 @@
 // Fold bookkeeping: run order, settings checks, results independent of the number of
 // workers, resuming without redoing runs, cancellation and errors in a worker.
+#include "core/util/diagnostic.h"
 #include "core/discovery/fold.h"
 
 #include <gtest/gtest.h>
@@ -44,7 +45,7 @@ TEST(ValidateFoldSettings, NamesTheField) {
     EXPECT_NE(validateFoldSettings(s, 9).find("assignment"), std::string::npos);
     s = test::tinyFold({2}, 1);
     s.train.iterations = 0;
-    EXPECT_THROW(runFold(test::tinyData(), s, {}, {}), std::invalid_argument);
+    EXPECT_THROW(runFold(test::tinyData(), s, {}, {}), sb::Error);
 }
 
 TEST(RunFold, OneOrTwoWorkersGiveTheSameRuns) {

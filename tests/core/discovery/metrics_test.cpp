@@ -1,4 +1,5 @@
 // Clustering metrics against values worked out by hand.
+#include "core/util/diagnostic.h"
 #include "core/discovery/metrics.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,7 @@ TEST(SamePartition, IgnoresHowCodesAreNumbered) {
     // One code for two groups fails in either direction.
     EXPECT_FALSE(samePartition({0, 1}, {0, 0}));
     EXPECT_FALSE(samePartition({0, 0}, {0, 1}));
-    EXPECT_THROW(samePartition({0, 1}, {0}), std::invalid_argument);
+    EXPECT_THROW(samePartition({0, 1}, {0}), sb::Error);
 }
 
 TEST(AdjustedRandIndex, MatchesHandComputedValues) {

@@ -1,6 +1,7 @@
 // Inference API of a trained VQ-CNMP: units, free latents, d/dz in original units.
 #include <gtest/gtest.h>
 
+#include "core/util/diagnostic.h"
 #include "core/model/trainer.h"
 #include "shapes.h"
 
@@ -37,7 +38,7 @@ TEST(Model, CodeDecodeEqualsFreeLatentDecode) {
     const Decoding b = trained().decode(trained().code(1), t);
     EXPECT_EQ(a.mean, b.mean);
     EXPECT_THROW(trained().decode(3, t), std::out_of_range);
-    EXPECT_THROW(trained().decode(Eigen::VectorXd::Zero(4), t), std::invalid_argument);
+    EXPECT_THROW(trained().decode(Eigen::VectorXd::Zero(4), t), sb::Error);
 }
 
 TEST(Model, EncodeGivesDistanceToEveryCode) {
@@ -46,7 +47,7 @@ TEST(Model, EncodeGivesDistanceToEveryCode) {
     ASSERT_EQ(e.distances.size(), 3);
     EXPECT_EQ(e.distances.minCoeff(), e.distances(e.code));
     EXPECT_NEAR(e.distances(e.code), (trained().code(e.code) - e.latent).norm(), 1e-12);
-    EXPECT_THROW(trained().encode(demo.time, Eigen::MatrixXd::Zero(20, 3)), std::invalid_argument);
+    EXPECT_THROW(trained().encode(demo.time, Eigen::MatrixXd::Zero(20, 3)), sb::Error);
 }
 
 TEST(Model, MeanLossGradientInOriginalUnits) {

@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "core/util/diagnostic.h"
 #include "core/model/trainer.h"
 #include "shapes.h"
 
@@ -99,16 +100,16 @@ TEST(Trainer, BadInputIsAReadableError) {
     try {
         train(data, test::smallModel(3), shortRun(10), 1);
         FAIL() << "no error";
-    } catch (const std::invalid_argument& e) {
+    } catch (const sb::Error& e) {
         EXPECT_NE(std::string(e.what()).find("shape1_0"), std::string::npos) << e.what();
     }
     const Dataset good = test::threeShapes(1, 10);
     TrainConfig config = shortRun(10);
     config.assignment = {0, 5, 1};
-    EXPECT_THROW(train(good, test::smallModel(3), config, 1), std::invalid_argument);
+    EXPECT_THROW(train(good, test::smallModel(3), config, 1), sb::Error);
     config.assignment.clear();
     config.batch = 0;
-    EXPECT_THROW(train(good, test::smallModel(3), config, 1), std::invalid_argument);
+    EXPECT_THROW(train(good, test::smallModel(3), config, 1), sb::Error);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The latent planner on a small model trained here on kitchen demos: targets inside
 // and a few cm beyond the demonstrated area, weights untouched, honest residuals, bad channels.
+#include "core/util/diagnostic.h"
 #include "core/plan/latent_planner.h"
 
 #include <gtest/gtest.h>
@@ -227,7 +228,7 @@ TEST_F(LatentPlannerTest, BadChannelsAndLatentsAreClearErrors) {
     try {
         planLatent(renamed, renamed.code(pick_), SkillAction::Pick, Eigen::Vector3d::Zero());
         FAIL() << "no error";
-    } catch (const std::invalid_argument& e) {
+    } catch (const sb::Error& e) {
         EXPECT_NE(std::string(e.what()).find("needs the position and the gripper"),
                   std::string::npos)
             << e.what();
@@ -236,7 +237,7 @@ TEST_F(LatentPlannerTest, BadChannelsAndLatentsAreClearErrors) {
     try {
         planLatent(*model_, Eigen::VectorXd::Zero(3), SkillAction::Pick, Eigen::Vector3d::Zero());
         FAIL() << "no error";
-    } catch (const std::invalid_argument& e) {
+    } catch (const sb::Error& e) {
         EXPECT_NE(std::string(e.what()).find("3 entries"), std::string::npos) << e.what();
     }
 }

@@ -1,6 +1,7 @@
 // Tests of the offline labeler on the real kitchen: every demo of the default
 // dataset, decoded-mean-like averages of each skill's demos, degraded variants, and trajectories
 // that say nothing.
+#include "core/util/diagnostic.h"
 #include "core/sim/offline_labeler.h"
 
 #include <gtest/gtest.h>
@@ -199,7 +200,7 @@ TEST(OfflineLabelerPoseMap, WithoutAGripperItSaysSoAndWithoutOrientationTheAppro
                   .orientation.angularDistance(*map.fixedOrientation),
               1e-12);
     EXPECT_THROW(trajectoryFromMatrix(Eigen::Vector3d(0, 1, 2), xyz, {"a", "b", "c"}),
-                 std::invalid_argument);
+                 sb::Error);
 }
 
 TEST_F(OfflineLabelerTest, CarryingWithoutTiltingSaysNothing) {

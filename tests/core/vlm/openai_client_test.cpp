@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/util/diagnostic.h"
 #include "core/vlm/vlm_client.h"
 #include "tests/support/http_test_server.h"
 #include "tests/support/vlm_replies.h"
@@ -231,7 +232,7 @@ TEST(OpenAiClient, KeyComesFromSettingsFirstThenTheEnvironment) {
     ::unsetenv("OPENAI_API_KEY");
     EXPECT_EQ(resolveApiKey(ProviderKind::OpenAi, ""), "");
     EXPECT_EQ(providerFromName("gemini"), ProviderKind::Gemini);
-    EXPECT_THROW(providerFromName("claude-ish"), std::invalid_argument);
+    EXPECT_THROW(providerFromName("claude-ish"), sb::Error);
 }
 
 }  // namespace

@@ -1,0 +1,117 @@
+// Contents of the Labeling dock: the machine label proposals, the selected one in detail (its
+// snapshot grid, the model's analysis or the offline reason, label, confidence, source, time),
+// Accept / Reject / Accept all above a confidence, and the progress of a labeling run.
+#pragma once
+
+#include <QFutureWatcher>
+#include <QImage>
+#include <QMap>
+#include <QWidget>
+#include <functional>
+#include <memory>
+
+#include "core/render/kitchen_replay.h"
+#include "core/render/snapshot_grid.h"
+
+class QDoubleSpinBox;
+class QHBoxLayout;
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QTableView;
+
+namespace sb {
+
+class ProposalTableModel;
+
+class LabelingPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    // A skill's snapshot grid, or why there is none.
+    struct Grid {
+        QImage image;
+        QString error;
+    };
+
+    // The replay of a skill id for its grid; null when the skill cannot be replayed.
+    using ReplayProvider = std::function<std::shared_ptr<const KitchenReplay>(int skillId)>;
+
+    explicit LabelingPanel(QWidget* parent = nullptr);
+    ~LabelingPanel() override;  // waits for a grid being rendered
+
+    ProposalTableModel* model() const { return model_; }
+    QTableView* table() const { return table_; }
+    QPushButton* acceptButton() const { return accept_; }
+    QPushButton* rejectButton() const { return reject_; }
+    QPushButton* acceptAllButton() const { return acceptAll_; }
+    QDoubleSpinBox* thresholdSpin() const { return threshold_; }
+    QPushButton* cancelButton() const { return cancel_; }
+    QLabel* progressLabel() const { return progressText_; }
+    QLabel* gridLabel() const { return grid_; }
+
+    // Row of the selected proposal, -1 when none.
+    int selectedProposal() const;
+    void selectProposal(int row);
+
+    // Grids are rendered on a worker thread, one at a time, and kept per skill until cleared.
+    void setReplayProvider(ReplayProvider provider) { replays_ = std::move(provider); }
+    void setGridOptions(const GridOptions& options);
+    void clearGrids();
+    // The skill whose grid is shown, -1 when none (yet).
+    int gridSkill() const { return gridSkill_; }
+
+    // A labeling run: before skill `index` of `total`; secondsLeft < 0 is not known yet.
+    void showProgress(int index, int total, int skillId, double secondsLeft);
+    // The run ended; `text` says how.
+    void showFinished(const QString& text);
+
+signals:
+    void acceptRequested(int row);
+    void rejectRequested(int row);
+    void acceptAllRequested(double threshold);
+    void cancelRequested();
+    void gridShown(int skillId);
+    // The selected proposal's skill, so the window can show that skill too.
+    void proposalSelected(int skillId);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    QWidget* createProposalList();
+    QHBoxLayout* createStatusRow();
+    QWidget* createDetails();
+    void showSelected();
+    void requestGrid(int skillId);
+    void finishGrid();
+    void showGridImage();
+    void showLargeGrid();
+
+    ProposalTableModel* model_;
+    QTableView* table_;
+    QPushButton* accept_;
+    QPushButton* reject_;
+    QPushButton* acceptAll_;
+    QDoubleSpinBox* threshold_;
+    QLabel* progressText_;
+    QProgressBar* progressBar_;
+    QPushButton* cancel_;
+    QLabel* grid_;
+    QLabel* label_;
+    QLabel* confidence_;
+    QLabel* source_;
+    QLabel* time_;
+    QPlainTextEdit* analysis_;
+
+    ReplayProvider replays_;
+    GridOptions gridOptions_;
+    QMap<int, Grid> grids_;  // per skill id
+    QFutureWatcher<Grid>* gridWatcher_;
+    int renderingSkill_ = -1;
+    int wantedSkill_ = -1;  // the grid to show next; rendered when the running one is done
+    int gridSkill_ = -1;
+};
+
+}  // namespace sb

@@ -1,0 +1,200 @@
+// The Plan panel's list of plans: the project keeps several, one is shown and edited at a time.
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+
+#include "core/util/diagnostic.h"
+#include "core/plan/plan_file.h"
+#include "widgets/planning/plan_panel.h"
+#include "widgets/planning/plan_step_model.h"
+#include "widgets/shell/qt_text.h"
+
+namespace sb {
+
+struct PlanPanel::LoadedPlan {
+    int task = -1;  // in tasks_; -1: the project's own kitchen
+    KitchenScene kitchen;
+    PlanRecord record;
+};
+
+QLayout* PlanPanel::createPlanList(QWidget* box) {
+    auto* row = new QHBoxLayout;
+    planCombo_ = new QComboBox(box);
+    planCombo_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    planCombo_->setMinimumContentsLength(30);
+    planCombo_->setToolTip(tr("The plans saved in the project; each keeps its last run"));
+    newPlan_ = new QPushButton(tr("&New"), box);
+    newPlan_->setToolTip(tr("Start another plan; the shown one stays in the list"));
+    deletePlan_ = new QPushButton(tr("Dele&te"), box);
+    deletePlan_->setToolTip(tr("Remove the shown plan from the project"));
+    row->addWidget(planCombo_, 1);
+    row->addWidget(newPlan_);
+    row->addWidget(deletePlan_);
+    connect(planCombo_, &QComboBox::activated, this, &PlanPanel::selectPlan);
+    connect(newPlan_, &QPushButton::clicked, this, &PlanPanel::newPlan);
+    connect(deletePlan_, &QPushButton::clicked, this, &PlanPanel::deletePlan);
+    return row;
+}
+
+nlohmann::json PlanPanel::shownPlanJson() const {
+    if (shownPlanEmpty()) return {};
+    PlanRecord record;
+    const int t = taskCombo_->currentIndex() - 1;
+    if (t >= 0) record.source = {tasks_[static_cast<std::size_t>(t)].id, variation_->value() - 1};
+    record.goal = goal_->text().toStdString();
+    record.planner = planner_.toStdString();
+    record.steps = steps_->plan();
+    record.ran = ran_;
+    if (ran_) {
+        record.results = steps_->results();
+        record.success = runSuccess_;
+        record.failure = runFailure_.toStdString();
+    }
+    return planToJson(kitchen(), record);
+}
+
+QString PlanPanel::readPlan(const nlohmann::json& plan, const std::filesystem::path& file,
+                            const std::string& field, LoadedPlan& out) const {
+    try {
+        const PlanSource source = planSourceFromJson(plan, file, field);
+        out.task = -1;
+        for (std::size_t i = 0; i < tasks_.size(); ++i) {
+            if (tasks_[i].id == source.task) out.task = static_cast<int>(i);
+        }
+        if (!source.task.empty() && out.task < 0)
+            return tr("%1: %2.task: unknown task '%3'")
+                .arg(toQString(file), toQString(field), toQString(source.task));
+        out.kitchen = out.task >= 0
+                          ? variationScene(base_, tasks_[std::size_t(out.task)], source.variation)
+                          : base_;
+        out.record = planFromJson(out.kitchen, plan, file, field);
+    } catch (const InputError& e) {
+        return toQString(e.diagnostic().text());
+    }
+    return {};
+}
+
+void PlanPanel::showPlan(const nlohmann::json& plan) {
+    showingPlan_ = true;
+    fillPlan(plan);
+    showingPlan_ = false;
+    updateButtons();
+}
+
+void PlanPanel::fillPlan(const nlohmann::json& plan) {
+    LoadedPlan loaded;
+    // Entries were checked when they came in (setPlansJson) or were written here.
+    if (plan.is_null() || !readPlan(plan, {}, "plan", loaded).isEmpty()) {
+        {
+            const QSignalBlocker block(taskCombo_);
+            taskCombo_->setCurrentIndex(0);
+        }
+        goal_->clear();
+        chooseTask();
+        steps_->setPlan({});
+        planner_ = QStringLiteral("edited");
+        ran_ = false;
+        return;
+    }
+    {
+        const QSignalBlocker blockTask(taskCombo_);
+        const QSignalBlocker blockVariation(variation_);
+        taskCombo_->setCurrentIndex(loaded.task + 1);
+        variation_->setEnabled(loaded.task >= 0);
+        if (loaded.task >= 0) {
+            variation_->setRange(
+                1, static_cast<int>(tasks_[std::size_t(loaded.task)].variations.size()));
+            variation_->setValue(loaded.record.source.variation + 1);
+        }
+    }
+    applyKitchen(std::move(loaded.kitchen));
+    const PlanRecord& record = loaded.record;
+    goal_->setText(toQString(record.goal));
+    steps_->setPlan(record.steps, record.ran ? record.results : std::vector<StepSummary>{});
+    planner_ = toQString(record.planner);
+    ran_ = record.ran;
+    runSuccess_ = record.success;
+    runFailure_ = toQString(record.failure);
+}
+
+bool PlanPanel::shownPlanEmpty() const {
+    return goal_->text().trimmed().isEmpty() && steps_->plan().empty();
+}
+
+QString PlanPanel::planListText(int index) const {
+    // The shown plan from the widgets (no serializing per keystroke), the others as saved.
+    const nlohmann::json& saved = plans_[static_cast<std::size_t>(index)];
+    const bool shown = index == shown_;
+    QString goal = shown             ? goal_->text().trimmed()
+                   : saved.is_null() ? QString()
+                                     : toQString(saved.value("goal", std::string())).trimmed();
+    if (goal.isEmpty()) {
+        const bool empty = shown ? shownPlanEmpty() : saved.is_null();
+        goal = empty ? tr("(new plan)") : tr("(no goal)");
+    }
+    return tr("%1. %2").arg(index + 1).arg(goal);
+}
+
+void PlanPanel::refreshPlanList() {
+    if (!planCombo_ || !goal_) return;
+    const QSignalBlocker block(planCombo_);
+    planCombo_->clear();
+    for (int i = 0; i < static_cast<int>(plans_.size()); ++i) planCombo_->addItem(planListText(i));
+    planCombo_->setCurrentIndex(shown_);
+}
+
+void PlanPanel::selectPlan(int index) {
+    if (index < 0 || index >= static_cast<int>(plans_.size()) || isRunning()) return;
+    plans_[static_cast<std::size_t>(shown_)] = shownPlanJson();
+    shown_ = index;
+    showPlan(plans_[static_cast<std::size_t>(index)]);
+    refreshPlanList();
+}
+
+void PlanPanel::newPlan() {
+    if (isRunning()) return;
+    plans_[static_cast<std::size_t>(shown_)] = shownPlanJson();
+    plans_.emplace_back();
+    shown_ = static_cast<int>(plans_.size()) - 1;
+    showPlan({});
+    refreshPlanList();
+}
+
+void PlanPanel::deletePlan() {
+    if (isRunning()) return;
+    plans_.erase(plans_.begin() + shown_);
+    if (plans_.empty()) plans_.emplace_back();
+    shown_ = std::min(shown_, static_cast<int>(plans_.size()) - 1);
+    showPlan(plans_[static_cast<std::size_t>(shown_)]);
+    refreshPlanList();
+    emit plansChanged();
+}
+
+nlohmann::json PlanPanel::plansJson() const {
+    nlohmann::json out = nlohmann::json::array();
+    for (int i = 0; i < static_cast<int>(plans_.size()); ++i) {
+        nlohmann::json plan = i == shown_ ? shownPlanJson() : plans_[static_cast<std::size_t>(i)];
+        if (!plan.is_null()) out.push_back(std::move(plan));
+    }
+    return out;
+}
+
+QString PlanPanel::setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file) {
+    if (!plans.is_array()) return tr("%1: plans: expected an array").arg(toQString(file));
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+        LoadedPlan loaded;
+        const QString error = readPlan(plans[i], file, "plans[" + std::to_string(i) + "]", loaded);
+        if (!error.isEmpty()) return error;
+    }
+    plans_.assign(plans.begin(), plans.end());
+    if (plans_.empty()) plans_.emplace_back();
+    shown_ = 0;
+    showPlan(plans_.front());
+    refreshPlanList();
+    return {};
+}
+
+}  // namespace sb

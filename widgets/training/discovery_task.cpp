@@ -1,0 +1,139 @@
+// Runs sb::runDiscovery on a worker thread; the discovery folder.
+#include "widgets/training/discovery_task.h"
+
+#include <chrono>
+#include <exception>
+
+#include "core/data/channel_selection.h"
+#include "core/util/diagnostic.h"
+#include "core/model/checkpoint.h"
+
+namespace sb {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> demoIds(const Dataset& dataset) {
+    std::vector<std::string> ids;
+    ids.reserve(dataset.demos.size());
+    for (const Demonstration& demo : dataset.demos) ids.push_back(demo.id);
+    return ids;
+}
+
+// The settings as the report stores them. The worker count does not change any result, so a
+// fold continued with more or fewer jobs is still the same fold.
+nlohmann::json comparableSettings(const FoldSettings& settings) {
+    DiscoveryReport report;
+    report.settings = settings;
+    nlohmann::json json = reportToJson(report).value("settings", nlohmann::json::object());
+    json.erase("jobs");
+    return json;
+}
+
+bool sameFold(const DiscoveryReport& report, const Dataset& dataset, const FoldSettings& settings) {
+    return report.demoIds == demoIds(dataset) && report.channels == dataset.channels &&
+           comparableSettings(report.settings) == comparableSettings(settings);
+}
+
+// A report that cannot be read is not resumed, and not overwritten either.
+bool resumable(const fs::path& report, const Dataset& dataset, const FoldSettings& settings,
+               int& finishedRuns) {
+    try {
+        const DiscoveryReport old = loadReport(report);
+        finishedRuns = static_cast<int>(old.runs.size());
+        return sameFold(old, dataset, settings);
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+// Only worth a report when it says something new: the first and last report of a run always
+// pass, the rest at most kMaxUpdatesPerSecond times a second.
+bool due(Clock::time_point& last, const TrainProgress& progress) {
+    const auto now = Clock::now();
+    const auto gap = std::chrono::milliseconds(1000 / DiscoveryTask::kMaxUpdatesPerSecond);
+    const bool edge = progress.iteration >= progress.iterations || last == Clock::time_point{};
+    if (!edge && now - last < gap) return false;
+    last = now;
+    return true;
+}
+
+}  // namespace
+
+DiscoveryFolder chooseDiscoveryFolder(const fs::path& base, const Dataset& dataset,
+                                      const FoldSettings& settings) {
+    for (int n = 1;; ++n) {
+        const fs::path dir = n == 1 ? base : fs::path(base.string() + "-" + std::to_string(n));
+        const DiscoveryFiles files{dir};
+        if (!fs::exists(files.report())) return {dir, false, 0};
+        int finished = 0;
+        if (resumable(files.report(), dataset, settings, finished)) return {dir, true, finished};
+    }
+}
+
+DiscoveryReport loadDiscoveryFolder(const fs::path& dir, const Dataset& dataset) {
+    const DiscoveryFiles files{dir};
+    DiscoveryReport report = loadReport(files.report());
+    const int selected = report.selection.run;
+    if (selected < 0 || selected >= static_cast<int>(report.runs.size())) {
+        failAt(files.report(), 0, 0, "no run was selected (the discovery did not finish)",
+               "selection");
+    }
+    if (report.demoIds != demoIds(dataset)) {
+        failAt(files.report(), 0, 0,
+               "was made from other demonstrations than " + dataset.source.string(), "demoIds");
+    }
+    const VqCnmp model = loadModel(files.selected());
+    Dataset narrowed = selectChannels(dataset, report.channels);
+    report.skills = discoveredSkills(model, narrowed, report.runs[size_t(selected)].assignment);
+    return report;
+}
+
+DiscoveryTask::DiscoveryTask(QObject* parent) : QObject(parent) {}
+
+DiscoveryTask::~DiscoveryTask() { stopAndWait(); }
+
+void DiscoveryTask::start(DiscoveryRequest request) {
+    const size_t runs = foldRuns(request.settings).size();
+    work_.start([this, runs, request = std::move(request)](std::stop_token stop,
+                                                             const BackgroundWork::Post& post) {
+        // One slot per run: calls for one run never overlap, so no lock is needed.
+        std::vector<Clock::time_point> lastReport(runs);
+        Clock::time_point lastRetrain;
+        DiscoveryCallbacks callbacks;
+        callbacks.fold.progress = [&](int run, const TrainProgress& p) {
+            if (!due(lastReport[size_t(run)], p)) return;
+            post([this, run, p] { emit runProgress(run, p); });
+        };
+        callbacks.fold.finished = [&](int run, const RunResult& result, const VqCnmp&) {
+            post([this, run, result] { emit runFinished(run, result); });
+        };
+        callbacks.retrainProgress = [&](const TrainProgress& p) {
+            if (!due(lastRetrain, p)) return;
+            post([this, p] { emit retrainProgress(p); });
+        };
+        callbacks.log = [&](const std::string& text) {
+            post([this, text = QString::fromStdString(text)] { emit message(text); });
+        };
+
+        DiscoveryOutcome outcome;
+        outcome.dir = request.dir;
+        try {
+            const GroundTruth* truth = request.truth ? &*request.truth : nullptr;
+            outcome.report = runDiscovery(*request.dataset, request.settings, request.dir,
+                                          request.resume, truth, callbacks, stop);
+            // A finished discovery always ends retrained; anything short of it was stopped.
+            outcome.stopped = !outcome.report.retrained;
+        } catch (const std::exception& e) {
+            outcome.error = QString::fromStdString(e.what());
+        }
+        post.last([this, outcome = std::move(outcome)] { emit finished(outcome); });
+    });
+}
+
+void DiscoveryTask::requestStop() { work_.requestStop(); }
+
+void DiscoveryTask::stopAndWait() { work_.stopAndWait(); }
+
+}  // namespace sb

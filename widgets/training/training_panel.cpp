@@ -1,0 +1,428 @@
+// The Training dock: discovery settings, Start/Cancel, progress bars and the live loss chart.
+#include "widgets/training/training_panel.h"
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRegularExpressionValidator>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <thread>
+
+#include "core/data/channel_selection.h"
+#include "core/data/ground_truth.h"
+#include "widgets/training/discovery_task.h"
+#include "widgets/training/loss_chart.h"
+#include "widgets/shell/qt_text.h"
+#include "widgets/training/training_progress.h"
+
+namespace sb {
+namespace {
+
+QSpinBox* spin(QWidget* parent, const char* name, int min, int max, int value) {
+    auto* box = new QSpinBox(parent);
+    box->setObjectName(QString::fromLatin1(name));
+    box->setRange(min, max);
+    box->setValue(value);
+    box->setGroupSeparatorShown(true);
+    return box;
+}
+
+}  // namespace
+
+TrainingPanel::TrainingPanel(QWidget* parent)
+    : QWidget(parent),
+      task_(new DiscoveryTask(this)),
+      progress_(new TrainingProgress(this)),
+      chart_(new LossChart(this)) {
+    setObjectName(QStringLiteral("trainingPanel"));
+    connect(task_, &DiscoveryTask::runProgress, this, &TrainingPanel::onRunProgress);
+    connect(task_, &DiscoveryTask::runFinished, this, &TrainingPanel::onRunFinished);
+    connect(task_, &DiscoveryTask::retrainProgress, progress_, &TrainingProgress::retrainProgress);
+    connect(progress_, &TrainingProgress::jobStarted, this, [this](int run, int job) {
+        chart_->setRunState(run, LossChart::RunState::Running, job);
+    });
+    connect(task_, &DiscoveryTask::finished, this, &TrainingPanel::onFinished);
+    connect(task_, &DiscoveryTask::message, this,
+            [this](const QString& text) { emit logMessage(LogView::Level::Info, text); });
+
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(createSettings());
+    layout->addWidget(createProgress());
+    layout->addWidget(chart_, 1);
+    setRunning(false);
+    showStatus(tr("Load demonstrations, then press Start to discover their skills."));
+}
+
+TrainingPanel::~TrainingPanel() = default;
+
+QWidget* TrainingPanel::createSettings() {
+    const FoldSettings defaults;
+    channels_ = new QListWidget(this);
+    channels_->setObjectName(QStringLiteral("trainingChannels"));
+    channels_->setToolTip(tr("The channels the models learn from"));
+    channels_->setFlow(QListView::LeftToRight);
+    channels_->setWrapping(true);
+    channels_->setResizeMode(QListView::Adjust);
+    channels_->setSpacing(1);
+    // Two rows of ticks; more channels scroll.
+    channels_->setFixedHeight(2 * (fontMetrics().height() + 8) + 2 * channels_->frameWidth());
+
+    sizes_ = new QLineEdit(QStringLiteral("3,5,10,20"), this);
+    sizes_->setObjectName(QStringLiteral("sizesEdit"));
+    sizes_->setToolTip(
+        tr("Skill-space sizes K to try, separated by commas. Discovery estimates "
+           "the number of skills from the runs of all sizes."));
+    sizes_->setValidator(new QRegularExpressionValidator(
+        QRegularExpression(QStringLiteral(R"(\s*\d*(\s*,\s*\d*)*\s*)")), sizes_));
+    connect(sizes_, &QLineEdit::textChanged, this, &TrainingPanel::checkSizes);
+    seeds_ = spin(this, "seedsSpin", 1, 1000, defaults.seeds);
+    seeds_->setToolTip(tr("Training runs per size, each from a different random start"));
+    iterations_ = spin(this, "iterationsSpin", 1, 10'000'000, defaults.train.iterations);
+    iterations_->setSingleStep(1000);
+
+    createAdvanced();
+
+    auto* form = new QFormLayout;
+    form->setContentsMargins(0, 0, 0, 0);
+    form->addRow(tr("Channels:"), channels_);
+    form->addRow(tr("Sizes (K):"), sizes_);
+    form->addRow(tr("Seeds:"), seeds_);
+    form->addRow(tr("Iterations:"), iterations_);
+    auto* fields = new QWidget(this);
+    auto* fieldsLayout = new QVBoxLayout(fields);
+    fieldsLayout->setContentsMargins(0, 0, 4, 0);
+    fieldsLayout->addLayout(form);
+    fieldsLayout->addWidget(advancedToggle_, 0, Qt::AlignLeft);
+    fieldsLayout->addWidget(advanced_);
+    fieldsLayout->addStretch(1);
+    // The advanced group makes the form taller than a low dock: it scrolls, the buttons stay.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(fields);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
+    auto* box = new QWidget(this);
+    box->setObjectName(QStringLiteral("trainingSettings"));
+    box->setFixedWidth(330);
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(scroll, 1);
+    layout->addLayout(createButtons());
+    return box;
+}
+
+void TrainingPanel::createAdvanced() {
+    const FoldSettings defaults;
+    advanced_ = new QWidget(this);
+    advanced_->setObjectName(QStringLiteral("advancedSettings"));
+    jobs_ = spin(advanced_, "jobsSpin", 0, 256, defaults.jobs);
+    jobs_->setSpecialValueText(tr("all cores"));
+    jobs_->setToolTip(tr("Runs trained side by side, one per worker thread"));
+    batch_ = spin(advanced_, "batchSpin", 1, 4096, defaults.train.batch);
+    learningRate_ = new QDoubleSpinBox(advanced_);
+    learningRate_->setObjectName(QStringLiteral("learningRateSpin"));
+    learningRate_->setDecimals(5);
+    learningRate_->setRange(0.00001, 1.0);
+    learningRate_->setSingleStep(0.0001);
+    learningRate_->setValue(defaults.train.learningRate);
+    latent_ = spin(advanced_, "latentSpin", 1, 4096, defaults.model.latent);
+    firstSeed_ = spin(advanced_, "firstSeedSpin", 0, std::numeric_limits<int>::max(),
+                      int(defaults.firstSeed));
+    auto* advancedForm = new QFormLayout(advanced_);
+    advancedForm->setContentsMargins(12, 0, 0, 0);
+    advancedForm->addRow(tr("Jobs:"), jobs_);
+    advancedForm->addRow(tr("Batch:"), batch_);
+    advancedForm->addRow(tr("Learning rate:"), learningRate_);
+    advancedForm->addRow(tr("Latent size:"), latent_);
+    advancedForm->addRow(tr("First seed:"), firstSeed_);
+    advanced_->hide();
+
+    advancedToggle_ = new QToolButton(this);
+    advancedToggle_->setObjectName(QStringLiteral("advancedToggle"));
+    advancedToggle_->setText(tr("Advanced"));
+    advancedToggle_->setCheckable(true);
+    advancedToggle_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    advancedToggle_->setArrowType(Qt::RightArrow);
+    advancedToggle_->setAutoRaise(true);
+    connect(advancedToggle_, &QToolButton::toggled, this, [this](bool open) {
+        advancedToggle_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+        advanced_->setVisible(open);
+    });
+}
+
+QLayout* TrainingPanel::createButtons() {
+    start_ = new QPushButton(tr("Start"), this);
+    start_->setObjectName(QStringLiteral("startDiscoveryButton"));
+    start_->setDefault(true);
+    start_->setToolTip(tr("Train the runs and select the model that found the skills"));
+    cancel_ = new QPushButton(tr("Cancel"), this);
+    cancel_->setObjectName(QStringLiteral("cancelDiscoveryButton"));
+    cancel_->setToolTip(tr("Stop; finished runs are kept, and Start continues from them"));
+    connect(start_, &QPushButton::clicked, this, &TrainingPanel::start);
+    connect(cancel_, &QPushButton::clicked, this, &TrainingPanel::cancel);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(start_);
+    buttons->addWidget(cancel_);
+    buttons->addStretch(1);
+    return buttons;
+}
+
+QWidget* TrainingPanel::createProgress() {
+    status_ = new QLabel(this);
+    status_->setObjectName(QStringLiteral("trainingStatus"));
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+
+    auto* box = new QWidget(this);
+    box->setFixedWidth(300);
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(4, 0, 4, 0);
+    layout->addWidget(progress_);
+    layout->addSpacing(4);
+    layout->addWidget(status_, 1);
+    return box;
+}
+
+void TrainingPanel::setDataset(std::shared_ptr<const Dataset> dataset) {
+    dataset_ = std::move(dataset);
+    fillChannels();
+    setRunning(isRunning());
+    if (!isRunning()) {
+        showStatus(dataset_
+                       ? tr("Press Start to discover the skills in the %n demonstration(s).",
+                            nullptr, static_cast<int>(dataset_->demos.size()))
+                       : tr("Load demonstrations, then press Start to discover their skills."));
+    }
+}
+
+void TrainingPanel::fillChannels() {
+    channels_->clear();
+    if (!dataset_) return;
+    for (const std::string& name : dataset_->channels) {
+        auto* item = new QListWidgetItem(toQString(name), channels_);
+        item->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
+        item->setCheckState(Qt::Checked);
+    }
+}
+
+std::vector<std::string> TrainingPanel::checkedChannels() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < channels_->count(); ++i) {
+        if (channels_->item(i)->checkState() == Qt::Checked)
+            names.push_back(channels_->item(i)->text().toStdString());
+    }
+    return names;
+}
+
+FoldSettings TrainingPanel::foldSettings(QString* error) const {
+    FoldSettings settings;
+    settings.sizes.clear();
+    for (const QString& part : sizes_->text().split(QLatin1Char(','))) {
+        bool ok = false;
+        const int size = part.trimmed().toInt(&ok);
+        if (!ok || size < 1) {
+            if (error) {
+                *error =
+                    part.trimmed().isEmpty()
+                        ? tr("Sizes: give whole numbers separated by commas, e.g. 3,5,10,20.")
+                        : tr("Sizes: '%1' is not a positive whole number.").arg(part.trimmed());
+            }
+            return settings;
+        }
+        settings.sizes.push_back(size);
+    }
+    settings.seeds = seeds_->value();
+    settings.firstSeed = static_cast<std::uint64_t>(firstSeed_->value());
+    settings.jobs = jobs_->value();
+    settings.train.iterations = iterations_->value();
+    settings.train.batch = batch_->value();
+    settings.train.learningRate = learningRate_->value();
+    settings.model.latent = latent_->value();
+    if (error) error->clear();
+    return settings;
+}
+
+bool TrainingPanel::isRunning() const { return task_->isRunning(); }
+
+int TrainingPanel::finishedRuns() const { return progress_->finishedRuns(); }
+
+QProgressBar* TrainingPanel::overallBar() const { return progress_->overallBar(); }
+
+const std::vector<QProgressBar*>& TrainingPanel::jobBars() const { return progress_->jobBars(); }
+
+QString TrainingPanel::statusText() const { return status_->text(); }
+
+void TrainingPanel::showStatus(const QString& text, bool error) {
+    status_->setText(text);
+    status_->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+}
+
+void TrainingPanel::checkSizes() {
+    QString error;
+    foldSettings(&error);
+    setRunning(isRunning());  // Start only with usable sizes
+    if (!error.isEmpty()) {
+        showStatus(error, true);
+    } else if (!isRunning()) {
+        showStatus({});
+    }
+}
+
+void TrainingPanel::setRunning(bool running) {
+    for (QWidget* field :
+         std::initializer_list<QWidget*>{channels_, sizes_, seeds_, iterations_, jobs_, batch_,
+                                         learningRate_, latent_, firstSeed_})
+        field->setEnabled(!running);
+    QString error;
+    foldSettings(&error);
+    start_->setEnabled(!running && dataset_ && error.isEmpty());
+    cancel_->setEnabled(running);
+}
+
+bool TrainingPanel::start() {
+    if (isRunning() || !dataset_) return false;
+    QString error;
+    const FoldSettings settings = foldSettings(&error);
+    const std::vector<std::string> channels = checkedChannels();
+    if (error.isEmpty() && channels.empty()) error = tr("Tick at least one channel.");
+    if (error.isEmpty()) {
+        const std::string e = validateFoldSettings(settings, int(dataset_->demos.size()));
+        if (!e.empty()) error = tr("Settings: %1.").arg(toQString(e));
+    }
+    if (!error.isEmpty()) {
+        showStatus(error, true);
+        return false;
+    }
+    DiscoveryRequest request;
+    request.dataset = channels == dataset_->channels
+                          ? dataset_
+                          : std::make_shared<const Dataset>(selectChannels(*dataset_, channels));
+    request.settings = settings;
+    if (!truth_.empty()) {
+        try {
+            request.truth = loadGroundTruth(truth_);
+        } catch (const std::exception& e) {
+            emit logMessage(LogView::Level::Warning,
+                            tr("No clustering metrics: %1").arg(toQString(std::string(e.what()))));
+        }
+    }
+    const std::filesystem::path base = !dir_.empty() ? dir_ : folderFn_ ? folderFn_() : dir_;
+    if (base.empty()) {
+        showStatus(tr("There is no folder to write the discovery to."), true);
+        return false;
+    }
+    const DiscoveryFolder folder = chooseDiscoveryFolder(base, *request.dataset, settings);
+    request.dir = folder.dir;
+    request.resume = folder.resume;
+    dir_ = folder.dir;
+
+    keys_ = foldRuns(settings);
+    const int runs = static_cast<int>(keys_.size());
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    progress_->begin(keys_, settings.train.iterations, folder.finishedRuns,
+                     settings.jobs > 0 ? settings.jobs : cores);
+    chart_->reset(runs, settings.train.iterations);
+    const QString where = toQString(dir_);
+    emit logMessage(
+        LogView::Level::Info,
+        folder.resume
+            ? tr("Continuing the discovery in %1: %2 of %3 runs are done.")
+                  .arg(where)
+                  .arg(folder.finishedRuns)
+                  .arg(runs)
+            : tr("Discovering skills: %n run(s), results in %1.", nullptr, runs).arg(where));
+    showStatus(tr("Training in %1").arg(where));
+    task_->start(std::move(request));
+    setRunning(true);
+    return true;
+}
+
+void TrainingPanel::onRunProgress(int run, const TrainProgress& progress) {
+    progress_->runProgress(run, progress);
+    // The VQ term is not trained in the warm-up: a flat zero there would only squash the axis.
+    chart_->addPoint(run, progress.iteration, progress.loss.total,
+                     progress.warmup ? std::nan("") : progress.loss.vq);
+}
+
+void TrainingPanel::onRunFinished(int run, const RunResult& result) {
+    progress_->runFinished(run);
+    chart_->setRunState(run, LossChart::RunState::Finished);
+    emit logMessage(LogView::Level::Info,
+                    tr("Run K = %1, seed %2: total loss %3, %4 of %1 codes used (%5 s).")
+                        .arg(result.size)
+                        .arg(result.seed)
+                        .arg(result.loss.total, 0, 'f', 3)
+                        .arg(result.codesUsed)
+                        .arg(result.seconds, 0, 'f', 1));
+}
+
+void TrainingPanel::cancel() {
+    if (!isRunning()) return;
+    task_->requestStop();
+    cancel_->setEnabled(false);
+    showStatus(tr("Stopping …"));
+}
+
+QString TrainingPanel::stoppedText(int finished) const {
+    return tr("Stopped: %1 of %2 runs finished, kept in %3. Start continues from them.")
+        .arg(finished)
+        .arg(keys_.size())
+        .arg(toQString(dir_));
+}
+
+void TrainingPanel::stopAndWait() {
+    if (!isRunning()) return;
+    task_->stopAndWait();
+    setRunning(false);
+    progress_->end(tr("Stopped"), false);
+    showStatus(stoppedText(progress_->finishedRuns()));
+}
+
+void TrainingPanel::onFinished(const DiscoveryOutcome& outcome) {
+    setRunning(false);
+    const QString where = toQString(outcome.dir);
+    if (!outcome.error.isEmpty()) {
+        progress_->end(tr("Failed"), false);
+        showStatus(tr("Discovery failed: %1").arg(outcome.error), true);
+        emit logMessage(LogView::Level::Error, tr("Discovery failed: %1").arg(outcome.error));
+    } else if (outcome.stopped) {
+        const int runs = static_cast<int>(outcome.report.runs.size());
+        progress_->end(tr("Stopped"), false);
+        const QString text = stoppedText(runs);
+        showStatus(text);
+        emit logMessage(LogView::Level::Info, text);
+    } else {
+        const Selection& selection = outcome.report.selection;
+        if (selection.run >= 0 && selection.run < static_cast<int>(outcome.report.runs.size())) {
+            const RunResult& chosen = outcome.report.runs[size_t(selection.run)];
+            const auto key =
+                std::find(keys_.begin(), keys_.end(), RunKey{chosen.size, chosen.seed});
+            chart_->setRunState(static_cast<int>(key - keys_.begin()),
+                                LossChart::RunState::Selected);
+        }
+        progress_->end(
+            tr("Done in %1").arg(TrainingProgress::clockText(progress_->elapsedSeconds())), true);
+        const QString text = tr("Found %n skill(s); results in %1.", nullptr,
+                                static_cast<int>(outcome.report.skills.size()))
+                                 .arg(where);
+        showStatus(text);
+        emit logMessage(LogView::Level::Info, text);
+    }
+    emit discoveryFinished(outcome);
+}
+
+}  // namespace sb
