@@ -77,13 +77,18 @@ TEST(CliMain, EveryCommandHasHelp) {
         asked.push_back("--help");
         const CliResult r = runCli(asked);
         EXPECT_EQ(r.exitCode, 0) << command;
-        EXPECT_TRUE(contains(r.out, "usage: skillbench-cli " + command)) << command << ":\n" << r.out;
+        EXPECT_TRUE(contains(r.out, "usage: skillbench-cli " + command))
+            << command << ":\n"
+            << r.out;
         EXPECT_TRUE(contains(r.out, "--help")) << command << ":\n" << r.out;
         EXPECT_EQ(r.err, "") << command;
-        if (args.size() == 1) EXPECT_EQ(runCli({"help", command}).out, r.out) << command;
+        if (args.size() == 1) {
+            EXPECT_EQ(runCli({"help", command}).out, r.out) << command;
+        }
     }
-    for (const char* command : {"import", "info"})
+    for (const char* command : {"import", "info"}) {
         EXPECT_TRUE(contains(runCli({command, "--help"}).out, "--data PATH")) << command;
+    }
 }
 
 TEST(CliMain, UnknownOptionIsNamed) {
