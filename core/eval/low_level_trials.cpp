@@ -53,14 +53,6 @@ Eigen::Vector3d standAt(const KitchenScene& scene, WorldState& s, int object, in
     return o.pose.position + scene.objects[object].grasp;
 }
 
-void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
-    s.held = object;
-    s.heldOffset = canonicalHeldOffset(scene, object);
-    s.objects[object].status = ObjectStatus::Held;
-    s.objects[object].pose =
-        Pose::fromIsometry(scene.robot.home.isometry() * s.heldOffset.isometry());
-}
-
 TrialStep placeStep(const KitchenScene& scene, int object, int region, const Eigen::Vector2d& xy) {
     const Region& r = scene.regions[region];
     return {{SkillAction::Place, region},

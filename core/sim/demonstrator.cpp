@@ -76,14 +76,6 @@ WorldState clearedWorld(const KitchenScene& scene, int region) {
     return s;
 }
 
-void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
-    s.held = object;
-    s.heldOffset = canonicalHeldOffset(scene, object);
-    s.objects[object].status = ObjectStatus::Held;
-    s.objects[object].pose =
-        Pose::fromIsometry(scene.robot.home.isometry() * s.heldOffset.isometry());
-}
-
 // Where the tool point waits in front of a cupboard, level with `p`.
 Eigen::Vector3d frontOf(const KitchenScene& scene, const Region& r, const Eigen::Vector3d& p) {
     const Eigen::Vector2d d = r.inward;
@@ -157,6 +149,14 @@ void addNoise(EeTrajectory& traj, double sigma, Rng& rng) {
 }
 
 }  // namespace
+
+void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
+    s.held = object;
+    s.heldOffset = canonicalHeldOffset(scene, object);
+    s.objects[object].status = ObjectStatus::Held;
+    s.objects[object].pose =
+        Pose::fromIsometry(scene.robot.home.isometry() * s.heldOffset.isometry());
+}
 
 double releaseBottom(const KitchenScene& scene, const Region& r) {
     return r.container ? potRim(scene, r) + kPotClearance : r.support + kReleaseHeight;

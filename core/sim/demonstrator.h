@@ -86,6 +86,9 @@ constexpr double kPourDegreesMean = 107.5;
 // The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
 Pose canonicalHeldOffset(const KitchenScene& scene, int object);
 
+// `s` with `object` held at the canonical offset, the gripper at home.
+void holdAtHome(const KitchenScene& scene, WorldState& s, int object);
+
 // The world a replay of this trajectory (base frame, as the demonstrator writes it) starts from.
 // A trajectory that starts with the gripper open starts from the initial world. One that starts
 // closed is a place or a pour, so it starts holding an object at home as the demonstrator's do:
