@@ -2,17 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
-    <name>sb::DemonstrationsPanel</name>
-    <message numerus="yes">
-        <source>%n demo(s)</source>
-        <translation>
-            <numerusform>%n demo</numerusform>
-            <numerusform>%n demos</numerusform>
-        </translation>
-    </message>
-</context>
-<context>
-    <name>sb::MainWindow</name>
+    <name>sb::DataController</name>
     <message numerus="yes">
         <source>Imported %n demonstration(s)</source>
         <translation>
@@ -27,41 +17,19 @@
             <numerusform>%n channels</numerusform>
         </translation>
     </message>
+</context>
+<context>
+    <name>sb::DemonstrationsPanel</name>
     <message numerus="yes">
-        <source>Loaded %n discovered skill(s) from %1.</source>
+        <source>%n demo(s)</source>
         <translation>
-            <numerusform>Loaded %n discovered skill from %1.</numerusform>
-            <numerusform>Loaded %n discovered skills from %1.</numerusform>
+            <numerusform>%n demo</numerusform>
+            <numerusform>%n demos</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>Dropped %n label(s) that no longer match a discovered skill.</source>
-        <translation>
-            <numerusform>Dropped %n label that no longer matches a discovered skill.</numerusform>
-            <numerusform>Dropped %n labels that no longer match a discovered skill.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Exported %n label(s) to %1.</source>
-        <translation>
-            <numerusform>Exported %n label to %1.</numerusform>
-            <numerusform>Exported %n labels to %1.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Robot %1 loaded from %2 in %3 s; %n link error(s).</source>
-        <translation>
-            <numerusform>Robot %1 loaded from %2 in %3 s; %n link error.</numerusform>
-            <numerusform>Robot %1 loaded from %2 in %3 s; %n link errors.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Dropped %n label proposal(s) of the previous skills.</source>
-        <translation>
-            <numerusform>Dropped %n label proposal of the previous skills.</numerusform>
-            <numerusform>Dropped %n label proposals of the previous skills.</numerusform>
-        </translation>
-    </message>
+</context>
+<context>
+    <name>sb::LabelingController</name>
     <message numerus="yes">
         <source>Labeling %n skill(s) with %1 …</source>
         <translation>
@@ -164,6 +132,33 @@
     </message>
 </context>
 <context>
+    <name>sb::RobotViewController</name>
+    <message numerus="yes">
+        <source>Robot %1 loaded from %2 in %3 s; %n link error(s).</source>
+        <translation>
+            <numerusform>Robot %1 loaded from %2 in %3 s; %n link error.</numerusform>
+            <numerusform>Robot %1 loaded from %2 in %3 s; %n link errors.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::SkillsController</name>
+    <message numerus="yes">
+        <source>Dropped %n label(s) that no longer match a discovered skill.</source>
+        <translation>
+            <numerusform>Dropped %n label that no longer matches a discovered skill.</numerusform>
+            <numerusform>Dropped %n labels that no longer match a discovered skill.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n label(s) to %1.</source>
+        <translation>
+            <numerusform>Exported %n label to %1.</numerusform>
+            <numerusform>Exported %n labels to %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>sb::SkillsPanel</name>
     <message numerus="yes">
         <source>%n skill(s) from K = %1, seed %2 (%3 %4)</source>
@@ -177,6 +172,23 @@
         <translation>
             <numerusform>%n skill</numerusform>
             <numerusform>%n skills</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::TrainingController</name>
+    <message numerus="yes">
+        <source>Dropped %n label proposal(s) of the previous skills.</source>
+        <translation>
+            <numerusform>Dropped %n label proposal of the previous skills.</numerusform>
+            <numerusform>Dropped %n label proposals of the previous skills.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Loaded %n discovered skill(s) from %1.</source>
+        <translation>
+            <numerusform>Loaded %n discovered skill from %1.</numerusform>
+            <numerusform>Loaded %n discovered skills from %1.</numerusform>
         </translation>
     </message>
 </context>

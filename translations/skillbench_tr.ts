@@ -51,6 +51,144 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
     </message>
 </context>
 <context>
+    <name>sb::ChannelsDialog</name>
+    <message>
+        <source>Channels</source>
+        <translation>Kanallar</translation>
+    </message>
+    <message>
+        <source>Which columns of your logs are the gripper&apos;s pose. Detected from the names and values; correct what is wrong and apply to import again.</source>
+        <translation>Kayıtlarınızdaki hangi sütunların kıskacın pozu olduğu. Adlardan ve değerlerden algılandı; yanlış olanı düzeltin ve yeniden içe aktarmak için uygulayın.</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Konum</translation>
+    </message>
+    <message>
+        <source>Orientation</source>
+        <translation>Yönelim</translation>
+    </message>
+    <message>
+        <source>Gripper</source>
+        <translation>Kıskaç</translation>
+    </message>
+    <message>
+        <source>unit</source>
+        <translation>birim</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zaman</translation>
+    </message>
+    <message>
+        <source>Frame</source>
+        <translation>Çerçeve</translation>
+    </message>
+    <message>
+        <source>Apply and import again</source>
+        <translation>Uygula ve yeniden içe aktar</translation>
+    </message>
+    <message>
+        <source>open</source>
+        <translation>açık</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>kapalı</translation>
+    </message>
+    <message>
+        <source>The data frame&apos;s origin in the robot base frame (m)</source>
+        <translation>Veri çerçevesinin robot taban çerçevesindeki orijini (m)</translation>
+    </message>
+    <message>
+        <source>The data frame&apos;s rotation as a unit quaternion</source>
+        <translation>Veri çerçevesinin birim kuaterniyon olarak dönüşü</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(yok)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s rotation is not a unit quaternion (norm %1).</source>
+        <translation>Çerçevenin dönüşü birim kuaterniyon değil (norm %1).</translation>
+    </message>
+    <message>
+        <source>The gripper&apos;s open and closed values must differ.</source>
+        <translation>Kıskacın açık ve kapalı değerleri farklı olmalı.</translation>
+    </message>
+</context>
+<context>
+    <name>sb::DataController</name>
+    <message>
+        <source>An import is already running; wait for it to finish.</source>
+        <translation>Zaten bir içe aktarma sürüyor; bitmesini bekleyin.</translation>
+    </message>
+    <message>
+        <source>A discovery is running; cancel it before loading other data.</source>
+        <translation>Bir keşif çalışıyor; başka veri yüklemeden önce iptal edin.</translation>
+    </message>
+    <message>
+        <source>Importing %1 …</source>
+        <translation>%1 içe aktarılıyor …</translation>
+    </message>
+    <message>
+        <source>Nothing was imported from %1.</source>
+        <translation>%1 konumundan hiçbir şey içe aktarılamadı.</translation>
+    </message>
+    <message>
+        <source>Import failed: see the problem list.</source>
+        <translation>İçe aktarma başarısız: sorun listesine bakın.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %n demonstration(s)</source>
+        <translation>
+            <numerusform>%n gösterim içe aktarıldı</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n channel(s)</source>
+        <translation>
+            <numerusform>%n kanal</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 from %2 in %3 s.</source>
+        <translation>%1 (kaynak: %2, %3 sn).</translation>
+    </message>
+    <message>
+        <source>See View › Import problems for the full list.</source>
+        <translation>Tam liste için Görünüm › İçe aktarma sorunları menüsüne bakın.</translation>
+    </message>
+    <message>
+        <source>Open data folder</source>
+        <translation>Veri klasörü aç</translation>
+    </message>
+    <message>
+        <source>Open data file</source>
+        <translation>Veri dosyası aç</translation>
+    </message>
+    <message>
+        <source>Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)</source>
+        <translation>Gösterimler (*.csv *.tsv *.txt *.json *.npy);;Tüm dosyalar (*)</translation>
+    </message>
+    <message>
+        <source>No position is mapped, so %1 cannot be shown on the robot.</source>
+        <translation>Konum eşlenmedi, bu yüzden %1 robotta gösterilemez.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 of %2 samples of %3 lie outside the robot&apos;s workspace (the first at %4 s). Check the position unit and the frame.</source>
+        <translation>Önizleme: %3 gösteriminin %2 örneğinden %1 tanesi robotun çalışma alanının dışında (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
+    </message>
+    <message>
+        <source>Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). Check the position unit and the frame.</source>
+        <translation>Önizleme: robot %3 gösteriminin %2 örneğinden %1 tanesine ulaşamıyor (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
+        <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
+    </message>
+</context>
+<context>
     <name>sb::DemoTableModel</name>
     <message>
         <source>%1
@@ -93,6 +231,113 @@ kaynak: %2</translation>
     <message>
         <source>label, or empty to clear</source>
         <translation>etiket; temizlemek için boş bırakın</translation>
+    </message>
+</context>
+<context>
+    <name>sb::LabelingController</name>
+    <message>
+        <source>&amp;Label with</source>
+        <translation>Şu&amp;nunla etiketle</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel labeling</source>
+        <translation>Etiketlemeyi &amp;iptal et</translation>
+    </message>
+    <message>
+        <source>skill %1</source>
+        <translation>beceri %1</translation>
+    </message>
+    <message>
+        <source>the selected skill</source>
+        <translation>seçili beceri</translation>
+    </message>
+    <message>
+        <source>%1 with the &amp;offline labeler</source>
+        <translation>%1, &amp;çevrimdışı etiketleyiciyle</translation>
+    </message>
+    <message>
+        <source>&amp;All skills with the offline labeler</source>
+        <translation>&amp;Tüm beceriler, çevrimdışı etiketleyiciyle</translation>
+    </message>
+    <message>
+        <source>a VLM (none set in Tools › Settings)</source>
+        <translation>bir görsel-dil modeli (Araçlar › Ayarlar&apos;da ayarlanmamış)</translation>
+    </message>
+    <message>
+        <source>%1 with %2</source>
+        <translation>%1, %2 ile</translation>
+    </message>
+    <message>
+        <source>All skills with %1</source>
+        <translation>Tüm beceriler, %1 ile</translation>
+    </message>
+    <message>
+        <source>Labeling is running; cancel it or wait.</source>
+        <translation>Etiketleme çalışıyor; iptal edin ya da bekleyin.</translation>
+    </message>
+    <message>
+        <source>No skills to label: run a discovery first.</source>
+        <translation>Etiketlenecek beceri yok: önce bir keşif çalıştırın.</translation>
+    </message>
+    <message>
+        <source>Select a skill to label.</source>
+        <translation>Etiketlemek için bir beceri seçin.</translation>
+    </message>
+    <message>
+        <source>The VLM settings are not usable: %1</source>
+        <translation>Görsel-dil modeli ayarları kullanılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>Skill %1 is not labeled: %2</source>
+        <translation>Beceri %1 etiketlenmedi: %2</translation>
+    </message>
+    <message>
+        <source>None of the skills can be labeled; see the Log.</source>
+        <translation>Becerilerin hiçbiri etiketlenemiyor; Günlüğe bakın.</translation>
+    </message>
+    <message>
+        <source>the offline labeler</source>
+        <translation>çevrimdışı etiketleyici</translation>
+    </message>
+    <message numerus="yes">
+        <source>Labeling %n skill(s) with %1 …</source>
+        <translation>
+            <numerusform>%n beceri %1 ile etiketleniyor …</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Labeling failed after %n proposal(s): %1</source>
+        <translation>
+            <numerusform>Etiketleme %n öneriden sonra başarısız oldu: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Labeling cancelled: %1 of %2 skill(s) labeled.</source>
+        <translation>Etiketleme iptal edildi: %2 beceriden %1 tanesi etiketlendi.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) made: accept or reject them.</source>
+        <translation>
+            <numerusform>%n öneri yapıldı: kabul edin ya da reddedin.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Labeling stopped: the skills changed.</source>
+        <translation>Etiketleme durduruldu: beceriler değişti.</translation>
+    </message>
+    <message>
+        <source>Skill %1 is not among the discovered skills.</source>
+        <translation>Beceri %1 keşfedilen beceriler arasında değil.</translation>
+    </message>
+    <message>
+        <source>No proposal has a confidence of %1 or more.</source>
+        <translation>Hiçbir önerinin güveni %1 veya daha fazla değil.</translation>
+    </message>
+    <message numerus="yes">
+        <source>accept %n proposal(s) at or above %1</source>
+        <translation>
+            <numerusform>%1 ve üstündeki %n öneriyi kabul et</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -188,10 +433,6 @@ kaynak: %2</translation>
         <translation>%1 becerisinin anlık görüntü ızgarası oluşturuluyor…</translation>
     </message>
     <message>
-        <source>The snapshot grid of skill %1 could not be rendered.</source>
-        <translation>%1 becerisinin anlık görüntü ızgarası oluşturulamadı.</translation>
-    </message>
-    <message>
         <source>Skill %1: %2 × %3 cells in execution order; click to enlarge</source>
         <translation>Beceri %1: yürütme sırasına göre %2 × %3 hücre; büyütmek için tıklayın</translation>
     </message>
@@ -215,13 +456,17 @@ kaynak: %2</translation>
         <source>%1 min</source>
         <translation>%1 dk</translation>
     </message>
+    <message>
+        <source>the skill cannot be replayed</source>
+        <translation>beceri yeniden oynatılamıyor</translation>
+    </message>
+    <message>
+        <source>The snapshot grid of skill %1 could not be rendered: %2</source>
+        <translation>%1 becerisinin anlık görüntü ızgarası çizilemedi: %2</translation>
+    </message>
 </context>
 <context>
     <name>sb::LabelingTask</name>
-    <message>
-        <source>skill %1 has no decoded trajectory</source>
-        <translation>%1 becerisinin çözülmüş yörüngesi yok</translation>
-    </message>
     <message>
         <source>skill %1: %2</source>
         <translation>beceri %1: %2</translation>
@@ -274,42 +519,6 @@ kaynak: %2</translation>
     <message>
         <source>Ready. Open a data folder or drop one onto the window.</source>
         <translation>Hazır. Bir veri klasörü açın ya da pencereye sürükleyip bırakın.</translation>
-    </message>
-    <message>
-        <source>An import is already running; wait for it to finish.</source>
-        <translation>Zaten bir içe aktarma sürüyor; bitmesini bekleyin.</translation>
-    </message>
-    <message>
-        <source>Importing %1 …</source>
-        <translation>%1 içe aktarılıyor …</translation>
-    </message>
-    <message>
-        <source>Nothing was imported from %1.</source>
-        <translation>%1 konumundan hiçbir şey içe aktarılamadı.</translation>
-    </message>
-    <message>
-        <source>Import failed: see the problem list.</source>
-        <translation>İçe aktarma başarısız: sorun listesine bakın.</translation>
-    </message>
-    <message numerus="yes">
-        <source>Imported %n demonstration(s)</source>
-        <translation>
-            <numerusform>%n gösterim içe aktarıldı</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>%n channel(s)</source>
-        <translation>
-            <numerusform>%n kanal</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>%1 from %2 in %3 s.</source>
-        <translation>%1 (kaynak: %2, %3 sn).</translation>
-    </message>
-    <message>
-        <source>See View › Import problems for the full list.</source>
-        <translation>Tam liste için Görünüm › İçe aktarma sorunları menüsüne bakın.</translation>
     </message>
     <message>
         <source>New project.</source>
@@ -426,40 +635,12 @@ kaynak: %2</translation>
         <translation>&amp;Çıkış</translation>
     </message>
     <message>
-        <source>(none)</source>
-        <translation>(yok)</translation>
-    </message>
-    <message>
-        <source>Projects</source>
-        <translation>Projeler</translation>
-    </message>
-    <message>
-        <source>Data</source>
-        <translation>Veriler</translation>
-    </message>
-    <message>
-        <source>Clear recent</source>
-        <translation>Listeyi temizle</translation>
-    </message>
-    <message>
         <source>%1 no longer exists; removed from the recent list.</source>
         <translation>%1 artık yok; son kullanılanlar listesinden çıkarıldı.</translation>
     </message>
     <message>
         <source>Open project</source>
         <translation>Proje aç</translation>
-    </message>
-    <message>
-        <source>Open data folder</source>
-        <translation>Veri klasörü aç</translation>
-    </message>
-    <message>
-        <source>Open data file</source>
-        <translation>Veri dosyası aç</translation>
-    </message>
-    <message>
-        <source>Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)</source>
-        <translation>Gösterimler (*.csv *.tsv *.txt *.json *.npy);;Tüm dosyalar (*)</translation>
     </message>
     <message>
         <source>Save project as</source>
@@ -482,50 +663,12 @@ kaynak: %2</translation>
         <translation>Birden çok öğe bırakıldı; yalnızca %1 içe aktarılıyor.</translation>
     </message>
     <message>
-        <source>A discovery is running; cancel it before loading other data.</source>
-        <translation>Bir keşif çalışıyor; başka veri yüklemeden önce iptal edin.</translation>
-    </message>
-    <message>
         <source>Skills</source>
         <translation>Beceriler</translation>
     </message>
     <message>
         <source>Training</source>
         <translation>Eğitim</translation>
-    </message>
-    <message>
-        <source>Discovery is running</source>
-        <translation>Keşif çalışıyor</translation>
-    </message>
-    <message>
-        <source>Discovery is running — stop it?
-Finished runs are kept; Start continues from them.</source>
-        <translation>Keşif çalışıyor — durdurulsun mu?
-Biten koşular saklanır; Başlat onlardan devam eder.</translation>
-    </message>
-    <message>
-        <source>Discovery stopped after %1 ms; %2 finished runs are kept in %3.</source>
-        <translation>Keşif %1 ms içinde durduruldu; biten %2 koşu %3 içinde saklanıyor.</translation>
-    </message>
-    <message>
-        <source>Clustering against %1:
-%2</source>
-        <translation>%1 ile kümeleme karşılaştırması:
-%2</translation>
-    </message>
-    <message numerus="yes">
-        <source>Loaded %n discovered skill(s) from %1.</source>
-        <translation>
-            <numerusform>%1 konumundan keşfedilen %n beceri yüklendi.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>The discovered skills were not loaded: %1</source>
-        <translation>Keşfedilen beceriler yüklenemedi: %1</translation>
-    </message>
-    <message>
-        <source>Skill %1</source>
-        <translation>Beceri %1</translation>
     </message>
     <message>
         <source>New from built-in &amp;kitchen</source>
@@ -548,94 +691,6 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <translation>&amp;Yinele</translation>
     </message>
     <message>
-        <source>The labels were not loaded: %1</source>
-        <translation>Etiketler yüklenmedi: %1</translation>
-    </message>
-    <message numerus="yes">
-        <source>Dropped %n label(s) that no longer match a discovered skill.</source>
-        <translation>
-            <numerusform>Keşfedilen hiçbir beceriyle artık eşleşmeyen %n etiket atıldı.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Export labels</source>
-        <translation>Etiketleri dışa aktar</translation>
-    </message>
-    <message>
-        <source>The labels could not be exported:
-%1</source>
-        <translation>Etiketler dışa aktarılamadı:
-%1</translation>
-    </message>
-    <message numerus="yes">
-        <source>Exported %n label(s) to %1.</source>
-        <translation>
-            <numerusform>%n etiket %1 dosyasına aktarıldı.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>JSON files (*.json);;All files (*)</source>
-        <translation>JSON dosyaları (*.json);;Tüm dosyalar (*)</translation>
-    </message>
-    <message>
-        <source>Skill %1 cannot be replayed: %2</source>
-        <translation>Beceri %1 oynatılamıyor: %2</translation>
-    </message>
-    <message>
-        <source>&amp;Camera</source>
-        <translation>&amp;Kamera</translation>
-    </message>
-    <message>
-        <source>&amp;Front</source>
-        <translation>Ö&amp;n</translation>
-    </message>
-    <message>
-        <source>&amp;Top</source>
-        <translation>Ü&amp;st</translation>
-    </message>
-    <message>
-        <source>&amp;Left</source>
-        <translation>S&amp;ol</translation>
-    </message>
-    <message>
-        <source>&amp;Right</source>
-        <translation>S&amp;ağ</translation>
-    </message>
-    <message>
-        <source>R&amp;eset</source>
-        <translation>Sı&amp;fırla</translation>
-    </message>
-    <message>
-        <source>A robot is being loaded; wait for it to finish.</source>
-        <translation>Bir robot yükleniyor; bitmesini bekleyin.</translation>
-    </message>
-    <message>
-        <source>the bundled UR10</source>
-        <translation>yerleşik UR10</translation>
-    </message>
-    <message>
-        <source>The robot was not loaded: %1</source>
-        <translation>Robot yüklenmedi: %1</translation>
-    </message>
-    <message>
-        <source>The robot was not loaded; see the Log.</source>
-        <translation>Robot yüklenmedi; Günlüğe bakın.</translation>
-    </message>
-    <message numerus="yes">
-        <source>Robot %1 loaded from %2 in %3 s; %n link error(s).</source>
-        <translation>
-            <numerusform>Robot %1, %2 dosyasından %3 sn içinde yüklendi; %n bağ hatası.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Load robot</source>
-        <translation>Robot yükle</translation>
-    </message>
-    <message>
-        <source>Robots (*.urdf *.xml);;All files (*)</source>
-        <translation>Robotlar (*.urdf *.xml);;Tüm dosyalar (*)</translation>
-    </message>
-    <message>
         <source>&amp;Load robot (URDF)…</source>
         <translation>&amp;Robot yükle (URDF)…</translation>
     </message>
@@ -643,151 +698,17 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>Use bundled &amp;UR10</source>
         <translation>Yerleşik &amp;UR10 kullan</translation>
     </message>
-    <message numerus="yes">
-        <source>Dropped %n label proposal(s) of the previous skills.</source>
-        <translation>
-            <numerusform>Önceki becerilere ait %n etiket önerisi atıldı.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Labeling</source>
         <translation>Etiketleme</translation>
-    </message>
-    <message>
-        <source>&amp;Label with</source>
-        <translation>Şu&amp;nunla etiketle</translation>
-    </message>
-    <message>
-        <source>&amp;Cancel labeling</source>
-        <translation>Etiketlemeyi &amp;iptal et</translation>
-    </message>
-    <message>
-        <source>skill %1</source>
-        <translation>beceri %1</translation>
-    </message>
-    <message>
-        <source>the selected skill</source>
-        <translation>seçili beceri</translation>
-    </message>
-    <message>
-        <source>%1 with the &amp;offline labeler</source>
-        <translation>%1, &amp;çevrimdışı etiketleyiciyle</translation>
-    </message>
-    <message>
-        <source>&amp;All skills with the offline labeler</source>
-        <translation>&amp;Tüm beceriler, çevrimdışı etiketleyiciyle</translation>
-    </message>
-    <message>
-        <source>a VLM (none set in Tools › Settings)</source>
-        <translation>bir görsel-dil modeli (Araçlar › Ayarlar&apos;da ayarlanmamış)</translation>
-    </message>
-    <message>
-        <source>%1 with %2</source>
-        <translation>%1, %2 ile</translation>
-    </message>
-    <message>
-        <source>All skills with %1</source>
-        <translation>Tüm beceriler, %1 ile</translation>
-    </message>
-    <message>
-        <source>Labeling is running; cancel it or wait.</source>
-        <translation>Etiketleme çalışıyor; iptal edin ya da bekleyin.</translation>
-    </message>
-    <message>
-        <source>No skills to label: run a discovery first.</source>
-        <translation>Etiketlenecek beceri yok: önce bir keşif çalıştırın.</translation>
-    </message>
-    <message>
-        <source>Select a skill to label.</source>
-        <translation>Etiketlemek için bir beceri seçin.</translation>
-    </message>
-    <message>
-        <source>The VLM settings are not usable: %1</source>
-        <translation>Görsel-dil modeli ayarları kullanılamıyor: %1</translation>
-    </message>
-    <message>
-        <source>Skill %1 is not labeled: %2</source>
-        <translation>Beceri %1 etiketlenmedi: %2</translation>
-    </message>
-    <message>
-        <source>None of the skills can be labeled; see the Log.</source>
-        <translation>Becerilerin hiçbiri etiketlenemiyor; Günlüğe bakın.</translation>
-    </message>
-    <message>
-        <source>the offline labeler</source>
-        <translation>çevrimdışı etiketleyici</translation>
-    </message>
-    <message numerus="yes">
-        <source>Labeling %n skill(s) with %1 …</source>
-        <translation>
-            <numerusform>%n beceri %1 ile etiketleniyor …</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Labeling failed after %n proposal(s): %1</source>
-        <translation>
-            <numerusform>Etiketleme %n öneriden sonra başarısız oldu: %1</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Labeling cancelled: %1 of %2 skill(s) labeled.</source>
-        <translation>Etiketleme iptal edildi: %2 beceriden %1 tanesi etiketlendi.</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n proposal(s) made: accept or reject them.</source>
-        <translation>
-            <numerusform>%n öneri yapıldı: kabul edin ya da reddedin.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Labeling stopped: the skills changed.</source>
-        <translation>Etiketleme durduruldu: beceriler değişti.</translation>
-    </message>
-    <message>
-        <source>Skill %1 is not among the discovered skills.</source>
-        <translation>Beceri %1 keşfedilen beceriler arasında değil.</translation>
-    </message>
-    <message>
-        <source>No proposal has a confidence of %1 or more.</source>
-        <translation>Hiçbir önerinin güveni %1 veya daha fazla değil.</translation>
-    </message>
-    <message numerus="yes">
-        <source>accept %n proposal(s) at or above %1</source>
-        <translation>
-            <numerusform>%1 ve üstündeki %n öneriyi kabul et</numerusform>
-        </translation>
     </message>
     <message>
         <source>Plan</source>
         <translation>Plan</translation>
     </message>
     <message>
-        <source>Plans cannot run: %1</source>
-        <translation>Planlar çalıştırılamıyor: %1</translation>
-    </message>
-    <message>
-        <source>The saved plans were not restored: %1</source>
-        <translation>Kayıtlı planlar geri yüklenemedi: %1</translation>
-    </message>
-    <message>
         <source>&amp;Channels (pose map)…</source>
         <translation>&amp;Kanallar (poz haritası)…</translation>
-    </message>
-    <message>
-        <source>No position is mapped, so %1 cannot be shown on the robot.</source>
-        <translation>Konum eşlenmedi, bu yüzden %1 robotta gösterilemez.</translation>
-    </message>
-    <message>
-        <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
-        <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
-    </message>
-    <message>
-        <source>Preview: %1 of %2 samples of %3 lie outside the robot&apos;s workspace (the first at %4 s). Check the position unit and the frame.</source>
-        <translation>Önizleme: %3 gösteriminin %2 örneğinden %1 tanesi robotun çalışma alanının dışında (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
-    </message>
-    <message>
-        <source>Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). Check the position unit and the frame.</source>
-        <translation>Önizleme: robot %3 gösteriminin %2 örneğinden %1 tanesine ulaşamıyor (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
     </message>
 </context>
 <context>
@@ -1095,6 +1016,17 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     </message>
 </context>
 <context>
+    <name>sb::PlanningController</name>
+    <message>
+        <source>Plans cannot run: %1</source>
+        <translation>Planlar çalıştırılamıyor: %1</translation>
+    </message>
+    <message>
+        <source>The saved plans were not restored: %1</source>
+        <translation>Kayıtlı planlar geri yüklenemedi: %1</translation>
+    </message>
+</context>
+<context>
     <name>sb::ProblemTableModel</name>
     <message>
         <source>%1 (field &apos;%2&apos;)</source>
@@ -1194,6 +1126,25 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     </message>
 </context>
 <context>
+    <name>sb::RecentMenu</name>
+    <message>
+        <source>(none)</source>
+        <translation>(yok)</translation>
+    </message>
+    <message>
+        <source>Projects</source>
+        <translation>Projeler</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>Veriler</translation>
+    </message>
+    <message>
+        <source>Clear recent</source>
+        <translation>Listeyi temizle</translation>
+    </message>
+</context>
+<context>
     <name>sb::RobotStatusStrip</name>
     <message>
         <source>no joint to move from %1 to %2: the gripper marker stands in</source>
@@ -1288,6 +1239,63 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>Warning: %1</source>
         <translation>Uyarı: %1</translation>
+    </message>
+</context>
+<context>
+    <name>sb::RobotViewController</name>
+    <message>
+        <source>A robot is being loaded; wait for it to finish.</source>
+        <translation>Bir robot yükleniyor; bitmesini bekleyin.</translation>
+    </message>
+    <message>
+        <source>the bundled UR10</source>
+        <translation>yerleşik UR10</translation>
+    </message>
+    <message>
+        <source>The robot was not loaded: %1</source>
+        <translation>Robot yüklenmedi: %1</translation>
+    </message>
+    <message>
+        <source>The robot was not loaded; see the Log.</source>
+        <translation>Robot yüklenmedi; Günlüğe bakın.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Robot %1 loaded from %2 in %3 s; %n link error(s).</source>
+        <translation>
+            <numerusform>Robot %1, %2 dosyasından %3 sn içinde yüklendi; %n bağ hatası.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Load robot</source>
+        <translation>Robot yükle</translation>
+    </message>
+    <message>
+        <source>Robots (*.urdf *.xml);;All files (*)</source>
+        <translation>Robotlar (*.urdf *.xml);;Tüm dosyalar (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>&amp;Kamera</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>Ö&amp;n</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>Ü&amp;st</translation>
+    </message>
+    <message>
+        <source>&amp;Left</source>
+        <translation>S&amp;ol</translation>
+    </message>
+    <message>
+        <source>&amp;Right</source>
+        <translation>S&amp;ağ</translation>
+    </message>
+    <message>
+        <source>R&amp;eset</source>
+        <translation>Sı&amp;fırla</translation>
     </message>
 </context>
 <context>
@@ -1523,6 +1531,47 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     </message>
 </context>
 <context>
+    <name>sb::SkillsController</name>
+    <message>
+        <source>The labels were not loaded: %1</source>
+        <translation>Etiketler yüklenmedi: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Dropped %n label(s) that no longer match a discovered skill.</source>
+        <translation>
+            <numerusform>Keşfedilen hiçbir beceriyle artık eşleşmeyen %n etiket atıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export labels</source>
+        <translation>Etiketleri dışa aktar</translation>
+    </message>
+    <message>
+        <source>The labels could not be exported:
+%1</source>
+        <translation>Etiketler dışa aktarılamadı:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n label(s) to %1.</source>
+        <translation>
+            <numerusform>%n etiket %1 dosyasına aktarıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>JSON files (*.json);;All files (*)</source>
+        <translation>JSON dosyaları (*.json);;Tüm dosyalar (*)</translation>
+    </message>
+    <message>
+        <source>Skill %1</source>
+        <translation>Beceri %1</translation>
+    </message>
+    <message>
+        <source>Skill %1 cannot be replayed: %2</source>
+        <translation>Beceri %1 oynatılamıyor: %2</translation>
+    </message>
+</context>
+<context>
     <name>sb::SkillsPanel</name>
     <message numerus="yes">
         <source>%n skill(s) from K = %1, seed %2 (%3 %4)</source>
@@ -1585,6 +1634,45 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>Playback speed</source>
         <translation>Oynatma hızı</translation>
+    </message>
+</context>
+<context>
+    <name>sb::TrainingController</name>
+    <message>
+        <source>Discovery is running</source>
+        <translation>Keşif çalışıyor</translation>
+    </message>
+    <message>
+        <source>Discovery is running — stop it?
+Finished runs are kept; Start continues from them.</source>
+        <translation>Keşif çalışıyor — durdurulsun mu?
+Biten koşular saklanır; Başlat onlardan devam eder.</translation>
+    </message>
+    <message>
+        <source>Discovery stopped after %1 ms; %2 finished runs are kept in %3.</source>
+        <translation>Keşif %1 ms içinde durduruldu; biten %2 koşu %3 içinde saklanıyor.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Dropped %n label proposal(s) of the previous skills.</source>
+        <translation>
+            <numerusform>Önceki becerilere ait %n etiket önerisi atıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Clustering against %1:
+%2</source>
+        <translation>%1 ile kümeleme karşılaştırması:
+%2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loaded %n discovered skill(s) from %1.</source>
+        <translation>
+            <numerusform>%1 konumundan keşfedilen %n beceri yüklendi.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The discovered skills were not loaded: %1</source>
+        <translation>Keşfedilen beceriler yüklenemedi: %1</translation>
     </message>
 </context>
 <context>
@@ -1781,73 +1869,6 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>Run %1/%2 · ETA %3</source>
         <translation>Koşu %1/%2 · kalan süre %3</translation>
-    </message>
-</context>
-<context>
-    <name>sb::ChannelsDialog</name>
-    <message>
-        <source>Channels</source>
-        <translation>Kanallar</translation>
-    </message>
-    <message>
-        <source>Which columns of your logs are the gripper&apos;s pose. Detected from the names and values; correct what is wrong and apply to import again.</source>
-        <translation>Kayıtlarınızdaki hangi sütunların kıskacın pozu olduğu. Adlardan ve değerlerden algılandı; yanlış olanı düzeltin ve yeniden içe aktarmak için uygulayın.</translation>
-    </message>
-    <message>
-        <source>Position</source>
-        <translation>Konum</translation>
-    </message>
-    <message>
-        <source>Orientation</source>
-        <translation>Yönelim</translation>
-    </message>
-    <message>
-        <source>Gripper</source>
-        <translation>Kıskaç</translation>
-    </message>
-    <message>
-        <source>unit</source>
-        <translation>birim</translation>
-    </message>
-    <message>
-        <source>Time</source>
-        <translation>Zaman</translation>
-    </message>
-    <message>
-        <source>Frame</source>
-        <translation>Çerçeve</translation>
-    </message>
-    <message>
-        <source>Apply and import again</source>
-        <translation>Uygula ve yeniden içe aktar</translation>
-    </message>
-    <message>
-        <source>open</source>
-        <translation>açık</translation>
-    </message>
-    <message>
-        <source>closed</source>
-        <translation>kapalı</translation>
-    </message>
-    <message>
-        <source>The data frame&apos;s origin in the robot base frame (m)</source>
-        <translation>Veri çerçevesinin robot taban çerçevesindeki orijini (m)</translation>
-    </message>
-    <message>
-        <source>The data frame&apos;s rotation as a unit quaternion</source>
-        <translation>Veri çerçevesinin birim kuaterniyon olarak dönüşü</translation>
-    </message>
-    <message>
-        <source>(none)</source>
-        <translation>(yok)</translation>
-    </message>
-    <message>
-        <source>The frame&apos;s rotation is not a unit quaternion (norm %1).</source>
-        <translation>Çerçevenin dönüşü birim kuaterniyon değil (norm %1).</translation>
-    </message>
-    <message>
-        <source>The gripper&apos;s open and closed values must differ.</source>
-        <translation>Kıskacın açık ve kapalı değerleri farklı olmalı.</translation>
     </message>
 </context>
 </TS>

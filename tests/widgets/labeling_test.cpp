@@ -26,6 +26,7 @@
 #include "widgets/shell/log_view.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
 #include "widgets/training/training_panel.h"
 
@@ -200,7 +201,7 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     // Export: human labels with their members, apart from the (empty) proposals.
     const QString exported = temp_.filePath("export/labels.json");
     QVERIFY(QDir().mkpath(temp_.filePath("export")));
-    QVERIFY(reopened.exportLabelsTo(exported));
+    QVERIFY(reopened.skills()->exportLabelsTo(exported));
     const json out = readJson(exported);
     QVERIFY(out["proposals"].is_array() && out["proposals"].empty());
     QCOMPARE(out["human"].size(), size_t(2));

@@ -25,8 +25,8 @@
 #include "widgets/data/demo_table_model.h"
 #include "widgets/data/demonstrations_panel.h"
 #include "widgets/shell/main_window.h"
-#include "widgets/shell/problem_table_model.h"
-#include "widgets/shell/problems_dialog.h"
+#include "widgets/data/problem_table_model.h"
+#include "widgets/data/problems_dialog.h"
 
 namespace {
 

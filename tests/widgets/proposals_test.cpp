@@ -30,11 +30,13 @@
 #include "tests/support/http_test_server.h"
 #include "tests/support/vlm_replies.h"
 #include "widgets/shell/app_settings.h"
+#include "widgets/labeling/labeling_controller.h"
 #include "widgets/labeling/labeling_panel.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/labeling/proposal_table_model.h"
 #include "widgets/shell/settings_dialog.h"
 #include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
 #include "widgets/training/training_panel.h"
 
@@ -51,9 +53,9 @@ bool openAndWait(sb::MainWindow& window, const QString& file) {
 std::optional<sb::LabelingOutcome> labelAndWait(sb::MainWindow& window, bool all, bool vlm) {
     std::optional<sb::LabelingOutcome> outcome;
     const auto connection =
-        QObject::connect(&window, &sb::MainWindow::labelingFinished,
+        QObject::connect(window.labeling(), &sb::LabelingController::finished,
                          [&outcome](const sb::LabelingOutcome& o) { outcome = o; });
-    const bool ended = window.labelSkills(all, vlm) &&
+    const bool ended = window.labeling()->labelSkills(all, vlm) &&
                        QTest::qWaitFor([&] { return outcome.has_value(); }, kTimeoutMs);
     QObject::disconnect(connection);
     return ended ? outcome : std::nullopt;
@@ -240,7 +242,7 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     int expected = 0;
     for (const sb::LabelProposal& p : proposals->proposals())
         expected += !p.action.empty() && p.confidence >= threshold ? 1 : 0;
-    const int accepted = window.acceptProposalsAbove(threshold);
+    const int accepted = window.labeling()->acceptProposalsAbove(threshold);
     QCOMPARE(accepted, expected);
     QCOMPARE(static_cast<int>(skills->labels().size()), expected);
     stack->undo();
@@ -249,7 +251,7 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
 
     // The export keeps the pending proposals apart from the (here: no) human labels.
     const QString exported = temp_.filePath("proposals.labels.json");
-    QVERIFY(window.exportLabelsTo(exported));
+    QVERIFY(window.skills()->exportLabelsTo(exported));
     QFile exportFile(exported);
     QVERIFY(exportFile.open(QIODevice::ReadOnly));
     const nlohmann::json out = nlohmann::json::parse(exportFile.readAll().toStdString());
@@ -312,7 +314,7 @@ void ProposalsTest::vlmProposalNamesProviderAndModel() {
     QVERIFY(requests[1].body.find("\"model\":\"asked\"") != std::string::npos);
 
     // Accepted, the label keeps the machine's name apart from human labels.
-    QVERIFY(window.acceptProposal(proposals->rowCount() - 1));
+    QVERIFY(window.labeling()->acceptProposal(proposals->rowCount() - 1));
     const auto label = window.skillsPanel()->model()->label(1);
     QVERIFY(label);
     QCOMPARE(label->source, std::string("openai:vlm-x"));
@@ -355,11 +357,11 @@ void ProposalsTest::cancelMidRunLeavesProjectConsistent() {
     openWindow(window);
     const std::vector<sb::LabelProposal> before = window.labelingPanel()->model()->proposals();
     std::optional<sb::LabelingOutcome> outcome;
-    connect(&window, &sb::MainWindow::labelingFinished,
+    connect(window.labeling(), &sb::LabelingController::finished,
             [&outcome](const sb::LabelingOutcome& o) { outcome = o; });
-    QVERIFY(window.labelSkills(true, true));
-    QVERIFY(window.isLabeling());
-    QVERIFY(!window.labelSkills(true, false));  // one run at a time
+    QVERIFY(window.labeling()->labelSkills(true, true));
+    QVERIFY(window.labeling()->isLabeling());
+    QVERIFY(!window.labeling()->labelSkills(true, false));  // one run at a time
     QTRY_VERIFY_WITH_TIMEOUT(!server.requests().empty(), kTimeoutMs);
     // The window answers while the worker waits for the server.
     QVERIFY(window.labelingPanel()->cancelButton()->isVisible());
@@ -369,7 +371,7 @@ void ProposalsTest::cancelMidRunLeavesProjectConsistent() {
     QVERIFY(outcome->stopped);
     QVERIFY(outcome->error.isEmpty());
     QCOMPARE(outcome->proposed, 0);
-    QVERIFY(!window.isLabeling());
+    QVERIFY(!window.labeling()->isLabeling());
     QCOMPARE(window.labelingPanel()->model()->proposals(), before);
     QCOMPARE(window.project().proposals, before);
     QVERIFY(!window.isProjectModified());

@@ -1,9 +1,10 @@
-// The skillbench main window: docks, import on a worker thread, project open/save.
+// The skillbench main window: the controllers and their docks, the project and its files.
 #include "widgets/shell/main_window.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QStackedWidget>
@@ -11,17 +12,21 @@
 #include <QUndoStack>
 
 #include "core/util/diagnostic.h"
-#include "widgets/shell/app_settings.h"
-#include "widgets/data/channel_plot.h"
-#include "widgets/data/channels_dialog.h"
+#include "widgets/data/data_controller.h"
 #include "widgets/data/demonstrations_panel.h"
+#include "widgets/data/problems_dialog.h"
+#include "widgets/labeling/labeling_controller.h"
+#include "widgets/labeling/labeling_panel.h"
 #include "widgets/planning/plan_panel.h"
-#include "widgets/shell/problem_table_model.h"
-#include "widgets/shell/problems_dialog.h"
+#include "widgets/planning/planning_controller.h"
+#include "widgets/robot_view/robot_view_controller.h"
+#include "widgets/shell/app_settings.h"
 #include "widgets/shell/qt_text.h"
-#include "widgets/robot_view/robot_view_panel.h"
-#include "widgets/skills/skills_panel.h"
+#include "widgets/shell/recent_files.h"
 #include "widgets/shell/start_view.h"
+#include "widgets/skills/skills_controller.h"
+#include "widgets/skills/skills_panel.h"
+#include "widgets/training/training_controller.h"
 #include "widgets/training/training_panel.h"
 
 namespace sb {
@@ -32,201 +37,147 @@ constexpr int kKitchenDemosPerSkill = 4;
 constexpr std::uint64_t kKitchenSeed = 1;
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent),
-      watcher_(new QFutureWatcher<ImportOutcome>(this)),
-      undoStack_(new QUndoStack(this)),
-      robotWatcher_(new QFutureWatcher<RobotLoadOutcome>(this)) {
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), undoStack_(new QUndoStack(this)) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/skillbench.svg")));
     setAcceptDrops(true);
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
-
-    startView_ = new StartView(this);
-    center_ = new QStackedWidget(this);
-    center_->addWidget(startView_);
-    setCentralWidget(center_);
-    connect(startView_, &StartView::openFolderRequested, this,
-            &MainWindow::openDataFolderWithDialog);
-    connect(startView_, &StartView::openProjectRequested, this, &MainWindow::openProjectWithDialog);
-    problems_ = new ProblemsDialog(this);
-    connect(watcher_, &QFutureWatcher<ImportOutcome>::finished, this, &MainWindow::finishImport);
-    connect(robotWatcher_, &QFutureWatcher<RobotLoadOutcome>::finished, this,
-            &MainWindow::finishRobotLoad);
-
+    createControllers();
     createDocks();
     createMenus();
     createStatusBar();
     restoreLayout();
-    updateTitle();
-    beginRobotLoad(robotFileSetting(), false);  // the robot of the last session, errors and all
+    setModified(false);
+    // The robot of the last session, errors and all.
+    robotView_->loadRobot(robotFileSetting(), false);
 }
 
 MainWindow::~MainWindow() = default;
 
-DemoTableModel* MainWindow::demoModel() const { return demos_->model(); }
+// Each controller gets the ones whose panels it feeds; the window wires what crosses them.
+void MainWindow::createControllers() {
+    auto* center = new QStackedWidget(this);
+    auto* startView = new StartView(center);
+    center->addWidget(startView);
+    setCentralWidget(center);
+    log_ = new LogView(this);
+    robotView_ = new RobotViewController(*this, center);
+    data_ = new DataController(
+        *this, *robotView_, [this] { return training_->isRunning(); }, this);
+    skills_ = new SkillsController(*this, data_->panel(), *robotView_, undoStack_, this);
+    labeling_ = new LabelingController(*this, *skills_, *robotView_, undoStack_, this);
+    training_ = new TrainingController(*this, *skills_, *labeling_, this);
+    planning_ = new PlanningController(*this, *skills_, *robotView_, undoStack_, this);
 
-ChannelPlot* MainWindow::channelPlot() const { return demos_->plot(); }
+    connect(startView, &StartView::openFolderRequested, data_,
+            &DataController::openFolderWithDialog);
+    connect(startView, &StartView::openProjectRequested, this, &MainWindow::openProjectWithDialog);
+    connect(data_, &DataController::importRunning, this, &MainWindow::setImporting);
+    connect(data_, &DataController::datasetImported, this, &MainWindow::showDataset);
+    connect(data_, &DataController::imported, this, &MainWindow::dataImported);
+    connect(data_, &DataController::importFinished, this, &MainWindow::importFinished);
+    connect(robotView_, &RobotViewController::robotLoaded, this, &MainWindow::onRobotLoaded);
+}
+
+QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const char* name,
+                                 Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(QString::fromLatin1(name));
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    return dock;
+}
 
 void MainWindow::createDocks() {
-    demos_ = new DemonstrationsPanel(this);
-    auto* demoDock = new QDockWidget(tr("Demonstrations"), this);
-    demoDock->setObjectName(QStringLiteral("demonstrationsDock"));
-    demoDock->setWidget(demos_);
-    addDockWidget(Qt::LeftDockWidgetArea, demoDock);
-
-    log_ = new LogView(this);
-    auto* logDock = new QDockWidget(tr("Log"), this);
-    logDock->setObjectName(QStringLiteral("logDock"));
-    logDock->setWidget(log_);
-    addDockWidget(Qt::BottomDockWidgetArea, logDock);
-    createDiscoveryDocks(logDock);
-    auto* trainingDock = findChild<QDockWidget*>(QStringLiteral("trainingDock"));
-    createLabelingDock(trainingDock);
-    createPlanDock(trainingDock);
-    trainingDock->raise();
+    addDock(data_->panel(), tr("Demonstrations"), "demonstrationsDock", Qt::LeftDockWidgetArea);
+    QDockWidget* logDock = addDock(log_, tr("Log"), "logDock", Qt::BottomDockWidgetArea);
+    addDock(skills_->panel(), tr("Skills"), "skillsDock", Qt::RightDockWidgetArea);
+    QDockWidget* training =
+        addDock(training_->panel(), tr("Training"), "trainingDock", Qt::BottomDockWidgetArea);
+    tabifyDockWidget(training, logDock);
+    tabifyDockWidget(training, addDock(labeling_->panel(), tr("Labeling"), "labelingDock",
+                                       Qt::BottomDockWidgetArea));
+    tabifyDockWidget(training,
+                     addDock(planning_->panel(), tr("Plan"), "planDock", Qt::BottomDockWidgetArea));
+    training->raise();
 }
 
 void MainWindow::createStatusBar() {
-    busyLabel_ = new QLabel(this);
-    busyLabel_->setObjectName(QStringLiteral("busyLabel"));
-    busyBar_ = new QProgressBar(this);
-    busyBar_->setObjectName(QStringLiteral("busyIndicator"));
-    busyBar_->setRange(0, 0);  // no total is known: an indeterminate "working" bar
-    busyBar_->setMaximumWidth(140);
-    busyBar_->setMaximumHeight(statusBar()->fontMetrics().height() + 4);
-    statusBar()->addPermanentWidget(busyLabel_);
-    statusBar()->addPermanentWidget(busyBar_);
-    setImporting(false);
+    busy_ = new QWidget(this);
+    auto* layout = new QHBoxLayout(busy_);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* label = new QLabel(busy_);
+    label->setObjectName(QStringLiteral("busyLabel"));
+    auto* bar = new QProgressBar(busy_);
+    bar->setObjectName(QStringLiteral("busyIndicator"));
+    bar->setRange(0, 0);  // no total is known: an indeterminate "working" bar
+    bar->setMaximumWidth(140);
+    bar->setMaximumHeight(statusBar()->fontMetrics().height() + 4);
+    layout->addWidget(label);
+    layout->addWidget(bar);
+    statusBar()->addPermanentWidget(busy_);
+    setImporting(false, {});
     statusBar()->showMessage(tr("Ready. Open a data folder or drop one onto the window."));
+}
+
+void MainWindow::setImporting(bool importing, const QString& what) {
+    busy_->findChild<QLabel*>()->setText(what);
+    busy_->setVisible(importing);
+    for (QAction* action : blockedWhileImporting_) action->setEnabled(!importing);
+}
+
+void MainWindow::changeProject(const std::function<void(Project&)>& edit) {
+    edit(project_);
+    setModified(true);
 }
 
 void MainWindow::log(LogView::Level level, const QString& text) { log_->addMessage(level, text); }
 
+void MainWindow::showStatus(const QString& text) {
+    statusBar()->showMessage(text, kStatusTimeoutMs);
+}
+
+const Dataset* MainWindow::dataset() const { return data_->dataset().get(); }
+
 void MainWindow::importPath(const QString& path) {
-    beginImport(std::filesystem::absolute(toPath(path)), {}, false);
+    data_->beginImport(std::filesystem::absolute(toPath(path)), {}, false);
 }
 
 void MainWindow::newFromKitchen(const QString& dir) {
     const std::filesystem::path target = std::filesystem::absolute(toPath(dir));
     newProject();
-    beginImport(target, {}, false, startKitchenImport(target, kKitchenDemosPerSkill, kKitchenSeed));
+    data_->beginImport(target, {}, false,
+                       startKitchenImport(target, kKitchenDemosPerSkill, kKitchenSeed));
 }
 
-bool MainWindow::isImporting() const { return watcher_->isRunning(); }
-
-void MainWindow::beginImport(const std::filesystem::path& source, const ImportOptions& options,
-                             bool forProject, QFuture<ImportOutcome> future) {
-    if (isImporting()) {
-        statusBar()->showMessage(tr("An import is already running; wait for it to finish."),
-                                 kStatusTimeoutMs);
-        return;
-    }
-    // The discovery would finish for data the window no longer shows.
-    if (training_->isRunning()) {
-        statusBar()->showMessage(tr("A discovery is running; cancel it before loading other data."),
-                                 kStatusTimeoutMs);
-        return;
-    }
-    pendingOptions_ = options;
-    pendingForProject_ = forProject;
-    const QString name = toQString(source.filename());
-    log(LogView::Level::Info, tr("Importing %1 …").arg(toQString(source)));
-    setImporting(true, tr("Importing %1 …").arg(name));
-    watcher_->setFuture(future.isValid() ? future : sb::startImport(source, options));
-}
-
-void MainWindow::setImporting(bool importing, const QString& what) {
-    busyLabel_->setText(what);
-    busyLabel_->setVisible(importing);
-    busyBar_->setVisible(importing);
-    for (QAction* action : blockedWhileImporting_) action->setEnabled(!importing);
-}
-
-void MainWindow::finishImport() {
-    const ImportOutcome outcome = watcher_->result();
-    setImporting(false);
-    const int loaded = outcome.ok() ? static_cast<int>(outcome.dataset->demos.size()) : 0;
-    reportProblems(outcome, loaded);
-    if (!outcome.ok()) {
-        log(LogView::Level::Error,
-            tr("Nothing was imported from %1.").arg(toQString(outcome.source)));
-        statusBar()->showMessage(tr("Import failed: see the problem list."), kStatusTimeoutMs);
-        emit importFinished(false);
-        return;
-    }
-    showDataset(outcome.dataset);
-    const int channels = outcome.dataset->channelCount();
-    const QString done = tr("Imported %n demonstration(s)", nullptr, loaded) +
-                         QStringLiteral(", ") + tr("%n channel(s)", nullptr, channels);
-    log(LogView::Level::Info, tr("%1 from %2 in %3 s.")
-                                  .arg(done, toQString(outcome.source))
-                                  .arg(outcome.seconds, 0, 'f', 2));
-    statusBar()->showMessage(done, kStatusTimeoutMs);
-    log(LogView::Level::Info, toQString(describePoseMap(outcome.dataset->poseMap)));
-    if (!outcome.problems.empty() && !problems_->isVisible()) {
-        log(LogView::Level::Info, tr("See View › Import problems for the full list."));
-    }
-    if (!pendingForProject_) {
-        recentData_.add(toQString(outcome.source));
-        project_.datasetSource = outcome.source;
-        project_.importOptions = pendingOptions_;
-        // The map as decided, so reopening the project reads the columns alike.
-        project_.importOptions.pose = poseMapSpecOf(outcome.dataset->poseMap);
-        project_.groundTruth = outcome.groundTruth;
-        // Skills found in other data do not describe these demonstrations.
-        project_.discoveryDir.clear();
-        training_->forgetFolder();
-        setModified(true);
-    }
-    training_->setGroundTruth(project_.groundTruth);
-    if (pendingForProject_) loadDiscovery();
-    if ((channels_ && channels_->isVisible()) ||
-        (!pendingForProject_ && needsChannelsStep(dataset_->poseMap)))
-        showChannels();
-    rebuildRecentMenu();
-    emit importFinished(true);
-}
-
-void MainWindow::reportProblems(const ImportOutcome& outcome, int loaded) {
-    int errors = 0;
-    for (const Diagnostic& problem : outcome.problems) {
-        const bool error = problem.severity == Severity::Error;
-        errors += error ? 1 : 0;
-        // The level prefix says error/warning; Diagnostic::text() would say it twice.
-        log(error ? LogView::Level::Error : LogView::Level::Warning,
-            ProblemTableModel::lineText(problem));
-    }
-    problems_->setProblems(outcome.source, loaded, outcome.problems);
-    // Skipped files interrupt: the user must know data is missing. Warnings alone only inform,
-    // and stay one click away (View > Import problems).
-    if (errors > 0) {
-        problems_->show();
-        problems_->raise();
-    }
-}
+bool MainWindow::isImporting() const { return data_->isImporting(); }
 
 void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
-    stopLabeling();  // its skills are going away
-    dataset_ = std::move(dataset);
-    demos_->setDataset(dataset_);
-    training_->setDataset(dataset_);
+    labeling_->stop();  // its skills are going away
+    data_->setDataset(dataset);
+    training_->setDataset(dataset);
     skills_->clear();
-    if (!dataset_) {
-        center_->setCurrentWidget(startView_);
-        return;
+    if (dataset) {
+        robotView_->show();
+    } else {
+        auto* center = static_cast<QStackedWidget*>(centralWidget());
+        center->setCurrentIndex(0);  // the start view
     }
-    showKitchenView();
+}
+
+void MainWindow::dataImported(const std::filesystem::path& source, bool forProject) {
+    if (!forProject) recent_->add(toQString(source), false);
+    training_->dataImported(forProject);
 }
 
 void MainWindow::newProject() {
-    stopDiscoveryForNewProject();
+    training_->stopForNewProject();
     project_ = Project{};
-    restoreProposals();
-    restorePlans();
+    labeling_->restoreProposals();
+    planning_->restorePlans();
     projectFile_.clear();
     showDataset(nullptr);
-    problems_->setProblems({}, 0, {});
+    data_->problems()->setProblems({}, 0, {});
     setModified(false);
     statusBar()->clearMessage();
     log(LogView::Level::Info, tr("New project."));
@@ -240,29 +191,27 @@ bool MainWindow::openProject(const QString& file) {
         ImportOutcome failed;
         failed.source = toPath(file);
         failed.problems.push_back(e.diagnostic());
-        reportProblems(failed, 0);
-        statusBar()->showMessage(tr("Could not open the project: see the problem list."),
-                                 kStatusTimeoutMs);
+        data_->reportProblems(failed, 0);
+        showStatus(tr("Could not open the project: see the problem list."));
         return false;
     }
-    stopDiscoveryForNewProject();
+    training_->stopForNewProject();
     project_ = std::move(loaded);
-    restoreProposals();
+    labeling_->restoreProposals();
     projectFile_ = QFileInfo(file).absoluteFilePath();
-    restorePlans();
+    planning_->restorePlans();
     showDataset(nullptr);
     setModified(false);
-    recentProjects_.add(projectFile_);
-    rebuildRecentMenu();
+    recent_->add(projectFile_, true);
     log(LogView::Level::Info, tr("Opened project %1.").arg(projectFile_));
     if (!project_.datasetSource.empty()) {
-        beginImport(project_.datasetSource, project_.importOptions, true);
+        data_->beginImport(project_.datasetSource, project_.importOptions, true);
     }
     return true;
 }
 
 bool MainWindow::saveProjectTo(const QString& file) {
-    if (dataset_) project_.datasetSource = dataset_->source;
+    if (dataset()) project_.datasetSource = dataset()->source;
     try {
         saveProject(project_, toPath(file));
     } catch (const std::exception& e) {
@@ -273,15 +222,14 @@ bool MainWindow::saveProjectTo(const QString& file) {
     }
     projectFile_ = QFileInfo(file).absoluteFilePath();
     setModified(false);
-    recentProjects_.add(projectFile_);
-    rebuildRecentMenu();
+    recent_->add(projectFile_, true);
     log(LogView::Level::Info, tr("Saved project %1.").arg(projectFile_));
-    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(file).fileName()), kStatusTimeoutMs);
+    showStatus(tr("Saved %1").arg(QFileInfo(file).fileName()));
     return true;
 }
 
 bool MainWindow::confirmDiscardChanges() {
-    if (!confirmStopDiscovery()) return false;
+    if (!training_->confirmStop()) return false;
     if (!modified_) return true;
     const QMessageBox::StandardButton answer =
         savePrompt_ ? savePrompt_()
@@ -296,15 +244,37 @@ bool MainWindow::confirmDiscardChanges() {
 
 void MainWindow::setModified(bool modified) {
     modified_ = modified;
-    updateTitle();
-}
-
-void MainWindow::updateTitle() {
     const QString name =
         projectFile_.isEmpty() ? tr("Untitled project") : QFileInfo(projectFile_).fileName();
     setWindowTitle(tr("%1[*] — skillbench").arg(name));
     setWindowModified(modified_);
 }
+
+void MainWindow::loadRobot(const QString& file) { robotView_->loadRobot(file, true); }
+
+bool MainWindow::isLoadingRobot() const { return robotView_->isLoading(); }
+
+std::shared_ptr<const RobotModel> MainWindow::robot() const { return robotView_->robot(); }
+
+void MainWindow::onRobotLoaded(bool ok) {
+    if (ok && robotView_->panel()) skills_->panel()->selectSkill(-1);  // its replay had the old
+    planning_->setRobot(robotView_->robot());
+    emit robotLoaded(ok);
+}
+
+void MainWindow::setStopDiscoveryPrompt(StopPrompt prompt) {
+    training_->setStopPrompt(std::move(prompt));
+}
+
+DemonstrationsPanel* MainWindow::demonstrationsPanel() const { return data_->panel(); }
+DemoTableModel* MainWindow::demoModel() const { return data_->panel()->model(); }
+ChannelPlot* MainWindow::channelPlot() const { return data_->panel()->plot(); }
+ProblemsDialog* MainWindow::problemsDialog() const { return data_->problems(); }
+ChannelsDialog* MainWindow::channelsDialog() const { return data_->channels(); }
+RobotViewPanel* MainWindow::robotPanel() const { return robotView_->panel(); }
+TrainingPanel* MainWindow::trainingPanel() const { return training_->panel(); }
+SkillsPanel* MainWindow::skillsPanel() const { return skills_->panel(); }
+LabelingPanel* MainWindow::labelingPanel() const { return labeling_->panel(); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (!confirmDiscardChanges()) {
@@ -312,8 +282,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         return;
     }
     saveLayout();
-    plan_->stopAndWait();
-    problems_->close();
+    planning_->stopAndWait();
+    data_->problems()->close();
     event->accept();
 }
 

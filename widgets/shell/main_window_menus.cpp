@@ -11,11 +11,16 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 
+#include <QUndoStack>
+
+#include "widgets/data/data_controller.h"
+#include "widgets/data/problems_dialog.h"
+#include "widgets/labeling/labeling_controller.h"
+#include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/shell/main_window.h"
-#include "widgets/shell/problems_dialog.h"
-#include "widgets/robot_view/robot_view.h"
-#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/shell/recent_files.h"
 #include "widgets/shell/settings_dialog.h"
+#include "widgets/skills/skills_controller.h"
 
 namespace sb {
 namespace {
@@ -39,7 +44,17 @@ bool isProjectFile(const QString& path) {
 
 void MainWindow::createMenus() {
     createFileMenu();
-    createEditMenu();
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->setObjectName(QStringLiteral("editMenu"));
+    // Spelled out rather than QKeySequence::Redo, which is Ctrl+Y on some platforms.
+    QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("undoAction"));
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("redoAction"));
+    redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
@@ -49,27 +64,13 @@ void MainWindow::createMenus() {
     QAction* problems = view->addAction(tr("Import &problems…"));
     problems->setObjectName(QStringLiteral("showProblemsAction"));
     connect(problems, &QAction::triggered, this, [this] {
-        problems_->show();
-        problems_->raise();
+        data_->problems()->show();
+        data_->problems()->raise();
     });
-    // Camera presets of the 3D view (there is a view once data is loaded).
-    QMenu* camera = view->addMenu(tr("&Camera"));
-    const std::pair<CameraPreset, QString> presets[] = {{CameraPreset::Front, tr("&Front")},
-                                                        {CameraPreset::Top, tr("&Top")},
-                                                        {CameraPreset::Left, tr("&Left")},
-                                                        {CameraPreset::Right, tr("&Right")},
-                                                        {CameraPreset::Reset, tr("R&eset")}};
-    for (const auto& [preset, name] : presets) {
-        QAction* action = camera->addAction(name, this, [this, preset = preset] {
-            if (robotPanel_) robotPanel_->view()->showPreset(preset);
-        });
-        action->setObjectName(QStringLiteral("cameraPreset%1").arg(cameraActions_.size()));
-        action->setEnabled(false);
-        cameraActions_.append(action);
-    }
+    robotView_->addCameraMenu(view);
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    tools->addMenu(labelMenu_);
+    tools->addMenu(labeling_->menu());
     tools->addSeparator();
     QAction* settings = tools->addAction(tr("&Settings…"), this, &MainWindow::showSettings);
     settings->setObjectName(QStringLiteral("settingsAction"));
@@ -85,17 +86,18 @@ void MainWindow::createFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("fileMenu"));
     const auto add = [&](const QString& text, const char* name, QKeySequence keys, auto slot) {
-        QAction* action = file->addAction(text, this, slot);
+        QAction* action = file->addAction(text, slot);
         action->setObjectName(QString::fromLatin1(name));
         action->setShortcut(keys);
         blockedWhileImporting_ << action;
         return action;
     };
     add(tr("Open data &folder…"), "openDataFolderAction",
-        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), &MainWindow::openDataFolderWithDialog);
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), [this] { data_->openFolderWithDialog(); });
     add(tr("Open data f&ile…"), "openDataFileAction",
-        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), &MainWindow::openDataFileWithDialog);
-    add(tr("&Channels (pose map)…"), "channelsAction", QKeySequence(), [this] { showChannels(); });
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), [this] { data_->openFileWithDialog(); });
+    add(tr("&Channels (pose map)…"), "channelsAction", QKeySequence(),
+        [this] { data_->showChannels(); });
     add(tr("New from built-in &kitchen"), "newFromKitchenAction", QKeySequence(), [this] {
         if (!confirmDiscardChanges()) return;
         const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
@@ -106,60 +108,42 @@ void MainWindow::createFileMenu() {
         if (confirmDiscardChanges()) newProject();
     });
     add(tr("&Open project…"), "openProjectAction", QKeySequence::Open,
-        &MainWindow::openProjectWithDialog);
-    add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, &MainWindow::save);
-    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs, &MainWindow::saveAs);
+        [this] { openProjectWithDialog(); });
+    add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, [this] { save(); });
+    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs, [this] { saveAs(); });
     add(tr("&Export labels…"), "exportLabelsAction", QKeySequence(),
-        &MainWindow::exportLabelsWithDialog);
+        [this] { skills_->exportLabelsWithDialog(); });
     file->addSeparator();
     // Not blocked while importing: the robot is independent of the data.
-    file->addAction(tr("&Load robot (URDF)…"), this, &MainWindow::loadRobotWithDialog)
+    file->addAction(tr("&Load robot (URDF)…"), this,
+                    [this] { robotView_->loadRobotWithDialog(this); })
         ->setObjectName(QStringLiteral("loadRobotAction"));
     file->addAction(tr("Use bundled &UR10"), this, [this] { loadRobot({}); })
         ->setObjectName(QStringLiteral("useBundledRobotAction"));
     file->addSeparator();
-    recentMenu_ = file->addMenu(tr("&Recent"));
-    recentMenu_->setObjectName(QStringLiteral("recentMenu"));
-    blockedWhileImporting_ << recentMenu_->menuAction();  // its entries come and go
-    rebuildRecentMenu();
+    QMenu* recent = file->addMenu(tr("&Recent"));
+    recent->setObjectName(QStringLiteral("recentMenu"));
+    blockedWhileImporting_ << recent->menuAction();  // its entries come and go
+    recent_ = new RecentMenu(recent);
+    connect(recent_, &RecentMenu::openRequested, this, &MainWindow::openRecent);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);
 }
 
-void MainWindow::rebuildRecentMenu() {
-    if (!recentMenu_) return;
-    recentMenu_->clear();
-    const auto addSection = [this](const QString& title, const QStringList& paths, bool project) {
-        recentMenu_->addSection(title);
-        if (paths.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
-        for (const QString& path : paths) {
-            QAction* action = recentMenu_->addAction(QFileInfo(path).fileName());
-            action->setToolTip(path);
-            action->setStatusTip(path);
-            connect(action, &QAction::triggered, this,
-                    [this, path, project] { openRecent(path, project); });
-        }
-    };
-    addSection(tr("Projects"), recentProjects_.entries(), true);
-    addSection(tr("Data"), recentData_.entries(), false);
-    recentMenu_->addSeparator();
-    recentMenu_->addAction(tr("Clear recent"), this, [this] {
-        recentProjects_.clear();
-        recentData_.clear();
-        rebuildRecentMenu();
-    });
-}
-
 void MainWindow::openRecent(const QString& path, bool isProject) {
     if (!QFileInfo::exists(path)) {
         log(LogView::Level::Error,
             tr("%1 no longer exists; removed from the recent list.").arg(path));
-        (isProject ? recentProjects_ : recentData_).remove(path);
-        rebuildRecentMenu();
+        recent_->remove(path, isProject);
         return;
     }
+    openPath(path, isProject);
+}
+
+// Data imports into the open project; a project replaces it.
+void MainWindow::openPath(const QString& path, bool isProject) {
     if (!isProject) {
         importPath(path);
     } else if (confirmDiscardChanges()) {
@@ -172,18 +156,6 @@ void MainWindow::openProjectWithDialog() {
     const QString file =
         QFileDialog::getOpenFileName(this, tr("Open project"), {}, projectFilter());
     if (!file.isEmpty()) openProject(file);
-}
-
-void MainWindow::openDataFolderWithDialog() {
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("Open data folder"));
-    if (!folder.isEmpty()) importPath(folder);
-}
-
-void MainWindow::openDataFileWithDialog() {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Open data file"), {},
-        tr("Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)"));
-    if (!file.isEmpty()) importPath(file);
 }
 
 bool MainWindow::save() { return projectFile_.isEmpty() ? saveAs() : saveProjectTo(projectFile_); }
@@ -204,8 +176,8 @@ void MainWindow::showSettings() {
     if (dialog.apply()) {
         statusBar()->showMessage(tr("The new language will be used after a restart."), 10000);
     }
-    if (newPaths) reloadRobotForNewPackagePaths();
-    applyLabelingSettings();
+    if (newPaths) robotView_->reloadForNewPackagePaths();
+    labeling_->applySettings();
 }
 
 void MainWindow::showAbout() {
@@ -233,11 +205,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
         log(LogView::Level::Warning,
             tr("Several items were dropped; only %1 is imported.").arg(path));
     }
-    if (!isProjectFile(path)) {
-        importPath(path);
-    } else if (confirmDiscardChanges()) {
-        openProject(path);
-    }
+    openPath(path, isProjectFile(path));
 }
 
 void MainWindow::restoreLayout() {

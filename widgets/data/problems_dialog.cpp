@@ -1,5 +1,5 @@
 // Non-modal dialog listing import problems.
-#include "widgets/shell/problems_dialog.h"
+#include "widgets/data/problems_dialog.h"
 
 #include <QApplication>
 #include <QClipboard>
@@ -10,7 +10,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
-#include "widgets/shell/problem_table_model.h"
+#include "widgets/data/problem_table_model.h"
 #include "widgets/shell/qt_text.h"
 
 namespace sb {

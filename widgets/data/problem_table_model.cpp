@@ -1,5 +1,5 @@
 // Table model of import diagnostics.
-#include "widgets/shell/problem_table_model.h"
+#include "widgets/data/problem_table_model.h"
 
 #include <QApplication>
 #include <QStyle>

@@ -1,0 +1,133 @@
+// The 3D view's controller: the kitchen view, the robot load and the camera presets.
+#include "widgets/robot_view/robot_view_controller.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QMenu>
+#include <QStackedWidget>
+
+#include "widgets/robot_view/robot_status.h"
+#include "widgets/robot_view/robot_view.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/project_host.h"
+#include "widgets/shell/qt_text.h"
+
+namespace sb {
+
+RobotViewController::RobotViewController(ProjectHost& host, QStackedWidget* center)
+    : QObject(center),
+      host_(host),
+      center_(center),
+      watcher_(new QFutureWatcher<RobotLoadOutcome>(this)) {
+    connect(watcher_, &QFutureWatcher<RobotLoadOutcome>::finished, this,
+            &RobotViewController::finishLoad);
+}
+
+const KitchenScene& RobotViewController::scene() const {
+    if (!scene_) scene_ = loadDefaultScene();
+    return *scene_;
+}
+
+RobotViewPanel* RobotViewController::show() {
+    if (!panel_) {
+        panel_ = new RobotViewPanel(center_);
+        center_->addWidget(panel_);
+        panel_->setRobot(robot_);
+        panel_->showKitchen(scene(), initialState(scene()));
+        updateStatus();
+        for (QAction* action : cameraActions_) action->setEnabled(true);
+    }
+    center_->setCurrentWidget(panel_);
+    return panel_;
+}
+
+void RobotViewController::loadRobot(const QString& file, bool show) {
+    if (isLoading()) {
+        host_.showStatus(tr("A robot is being loaded; wait for it to finish."));
+        return;
+    }
+    showWhenLoaded_ = show;
+    loadingFile_ = file.isEmpty() ? tr("the bundled UR10") : file;
+    loading_ = true;
+    watcher_->setFuture(startRobotLoad(toPath(file), packagePathsSetting()));
+    updateStatus();
+}
+
+void RobotViewController::finishLoad() {
+    const RobotLoadOutcome outcome = watcher_->result();
+    loading_ = false;
+    if (!outcome.ok()) {
+        failure_ = outcome.error;
+        host_.log(LogView::Level::Error, tr("The robot was not loaded: %1").arg(outcome.error));
+        host_.showStatus(tr("The robot was not loaded; see the Log."));
+    } else {
+        // A fallback after a failure keeps telling about the failure.
+        if (!fallback_) failure_.clear();
+        robot_ = outcome.robot;
+        bundled_ = outcome.bundled;
+        if (!fallback_) setRobotFileSetting(outcome.bundled ? QString() : toQString(outcome.file));
+        const std::vector<std::string> errors = robot_->loadErrors();
+        host_.log(errors.empty() ? LogView::Level::Info : LogView::Level::Warning,
+                  tr("Robot %1 loaded from %2 in %3 s; %n link error(s).", nullptr,
+                     static_cast<int>(errors.size()))
+                      .arg(toQString(robot_->name), toQString(outcome.file))
+                      .arg(outcome.seconds, 0, 'f', 2));
+        for (const std::string& e : errors) host_.log(LogView::Level::Warning, toQString(e));
+    }
+    fallback_ = false;
+    if (!outcome.ok() && !robot_ && !outcome.bundled) {
+        // Something must be drawn, and the status must say what: the bundled robot stands in.
+        fallback_ = true;
+        loadingFile_ = tr("the bundled UR10");
+        loading_ = true;
+        watcher_->setFuture(startRobotLoad({}, packagePathsSetting()));
+    }
+    const bool hadView = panel_ != nullptr;
+    if (showWhenLoaded_ && !isLoading()) show();
+    if (hadView && outcome.ok()) {
+        panel_->setRobot(robot_);
+        panel_->showKitchen(scene(), initialState(scene()));
+    }
+    updateStatus();
+    emit robotLoaded(outcome.ok());
+}
+
+void RobotViewController::loadRobotWithDialog(QWidget* parent) {
+    const QString start = robot_ && !bundled_ ? toQString(robot_->source) : QString();
+    const QString file = QFileDialog::getOpenFileName(parent, tr("Load robot"), start,
+                                                      tr("Robots (*.urdf *.xml);;All files (*)"));
+    if (!file.isEmpty()) loadRobot(file, true);
+}
+
+void RobotViewController::reloadForNewPackagePaths() {
+    if (robot_ && !bundled_) loadRobot(toQString(robot_->source), false);
+}
+
+void RobotViewController::updateStatus() {
+    if (!panel_) return;
+    if (isLoading()) {
+        panel_->robotStatus()->showLoading(loadingFile_);
+    } else {
+        panel_->robotStatus()->showRobot(robot_, bundled_, failure_);
+    }
+}
+
+void RobotViewController::addCameraMenu(QMenu* view) {
+    QMenu* camera = view->addMenu(tr("&Camera"));
+    const std::pair<CameraPreset, QString> presets[] = {{CameraPreset::Front, tr("&Front")},
+                                                        {CameraPreset::Top, tr("&Top")},
+                                                        {CameraPreset::Left, tr("&Left")},
+                                                        {CameraPreset::Right, tr("&Right")},
+                                                        {CameraPreset::Reset, tr("R&eset")}};
+    for (const auto& [preset, name] : presets) {
+        QAction* action = camera->addAction(name, this, [this, preset = preset] {
+            if (panel_) panel_->view()->showPreset(preset);
+        });
+        action->setObjectName(QStringLiteral("cameraPreset%1").arg(cameraActions_.size()));
+        action->setEnabled(panel_ != nullptr);
+        cameraActions_.append(action);
+    }
+}
+
+}  // namespace sb

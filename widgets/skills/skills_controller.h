@@ -1,0 +1,60 @@
+// The Skills dock: the discovered skills with their labels, kept in the project and restored with
+// the skills; a selected skill is drawn over its demonstrations and performed in 3D; File >
+// Export labels.
+#pragma once
+
+#include <QObject>
+#include <string>
+#include <vector>
+
+class QUndoStack;
+class QWidget;
+
+namespace sb {
+
+class DemonstrationsPanel;
+class ProjectHost;
+class RobotViewController;
+class SkillsPanel;
+struct DiscoveryReport;
+
+class SkillsController : public QObject {
+    Q_OBJECT
+
+public:
+    SkillsController(ProjectHost& host, DemonstrationsPanel* demos, RobotViewController& view,
+                     QUndoStack* undo, QWidget* parent);
+
+    SkillsPanel* panel() const { return panel_; }
+    // New skills (the band of an old one leaves the plot), then the project's labels that
+    // belong to them.
+    void setReport(const DiscoveryReport& report);
+    void clear();
+    // Gives the skills the project's labels that belong to them (same discovery folder, skill id
+    // and members); the others are dropped with a log line. skillsChanged follows.
+    void restoreLabels();
+    // The labels as JSON, written atomically; false (logged and shown) when the disk refuses.
+    bool exportLabelsTo(const QString& file);
+    void exportLabelsWithDialog();
+
+signals:
+    // New skills or restored labels: what plans are made with changed.
+    void skillsChanged();
+    // The user edited a label.
+    void labelsEdited();
+
+private:
+    void showSkill(int row);
+    void onDemoSelectionChanged(const std::vector<int>& demos);
+    void onLabelsChanged();
+    std::string discoveryName() const;
+
+    ProjectHost& host_;
+    DemonstrationsPanel* demos_;
+    RobotViewController& view_;
+    SkillsPanel* panel_;
+    bool restoring_ = false;       // restored labels are not edits: the project stays unmodified
+    std::vector<int> skillDemos_;  // the demos selected for the skill whose band is shown
+};
+
+}  // namespace sb
