@@ -262,16 +262,7 @@ void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
         const Demonstration& demo = dataset_->demos[static_cast<size_t>(demos_[d])];
         for (size_t c = 0; c < channels.size(); ++c) {
             QLineSeries* series = makeSeries(demo, channels[c], seconds);
-            series->setName(colorByDemo ? toQString(demo.id)
-                                        : toQString(dataset_->channels[channels[c]]));
-            QColor color = paletteColor(colorByDemo ? d : channels[c]);
-            // Under a band the demos are context: lighter, so the band reads first.
-            if (band_) color.setAlpha(150);
-            QPen pen(color);
-            pen.setWidthF(band_ ? 1.0 : 1.5);
-            // Same colour for a channel in every demo: the dash pattern tells demos apart.
-            if (!colorByDemo) pen.setStyle(penStyle(d));
-            series->setPen(pen);
+            styleSeries(series, demo, channels[c], d, colorByDemo);
             chart_->addSeries(series);
             series->attachAxis(x);
             series->attachAxis(y);
@@ -307,6 +298,20 @@ void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
     x->applyNiceNumbers();
     y->applyNiceNumbers();
     styleLegend(colorByDemo);
+}
+
+// Named and coloured by its demo (one channel shown) or by its channel, dashed per demo.
+void ChannelPlot::styleSeries(QLineSeries* series, const Demonstration& demo, int channel,
+                              int demoIndex, bool colorByDemo) const {
+    series->setName(colorByDemo ? toQString(demo.id) : toQString(dataset_->channels[channel]));
+    QColor color = paletteColor(colorByDemo ? demoIndex : channel);
+    // Under a band the demos are context: lighter, so the band reads first.
+    if (band_) color.setAlpha(150);
+    QPen pen(color);
+    pen.setWidthF(band_ ? 1.0 : 1.5);
+    // Same colour for a channel in every demo: the dash pattern tells demos apart.
+    if (!colorByDemo) pen.setStyle(penStyle(demoIndex));
+    series->setPen(pen);
 }
 
 void ChannelPlot::addBand(int channel, double timeScale, QColor color, double& yMin, double& yMax) {

@@ -71,6 +71,8 @@ private:
     void addLines(const std::vector<int>& channels, int demoCount);
     void showMessage(const QString& text);
     QLineSeries* makeSeries(const Demonstration& demo, int channel, bool seconds) const;
+    void styleSeries(QLineSeries* series, const Demonstration& demo, int channel, int demoIndex,
+                     bool colorByDemo) const;
     // The band's area and mean line for one plot channel; widens [yMin, yMax] to hold them.
     void addBand(int channel, double timeScale, QColor color, double& yMin, double& yMax);
     void styleLegend(bool colorByDemo);

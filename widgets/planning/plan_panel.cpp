@@ -19,9 +19,9 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "core/util/diagnostic.h"
 #include "core/plan/plan_file.h"
 #include "core/plan/skill_library.h"
+#include "core/util/diagnostic.h"
 #include "widgets/planning/plan_step_model.h"
 #include "widgets/planning/plan_task.h"
 #include "widgets/shell/qt_text.h"
@@ -141,6 +141,28 @@ QWidget* PlanPanel::createSteps() {
     connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &PlanPanel::updateButtons);
 
+    row->addLayout(createStepButtons(box));
+    layout->addLayout(row, 1);
+
+    problem_ = new QLabel(box);
+    problem_->setStyleSheet(QString::fromLatin1(kPlanErrorStyle));
+    problem_->setWordWrap(true);
+    problem_->hide();
+    layout->addWidget(problem_);
+    auto* progressRow = new QHBoxLayout;
+    status_ = new QLabel(box);
+    status_->setWordWrap(true);
+    progress_ = new QProgressBar(box);
+    progress_->setMaximumWidth(200);
+    progress_->hide();
+    progressRow->addWidget(status_, 1);
+    progressRow->addWidget(progress_);
+    layout->addLayout(progressRow);
+    return box;
+}
+
+// Add, Remove, Up and Down beside the step table, acting on its current row.
+QLayout* PlanPanel::createStepButtons(QWidget* box) {
     add_ = new QPushButton(tr("&Add"), box);
     remove_ = new QPushButton(tr("Re&move"), box);
     up_ = new QPushButton(tr("&Up"), box);
@@ -148,8 +170,6 @@ QWidget* PlanPanel::createSteps() {
     auto* side = new QVBoxLayout;
     for (QPushButton* b : {add_, remove_, up_, down_}) side->addWidget(b);
     side->addStretch(1);
-    row->addLayout(side);
-    layout->addLayout(row, 1);
     const auto current = [this] {
         const QModelIndex i = view_->currentIndex();
         return i.isValid() ? i.row() : -1;
@@ -170,22 +190,7 @@ QWidget* PlanPanel::createSteps() {
         steps_->moveStep(r, r + 1);
         view_->selectRow(std::min(steps_->rowCount() - 1, r + 1));
     });
-
-    problem_ = new QLabel(box);
-    problem_->setStyleSheet(QString::fromLatin1(kPlanErrorStyle));
-    problem_->setWordWrap(true);
-    problem_->hide();
-    layout->addWidget(problem_);
-    auto* progressRow = new QHBoxLayout;
-    status_ = new QLabel(box);
-    status_->setWordWrap(true);
-    progress_ = new QProgressBar(box);
-    progress_->setMaximumWidth(200);
-    progress_->hide();
-    progressRow->addWidget(status_, 1);
-    progressRow->addWidget(progress_);
-    layout->addLayout(progressRow);
-    return box;
+    return side;
 }
 
 void PlanPanel::setScene(const KitchenScene& scene) {

@@ -110,6 +110,7 @@ signals:
 
 private:
     QWidget* createGoalBox();
+    QLayout* createGoalField(QWidget* box);
     QLayout* createPlanList(QWidget* box);  // the Plan row of the goal box
     // The shown plan as a plan file entry; null with neither goal nor steps.
     nlohmann::json shownPlanJson() const;
@@ -123,6 +124,7 @@ private:
     void refreshPlanList();
     QString planListText(int index) const;
     QWidget* createSteps();
+    QLayout* createStepButtons(QWidget* box);
     void chooseTask();
     void applyKitchen(KitchenScene kitchen);
     void parseGoalText();

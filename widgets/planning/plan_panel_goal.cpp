@@ -43,30 +43,7 @@ QWidget* PlanPanel::createGoalBox() {
     connect(taskCombo_, &QComboBox::currentIndexChanged, this, &PlanPanel::chooseTask);
     connect(variation_, &QSpinBox::valueChanged, this, &PlanPanel::chooseTask);
 
-    goal_ = new QLineEdit(box);
-    goal_->setPlaceholderText(tr("e.g. in(tomato, pot) and every sour at left of stove"));
-    goal_->setClearButtonEnabled(true);
-    completer_ = new QCompleter(new QStringListModel(this), this);
-    completer_->setCaseSensitivity(Qt::CaseInsensitive);
-    completer_->setCompletionMode(QCompleter::PopupCompletion);
-    completer_->setWidget(goal_);
-    connect(completer_, qOverload<const QString&>(&QCompleter::activated), this,
-            &PlanPanel::insertCompletion);
-    connect(goal_, &QLineEdit::textEdited, this, &PlanPanel::completeWord);
-    connect(goal_, &QLineEdit::textChanged, this, &PlanPanel::parseGoalText);
-    connect(goal_, &QLineEdit::returnPressed, this, [this] {
-        if (!completer_->popup()->isVisible()) plan();
-    });
-    goalError_ = new QLabel(box);
-    goalError_->setStyleSheet(QString::fromLatin1(kPlanErrorStyle));
-    goalError_->setWordWrap(true);
-    goalError_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    goalError_->hide();
-    auto* goalColumn = new QVBoxLayout;
-    goalColumn->setSpacing(2);
-    goalColumn->addWidget(goal_);
-    goalColumn->addWidget(goalError_);
-    form->addRow(tr("Goal:"), goalColumn);
+    form->addRow(tr("Goal:"), createGoalField(box));
 
     symbolic_ = new QRadioButton(tr("&Symbolic"), box);
     symbolic_->setToolTip(tr("A shortest plan by search over the kitchen's symbolic state"));
@@ -92,6 +69,34 @@ QWidget* PlanPanel::createGoalBox() {
     buttons->addStretch(1);
     form->addRow(tr("Planner:"), buttons);
     return box;
+}
+
+// The goal line with word completion, and the parse error under it.
+QLayout* PlanPanel::createGoalField(QWidget* box) {
+    goal_ = new QLineEdit(box);
+    goal_->setPlaceholderText(tr("e.g. in(tomato, pot) and every sour at left of stove"));
+    goal_->setClearButtonEnabled(true);
+    completer_ = new QCompleter(new QStringListModel(this), this);
+    completer_->setCaseSensitivity(Qt::CaseInsensitive);
+    completer_->setCompletionMode(QCompleter::PopupCompletion);
+    completer_->setWidget(goal_);
+    connect(completer_, qOverload<const QString&>(&QCompleter::activated), this,
+            &PlanPanel::insertCompletion);
+    connect(goal_, &QLineEdit::textEdited, this, &PlanPanel::completeWord);
+    connect(goal_, &QLineEdit::textChanged, this, &PlanPanel::parseGoalText);
+    connect(goal_, &QLineEdit::returnPressed, this, [this] {
+        if (!completer_->popup()->isVisible()) plan();
+    });
+    goalError_ = new QLabel(box);
+    goalError_->setStyleSheet(QString::fromLatin1(kPlanErrorStyle));
+    goalError_->setWordWrap(true);
+    goalError_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    goalError_->hide();
+    auto* goalColumn = new QVBoxLayout;
+    goalColumn->setSpacing(2);
+    goalColumn->addWidget(goal_);
+    goalColumn->addWidget(goalError_);
+    return goalColumn;
 }
 
 void PlanPanel::parseGoalText() {

@@ -6,8 +6,8 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 
-#include "core/util/diagnostic.h"
 #include "core/plan/plan_file.h"
+#include "core/util/diagnostic.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/planning/plan_step_model.h"
 #include "widgets/shell/qt_text.h"
