@@ -521,56 +521,6 @@ kaynak: %2</translation>
         <translation>Hazır. Bir veri klasörü açın ya da pencereye sürükleyip bırakın.</translation>
     </message>
     <message>
-        <source>New project.</source>
-        <translation>Yeni proje.</translation>
-    </message>
-    <message>
-        <source>Could not open the project: see the problem list.</source>
-        <translation>Proje açılamadı: sorun listesine bakın.</translation>
-    </message>
-    <message>
-        <source>Opened project %1.</source>
-        <translation>Proje açıldı: %1.</translation>
-    </message>
-    <message>
-        <source>Save project</source>
-        <translation>Projeyi kaydet</translation>
-    </message>
-    <message>
-        <source>The project could not be saved:
-%1</source>
-        <translation>Proje kaydedilemedi:
-%1</translation>
-    </message>
-    <message>
-        <source>Saved project %1.</source>
-        <translation>Proje kaydedildi: %1.</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 kaydedildi</translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation>Kaydedilmemiş değişiklikler</translation>
-    </message>
-    <message>
-        <source>The project has changed since it was last saved. Save it first?</source>
-        <translation>Proje son kaydedildiğinden beri değişti. Önce kaydedilsin mi?</translation>
-    </message>
-    <message>
-        <source>Untitled project</source>
-        <translation>Adsız proje</translation>
-    </message>
-    <message>
-        <source>%1[*] — skillbench</source>
-        <translation>%1[*] — skillbench</translation>
-    </message>
-    <message>
-        <source>skillbench projects (*.%1);;All files (*)</source>
-        <translation>skillbench projeleri (*.%1);;Tüm dosyalar (*)</translation>
-    </message>
-    <message>
         <source>&amp;View</source>
         <translation>&amp;Görünüm</translation>
     </message>
@@ -633,18 +583,6 @@ kaynak: %2</translation>
     <message>
         <source>&amp;Quit</source>
         <translation>&amp;Çıkış</translation>
-    </message>
-    <message>
-        <source>%1 no longer exists; removed from the recent list.</source>
-        <translation>%1 artık yok; son kullanılanlar listesinden çıkarıldı.</translation>
-    </message>
-    <message>
-        <source>Open project</source>
-        <translation>Proje aç</translation>
-    </message>
-    <message>
-        <source>Save project as</source>
-        <translation>Projeyi farklı kaydet</translation>
     </message>
     <message>
         <source>The new language will be used after a restart.</source>
@@ -1088,6 +1026,71 @@ kaynak: %2</translation>
     <message>
         <source>Importing &lt;b&gt;%1&lt;/b&gt;: %2, %3, %4. Each file with an error was skipped entirely.</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; içe aktarımı: %2, %3, %4. Hata içeren her dosya bütünüyle atlandı.</translation>
+    </message>
+</context>
+<context>
+    <name>sb::ProjectSession</name>
+    <message>
+        <source>skillbench projects (*.%1);;All files (*)</source>
+        <translation>skillbench projeleri (*.%1);;Tüm dosyalar (*)</translation>
+    </message>
+    <message>
+        <source>New project.</source>
+        <translation>Yeni proje.</translation>
+    </message>
+    <message>
+        <source>Could not open the project: see the problem list.</source>
+        <translation>Proje açılamadı: sorun listesine bakın.</translation>
+    </message>
+    <message>
+        <source>Opened project %1.</source>
+        <translation>Proje açıldı: %1.</translation>
+    </message>
+    <message>
+        <source>Save project</source>
+        <translation>Projeyi kaydet</translation>
+    </message>
+    <message>
+        <source>The project could not be saved:
+%1</source>
+        <translation>Proje kaydedilemedi:
+%1</translation>
+    </message>
+    <message>
+        <source>Saved project %1.</source>
+        <translation>Proje kaydedildi: %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 kaydedildi</translation>
+    </message>
+    <message>
+        <source>Save project as</source>
+        <translation>Projeyi farklı kaydet</translation>
+    </message>
+    <message>
+        <source>Open project</source>
+        <translation>Proje aç</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Kaydedilmemiş değişiklikler</translation>
+    </message>
+    <message>
+        <source>The project has changed since it was last saved. Save it first?</source>
+        <translation>Proje son kaydedildiğinden beri değişti. Önce kaydedilsin mi?</translation>
+    </message>
+    <message>
+        <source>%1 no longer exists; removed from the recent list.</source>
+        <translation>%1 artık yok; son kullanılanlar listesinden çıkarıldı.</translation>
+    </message>
+    <message>
+        <source>Untitled project</source>
+        <translation>Adsız proje</translation>
+    </message>
+    <message>
+        <source>%1[*] — skillbench</source>
+        <translation>%1[*] — skillbench</translation>
     </message>
 </context>
 <context>

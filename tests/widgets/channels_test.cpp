@@ -14,13 +14,15 @@
 #include "widgets/shell/app_settings.h"
 #include "widgets/data/channels_dialog.h"
 #include "widgets/shell/main_window.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/shell/project_session.h"
 
 namespace {
 
 constexpr int kImportTimeoutMs = 60000;
 
 bool waitForImport(sb::MainWindow& window, const std::function<void()>& start) {
-    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
+    QSignalSpy spy(window.data(), &sb::DataController::importFinished);
     start();
     if (!spy.wait(kImportTimeoutMs)) return false;
     return spy.first().first().toBool();
@@ -54,14 +56,14 @@ void ChannelsTest::initTestCase() {
 
 void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
     sb::MainWindow window;
-    window.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     window.resize(1500, 950);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(waitForImport(window, [&] { window.importPath(logs_); }));
+    QVERIFY(waitForImport(window, [&] { window.data()->importPath(logs_); }));
 
     // The detected map, shown without being asked for: these are not the demonstrator's columns.
-    sb::ChannelsDialog* dialog = window.channelsDialog();
+    sb::ChannelsDialog* dialog = window.data()->channels();
     QVERIFY(dialog);
     QVERIFY(dialog->isVisible());
     QCOMPARE(dialog->positionColumn(0)->currentText(), QStringLiteral("________p_x________"));
@@ -85,13 +87,13 @@ void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
     dialog->gripperClosed()->setValue(50.0);
     QVERIFY(dialog->applyButton()->isEnabled());
     QVERIFY(waitForImport(window, [&] { dialog->applyButton()->click(); }));
-    const sb::PoseMap& map = window.dataset()->poseMap;
+    const sb::PoseMap& map = window.session()->dataset()->poseMap;
     QCOMPARE(map.gripperOpen, 100.0);
     QCOMPARE(map.gripperClosed, 50.0);
     QVERIFY(std::abs(map.frameTranslation.z() + 0.93) < 1e-9);
     QVERIFY2(dialog->previewText().contains(QStringLiteral("reaches all")),
              qPrintable(dialog->previewText()));
-    QVERIFY(window.isProjectModified());
+    QVERIFY(window.session()->isModified());
 
     // A rotation that is not a unit quaternion cannot be applied.
     dialog->frameValue(6)->setValue(0.1);
@@ -106,15 +108,15 @@ void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
     QVERIFY(window.grab().save(shots + "/channels_window.png"));
 
     const QString file = temp_.filePath("p.sbproj");
-    QVERIFY(window.saveProjectTo(file));
+    QVERIFY(window.session()->saveProjectTo(file));
     sb::MainWindow reopened;
     reopened.show();
     QVERIFY(QTest::qWaitForWindowExposed(&reopened));
-    QVERIFY(waitForImport(reopened, [&] { QVERIFY(reopened.openProject(file)); }));
-    QCOMPARE(reopened.dataset()->poseMap.gripperOpen, 100.0);
-    QVERIFY(std::abs(reopened.dataset()->poseMap.frameTranslation.z() + 0.93) < 1e-9);
+    QVERIFY(waitForImport(reopened, [&] { QVERIFY(reopened.session()->openProject(file)); }));
+    QCOMPARE(reopened.session()->dataset()->poseMap.gripperOpen, 100.0);
+    QVERIFY(std::abs(reopened.session()->dataset()->poseMap.frameTranslation.z() + 0.93) < 1e-9);
     // Reopening reads the saved map; the form is not pushed on the user again.
-    QVERIFY(!reopened.channelsDialog());
+    QVERIFY(!reopened.data()->channels());
 }
 
 QTEST_MAIN(ChannelsTest)

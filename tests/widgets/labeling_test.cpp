@@ -25,6 +25,9 @@
 #include "widgets/shell/app_settings.h"
 #include "widgets/shell/log_view.h"
 #include "widgets/shell/main_window.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/shell/project_session.h"
+#include "widgets/training/training_controller.h"
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
@@ -38,8 +41,8 @@ using nlohmann::json;
 constexpr int kTimeoutMs = 60000;
 
 bool openAndWait(sb::MainWindow& window, const QString& file) {
-    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
-    return window.openProject(file) && spy.wait(kTimeoutMs) && spy.first().first().toBool();
+    QSignalSpy spy(window.data(), &sb::DataController::importFinished);
+    return window.session()->openProject(file) && spy.wait(kTimeoutMs) && spy.first().first().toBool();
 }
 
 json readJson(const QString& file) {
@@ -81,11 +84,11 @@ void LabelingTest::initTestCase() {
     sb::writeKitchenDataset(data.toStdString(), 2, 1);
     project_ = temp_.filePath("labels.sbproj");
     sb::MainWindow window;
-    QSignalSpy imported(&window, &sb::MainWindow::importFinished);
-    window.importPath(data);
+    QSignalSpy imported(window.data(), &sb::DataController::importFinished);
+    window.data()->importPath(data);
     QVERIFY(imported.wait(kTimeoutMs));
-    QVERIFY(window.saveProjectTo(project_));
-    sb::TrainingPanel* panel = window.trainingPanel();
+    QVERIFY(window.session()->saveProjectTo(project_));
+    sb::TrainingPanel* panel = window.training()->panel();
     panel->sizesEdit()->setText("3");
     panel->seedsSpin()->setValue(1);
     panel->iterationsSpin()->setValue(300);
@@ -93,13 +96,13 @@ void LabelingTest::initTestCase() {
     panel->jobsSpin()->setValue(1);
     QVERIFY(panel->start());
     QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning(), kTimeoutMs);
-    QVERIFY(window.skillsPanel()->model()->rowCount() >= 2);
-    QVERIFY(window.saveProjectTo(project_));
+    QVERIFY(window.skills()->panel()->model()->rowCount() >= 2);
+    QVERIFY(window.session()->saveProjectTo(project_));
 }
 
 void LabelingTest::labelsUndoSaveReopenExport() {
     sb::MainWindow window;
-    window.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     window.resize(1500, 950);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -107,12 +110,12 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     QApplication::setActiveWindow(&window);
     QTRY_COMPARE(QApplication::activeWindow(), &window);
     QVERIFY(openAndWait(window, project_));
-    sb::SkillsPanel* skills = window.skillsPanel();
+    sb::SkillsPanel* skills = window.skills()->panel();
     sb::SkillTableModel* model = skills->model();
     QUndoStack* stack = window.undoStack();
     const std::vector<std::string>& schema = model->schema();
     QVERIFY(model->rowCount() >= 2);
-    QVERIFY(!window.isProjectModified());
+    QVERIFY(!window.session()->isModified());
     QVERIFY(skills->legendText().contains("pour(pot)"));
 
     // Number key 1 labels the selected skill with the first schema entry.
@@ -127,7 +130,7 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     QVERIFY2(tip.contains("labeler"), qPrintable(tip));
     QCOMPARE(model->label(0)->action, std::string("pick"));
     QCOMPARE(model->label(0)->members, model->skills()[0].members);
-    QVERIFY(window.isProjectModified());
+    QVERIFY(window.session()->isModified());
     QCOMPARE(stack->count(), 1);
 
     // Enter moves to the next unlabeled skill; free text through the model.
@@ -175,7 +178,7 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     QVERIFY(!model->label(0));
     stack->undo();
     QCOMPARE(labelText(*model, 0), QString::fromStdString(schema[0]));
-    QCOMPARE(window.project().labels.size(), size_t(2));
+    QCOMPARE(window.session()->project().labels.size(), size_t(2));
 
     const QString shotDir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR", temp_.path());
     auto* dock = window.findChild<QDockWidget*>("skillsDock");
@@ -184,18 +187,18 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     QVERIFY(window.grab().save(QDir(shotDir).filePath("window_labeled.png")));
 
     // Saved, then reopened in a new window: the labels come back, unmodified, nothing to undo.
-    QVERIFY(window.saveProjectTo(project_));
+    QVERIFY(window.session()->saveProjectTo(project_));
     const json saved = readJson(project_)["labels"];
     QCOMPARE(saved.size(), size_t(2));
     QCOMPARE(saved[0]["author"].get<std::string>(), std::string("labeler"));
     QCOMPARE(saved[0]["discovery"].get<std::string>(), std::string("labels.discovery"));
     sb::MainWindow reopened;
-    reopened.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    reopened.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     QVERIFY(openAndWait(reopened, project_));
-    sb::SkillTableModel* again = reopened.skillsPanel()->model();
+    sb::SkillTableModel* again = reopened.skills()->panel()->model();
     QCOMPARE(again->labels(), model->labels());
     QCOMPARE(labelText(*again, 1), "wipe the table");
-    QVERIFY(!reopened.isProjectModified());
+    QVERIFY(!reopened.session()->isModified());
     QCOMPARE(reopened.undoStack()->count(), 0);
 
     // Export: human labels with their members, apart from the (empty) proposals.
@@ -217,9 +220,9 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     doc["labels"].push_back({{"skill", 999}, {"label", "x"}, {"discovery", "labels.discovery"}});
     std::ofstream(project_.toStdString()) << doc.dump();
     sb::MainWindow stale;
-    stale.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    stale.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     QVERIFY(openAndWait(stale, project_));
-    QCOMPARE(stale.skillsPanel()->model()->labels().size(), size_t(2));
+    QCOMPARE(stale.skills()->panel()->model()->labels().size(), size_t(2));
     QVERIFY(stale.logView()->toPlainText().contains(
         "Dropped 1 label that no longer matches a discovered skill."));
 }

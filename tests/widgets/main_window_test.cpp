@@ -25,6 +25,8 @@
 #include "widgets/data/demo_table_model.h"
 #include "widgets/data/demonstrations_panel.h"
 #include "widgets/shell/main_window.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/shell/project_session.h"
 #include "widgets/data/problem_table_model.h"
 #include "widgets/data/problems_dialog.h"
 
@@ -82,8 +84,8 @@ void writeText(const QString& file, const QByteArray& text) {
 }
 
 bool importAndWait(sb::MainWindow& window, const QString& path) {
-    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
-    window.importPath(path);
+    QSignalSpy spy(window.data(), &sb::DataController::importFinished);
+    window.data()->importPath(path);
     if (!spy.wait(kImportTimeoutMs)) return false;
     return spy.first().first().toBool();
 }
@@ -153,7 +155,7 @@ void MainWindowTest::initTestCase() {
 
 void MainWindowTest::init() {
     window_ = new sb::MainWindow;
-    window_->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window_->session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
 }
@@ -166,7 +168,7 @@ void MainWindowTest::cleanup() {
 
 void MainWindowTest::importsFolderIntoList() {
     QVERIFY(importAndWait(*window_, good_));
-    const sb::DemoTableModel* model = window_->demoModel();
+    const sb::DemoTableModel* model = window_->data()->panel()->model();
     QCOMPARE(model->rowCount(), 5);
     QCOMPARE(model->index(0, sb::DemoTableModel::kIdColumn).data().toString(), "demo_000");
     QCOMPARE(model->index(4, sb::DemoTableModel::kIdColumn).data().toString(), "demo_004");
@@ -174,18 +176,18 @@ void MainWindowTest::importsFolderIntoList() {
                  .data(sb::DemoTableModel::kSortRole)
                  .toInt(),
              80);
-    QCOMPARE(window_->dataset()->channelCount(), 4);
+    QCOMPARE(window_->session()->dataset()->channelCount(), 4);
     QCOMPARE(window_->statusBar()->currentMessage(), "Imported 5 demonstrations, 4 channels");
     QVERIFY(window_->logView()->toPlainText().contains("Imported 5 demonstrations"));
-    QVERIFY(!window_->problemsDialog()->isVisible());
-    QVERIFY(window_->isProjectModified());
+    QVERIFY(!window_->data()->problems()->isVisible());
+    QVERIFY(window_->session()->isModified());
     // The first demo is selected at once so the plot is not empty.
-    QCOMPARE(window_->demonstrationsPanel()->selectedDemos(), std::vector<int>{0});
+    QCOMPARE(window_->data()->panel()->selectedDemos(), std::vector<int>{0});
 }
 
 void MainWindowTest::filterHidesRows() {
     QVERIFY(importAndWait(*window_, good_));
-    sb::DemonstrationsPanel* panel = window_->demonstrationsPanel();
+    sb::DemonstrationsPanel* panel = window_->data()->panel();
     panel->setFilterText("DEMO_003");  // case does not matter
     QCOMPARE(panel->proxy()->rowCount(), 1);
     QCOMPARE(panel->proxy()->index(0, 0).data().toString(), "demo_003");
@@ -197,8 +199,8 @@ void MainWindowTest::filterHidesRows() {
 
 void MainWindowTest::plotShowsSelectedDemosAndChannels() {
     QVERIFY(importAndWait(*window_, good_));
-    sb::DemonstrationsPanel* panel = window_->demonstrationsPanel();
-    sb::ChannelPlot* plot = window_->channelPlot();
+    sb::DemonstrationsPanel* panel = window_->data()->panel();
+    sb::ChannelPlot* plot = window_->data()->panel()->plot();
     QChart* chart = plot->chart();
 
     panel->selectDemos({1, 3});
@@ -242,8 +244,8 @@ void MainWindowTest::plotShowsSelectedDemosAndChannels() {
 
 void MainWindowTest::badFileIsListedWithPlace() {
     QVERIFY(importAndWait(*window_, mixed_));
-    QCOMPARE(window_->demoModel()->rowCount(), 3);
-    sb::ProblemsDialog* dialog = window_->problemsDialog();
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 3);
+    sb::ProblemsDialog* dialog = window_->data()->problems();
     QVERIFY(dialog->isVisible());
     QVERIFY(!dialog->isModal());
     const sb::ProblemTableModel* problems = dialog->model();
@@ -268,31 +270,31 @@ void MainWindowTest::nothingUsableFailsWithProblem() {
     QVERIFY(importAndWait(*window_, good_));
     QVERIFY(!importAndWait(*window_, bad_));
     // The data loaded before survives a failed import.
-    QCOMPARE(window_->demoModel()->rowCount(), 5);
-    QVERIFY(window_->problemsDialog()->isVisible());
-    QVERIFY(window_->problemsDialog()->model()->errorCount() >= 1);
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 5);
+    QVERIFY(window_->data()->problems()->isVisible());
+    QVERIFY(window_->data()->problems()->model()->errorCount() >= 1);
     QVERIFY(window_->statusBar()->currentMessage().contains("Import failed"));
 }
 
 void MainWindowTest::projectSavesAndLoads() {
     QVERIFY(importAndWait(*window_, good_));
     const QString file = temp_.filePath("first.sbproj");
-    QVERIFY(window_->saveProjectTo(file));
+    QVERIFY(window_->session()->saveProjectTo(file));
     QVERIFY(QFile::exists(file));
-    QVERIFY(!window_->isProjectModified());
+    QVERIFY(!window_->session()->isModified());
     QVERIFY(window_->windowTitle().startsWith("first.sbproj"));
 
-    window_->newProject();
-    QCOMPARE(window_->demoModel()->rowCount(), 0);
-    QVERIFY(window_->projectFile().isEmpty());
+    window_->session()->newProject();
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 0);
+    QVERIFY(window_->session()->projectFile().isEmpty());
 
-    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
-    QVERIFY(window_->openProject(file));
+    QSignalSpy spy(window_->data(), &sb::DataController::importFinished);
+    QVERIFY(window_->session()->openProject(file));
     QVERIFY(spy.wait(kImportTimeoutMs));
     QCOMPARE(spy.first().first().toBool(), true);
-    QCOMPARE(window_->demoModel()->rowCount(), 5);
-    QCOMPARE(window_->projectFile(), QFileInfo(file).absoluteFilePath());
-    QVERIFY(!window_->isProjectModified());  // opening is not a change
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 5);
+    QCOMPARE(window_->session()->projectFile(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(!window_->session()->isModified());  // opening is not a change
     QVERIFY(QSettings()
                 .value("recent/projects")
                 .toStringList()
@@ -300,15 +302,15 @@ void MainWindowTest::projectSavesAndLoads() {
 
     // A corrupt project is reported, not thrown.
     writeText(temp_.filePath("corrupt.sbproj"), "{ not json");
-    QVERIFY(!window_->openProject(temp_.filePath("corrupt.sbproj")));
-    QVERIFY(window_->problemsDialog()->isVisible());
-    QCOMPARE(window_->projectFile(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(!window_->session()->openProject(temp_.filePath("corrupt.sbproj")));
+    QVERIFY(window_->data()->problems()->isVisible());
+    QCOMPARE(window_->session()->projectFile(), QFileInfo(file).absoluteFilePath());
 }
 
 void MainWindowTest::unsavedChangesAreAsked() {
     int asked = 0;
     QMessageBox::StandardButton answer = QMessageBox::Cancel;
-    window_->setUnsavedChangesPrompt([&] {
+    window_->session()->setUnsavedChangesPrompt([&] {
         ++asked;
         return answer;
     });
@@ -317,14 +319,14 @@ void MainWindowTest::unsavedChangesAreAsked() {
     window_->show();
 
     QVERIFY(importAndWait(*window_, good_));
-    QVERIFY(window_->isProjectModified());
+    QVERIFY(window_->session()->isModified());
     QVERIFY(window_->isWindowModified());
     QVERIFY(!window_->close());  // Cancel keeps the window
     QCOMPARE(asked, 1);
     QVERIFY(window_->isVisible());
 
     const QString file = temp_.filePath("second.sbproj");
-    QVERIFY(window_->saveProjectTo(file));
+    QVERIFY(window_->session()->saveProjectTo(file));
     QVERIFY(window_->close());  // saved: no question
     QCOMPARE(asked, 1);
     window_->show();
@@ -333,7 +335,7 @@ void MainWindowTest::unsavedChangesAreAsked() {
     answer = QMessageBox::Save;  // has a file: saves there, then closes
     QVERIFY(window_->close());
     QCOMPARE(asked, 2);
-    QVERIFY(!window_->isProjectModified());
+    QVERIFY(!window_->session()->isModified());
     QVERIFY(QFileInfo(file).size() > 0);
 }
 
@@ -342,10 +344,10 @@ void MainWindowTest::importDoesNotBlockTheWindow() {
     QVERIFY(root.mkpath("large"));
     for (int i = 0; i < 200; ++i) writeKitchenDemo(root.filePath("large"), i, 1000);
 
-    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
+    QSignalSpy spy(window_->data(), &sb::DataController::importFinished);
     QElapsedTimer clock;
     clock.start();
-    window_->importPath(root.filePath("large"));
+    window_->data()->importPath(root.filePath("large"));
     const qint64 returnedAfter = clock.elapsed();
     QCOMPARE(spy.count(), 0);  // it returned before the import finished
     // The busy indicator is hidden only by the finished signal, which needs the event loop.
@@ -366,7 +368,7 @@ void MainWindowTest::importDoesNotBlockTheWindow() {
     tick.start(5);
     QVERIFY(spy.wait(kImportTimeoutMs));
     QVERIFY(spy.first().first().toBool());
-    QCOMPARE(window_->demoModel()->rowCount(), 200);
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 200);
     qInfo(
         "import of 200 demos x 1000 samples: importPath returned after %lld ms, took %lld ms, "
         "longest event-loop gap %lld ms",
@@ -389,16 +391,16 @@ void MainWindowTest::turkishTranslationIsEmbedded() {
 // File > New from built-in kitchen: one click gives a new user 40 demonstrations.
 void MainWindowTest::newFromBuiltInKitchen() {
     const QString dir = QDir(temp_.path()).filePath("builtin-kitchen");
-    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
-    window_->newFromKitchen(dir);
+    QSignalSpy spy(window_->data(), &sb::DataController::importFinished);
+    window_->session()->newFromKitchen(dir);
     QVERIFY(spy.wait(kImportTimeoutMs));
     QVERIFY(spy.first().first().toBool());
-    QCOMPARE(window_->demoModel()->rowCount(), 40);
-    QCOMPARE(window_->dataset()->channelCount(), 9 - 1);  // t is time, 8 channels remain
-    QCOMPARE(window_->project().groundTruth,
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 40);
+    QCOMPARE(window_->session()->dataset()->channelCount(), 9 - 1);  // t is time, 8 channels remain
+    QCOMPARE(window_->session()->project().groundTruth,
              std::filesystem::path(dir.toStdString()) / "labels.json");
     QVERIFY(QFileInfo::exists(dir + "/labels.json"));
-    QVERIFY(window_->isProjectModified());
+    QVERIFY(window_->session()->isModified());
 }
 
 // Renders the main window the way a user sees it; SKILLBENCH_SCREENSHOT_DIR keeps the PNGs.
@@ -407,16 +409,16 @@ void MainWindowTest::screenshot() {
     if (dir.isEmpty()) dir = temp_.path();
     QDir root(temp_.path());
     window_->resize(1500, 950);
-    QSignalSpy spy(window_, &sb::MainWindow::importFinished);
-    window_->newFromKitchen(root.filePath("kitchen"));
+    QSignalSpy spy(window_->data(), &sb::DataController::importFinished);
+    window_->session()->newFromKitchen(root.filePath("kitchen"));
     QVERIFY(spy.wait(kImportTimeoutMs));
-    window_->demonstrationsPanel()->selectDemos({0, 1, 2});
-    window_->channelPlot()->setChannelShown(7, true);
+    window_->data()->panel()->selectDemos({0, 1, 2});
+    window_->data()->panel()->plot()->setChannelShown(7, true);
     QTest::qWait(300);
     QVERIFY(window_->grab().save(dir + "/main_window.png"));
     const QImage shot(dir + "/main_window.png");
     QCOMPARE(shot.width(), window_->width());
-    window_->newProject();
+    window_->session()->newProject();
     QTest::qWait(100);
     QVERIFY(window_->grab().save(dir + "/main_window_empty.png"));
 
@@ -430,7 +432,7 @@ void MainWindowTest::screenshot() {
     QVERIFY(importAndWait(translated, root.filePath("kitchen")));
     QTest::qWait(300);
     QVERIFY(translated.grab().save(dir + "/main_window_tr.png"));
-    translated.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    translated.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     QCoreApplication::removeTranslator(&turkish);
 }
 

@@ -33,6 +33,9 @@
 #include "widgets/labeling/labeling_controller.h"
 #include "widgets/labeling/labeling_panel.h"
 #include "widgets/shell/main_window.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/shell/project_session.h"
+#include "widgets/training/training_controller.h"
 #include "widgets/labeling/proposal_table_model.h"
 #include "widgets/shell/settings_dialog.h"
 #include "widgets/skills/skill_table_model.h"
@@ -45,8 +48,8 @@ namespace {
 constexpr int kTimeoutMs = 120000;
 
 bool openAndWait(sb::MainWindow& window, const QString& file) {
-    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
-    return window.openProject(file) && spy.wait(kTimeoutMs) && spy.first().first().toBool();
+    QSignalSpy spy(window.data(), &sb::DataController::importFinished);
+    return window.session()->openProject(file) && spy.wait(kTimeoutMs) && spy.first().first().toBool();
 }
 
 // Starts a run and waits for its end; nullopt when it did not start or did not end in time.
@@ -112,11 +115,11 @@ void ProposalsTest::initTestCase() {
     sb::writeKitchenDataset(data.toStdString(), 2, 1);
     project_ = temp_.filePath("proposals.sbproj");
     sb::MainWindow window;
-    QSignalSpy imported(&window, &sb::MainWindow::importFinished);
-    window.importPath(data);
+    QSignalSpy imported(window.data(), &sb::DataController::importFinished);
+    window.data()->importPath(data);
     QVERIFY(imported.wait(kTimeoutMs));
-    QVERIFY(window.saveProjectTo(project_));
-    sb::TrainingPanel* panel = window.trainingPanel();
+    QVERIFY(window.session()->saveProjectTo(project_));
+    sb::TrainingPanel* panel = window.training()->panel();
     // Enough training that the decoded skills are clear actions the offline labeler can name.
     panel->sizesEdit()->setText("10");
     panel->seedsSpin()->setValue(1);
@@ -125,12 +128,12 @@ void ProposalsTest::initTestCase() {
     panel->jobsSpin()->setValue(1);
     QVERIFY(panel->start());
     QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning(), kTimeoutMs);
-    QVERIFY(window.skillsPanel()->model()->rowCount() >= 2);
-    QVERIFY(window.saveProjectTo(project_));
+    QVERIFY(window.skills()->panel()->model()->rowCount() >= 2);
+    QVERIFY(window.session()->saveProjectTo(project_));
 }
 
 void ProposalsTest::openWindow(sb::MainWindow& window) {
-    window.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     window.resize(1500, 950);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -140,15 +143,15 @@ void ProposalsTest::openWindow(sb::MainWindow& window) {
 void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     sb::MainWindow window;
     openWindow(window);
-    sb::SkillTableModel* skills = window.skillsPanel()->model();
-    sb::LabelingPanel* panel = window.labelingPanel();
+    sb::SkillTableModel* skills = window.skills()->panel()->model();
+    sb::LabelingPanel* panel = window.labeling()->panel();
     sb::ProposalTableModel* proposals = panel->model();
     QUndoStack* stack = window.undoStack();
     const int n = skills->rowCount();
     QCOMPARE(proposals->rowCount(), 0);
 
     // The VLM entries are off while no provider is set; the offline ones are on.
-    window.skillsPanel()->selectSkill(0);
+    window.skills()->panel()->selectSkill(0);
     QVERIFY(window.findChild<QAction*>("labelAllOfflineAction")->isEnabled());
     QVERIFY(!window.findChild<QAction*>("labelAllVlmAction")->isEnabled());
 
@@ -158,8 +161,8 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     QVERIFY(!outcome->stopped);
     QCOMPARE(outcome->proposed, n);
     QCOMPARE(proposals->rowCount(), n);
-    QCOMPARE(window.project().proposals, proposals->proposals());
-    QVERIFY(window.isProjectModified());
+    QCOMPARE(window.session()->project().proposals, proposals->proposals());
+    QVERIFY(window.session()->isModified());
     // "proposal(s)" until the lead's lupdate adds the English plural forms.
     const QString done = panel->progressLabel()->text();
     QVERIFY2(done.startsWith(QString::number(n) + " proposal") && done.contains("made"),
@@ -188,7 +191,7 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     panel->selectProposal(a);
     QTRY_COMPARE_WITH_TIMEOUT(panel->gridSkill(), first.skillId, kTimeoutMs);
     QVERIFY(!panel->gridLabel()->pixmap().isNull());
-    QCOMPARE(window.skillsPanel()->selectedSkill(), row);  // the skill judged is the one shown
+    QCOMPARE(window.skills()->panel()->selectedSkill(), row);  // the skill judged is the one shown
     QVERIFY(panel->findChild<QLabel*>("proposalSourceText")->text().contains("offline"));
     QCOMPARE(panel->findChild<QPlainTextEdit*>("proposalAnalysis")->toPlainText(),
              QString::fromStdString(first.reason));
@@ -211,13 +214,13 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     QCOMPARE(skills->label(row)->members, skills->skills()[size_t(row)].members);
     QCOMPARE(proposals->rowCount(), n - 1);
     QCOMPARE(label.data().toString(), QString::fromStdString(first.text));
-    QCOMPARE(window.project().labels.size(), size_t(1));
+    QCOMPARE(window.session()->project().labels.size(), size_t(1));
     stack->undo();
     QVERIFY(!skills->label(row));
     QCOMPARE(proposals->rowCount(), n);
     QCOMPARE(proposals->proposals()[size_t(a)], first);
-    QVERIFY(window.project().labels.empty());
-    QCOMPARE(window.project().proposals.size(), size_t(n));
+    QVERIFY(window.session()->project().labels.empty());
+    QCOMPARE(window.session()->project().proposals.size(), size_t(n));
     stack->redo();
     QCOMPARE(skills->label(row)->text, first.text);
     stack->undo();
@@ -228,7 +231,7 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     const sb::LabelProposal second = proposals->proposals()[size_t(r)];
     QTest::mouseClick(panel->rejectButton(), Qt::LeftButton);
     QCOMPARE(proposals->rowCount(), n - 1);
-    QCOMPARE(window.project().proposals.size(), size_t(n - 1));
+    QCOMPARE(window.session()->project().proposals.size(), size_t(n - 1));
     const QModelIndex secondLabel =
         skills->index(skills->rowOfSkill(second.skillId), sb::SkillTableModel::kLabelColumn);
     QVERIFY(secondLabel.data().toString().isEmpty());
@@ -260,14 +263,14 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     QCOMPARE(out["proposals"][0]["provider"].get<std::string>(), std::string("offline"));
 
     // Saved and reopened: the proposals come back, nothing modified.
-    QVERIFY(window.saveProjectTo(project_));
+    QVERIFY(window.session()->saveProjectTo(project_));
     sb::MainWindow reopened;
-    reopened.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    reopened.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     QVERIFY(openAndWait(reopened, project_));
-    QCOMPARE(reopened.labelingPanel()->model()->proposals(), proposals->proposals());
-    QCOMPARE(reopened.project().proposals, proposals->proposals());
-    QVERIFY(!reopened.isProjectModified());
-    QVERIFY(reopened.skillsPanel()
+    QCOMPARE(reopened.labeling()->panel()->model()->proposals(), proposals->proposals());
+    QCOMPARE(reopened.session()->project().proposals, proposals->proposals());
+    QVERIFY(!reopened.session()->isModified());
+    QVERIFY(reopened.skills()->panel()
                 ->model()
                 ->index(row, sb::SkillTableModel::kLabelColumn)
                 .data()
@@ -289,16 +292,16 @@ void ProposalsTest::vlmProposalNamesProviderAndModel() {
     sb::setVlmApiKey("sk-session", false);
     sb::MainWindow window;
     openWindow(window);
-    window.skillsPanel()->selectSkill(1);
-    const int skillId = window.skillsPanel()->skills()[1].id;
+    window.skills()->panel()->selectSkill(1);
+    const int skillId = window.skills()->panel()->skills()[1].id;
     QVERIFY(window.findChild<QAction*>("labelSelectedVlmAction")->isEnabled());
-    const int before = window.labelingPanel()->model()->rowCount();
+    const int before = window.labeling()->panel()->model()->rowCount();
 
     const auto outcome = labelAndWait(window, false, true);
     QVERIFY(outcome);
     QVERIFY2(outcome->error.isEmpty(), qPrintable(outcome->error));
     QCOMPARE(outcome->proposed, 1);
-    sb::ProposalTableModel* proposals = window.labelingPanel()->model();
+    sb::ProposalTableModel* proposals = window.labeling()->panel()->model();
     QCOMPARE(proposals->rowCount(), before + 1);
     const sb::LabelProposal p = proposals->proposals().back();
     QCOMPARE(p.skillId, skillId);
@@ -315,18 +318,18 @@ void ProposalsTest::vlmProposalNamesProviderAndModel() {
 
     // Accepted, the label keeps the machine's name apart from human labels.
     QVERIFY(window.labeling()->acceptProposal(proposals->rowCount() - 1));
-    const auto label = window.skillsPanel()->model()->label(1);
+    const auto label = window.skills()->panel()->model()->label(1);
     QVERIFY(label);
     QCOMPARE(label->source, std::string("openai:vlm-x"));
     QCOMPARE(label->action, std::string("pick"));
-    QVERIFY(window.saveProjectTo(project_ + ".vlm"));
+    QVERIFY(window.session()->saveProjectTo(project_ + ".vlm"));
     QFile saved(project_ + ".vlm");
     QVERIFY(saved.open(QIODevice::ReadOnly));
     QVERIFY(!saved.readAll().contains("sk-session"));  // a key never goes into a project
 
     // All skills, while the panel renders the grid of each new proposal beside the worker's
     // own rendering (two OSMesa contexts on two threads).
-    sb::LabelingPanel* panel = window.labelingPanel();
+    sb::LabelingPanel* panel = window.labeling()->panel();
     const auto follow =
         connect(proposals, &sb::ProposalTableModel::proposalsChanged, panel,
                 [panel, proposals] { panel->selectProposal(proposals->rowCount() - 1); });
@@ -334,7 +337,7 @@ void ProposalsTest::vlmProposalNamesProviderAndModel() {
     disconnect(follow);
     QVERIFY(all);
     QVERIFY2(all->error.isEmpty(), qPrintable(all->error));
-    const int skills = window.skillsPanel()->model()->rowCount();
+    const int skills = window.skills()->panel()->model()->rowCount();
     QCOMPARE(all->proposed, skills);
     int fromVlm = 0;
     for (const sb::LabelProposal& q : proposals->proposals()) fromVlm += q.model == "vlm-x" ? 1 : 0;
@@ -355,7 +358,7 @@ void ProposalsTest::cancelMidRunLeavesProjectConsistent() {
     useVlmServer(server);
     sb::MainWindow window;
     openWindow(window);
-    const std::vector<sb::LabelProposal> before = window.labelingPanel()->model()->proposals();
+    const std::vector<sb::LabelProposal> before = window.labeling()->panel()->model()->proposals();
     std::optional<sb::LabelingOutcome> outcome;
     connect(window.labeling(), &sb::LabelingController::finished,
             [&outcome](const sb::LabelingOutcome& o) { outcome = o; });
@@ -364,18 +367,18 @@ void ProposalsTest::cancelMidRunLeavesProjectConsistent() {
     QVERIFY(!window.labeling()->labelSkills(true, false));  // one run at a time
     QTRY_VERIFY_WITH_TIMEOUT(!server.requests().empty(), kTimeoutMs);
     // The window answers while the worker waits for the server.
-    QVERIFY(window.labelingPanel()->cancelButton()->isVisible());
-    QVERIFY(window.labelingPanel()->progressLabel()->text().contains("Labeling skill 1 of"));
-    QTest::mouseClick(window.labelingPanel()->cancelButton(), Qt::LeftButton);
+    QVERIFY(window.labeling()->panel()->cancelButton()->isVisible());
+    QVERIFY(window.labeling()->panel()->progressLabel()->text().contains("Labeling skill 1 of"));
+    QTest::mouseClick(window.labeling()->panel()->cancelButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(outcome.has_value(), 10000);
     QVERIFY(outcome->stopped);
     QVERIFY(outcome->error.isEmpty());
     QCOMPARE(outcome->proposed, 0);
     QVERIFY(!window.labeling()->isLabeling());
-    QCOMPARE(window.labelingPanel()->model()->proposals(), before);
-    QCOMPARE(window.project().proposals, before);
-    QVERIFY(!window.isProjectModified());
-    QVERIFY(window.labelingPanel()->progressLabel()->text().contains("cancelled"));
+    QCOMPARE(window.labeling()->panel()->model()->proposals(), before);
+    QCOMPARE(window.session()->project().proposals, before);
+    QVERIFY(!window.session()->isModified());
+    QVERIFY(window.labeling()->panel()->progressLabel()->text().contains("cancelled"));
     sb::setVlmSettings({});
 }
 

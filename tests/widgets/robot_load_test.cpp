@@ -18,6 +18,7 @@
 #include "widgets/shell/app_settings.h"
 #include "widgets/shell/log_view.h"
 #include "widgets/shell/main_window.h"
+#include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_status.h"
 #include "widgets/robot_view/robot_view_panel.h"
 #include "widgets/shell/settings_dialog.h"
@@ -55,8 +56,8 @@ std::filesystem::path writeRobot(const std::filesystem::path& dir) {
 }
 
 bool loadAndWait(sb::MainWindow& window, const QString& file) {
-    QSignalSpy spy(&window, &sb::MainWindow::robotLoaded);
-    window.loadRobot(file);
+    QSignalSpy spy(window.robotView(), &sb::RobotViewController::robotLoaded);
+    window.robotView()->loadRobot(file, true);
     if (!spy.wait(kLoadTimeoutMs)) return false;
     return spy.first().first().toBool();
 }
@@ -107,7 +108,7 @@ void RobotLoadTest::initTestCase() {
 }
 
 void RobotLoadTest::waitForStartLoad(sb::MainWindow& window) {
-    QTRY_VERIFY_WITH_TIMEOUT(!window.isLoadingRobot(), kLoadTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.robotView()->isLoading(), kLoadTimeoutMs);
 }
 
 void RobotLoadTest::loadsOwnRobotWithPerLinkErrors() {
@@ -116,12 +117,12 @@ void RobotLoadTest::loadsOwnRobotWithPerLinkErrors() {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     waitForStartLoad(window);
-    QVERIFY(!window.robotPanel());  // no data yet: the start view
+    QVERIFY(!window.robotView()->panel());  // no data yet: the start view
 
     QVERIFY(loadAndWait(window, QString::fromStdString(urdf_.string())));
-    QVERIFY(window.robot());
-    QCOMPARE(QString::fromStdString(window.robot()->name), QString("mine"));
-    sb::RobotViewPanel* panel = window.robotPanel();
+    QVERIFY(window.robotView()->robot());
+    QCOMPARE(QString::fromStdString(window.robotView()->robot()->name), QString("mine"));
+    sb::RobotViewPanel* panel = window.robotView()->panel();
     QVERIFY(panel);  // loading a robot shows it in the kitchen
     sb::RobotStatusStrip* status = panel->robotStatus();
     QCOMPARE(status->linksWithErrors(), 2);
@@ -166,8 +167,8 @@ void RobotLoadTest::loadsOwnRobotWithPerLinkErrors() {
     // The next start loads the same robot again and tells about its broken links again.
     sb::MainWindow next;
     waitForStartLoad(next);
-    QVERIFY(next.robot());
-    QCOMPARE(QString::fromStdString(next.robot()->name), QString("mine"));
+    QVERIFY(next.robotView()->robot());
+    QCOMPARE(QString::fromStdString(next.robotView()->robot()->name), QString("mine"));
     QVERIFY(next.logView()->toPlainText().contains("unknown package 'nopkg'"));
 }
 
@@ -177,9 +178,9 @@ void RobotLoadTest::brokenFileKeepsTheRobotAndSaysWhy() {
     waitForStartLoad(window);
     const auto broken = files_.write("broken.urdf", "<robot name=\"x\"><link");
     QVERIFY(!loadAndWait(window, QString::fromStdString(broken.string())));
-    QCOMPARE(QString::fromStdString(window.robot()->name), QString("mine"));
-    QVERIFY(window.robotPanel());
-    const sb::RobotStatusStrip* status = window.robotPanel()->robotStatus();
+    QCOMPARE(QString::fromStdString(window.robotView()->robot()->name), QString("mine"));
+    QVERIFY(window.robotView()->panel());
+    const sb::RobotStatusStrip* status = window.robotView()->panel()->robotStatus();
     QVERIFY2(status->text().contains("could not be loaded"), qPrintable(status->text()));
     QVERIFY(window.logView()->toPlainText().contains("broken.urdf"));
     QCOMPARE(sb::robotFileSetting(), QString::fromStdString(urdf_.string()));  // not forgotten
@@ -190,13 +191,13 @@ void RobotLoadTest::bundledRobotIsChosenBack() {
     sb::MainWindow window;
     waitForStartLoad(window);
     QVERIFY(loadAndWait(window, {}));
-    QCOMPARE(QString::fromStdString(window.robot()->name), QString("ur10"));
-    const sb::RobotStatusStrip* status = window.robotPanel()->robotStatus();
+    QCOMPARE(QString::fromStdString(window.robotView()->robot()->name), QString("ur10"));
+    const sb::RobotStatusStrip* status = window.robotView()->panel()->robotStatus();
     QVERIFY2(status->text().startsWith("Robot: ur10 (bundled) — all"), qPrintable(status->text()));
     QCOMPARE(status->linksWithErrors(), 0);
     QVERIFY(sb::robotFileSetting().isEmpty());
     bool arm = false;
-    for (const sb::Drawable& d : window.robotPanel()->shownScene().drawables)
+    for (const sb::Drawable& d : window.robotView()->panel()->shownScene().drawables)
         arm = arm || d.id.starts_with("robot/");
     QVERIFY(arm);
 }

@@ -29,6 +29,11 @@
 #include "widgets/data/demonstrations_panel.h"
 #include "widgets/training/loss_chart.h"
 #include "widgets/shell/main_window.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/shell/project_session.h"
+#include "widgets/robot_view/robot_view_controller.h"
+#include "widgets/training/training_controller.h"
+#include "widgets/skills/skills_controller.h"
 #include "widgets/robot_view/robot_view.h"
 #include "widgets/robot_view/robot_view_panel.h"
 #include "widgets/skills/skill_table_model.h"
@@ -43,14 +48,14 @@ constexpr int kImportTimeoutMs = 30000;
 constexpr int kDiscoveryTimeoutMs = 60000;
 
 bool importAndWait(sb::MainWindow& window, const QString& path) {
-    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
-    window.importPath(path);
+    QSignalSpy spy(window.data(), &sb::DataController::importFinished);
+    window.data()->importPath(path);
     return spy.wait(kImportTimeoutMs) && spy.first().first().toBool();
 }
 
 bool openAndWait(sb::MainWindow& window, const QString& file) {
-    QSignalSpy spy(&window, &sb::MainWindow::importFinished);
-    return window.openProject(file) && spy.wait(kImportTimeoutMs) && spy.first().first().toBool();
+    QSignalSpy spy(window.data(), &sb::DataController::importFinished);
+    return window.session()->openProject(file) && spy.wait(kImportTimeoutMs) && spy.first().first().toBool();
 }
 
 // Small enough to finish in a few seconds on a shared 2-core machine, big enough that a run
@@ -107,8 +112,8 @@ void TrainingTest::initTestCase() {
 
 void TrainingTest::init() {
     window_ = new sb::MainWindow;
-    window_->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
-    window_->setStopDiscoveryPrompt([] { return true; });
+    window_->session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window_->training()->setStopPrompt([] { return true; });
     window_->resize(1500, 950);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
@@ -129,7 +134,7 @@ void TrainingTest::startAndFinish(sb::TrainingPanel& panel) {
 }
 
 void TrainingTest::badSettingsAreNamed() {
-    sb::TrainingPanel* panel = window_->trainingPanel();
+    sb::TrainingPanel* panel = window_->training()->panel();
     auto* start = panel->findChild<QWidget*>("startDiscoveryButton");
     QVERIFY(start && start->isEnabled());
 
@@ -152,8 +157,8 @@ void TrainingTest::badSettingsAreNamed() {
 
 void TrainingTest::discoversCancelsResumesAndReopens() {
     const QString projectFile = temp_.filePath("cancel.sbproj");
-    QVERIFY(window_->saveProjectTo(projectFile));
-    sb::TrainingPanel* panel = window_->trainingPanel();
+    QVERIFY(window_->session()->saveProjectTo(projectFile));
+    sb::TrainingPanel* panel = window_->training()->panel();
     setTinySettings(*panel, 1500);
 
     QVERIFY(panel->start());
@@ -179,8 +184,8 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     const auto kept = partial.runs.size();
     QVERIFY2(kept >= 1 && kept < 4, qPrintable(QString::number(kept)));
     QVERIFY(panel->statusText().startsWith("Stopped"));
-    QCOMPARE(window_->skillsPanel()->model()->rowCount(), 0);
-    QVERIFY(!window_->isProjectModified());  // nothing was discovered yet
+    QCOMPARE(window_->skills()->panel()->model()->rowCount(), 0);
+    QVERIFY(!window_->session()->isModified());  // nothing was discovered yet
 
     // Start again: same folder, continued, and finished.
     startAndFinish(*panel);
@@ -196,11 +201,11 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
         QCOMPARE(done.runs[i].seconds, partial.runs[i].seconds);
     }
     QVERIFY(fs::exists(folder / "skills.model"));
-    QCOMPARE(window_->project().discoveryDir, folder);
-    QVERIFY(window_->isProjectModified());
+    QCOMPARE(window_->session()->project().discoveryDir, folder);
+    QVERIFY(window_->session()->isModified());
 
     // The Skills dock: one row per skill, the summary names the selected run.
-    sb::SkillsPanel* skills = window_->skillsPanel();
+    sb::SkillsPanel* skills = window_->skills()->panel();
     const int rows = skills->model()->rowCount();
     QCOMPARE(rows, static_cast<int>(done.skills.size()));
     QVERIFY(rows >= 2 && rows <= 3);
@@ -213,61 +218,61 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     std::vector<int> members;
     for (const std::string& id : done.skills[0].members)
         members.push_back(
-            static_cast<int>(window_->dataset()->find(id) - window_->dataset()->demos.data()));
+            static_cast<int>(window_->session()->dataset()->find(id) - window_->session()->dataset()->demos.data()));
     std::sort(members.begin(), members.end());
-    QCOMPARE(window_->demonstrationsPanel()->selectedDemos(), members);
-    sb::ChannelPlot* plot = window_->channelPlot();
+    QCOMPARE(window_->data()->panel()->selectedDemos(), members);
+    sb::ChannelPlot* plot = window_->data()->panel()->plot();
     QVERIFY(plot->band().has_value());
     int areas = 0;
     for (QAbstractSeries* series : plot->chart()->series())
         areas += qobject_cast<QAreaSeries*>(series) ? 1 : 0;
     QCOMPARE(areas, static_cast<int>(plot->shownChannels().size()));
     // ... and the 3D view replays its decoded mean.
-    QVERIFY(window_->robotPanel() && window_->robotPanel()->replay());
-    QCOMPARE(window_->robotPanel()->replay()->samples(),
+    QVERIFY(window_->robotView()->panel() && window_->robotView()->panel()->replay());
+    QCOMPARE(window_->robotView()->panel()->replay()->samples(),
              static_cast<size_t>(skills->skills()[0].decoded.times.size()));
     // View > Camera > Top looks down on the kitchen.
     auto* top = window_->findChild<QAction*>(QStringLiteral("cameraPreset1"));
     QVERIFY(top && top->isEnabled());
     top->trigger();
-    const sb::Camera camera = window_->robotPanel()->view()->camera();
+    const sb::Camera camera = window_->robotView()->panel()->view()->camera();
     QVERIFY((camera.eye - camera.center).normalized().z() > 0.9);
     QVERIFY(!saveShot(*window_, "skills_selected.png", temp_.path()).isEmpty());
 
     // Picking other demos leaves the skill.
     const int other = members.front() == 0 ? 1 : 0;
-    window_->demonstrationsPanel()->selectDemos({other});
+    window_->data()->panel()->selectDemos({other});
     QVERIFY(!plot->band().has_value());
     QCOMPARE(skills->selectedSkill(), -1);
 
     // Saved and reopened: the skills come back from the folder, nothing trains.
-    QVERIFY(window_->saveProjectTo(projectFile));
+    QVERIFY(window_->session()->saveProjectTo(projectFile));
     const auto written = fs::last_write_time(folder / "report.json");
     sb::MainWindow reopened;
-    reopened.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    reopened.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     reopened.show();
     QVERIFY(openAndWait(reopened, projectFile));
-    QCOMPARE(reopened.project().discoveryDir, folder);
-    QCOMPARE(reopened.skillsPanel()->model()->rowCount(), rows);
-    QCOMPARE(reopened.skillsPanel()->summary(), skills->summary());
-    QVERIFY(!reopened.trainingPanel()->isRunning());
-    QVERIFY(!reopened.isProjectModified());
+    QCOMPARE(reopened.session()->project().discoveryDir, folder);
+    QCOMPARE(reopened.skills()->panel()->model()->rowCount(), rows);
+    QCOMPARE(reopened.skills()->panel()->summary(), skills->summary());
+    QVERIFY(!reopened.training()->panel()->isRunning());
+    QVERIFY(!reopened.session()->isModified());
     QCOMPARE(fs::last_write_time(folder / "report.json"), written);
-    reopened.skillsPanel()->selectSkill(rows - 1);
-    QVERIFY(reopened.channelPlot()->band().has_value());
+    reopened.skills()->panel()->selectSkill(rows - 1);
+    QVERIFY(reopened.data()->panel()->plot()->band().has_value());
 
     // A corrupt model: a warning naming the file, the demos still load.
     std::ofstream(folder / "selected.model", std::ios::binary) << "not a model";
     sb::MainWindow broken;
-    broken.setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    broken.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     QVERIFY(openAndWait(broken, projectFile));
-    QCOMPARE(broken.demoModel()->rowCount(), 20);
-    QCOMPARE(broken.skillsPanel()->model()->rowCount(), 0);
+    QCOMPARE(broken.data()->panel()->model()->rowCount(), 20);
+    QCOMPARE(broken.skills()->panel()->model()->rowCount(), 0);
     QVERIFY(broken.logView()->toPlainText().contains("selected.model"));
 }
 
 void TrainingTest::uncheckedChannelsAreLeftOut() {
-    sb::TrainingPanel* panel = window_->trainingPanel();
+    sb::TrainingPanel* panel = window_->training()->panel();
     setTinySettings(*panel, 300);
     panel->sizesEdit()->setText("3");
     panel->seedsSpin()->setValue(1);
@@ -279,15 +284,15 @@ void TrainingTest::uncheckedChannelsAreLeftOut() {
     QVERIFY(QString::fromStdString(panel->folder().string()).startsWith(appData + "/discovery/"));
     const sb::DiscoveryReport report = sb::loadReport(panel->folder() / "report.json");
     QCOMPARE(report.channels, (std::vector<std::string>{"x", "y", "z"}));
-    QVERIFY(window_->skillsPanel()->model()->rowCount() > 0);
-    window_->skillsPanel()->selectSkill(0);
-    QCOMPARE(window_->channelPlot()->band()->channels, report.channels);
+    QVERIFY(window_->skills()->panel()->model()->rowCount() > 0);
+    window_->skills()->panel()->selectSkill(0);
+    QCOMPARE(window_->data()->panel()->plot()->band()->channels, report.channels);
     fs::remove_all(panel->folder());
 }
 
 void TrainingTest::closingDuringDiscoveryAsksAndStops() {
-    QVERIFY(window_->saveProjectTo(temp_.filePath("close.sbproj")));
-    sb::TrainingPanel* panel = window_->trainingPanel();
+    QVERIFY(window_->session()->saveProjectTo(temp_.filePath("close.sbproj")));
+    sb::TrainingPanel* panel = window_->training()->panel();
     setTinySettings(*panel, 200000);  // far longer than the test: it must be stopped
     panel->jobsSpin()->setValue(2);
     QVERIFY(panel->start());
@@ -314,7 +319,7 @@ void TrainingTest::closingDuringDiscoveryAsksAndStops() {
 
     int asked = 0;
     bool answer = false;
-    window_->setStopDiscoveryPrompt([&] {
+    window_->training()->setStopPrompt([&] {
         ++asked;
         return answer;
     });
@@ -336,7 +341,7 @@ void TrainingTest::closingDuringDiscoveryAsksAndStops() {
 
 void TrainingTest::missingDiscoveryFolderIsAWarning() {
     const QString file = temp_.filePath("missing.sbproj");
-    QVERIFY(window_->saveProjectTo(file));
+    QVERIFY(window_->session()->saveProjectTo(file));
     QFile in(file);
     QVERIFY(in.open(QIODevice::ReadOnly));
     QByteArray text = in.readAll();
@@ -348,8 +353,8 @@ void TrainingTest::missingDiscoveryFolderIsAWarning() {
     out.close();
 
     QVERIFY(openAndWait(*window_, file));
-    QCOMPARE(window_->demoModel()->rowCount(), 20);
-    QCOMPARE(window_->skillsPanel()->model()->rowCount(), 0);
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 20);
+    QCOMPARE(window_->skills()->panel()->model()->rowCount(), 0);
     const QString log = window_->logView()->toPlainText();
     QVERIFY2(log.contains("gone.discovery/report.json"), qPrintable(log));
 }

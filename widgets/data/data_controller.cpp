@@ -140,17 +140,23 @@ void DataController::reportProblems(const ImportOutcome& outcome, int loaded) {
     }
 }
 
+void DataController::clearProblems() { problems_->setProblems({}, 0, {}); }
+
+void DataController::importPath(const QString& path) {
+    beginImport(std::filesystem::absolute(toPath(path)), {}, false);
+}
+
 void DataController::openFolderWithDialog() {
     const QString folder =
         QFileDialog::getExistingDirectory(panel_->window(), tr("Open data folder"));
-    if (!folder.isEmpty()) beginImport(std::filesystem::absolute(toPath(folder)), {}, false);
+    if (!folder.isEmpty()) importPath(folder);
 }
 
 void DataController::openFileWithDialog() {
     const QString file = QFileDialog::getOpenFileName(
         panel_->window(), tr("Open data file"), {},
         tr("Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)"));
-    if (!file.isEmpty()) beginImport(std::filesystem::absolute(toPath(file)), {}, false);
+    if (!file.isEmpty()) importPath(file);
 }
 
 void DataController::showChannels() {

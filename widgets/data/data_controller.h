@@ -40,11 +40,14 @@ public:
     void beginImport(const std::filesystem::path& source, const ImportOptions& options,
                      bool forProject, QFuture<ImportOutcome> future = {});
     bool isImporting() const { return watcher_->isRunning(); }
+    // A folder or a file (relative to the working directory), into the open project.
+    void importPath(const QString& path);
     void openFolderWithDialog();
     void openFileWithDialog();
     // The problems of an import (or of a file that failed to open) into the log and the
     // problems dialog, which opens when one is an error.
     void reportProblems(const ImportOutcome& outcome, int loaded);
+    void clearProblems();
     // File > Channels: the pose map of the loaded data as a form, with a preview on the robot.
     void showChannels();
 

@@ -1,24 +1,22 @@
-// The main window's menus, file dialogs, recent lists, drag-and-drop and saved layout.
+// The main window's menus, settings and about boxes, drag-and-drop and saved layout.
 #include <QApplication>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
-
 #include <QUndoStack>
 
 #include "widgets/data/data_controller.h"
 #include "widgets/data/problems_dialog.h"
 #include "widgets/labeling/labeling_controller.h"
 #include "widgets/robot_view/robot_view_controller.h"
+#include "widgets/shell/log_view.h"
 #include "widgets/shell/main_window.h"
-#include "widgets/shell/recent_files.h"
+#include "widgets/shell/project_session.h"
 #include "widgets/shell/settings_dialog.h"
 #include "widgets/skills/skills_controller.h"
 
@@ -29,16 +27,6 @@ constexpr char kGeometryKey[] = "window/geometry";
 constexpr char kStateKey[] = "window/state";
 // Bump when docks are added or renamed, so an old saved layout does not hide new docks.
 constexpr int kStateVersion = 3;
-
-QString projectFilter() {
-    return MainWindow::tr("skillbench projects (*.%1);;All files (*)")
-        .arg(QLatin1String(kProjectSuffix));
-}
-
-bool isProjectFile(const QString& path) {
-    return QFileInfo(path).suffix().compare(QLatin1String(kProjectSuffix), Qt::CaseInsensitive) ==
-           0;
-}
 
 }  // namespace
 
@@ -86,7 +74,7 @@ void MainWindow::createFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("fileMenu"));
     const auto add = [&](const QString& text, const char* name, QKeySequence keys, auto slot) {
-        QAction* action = file->addAction(text, slot);
+        QAction* action = file->addAction(text, this, slot);
         action->setObjectName(QString::fromLatin1(name));
         action->setShortcut(keys);
         blockedWhileImporting_ << action;
@@ -99,18 +87,19 @@ void MainWindow::createFileMenu() {
     add(tr("&Channels (pose map)…"), "channelsAction", QKeySequence(),
         [this] { data_->showChannels(); });
     add(tr("New from built-in &kitchen"), "newFromKitchenAction", QKeySequence(), [this] {
-        if (!confirmDiscardChanges()) return;
+        if (!session_->confirmDiscardChanges()) return;
         const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-        newFromKitchen(base + QStringLiteral("/kitchen-demos"));
+        session_->newFromKitchen(base + QStringLiteral("/kitchen-demos"));
     });
     file->addSeparator();
     add(tr("&New project"), "newProjectAction", QKeySequence::New, [this] {
-        if (confirmDiscardChanges()) newProject();
+        if (session_->confirmDiscardChanges()) session_->newProject();
     });
     add(tr("&Open project…"), "openProjectAction", QKeySequence::Open,
-        [this] { openProjectWithDialog(); });
-    add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, [this] { save(); });
-    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs, [this] { saveAs(); });
+        [this] { session_->openProjectWithDialog(); });
+    add(tr("&Save project"), "saveProjectAction", QKeySequence::Save, [this] { session_->save(); });
+    add(tr("Save project &as…"), "saveProjectAsAction", QKeySequence::SaveAs,
+        [this] { session_->saveAs(); });
     add(tr("&Export labels…"), "exportLabelsAction", QKeySequence(),
         [this] { skills_->exportLabelsWithDialog(); });
     file->addSeparator();
@@ -118,55 +107,17 @@ void MainWindow::createFileMenu() {
     file->addAction(tr("&Load robot (URDF)…"), this,
                     [this] { robotView_->loadRobotWithDialog(this); })
         ->setObjectName(QStringLiteral("loadRobotAction"));
-    file->addAction(tr("Use bundled &UR10"), this, [this] { loadRobot({}); })
+    file->addAction(tr("Use bundled &UR10"), this, [this] { robotView_->loadRobot({}, true); })
         ->setObjectName(QStringLiteral("useBundledRobotAction"));
     file->addSeparator();
     QMenu* recent = file->addMenu(tr("&Recent"));
     recent->setObjectName(QStringLiteral("recentMenu"));
     blockedWhileImporting_ << recent->menuAction();  // its entries come and go
-    recent_ = new RecentMenu(recent);
-    connect(recent_, &RecentMenu::openRequested, this, &MainWindow::openRecent);
+    session_->createRecentMenu(recent);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     quit->setMenuRole(QAction::QuitRole);
-}
-
-void MainWindow::openRecent(const QString& path, bool isProject) {
-    if (!QFileInfo::exists(path)) {
-        log(LogView::Level::Error,
-            tr("%1 no longer exists; removed from the recent list.").arg(path));
-        recent_->remove(path, isProject);
-        return;
-    }
-    openPath(path, isProject);
-}
-
-// Data imports into the open project; a project replaces it.
-void MainWindow::openPath(const QString& path, bool isProject) {
-    if (!isProject) {
-        importPath(path);
-    } else if (confirmDiscardChanges()) {
-        openProject(path);
-    }
-}
-
-void MainWindow::openProjectWithDialog() {
-    if (!confirmDiscardChanges()) return;
-    const QString file =
-        QFileDialog::getOpenFileName(this, tr("Open project"), {}, projectFilter());
-    if (!file.isEmpty()) openProject(file);
-}
-
-bool MainWindow::save() { return projectFile_.isEmpty() ? saveAs() : saveProjectTo(projectFile_); }
-
-bool MainWindow::saveAs() {
-    QString file =
-        QFileDialog::getSaveFileName(this, tr("Save project as"), projectFile_, projectFilter());
-    if (file.isEmpty()) return false;
-    if (QFileInfo(file).suffix().isEmpty())
-        file += QLatin1Char('.') + QLatin1String(kProjectSuffix);
-    return saveProjectTo(file);
 }
 
 void MainWindow::showSettings() {
@@ -191,7 +142,7 @@ void MainWindow::showAbout() {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
     const QList<QUrl> urls = event->mimeData()->urls();
-    if (!urls.isEmpty() && urls.first().isLocalFile() && !isImporting()) {
+    if (!urls.isEmpty() && urls.first().isLocalFile() && !data_->isImporting()) {
         event->acceptProposedAction();
     }
 }
@@ -202,10 +153,10 @@ void MainWindow::dropEvent(QDropEvent* event) {
     const QString path = urls.first().toLocalFile();
     event->acceptProposedAction();
     if (urls.size() > 1) {
-        log(LogView::Level::Warning,
-            tr("Several items were dropped; only %1 is imported.").arg(path));
+        session_->log(LogView::Level::Warning,
+                      tr("Several items were dropped; only %1 is imported.").arg(path));
     }
-    openPath(path, isProjectFile(path));
+    session_->openPath(path, isProjectFile(path));
 }
 
 void MainWindow::restoreLayout() {

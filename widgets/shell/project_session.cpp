@@ -1,0 +1,190 @@
+// The open project and its file: New, Open, Save, Save As, Recent.
+#include "widgets/shell/project_session.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMainWindow>
+#include <QStatusBar>
+
+#include "core/util/diagnostic.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/labeling/labeling_controller.h"
+#include "widgets/planning/planning_controller.h"
+#include "widgets/shell/qt_text.h"
+#include "widgets/shell/recent_files.h"
+#include "widgets/training/training_controller.h"
+
+namespace sb {
+namespace {
+constexpr int kStatusTimeoutMs = 8000;
+// The built-in dataset: the paper's ten kitchen skills, four demonstrations each.
+constexpr int kKitchenDemosPerSkill = 4;
+constexpr std::uint64_t kKitchenSeed = 1;
+}  // namespace
+
+QString projectFileFilter() {
+    return ProjectSession::tr("skillbench projects (*.%1);;All files (*)")
+        .arg(QLatin1String(kProjectSuffix));
+}
+
+bool isProjectFile(const QString& path) {
+    return QFileInfo(path).suffix().compare(QLatin1String(kProjectSuffix), Qt::CaseInsensitive) ==
+           0;
+}
+
+ProjectSession::ProjectSession(QMainWindow* window, LogView* log)
+    : QObject(window), window_(window), log_(log) {
+    setModified(false);
+}
+
+void ProjectSession::setFeatures(const Features& features) {
+    features_ = features;
+    connect(features_.data, &DataController::imported, this, &ProjectSession::dataImported);
+}
+
+void ProjectSession::changeProject(const std::function<void(Project&)>& edit) {
+    edit(project_);
+    setModified(true);
+}
+
+const Dataset* ProjectSession::dataset() const { return features_.data->dataset().get(); }
+
+void ProjectSession::log(LogView::Level level, const QString& text) {
+    log_->addMessage(level, text);
+}
+
+void ProjectSession::showStatus(const QString& text) {
+    window_->statusBar()->showMessage(text, kStatusTimeoutMs);
+}
+
+void ProjectSession::dataImported(const std::filesystem::path& source, bool forProject) {
+    if (!forProject) recent_->add(toQString(source), false);
+    features_.training->dataImported(forProject);
+}
+
+void ProjectSession::replaceProject(Project project, const QString& file) {
+    features_.training->stopForNewProject();
+    project_ = std::move(project);
+    file_ = file;
+    features_.labeling->restoreProposals();
+    features_.planning->restorePlans();
+    emit dataClosed();
+    setModified(false);
+}
+
+void ProjectSession::newProject() {
+    replaceProject(Project{}, {});
+    features_.data->clearProblems();
+    window_->statusBar()->clearMessage();
+    log(LogView::Level::Info, tr("New project."));
+}
+
+void ProjectSession::newFromKitchen(const QString& dir) {
+    const std::filesystem::path target = std::filesystem::absolute(toPath(dir));
+    newProject();
+    features_.data->beginImport(target, {}, false,
+                                startKitchenImport(target, kKitchenDemosPerSkill, kKitchenSeed));
+}
+
+bool ProjectSession::openProject(const QString& file) {
+    Project loaded;
+    try {
+        loaded = loadProject(toPath(file));
+    } catch (const InputError& e) {
+        ImportOutcome failed;
+        failed.source = toPath(file);
+        failed.problems.push_back(e.diagnostic());
+        features_.data->reportProblems(failed, 0);
+        showStatus(tr("Could not open the project: see the problem list."));
+        return false;
+    }
+    replaceProject(std::move(loaded), QFileInfo(file).absoluteFilePath());
+    recent_->add(file_, true);
+    log(LogView::Level::Info, tr("Opened project %1.").arg(file_));
+    if (!project_.datasetSource.empty()) {
+        features_.data->beginImport(project_.datasetSource, project_.importOptions, true);
+    }
+    return true;
+}
+
+bool ProjectSession::saveProjectTo(const QString& file) {
+    if (dataset()) project_.datasetSource = dataset()->source;
+    try {
+        saveProject(project_, toPath(file));
+    } catch (const std::exception& e) {
+        log(LogView::Level::Error, toQString(std::string(e.what())));
+        QMessageBox::warning(window_, tr("Save project"),
+                             tr("The project could not be saved:\n%1").arg(e.what()));
+        return false;
+    }
+    file_ = QFileInfo(file).absoluteFilePath();
+    setModified(false);
+    recent_->add(file_, true);
+    log(LogView::Level::Info, tr("Saved project %1.").arg(file_));
+    showStatus(tr("Saved %1").arg(QFileInfo(file).fileName()));
+    return true;
+}
+
+bool ProjectSession::save() { return file_.isEmpty() ? saveAs() : saveProjectTo(file_); }
+
+bool ProjectSession::saveAs() {
+    QString file =
+        QFileDialog::getSaveFileName(window_, tr("Save project as"), file_, projectFileFilter());
+    if (file.isEmpty()) return false;
+    if (QFileInfo(file).suffix().isEmpty())
+        file += QLatin1Char('.') + QLatin1String(kProjectSuffix);
+    return saveProjectTo(file);
+}
+
+void ProjectSession::openProjectWithDialog() {
+    if (!confirmDiscardChanges()) return;
+    const QString file =
+        QFileDialog::getOpenFileName(window_, tr("Open project"), {}, projectFileFilter());
+    if (!file.isEmpty()) openProject(file);
+}
+
+void ProjectSession::openPath(const QString& path, bool isProject) {
+    if (!isProject) {
+        features_.data->importPath(path);
+    } else if (confirmDiscardChanges()) {
+        openProject(path);
+    }
+}
+
+bool ProjectSession::confirmDiscardChanges() {
+    if (!features_.training->confirmStop()) return false;
+    if (!modified_) return true;
+    const QMessageBox::StandardButton answer =
+        savePrompt_ ? savePrompt_()
+                    : QMessageBox::question(
+                          window_, tr("Unsaved changes"),
+                          tr("The project has changed since it was last saved. Save it first?"),
+                          QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                          QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void ProjectSession::createRecentMenu(QMenu* menu) {
+    recent_ = new RecentMenu(menu);
+    connect(recent_, &RecentMenu::openRequested, this, &ProjectSession::openRecent);
+}
+
+void ProjectSession::openRecent(const QString& path, bool isProject) {
+    if (!QFileInfo::exists(path)) {
+        log(LogView::Level::Error,
+            tr("%1 no longer exists; removed from the recent list.").arg(path));
+        recent_->remove(path, isProject);
+        return;
+    }
+    openPath(path, isProject);
+}
+
+void ProjectSession::setModified(bool modified) {
+    modified_ = modified;
+    const QString name = file_.isEmpty() ? tr("Untitled project") : QFileInfo(file_).fileName();
+    window_->setWindowTitle(tr("%1[*] — skillbench").arg(name));
+    window_->setWindowModified(modified_);
+}
+
+}  // namespace sb
