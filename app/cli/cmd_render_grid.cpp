@@ -47,6 +47,9 @@ int renderGridCommand(const ParsedArgs& args) {
     const EeTrajectory played = decodedSkill(model, file, skill, settings.duration);
     const KitchenReplay replay(settings.scene, replayStart(settings.scene, played), played, {},
                                settings.robot);
+    if (!replay.hasRobot())
+        std::cerr << "warning: the grid shows the gripper marker, not an arm: "
+                  << replay.armProblem() << "\n";
     const SnapshotGrid grid = renderSnapshotGrid(replay, settings.grid);
     std::filesystem::path environment = args.valueOr("environment", "");
     if (environment.empty())

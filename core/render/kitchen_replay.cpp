@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/util/diagnostic.h"
 #include "core/sim/collision.h"
 #include "core/sim/execution.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {
@@ -14,16 +14,22 @@ namespace {
 constexpr double kMeanRadius = 0.006;  // m: the decoded mean as a tube thick enough to stand out
 constexpr double kMinSigmaRadius = 0.002;
 
-// Loaded once per process: every replay of a session draws the same arm.
-std::shared_ptr<const RobotModel> bundledRobot() {
-    static const std::shared_ptr<const RobotModel> robot = []() -> std::shared_ptr<RobotModel> {
+struct BundledRobot {
+    std::shared_ptr<const RobotModel> robot;
+    std::string error;  // why it did not load (resources missing)
+};
+
+// Loaded once per process: every replay of a session draws the same arm. Without it replays
+// fall back to the gripper marker and say why (KitchenReplay::armProblem).
+const BundledRobot& bundledRobot() {
+    static const BundledRobot bundled = []() -> BundledRobot {
         try {
-            return std::make_shared<RobotModel>(loadUrdf(defaultRobotPath()));
-        } catch (const InputError&) {
-            return nullptr;  // resources missing: replays fall back to the gripper marker
+            return {std::make_shared<RobotModel>(loadUrdf(defaultRobotPath())), {}};
+        } catch (const InputError& e) {
+            return {nullptr, std::string("the bundled robot did not load: ") + e.what()};
         }
     }();
-    return robot;
+    return bundled;
 }
 
 }  // namespace
@@ -34,7 +40,8 @@ KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTraj
       played_(std::move(played)),
       paths_(std::move(paths)),
       start_(start),
-      robot_(robot ? std::move(robot) : bundledRobot()) {
+      robot_(robot ? std::move(robot) : bundledRobot().robot) {
+    if (!robot_) armProblem_ = bundledRobot().error;
     CollisionWorld world(scene_);
     ExecutionOptions options;
     options.checkCollisions = false;
@@ -51,8 +58,9 @@ void KitchenReplay::solveJoints() {
     if (!robot_) return;
     try {
         chain_.emplace(*robot_, robot_->root, defaultTipLink(*robot_));
-    } catch (const InputError&) {
-        return;  // no chain to the tip: nothing to pose
+    } catch (const InputError& e) {
+        armProblem_ = std::string("the robot has no chain to its tip: ") + e.what();
+        return;  // nothing to pose
     }
     const Eigen::VectorXd seed = homePosture(*chain_);
     home_ = jointValues(seed, 1.0);

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/render/robot_visuals.h"
@@ -42,6 +43,8 @@ public:
 
     // Whether the arm is drawn; false when the robot had no usable chain.
     bool hasRobot() const { return chain_.has_value(); }
+    // Why no arm is drawn (the bundled robot did not load, no chain to the tip); empty with one.
+    const std::string& armProblem() const { return armProblem_; }
     // Joint values at a sample (empty without a robot). An unreachable sample keeps the values
     // of the last reachable one.
     const JointValues& jointsAt(std::size_t sample) const { return joints_[sample]; }
@@ -67,6 +70,7 @@ private:
     std::vector<JointValues> joints_;  // one per sample of played_ when there is a chain
     std::vector<int> unreachable_;
     JointValues home_;
+    std::string armProblem_;
 };
 
 }  // namespace sb

@@ -34,22 +34,14 @@ EeTrajectory playedSkillTrajectory(const Dataset& dataset, const DiscoveredSkill
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
                                                  const DiscoveredSkill& skill,
                                                  const std::vector<std::string>& channels,
-                                                 std::string& why,
                                                  std::shared_ptr<const RobotModel> robot) {
     const PoseLayout pose = poseLayout(channels);
-    if (pose.position < 0 || poseLayout(dataset.channels).position < 0) {
-        why =
+    if (pose.position < 0 || poseLayout(dataset.channels).position < 0)
+        throw Error(
             "the data has no position channels, so the gripper cannot be posed (map them "
-            "when importing: --position A,B,C)";
-        return nullptr;
-    }
+            "when importing: --position A,B,C)");
     ReplayPaths paths;
-    try {
-        paths.mean = playedSkillTrajectory(dataset, skill, channels);
-    } catch (const Error& e) {
-        why = e.what();
-        return nullptr;
-    }
+    paths.mean = playedSkillTrajectory(dataset, skill, channels);
     for (const std::string& id : skill.members) {
         if (const Demonstration* demo = dataset.find(id))
             paths.demos.push_back(trajectoryFromMatrix(demo->time * seconds(*demo), demo->values,

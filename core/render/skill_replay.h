@@ -13,15 +13,14 @@
 
 namespace sb {
 
-// Null when the model or the dataset has no position channels (the pose map made none); `why`
-// then says so. Without orientation the map's fixed one is used. `channels`: the model's, which
+// Throws sb::Error saying why when the model or the dataset has no position channels (the pose
+// map made none) or the skill has no decoding. Without orientation the map's fixed one is used. `channels`: the model's, which
 // the decoded mean's columns follow. The decoded mean is played over the members' mean
 // duration, from sb::replayStart (holding an object for a place or a pour), by `robot` (null:
 // the bundled UR10).
 std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, const Dataset& dataset,
                                                  const DiscoveredSkill& skill,
                                                  const std::vector<std::string>& channels,
-                                                 std::string& why,
                                                  std::shared_ptr<const RobotModel> robot = nullptr);
 
 // The skill's decoded mean as a base-frame trajectory over its members' mean duration (1 s for

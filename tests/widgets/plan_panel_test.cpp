@@ -23,6 +23,7 @@
 #include "core/model/trainer.h"
 #include "core/plan/plan_file.h"
 #include "core/sim/demonstrator.h"
+#include "core/util/diagnostic.h"
 #include "tests/support/temp_dir.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/planning/plan_step_model.h"
@@ -92,6 +93,16 @@ void shoot(QWidget& widget, const char* name) {
     QDir().mkpath(dir);
     QTest::qWait(50);
     widget.grab().save(dir + '/' + QString::fromLatin1(name) + ".png");
+}
+
+// The text of the InputError setPlansJson throws for `plans`; empty when it takes them.
+QString restoreError(sb::PlanPanel& panel, const nlohmann::json& plans) {
+    try {
+        panel.setPlansJson(plans, "p.sbproj");
+    } catch (const sb::InputError& e) {
+        return QString::fromStdString(e.diagnostic().text());
+    }
+    return {};
 }
 
 }  // namespace
@@ -217,7 +228,7 @@ void PlanPanelTest::planEditUndoRun() {
     QCOMPARE(saved.size(), std::size_t(1));
     QCOMPARE(saved[0]["lastRun"]["success"].get<bool>(), true);
     sb::PlanPanel reopened;
-    QCOMPARE(reopened.setPlansJson(saved, "p.sbproj"), QString());
+    reopened.setPlansJson(saved, "p.sbproj");
     QCOMPARE(reopened.goalEdit()->text(), QString("in(tomato, pot)"));
     QCOMPARE(reopened.stepModel()->plan(), steps.plan());
     QVERIFY(cell(*reopened.stepModel(), 1, sb::PlanStepModel::Result).startsWith("✓"));
@@ -225,7 +236,7 @@ void PlanPanelTest::planEditUndoRun() {
 
     nlohmann::json bad = saved;
     bad[0]["steps"][0]["object"] = "banana";
-    QVERIFY(reopened.setPlansJson(bad, "p.sbproj").contains("plans[0].steps[0].object"));
+    QVERIFY(restoreError(reopened, bad).contains("plans[0].steps[0].object"));
     QCOMPARE(reopened.stepModel()->plan(), steps.plan());
 }
 
@@ -255,7 +266,7 @@ void PlanPanelTest::severalPlansInTheProject() {
     panel.show();
     QCOMPARE(panel.planCombo()->count(), 1);
     QCOMPARE(panel.planCombo()->itemText(0), QString("1. (new plan)"));
-    QCOMPARE(panel.setPlansJson(plans, "p.sbproj"), QString());
+    panel.setPlansJson(plans, "p.sbproj");
     QCOMPARE(panel.planCombo()->count(), 2);
     QCOMPARE(panel.planCombo()->itemText(0), QString("1. holding(salt)"));
     QCOMPARE(panel.planCombo()->itemText(1), QString("2. in(tomato, pot)"));
@@ -299,12 +310,12 @@ void PlanPanelTest::severalPlansInTheProject() {
     // A broken entry is named, and nothing changes.
     nlohmann::json bad = saved;
     bad[1]["steps"][0]["object"] = "banana";
-    QVERIFY(panel.setPlansJson(bad, "p.sbproj").contains("plans[1].steps[0].object"));
+    QVERIFY(restoreError(panel, bad).contains("plans[1].steps[0].object"));
     QCOMPARE(panel.planCombo()->count(), 2);
     QVERIFY(panel.plansJson() == saved);
 
     // Nothing to delete in an empty list.
-    QCOMPARE(panel.setPlansJson(nlohmann::json::array(), "p.sbproj"), QString());
+    panel.setPlansJson(nlohmann::json::array(), "p.sbproj");
     QCOMPARE(panel.planCombo()->count(), 1);
     QVERIFY(!panel.deletePlanButton()->isEnabled());
 }

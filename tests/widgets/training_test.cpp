@@ -23,21 +23,21 @@
 
 #include "core/discovery/discovery.h"
 #include "core/sim/demonstrator.h"
-#include "widgets/shell/app_settings.h"
 #include "widgets/data/channel_plot.h"
+#include "widgets/data/data_controller.h"
 #include "widgets/data/demo_table_model.h"
 #include "widgets/data/demonstrations_panel.h"
-#include "widgets/training/loss_chart.h"
-#include "widgets/shell/main_window.h"
-#include "widgets/data/data_controller.h"
-#include "widgets/shell/project_session.h"
-#include "widgets/robot_view/robot_view_controller.h"
-#include "widgets/training/training_controller.h"
-#include "widgets/skills/skills_controller.h"
 #include "widgets/robot_view/robot_view.h"
+#include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/shell/project_session.h"
 #include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
+#include "widgets/training/loss_chart.h"
+#include "widgets/training/training_controller.h"
 #include "widgets/training/training_panel.h"
 
 namespace {
@@ -55,7 +55,8 @@ bool importAndWait(sb::MainWindow& window, const QString& path) {
 
 bool openAndWait(sb::MainWindow& window, const QString& file) {
     QSignalSpy spy(window.data(), &sb::DataController::importFinished);
-    return window.session()->openProject(file) && spy.wait(kImportTimeoutMs) && spy.first().first().toBool();
+    return window.session()->openProject(file) && spy.wait(kImportTimeoutMs) &&
+           spy.first().first().toBool();
 }
 
 // Small enough to finish in a few seconds on a shared 2-core machine, big enough that a run
@@ -89,6 +90,7 @@ private slots:
     void uncheckedChannelsAreLeftOut();
     void closingDuringDiscoveryAsksAndStops();
     void missingDiscoveryFolderIsAWarning();
+    void unreadableReportIsPassedOverAndSaid();
 
 private:
     void startAndFinish(sb::TrainingPanel& panel);
@@ -217,8 +219,8 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     skills->selectSkill(0);
     std::vector<int> members;
     for (const std::string& id : done.skills[0].members)
-        members.push_back(
-            static_cast<int>(window_->session()->dataset()->find(id) - window_->session()->dataset()->demos.data()));
+        members.push_back(static_cast<int>(window_->session()->dataset()->find(id) -
+                                           window_->session()->dataset()->demos.data()));
     std::sort(members.begin(), members.end());
     QCOMPARE(window_->data()->panel()->selectedDemos(), members);
     sb::ChannelPlot* plot = window_->data()->panel()->plot();
@@ -357,6 +359,28 @@ void TrainingTest::missingDiscoveryFolderIsAWarning() {
     QCOMPARE(window_->skills()->panel()->model()->rowCount(), 0);
     const QString log = window_->logView()->toPlainText();
     QVERIFY2(log.contains("gone.discovery/report.json"), qPrintable(log));
+}
+
+// A folder whose report cannot be read is left as it is: the discovery goes to a sibling, and
+// the log says which folder was passed over and why.
+void TrainingTest::unreadableReportIsPassedOverAndSaid() {
+    const QString file = temp_.filePath("broken.sbproj");
+    QVERIFY(window_->session()->saveProjectTo(file));
+    const fs::path base = temp_.filePath("broken.discovery").toStdString();
+    fs::create_directories(base);
+    { std::ofstream(base / "report.json") << "{ not json"; }
+    sb::TrainingPanel* panel = window_->training()->panel();
+    setTinySettings(*panel, 300);
+    panel->sizesEdit()->setText("3");
+    panel->seedsSpin()->setValue(1);
+    startAndFinish(*panel);
+    QCOMPARE(panel->folder(), fs::path(base.string() + "-2"));
+    const QString log = window_->logView()->toPlainText();
+    QVERIFY2(log.contains("Not continued: " + QString::fromStdString(base.string()) +
+                          " holds a report that cannot be read"),
+             qPrintable(log));
+    std::ifstream kept(base / "report.json");
+    QCOMPARE(std::string(std::istreambuf_iterator<char>(kept), {}), std::string("{ not json"));
 }
 
 QTEST_MAIN(TrainingTest)

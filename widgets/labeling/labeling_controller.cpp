@@ -10,6 +10,7 @@
 #include <map>
 
 #include "core/render/skill_replay.h"
+#include "core/util/diagnostic.h"
 #include "widgets/labeling/labeling_panel.h"
 #include "widgets/labeling/proposal_table_model.h"
 #include "widgets/robot_view/robot_view_controller.h"
@@ -108,10 +109,9 @@ void LabelingController::updateActions() {
 std::shared_ptr<const KitchenReplay> LabelingController::replayOfSkill(int skillId) const {
     const int row = skills_.panel()->model()->rowOfSkill(skillId);
     const Dataset* dataset = host_.dataset();
-    if (row < 0 || !dataset) return nullptr;
-    std::string why;
+    if (row < 0 || !dataset) throw Error("the skill is not among the discovered skills");
     return skillReplay(view_.scene(), *dataset, skills_.panel()->skills()[size_t(row)],
-                       skills_.panel()->channels(), why, view_.robot());
+                       skills_.panel()->channels(), view_.robot());
 }
 
 bool LabelingController::labelSkills(bool all, bool useVlm) {
@@ -144,12 +144,13 @@ bool LabelingController::labelSkills(bool all, bool useVlm) {
     for (size_t row : rows) {
         LabelingJob job;
         job.skillId = skills[row].id;
-        QString why;
-        if (playedTrajectory(*dataset, skills[row], skills_.panel()->channels(), job.played, why)) {
+        try {
+            job.played = playedSkillTrajectory(*dataset, skills[row], skills_.panel()->channels());
             jobs.push_back(std::move(job));
-        } else {
-            host_.log(LogView::Level::Warning,
-                      tr("Skill %1 is not labeled: %2").arg(job.skillId).arg(why));
+        } catch (const Error& e) {
+            host_.log(LogView::Level::Warning, tr("Skill %1 is not labeled: %2")
+                                                   .arg(job.skillId)
+                                                   .arg(toQString(std::string(e.what()))));
         }
     }
     if (jobs.empty()) {

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "core/util/diagnostic.h"
 #include "widgets/labeling/labeling_task.h"
 #include "widgets/labeling/proposal_table_model.h"
 #include "widgets/shell/qt_text.h"
@@ -161,7 +162,6 @@ QHBoxLayout* LabelingPanel::createStatusRow() {
     return status;
 }
 
-
 QWidget* LabelingPanel::createDetails() {
     auto* details = new QWidget(this);
     grid_ = new QLabel(details);
@@ -278,9 +278,12 @@ void LabelingPanel::requestGrid(int skillId) {
     grid_->setPixmap({});
     grid_->setText(tr("Rendering the snapshot grid of skill %1…").arg(skillId));
     if (gridWatcher_->isRunning()) return;  // finishGrid starts the wanted one
-    std::shared_ptr<const KitchenReplay> replay = replays_ ? replays_(skillId) : nullptr;
-    if (!replay) {
-        grids_.insert(skillId, {{}, tr("the skill cannot be replayed")});
+    std::shared_ptr<const KitchenReplay> replay;
+    try {
+        if (!replays_) throw Error("no skill replays are available");
+        replay = replays_(skillId);
+    } catch (const Error& e) {
+        grids_.insert(skillId, {{}, toQString(std::string(e.what()))});
         showGridImage();
         return;
     }

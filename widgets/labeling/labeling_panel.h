@@ -35,7 +35,7 @@ public:
         QString error;
     };
 
-    // The replay of a skill id for its grid; null when the skill cannot be replayed.
+    // The replay of a skill id for its grid; throws sb::Error saying why it cannot be replayed.
     using ReplayProvider = std::function<std::shared_ptr<const KitchenReplay>(int skillId)>;
 
     explicit LabelingPanel(QWidget* parent = nullptr);

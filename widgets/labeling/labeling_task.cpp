@@ -5,7 +5,6 @@
 #include <chrono>
 #include <exception>
 
-#include "core/render/skill_replay.h"
 #include "core/vlm/vlm_error.h"
 #include "widgets/shell/qt_text.h"
 
@@ -21,18 +20,6 @@ CameraPreset presetOfName(const QString& name) {
 }
 
 }  // namespace
-
-bool playedTrajectory(const Dataset& dataset, const DiscoveredSkill& skill,
-                      const std::vector<std::string>& channels, EeTrajectory& played,
-                      QString& why) {
-    try {
-        played = playedSkillTrajectory(dataset, skill, channels);
-    } catch (const Error& e) {
-        why = LabelingTask::tr("skill %1: %2").arg(skill.id).arg(toQString(std::string(e.what())));
-        return false;
-    }
-    return true;
-}
 
 LabelingOptions labelingOptions(const VlmSettings& settings, const QString& apiKey, bool useVlm) {
     LabelingOptions options;

@@ -23,11 +23,6 @@ struct LabelingJob {
     EeTrajectory played;
 };
 
-// The skill's decoded mean as it is replayed (over the members' mean duration), as the 3D view
-// and the snapshot grid play it; false with `why` when the data lacks the pose channels.
-bool playedTrajectory(const Dataset& dataset, const DiscoveredSkill& skill,
-                      const std::vector<std::string>& channels, EeTrajectory& played, QString& why);
-
 // The options a run uses: the offline labeler when `useVlm` is false or the provider is
 // "offline", else the configured VLM with the key of the settings or of the environment.
 LabelingOptions labelingOptions(const VlmSettings& settings, const QString& apiKey, bool useVlm);

@@ -65,9 +65,9 @@ public:
     // For Project::plans: every plan of the Plan list (goal, task, steps, last run), the shown
     // one as it is now; plans with neither goal nor steps are left out.
     nlohmann::json plansJson() const;
-    // Restores what plansJson wrote and shows the first plan; an empty array clears. Returns the
-    // error naming the field (and nothing changes) when a plan does not fit its kitchen.
-    QString setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file);
+    // Restores what plansJson wrote and shows the first plan; an empty array clears. Throws
+    // sb::InputError naming the field (and nothing changes) when a plan does not fit its kitchen.
+    void setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file);
     // The Plan list: shows plan `index` (the shown one is kept as it is), starts an empty one,
     // or deletes the shown one.
     void selectPlan(int index);
@@ -115,10 +115,11 @@ private:
     // The shown plan as a plan file entry; null with neither goal nor steps.
     nlohmann::json shownPlanJson() const;
     bool shownPlanEmpty() const;  // neither goal nor steps
-    // Checks one entry of Project::plans and finds its kitchen; the error names the field.
+    // Checks one entry of Project::plans and finds its kitchen; throws sb::InputError naming
+    // the field.
     struct LoadedPlan;
-    QString readPlan(const nlohmann::json& plan, const std::filesystem::path& file,
-                     const std::string& field, LoadedPlan& out) const;
+    LoadedPlan readPlan(const nlohmann::json& plan, const std::filesystem::path& file,
+                        const std::string& field) const;
     void showPlan(const nlohmann::json& plan);  // null: an empty plan
     void fillPlan(const nlohmann::json& plan);
     void refreshPlanList();

@@ -56,25 +56,22 @@ nlohmann::json PlanPanel::shownPlanJson() const {
     return planToJson(kitchen(), record);
 }
 
-QString PlanPanel::readPlan(const nlohmann::json& plan, const std::filesystem::path& file,
-                            const std::string& field, LoadedPlan& out) const {
-    try {
-        const PlanSource source = planSourceFromJson(plan, file, field);
-        out.task = -1;
-        for (std::size_t i = 0; i < tasks_.size(); ++i) {
-            if (tasks_[i].id == source.task) out.task = static_cast<int>(i);
-        }
-        if (!source.task.empty() && out.task < 0)
-            return tr("%1: %2.task: unknown task '%3'")
-                .arg(toQString(file), toQString(field), toQString(source.task));
-        out.kitchen = out.task >= 0
-                          ? variationScene(base_, tasks_[std::size_t(out.task)], source.variation)
-                          : base_;
-        out.record = planFromJson(out.kitchen, plan, file, field);
-    } catch (const InputError& e) {
-        return toQString(e.diagnostic().text());
+PlanPanel::LoadedPlan PlanPanel::readPlan(const nlohmann::json& plan,
+                                          const std::filesystem::path& file,
+                                          const std::string& field) const {
+    const PlanSource source = planSourceFromJson(plan, file, field);
+    LoadedPlan out;
+    out.task = -1;
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+        if (tasks_[i].id == source.task) out.task = static_cast<int>(i);
     }
-    return {};
+    if (!source.task.empty() && out.task < 0)
+        failAt(file, 0, 0, "unknown task '" + source.task + "'", field + ".task");
+    out.kitchen = out.task >= 0
+                      ? variationScene(base_, tasks_[std::size_t(out.task)], source.variation)
+                      : base_;
+    out.record = planFromJson(out.kitchen, plan, file, field);
+    return out;
 }
 
 void PlanPanel::showPlan(const nlohmann::json& plan) {
@@ -86,8 +83,16 @@ void PlanPanel::showPlan(const nlohmann::json& plan) {
 
 void PlanPanel::fillPlan(const nlohmann::json& plan) {
     LoadedPlan loaded;
-    // Entries were checked when they came in (setPlansJson) or were written here.
-    if (plan.is_null() || !readPlan(plan, {}, "plan", loaded).isEmpty()) {
+    bool usable = !plan.is_null();
+    try {
+        if (usable) loaded = readPlan(plan, {}, "plan");
+    } catch (const InputError& e) {
+        // Entries were checked when they came in (setPlansJson) or were written here.
+        emit logMessage(LogView::Level::Error,
+                        tr("A plan could not be shown: %1").arg(toQString(e.diagnostic().text())));
+        usable = false;
+    }
+    if (!usable) {
         {
             const QSignalBlocker block(taskCombo_);
             taskCombo_->setCurrentIndex(0);
@@ -182,19 +187,15 @@ nlohmann::json PlanPanel::plansJson() const {
     return out;
 }
 
-QString PlanPanel::setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file) {
-    if (!plans.is_array()) return tr("%1: plans: expected an array").arg(toQString(file));
-    for (std::size_t i = 0; i < plans.size(); ++i) {
-        LoadedPlan loaded;
-        const QString error = readPlan(plans[i], file, "plans[" + std::to_string(i) + "]", loaded);
-        if (!error.isEmpty()) return error;
-    }
+void PlanPanel::setPlansJson(const nlohmann::json& plans, const std::filesystem::path& file) {
+    if (!plans.is_array()) failAt(file, 0, 0, "expected an array", "plans");
+    for (std::size_t i = 0; i < plans.size(); ++i)
+        readPlan(plans[i], file, "plans[" + std::to_string(i) + "]");
     plans_.assign(plans.begin(), plans.end());
     if (plans_.empty()) plans_.emplace_back();
     shown_ = 0;
     showPlan(plans_.front());
     refreshPlanList();
-    return {};
 }
 
 }  // namespace sb

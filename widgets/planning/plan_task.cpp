@@ -68,7 +68,7 @@ PlanTask::~PlanTask() { stopAndWait(); }
 
 void PlanTask::plan(PlanRequest request) {
     work_.start([this, request = std::move(request)](std::stop_token stop,
-                                                       const BackgroundWork::Post& post) {
+                                                     const BackgroundWork::Post& post) {
         PlanOutcome out = planOn(request, stop);
         post.last([this, out = std::move(out)] { emit planned(out); });
     });
@@ -76,7 +76,7 @@ void PlanTask::plan(PlanRequest request) {
 
 void PlanTask::run(RunRequest request) {
     work_.start([this, r = std::move(request)](std::stop_token stop,
-                                                 const BackgroundWork::Post& post) {
+                                               const BackgroundWork::Post& post) {
         using Clock = std::chrono::steady_clock;
         const auto begin = Clock::now();
         RunOutcome out;

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "core/plan/skill_library.h"
+#include "core/util/diagnostic.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
@@ -16,8 +17,7 @@
 namespace sb {
 
 PlanningController::PlanningController(ProjectHost& host, SkillsController& skills,
-                                       RobotViewController& view, QUndoStack* undo,
-                                       QWidget* parent)
+                                       RobotViewController& view, QUndoStack* undo, QWidget* parent)
     : QObject(parent), host_(host), skills_(skills), view_(view), panel_(new PlanPanel(parent)) {
     panel_->setUndoStack(undo);
     connect(panel_, &PlanPanel::logMessage, this,
@@ -67,13 +67,17 @@ void PlanningController::updateSkills() {
 void PlanningController::restorePlans() {
     panel_->stopAndWait();
     restoring_ = true;
-    const QString error = panel_->setPlansJson(host_.project().plans, toPath(host_.projectFile()));
-    // Not another project's plans: the panel starts empty (the project keeps its own until a
-    // plan is edited).
-    if (!error.isEmpty()) panel_->setPlansJson(nlohmann::json::array(), {});
+    try {
+        panel_->setPlansJson(host_.project().plans, toPath(host_.projectFile()));
+    } catch (const InputError& e) {
+        // Not another project's plans: the panel starts empty (the project keeps its own until
+        // a plan is edited).
+        panel_->setPlansJson(nlohmann::json::array(), {});
+        host_.log(
+            LogView::Level::Warning,
+            tr("The saved plans were not restored: %1").arg(toQString(e.diagnostic().text())));
+    }
     restoring_ = false;
-    if (!error.isEmpty())
-        host_.log(LogView::Level::Warning, tr("The saved plans were not restored: %1").arg(error));
     updateSkills();
 }
 

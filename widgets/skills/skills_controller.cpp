@@ -72,9 +72,9 @@ void SkillsController::restoreLabels() {
     restoring_ = false;
     const int dropped = static_cast<int>(stored.size()) - restored;
     if (dropped > 0) {
-        host_.log(LogView::Level::Warning,
-                  tr("Dropped %n label(s) that no longer match a discovered skill.", nullptr,
-                     dropped));
+        host_.log(
+            LogView::Level::Warning,
+            tr("Dropped %n label(s) that no longer match a discovered skill.", nullptr, dropped));
     }
     emit skillsChanged();
 }
@@ -137,12 +137,19 @@ void SkillsController::showSkill(int row) {
     skillDemos_ = demos_->selectedDemos();
     plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), panel_->channels(), skill.decoded});
     RobotViewPanel* view = view_.show();
-    std::string why;
-    if (auto replay = skillReplay(view_.scene(), *dataset, skill, panel_->channels(), why,
-                                  view_.robot()))
+    try {
+        auto replay =
+            skillReplay(view_.scene(), *dataset, skill, panel_->channels(), view_.robot());
+        if (!replay->hasRobot())
+            host_.showStatus(tr("Skill %1 is shown by the gripper marker: %2")
+                                 .arg(skill.id)
+                                 .arg(toQString(replay->armProblem())));
         view->setReplay(std::move(replay));
-    else
-        host_.showStatus(tr("Skill %1 cannot be replayed: %2").arg(skill.id).arg(toQString(why)));
+    } catch (const Error& e) {
+        host_.showStatus(tr("Skill %1 cannot be replayed: %2")
+                             .arg(skill.id)
+                             .arg(toQString(std::string(e.what()))));
+    }
 }
 
 void SkillsController::onDemoSelectionChanged(const std::vector<int>& demos) {

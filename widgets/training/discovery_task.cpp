@@ -5,8 +5,8 @@
 #include <exception>
 
 #include "core/data/channel_selection.h"
-#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {
@@ -37,15 +37,19 @@ bool sameFold(const DiscoveryReport& report, const Dataset& dataset, const FoldS
 }
 
 // A report that cannot be read is not resumed, and not overwritten either.
+// Whether the report is of this fold (its finished runs counted); `why` says why not.
 bool resumable(const fs::path& report, const Dataset& dataset, const FoldSettings& settings,
-               int& finishedRuns) {
+               int& finishedRuns, std::string& why) {
     try {
         const DiscoveryReport old = loadReport(report);
         finishedRuns = static_cast<int>(old.runs.size());
-        return sameFold(old, dataset, settings);
-    } catch (const std::exception&) {
-        return false;
+        if (sameFold(old, dataset, settings)) return true;
+        why = report.parent_path().string() + " holds a discovery of other data or settings";
+    } catch (const std::exception& e) {
+        why = report.parent_path().string() + " holds a report that cannot be read (" + e.what() +
+              ")";
     }
+    return false;
 }
 
 // Only worth a report when it says something new: the first and last report of a run always
@@ -63,12 +67,16 @@ bool due(Clock::time_point& last, const TrainProgress& progress) {
 
 DiscoveryFolder chooseDiscoveryFolder(const fs::path& base, const Dataset& dataset,
                                       const FoldSettings& settings) {
+    std::vector<std::string> skipped;
     for (int n = 1;; ++n) {
         const fs::path dir = n == 1 ? base : fs::path(base.string() + "-" + std::to_string(n));
         const DiscoveryFiles files{dir};
-        if (!fs::exists(files.report())) return {dir, false, 0};
+        if (!fs::exists(files.report())) return {dir, false, 0, std::move(skipped)};
         int finished = 0;
-        if (resumable(files.report(), dataset, settings, finished)) return {dir, true, finished};
+        std::string why;
+        if (resumable(files.report(), dataset, settings, finished, why))
+            return {dir, true, finished, std::move(skipped)};
+        skipped.push_back(std::move(why));
     }
 }
 
@@ -97,7 +105,7 @@ DiscoveryTask::~DiscoveryTask() { stopAndWait(); }
 void DiscoveryTask::start(DiscoveryRequest request) {
     const size_t runs = foldRuns(request.settings).size();
     work_.start([this, runs, request = std::move(request)](std::stop_token stop,
-                                                             const BackgroundWork::Post& post) {
+                                                           const BackgroundWork::Post& post) {
         // One slot per run: calls for one run never overlap, so no lock is needed.
         std::vector<Clock::time_point> lastReport(runs);
         Clock::time_point lastRetrain;

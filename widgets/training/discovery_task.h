@@ -22,6 +22,9 @@ struct DiscoveryFolder {
     std::filesystem::path dir;
     bool resume = false;   // dir holds a report of the same data and settings: continue it
     int finishedRuns = 0;  // runs already in that report
+    // The folders passed over, each with why (another fold's results, or a report that cannot
+    // be read); they are left as they are.
+    std::vector<std::string> skipped;
 };
 
 // `base` when it holds no report (fresh) or a report of the same demos, channels and fold

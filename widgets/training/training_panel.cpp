@@ -21,9 +21,9 @@
 
 #include "core/data/channel_selection.h"
 #include "core/data/ground_truth.h"
+#include "widgets/shell/qt_text.h"
 #include "widgets/training/discovery_task.h"
 #include "widgets/training/loss_chart.h"
-#include "widgets/shell/qt_text.h"
 #include "widgets/training/training_progress.h"
 
 namespace sb {
@@ -329,6 +329,8 @@ bool TrainingPanel::start() {
     request.dir = folder.dir;
     request.resume = folder.resume;
     dir_ = folder.dir;
+    for (const std::string& why : folder.skipped)
+        emit logMessage(LogView::Level::Info, tr("Not continued: %1.").arg(toQString(why)));
 
     keys_ = foldRuns(settings);
     const int runs = static_cast<int>(keys_.size());

@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "core/data/channel_selection.h"
 #include "core/data/importer.h"
 #include "core/sim/demonstrator.h"
+#include "core/util/diagnostic.h"
 #include "tests/core/render/render_fixtures.h"
 #include "tests/support/temp_dir.h"
 
@@ -16,6 +18,16 @@ namespace sb {
 namespace {
 
 using test::kitchen;
+
+// The message of the sb::Error `f` throws; empty when it throws none.
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return {};
+}
 
 // Two demos of each of the kitchen's ten skills, as the importer reads them.
 const Dataset& kitchenData() {
@@ -52,10 +64,8 @@ const Tube* findTube(const SceneDescription& d, const std::string& id) {
 TEST(SkillReplay, PlaysTheMeanOverTheMembersMeanDuration) {
     const Dataset& data = kitchenData();
     const DiscoveredSkill skill = skillOfFirstTwo(data);
-    std::string why;
-    const auto replay = skillReplay(kitchen(), data, skill, data.channels, why);
-    ASSERT_NE(replay, nullptr) << why;
-    EXPECT_TRUE(why.empty());
+    const auto replay = skillReplay(kitchen(), data, skill, data.channels);
+    ASSERT_NE(replay, nullptr);
     EXPECT_EQ(replay->samples(), static_cast<size_t>(skill.decoded.times.size()));
     EXPECT_NEAR(replay->duration(), (data.demos[0].duration + data.demos[1].duration) / 2, 1e-9);
 
@@ -76,9 +86,8 @@ TEST(SkillReplay, MembersMissingFromTheDataAreLeftOut) {
     const Dataset& data = kitchenData();
     DiscoveredSkill skill = skillOfFirstTwo(data);
     skill.members.push_back("not-in-the-data");
-    std::string why;
-    const auto replay = skillReplay(kitchen(), data, skill, data.channels, why);
-    ASSERT_NE(replay, nullptr) << why;
+    const auto replay = skillReplay(kitchen(), data, skill, data.channels);
+    ASSERT_NE(replay, nullptr);
     const SceneDescription scene = replay->describe(0.0);
     EXPECT_EQ(std::count_if(scene.polylines.begin(), scene.polylines.end(),
                             [](const Polyline& p) { return p.id.starts_with("demo/"); }),
@@ -100,8 +109,8 @@ DiscoveredSkill firstDemoAsSkill(const Dataset& narrowed) {
 TEST(SkillReplay, WithoutThePositionTheReasonIsNamed) {
     const Dataset narrowed = selectChannels(kitchenData(), {"y", "z", "gripper"});
     const DiscoveredSkill skill = firstDemoAsSkill(narrowed);
-    std::string why;
-    EXPECT_EQ(skillReplay(kitchen(), narrowed, skill, narrowed.channels, why), nullptr);
+    const std::string why =
+        errorOf([&] { skillReplay(kitchen(), narrowed, skill, narrowed.channels); });
     EXPECT_NE(why.find("no position channels"), std::string::npos) << why;
     EXPECT_NE(why.find("--position"), std::string::npos) << why;
 }
@@ -110,9 +119,8 @@ TEST(SkillReplay, WithoutThePositionTheReasonIsNamed) {
 TEST(SkillReplay, APositionOnlyDatasetReplays) {
     const Dataset narrowed = selectChannels(kitchenData(), {"x", "y", "z", "gripper"});
     const DiscoveredSkill skill = firstDemoAsSkill(narrowed);
-    std::string why;
-    const auto replay = skillReplay(kitchen(), narrowed, skill, narrowed.channels, why);
-    ASSERT_NE(replay, nullptr) << why;
+    const auto replay = skillReplay(kitchen(), narrowed, skill, narrowed.channels);
+    ASSERT_NE(replay, nullptr);
     EXPECT_EQ(replay->samples(), std::size_t(narrowed.demos[0].samples()));
 }
 
@@ -120,9 +128,8 @@ TEST(SkillReplay, WithoutADecodedTrajectoryTheReasonIsNamed) {
     const Dataset& data = kitchenData();
     DiscoveredSkill skill;
     skill.members = {data.demos[0].id};
-    std::string why;
-    EXPECT_EQ(skillReplay(kitchen(), data, skill, data.channels, why), nullptr);
-    EXPECT_EQ(why, "the skill has no decoded trajectory");
+    EXPECT_EQ(errorOf([&] { skillReplay(kitchen(), data, skill, data.channels); }),
+              "the skill has no decoded trajectory");
 }
 
 // A place demo (gripper closed at the start, open at the end) replayed as a skill: the arm
@@ -140,9 +147,8 @@ TEST(SkillReplay, APlaceStartsWithAnObjectInHandAndLetsGo) {
         skill.decoded.times = demo.time;
         skill.decoded.mean = demo.values;
         skill.decoded.sigma = Eigen::MatrixXd::Zero(demo.samples(), data.channelCount());
-        std::string why;
-        const auto replay = skillReplay(kitchen(), data, skill, data.channels, why);
-        ASSERT_NE(replay, nullptr) << why;
+        const auto replay = skillReplay(kitchen(), data, skill, data.channels);
+        ASSERT_NE(replay, nullptr);
         EXPECT_FALSE(replay->stateAt(0).handEmpty()) << demo.id;
         EXPECT_TRUE(replay->stateAt(replay->samples() - 1).handEmpty()) << demo.id;
         ++placed;
