@@ -1,0 +1,153 @@
+// The main window's event loop while long work runs on worker threads: the longest wait between
+// two 5 ms timer ticks while an import runs, and over one second of a two-job discovery. Run
+// under xvfb-run. The figures are the counters: gap_ms (the longest wait of an iteration; the
+// median over the repetitions is the one to quote) and, for the import, import_ms.
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
+#include <filesystem>
+
+#include "core/sim/demonstrator.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/shell/project_session.h"
+#include "widgets/training/training_controller.h"
+#include "widgets/training/training_panel.h"
+
+namespace {
+
+constexpr int kTickMs = 5;
+constexpr int kTimeoutMs = 120000;
+
+// The longest wait between ticks of a 5 ms timer while it lives.
+class GapMeter {
+public:
+    GapMeter() {
+        clock_.start();
+        QObject::connect(&tick_, &QTimer::timeout, [this] {
+            worst_ = std::max(worst_, clock_.elapsed() - last_);
+            last_ = clock_.elapsed();
+        });
+        tick_.start(kTickMs);
+    }
+    qint64 worstMs() const { return worst_; }
+    qint64 elapsedMs() const { return clock_.elapsed(); }
+
+private:
+    QElapsedTimer clock_;
+    QTimer tick_;
+    qint64 last_ = 0;
+    qint64 worst_ = 0;
+};
+
+// A window as a user sees it, with its settings in a folder of its own.
+struct Window {
+    Window() {
+        window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+        window.training()->setStopPrompt([] { return true; });
+        window.resize(1500, 950);
+        window.show();
+        exposed = QTest::qWaitForWindowExposed(&window);
+    }
+    bool import(const QString& path) {
+        QSignalSpy done(window.data(), &sb::DataController::importFinished);
+        window.data()->importPath(path);
+        return done.wait(kTimeoutMs) && done.first().first().toBool();
+    }
+    sb::MainWindow window;
+    bool exposed = false;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Arguments: demonstrations per skill (10 skills, 200 samples each).
+void BM_ImportEventLoopGap(benchmark::State& state) {
+    QTemporaryDir data;
+    sb::writeKitchenDataset(data.path().toStdString(), static_cast<int>(state.range(0)), 1);
+    Window w;
+    if (!w.exposed) {
+        state.SkipWithError("the window was not exposed (run under xvfb-run)");
+        return;
+    }
+    std::vector<double> gaps, times;
+    for (auto _ : state) {
+        GapMeter meter;
+        if (!w.import(data.path())) {
+            state.SkipWithError("the import failed");
+            return;
+        }
+        gaps.push_back(double(meter.worstMs()));
+        times.push_back(double(meter.elapsedMs()));
+    }
+    state.counters["gap_ms"] = median(gaps);
+    state.counters["import_ms"] = median(times);
+}
+BENCHMARK(BM_ImportEventLoopGap)
+    ->Arg(20)
+    ->Arg(100)
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// One second of a discovery with two jobs (40 demos, sizes 2 and 3, two seeds).
+void BM_DiscoveryEventLoopGap(benchmark::State& state) {
+    QTemporaryDir data;
+    sb::writeKitchenDataset(data.path().toStdString(), 4, 1);
+    Window w;
+    if (!w.exposed || !w.import(data.path())) {
+        state.SkipWithError("no window or no data (run under xvfb-run)");
+        return;
+    }
+    sb::TrainingPanel* panel = w.window.training()->panel();
+    panel->sizesEdit()->setText("2,3");
+    panel->seedsSpin()->setValue(2);
+    panel->iterationsSpin()->setValue(200000);  // longer than the measurement: it is stopped
+    panel->latentSpin()->setValue(16);
+    panel->jobsSpin()->setValue(2);
+    std::vector<double> gaps;
+    for (auto _ : state) {
+        if (!panel->start() ||
+            !QTest::qWaitFor([&] { return panel->overallBar()->value() > 0; }, kTimeoutMs)) {
+            state.SkipWithError("the discovery did not start");
+            return;
+        }
+        GapMeter meter;
+        QTest::qWait(1000);
+        gaps.push_back(double(meter.worstMs()));
+        panel->stopAndWait();
+        std::filesystem::remove_all(panel->folder());
+        panel->forgetFolder();
+    }
+    state.counters["gap_ms"] = median(gaps);
+}
+BENCHMARK(BM_DiscoveryEventLoopGap)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QTemporaryDir settings;
+    QStandardPaths::setTestModeEnabled(true);  // unsaved projects discover into a test folder
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
+    sb::configureApplication();
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
