@@ -187,6 +187,18 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
         <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
         <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
     </message>
+    <message>
+        <source>Open data &amp;folder…</source>
+        <translation>Veri &amp;klasörü aç…</translation>
+    </message>
+    <message>
+        <source>Open data f&amp;ile…</source>
+        <translation>Veri d&amp;osyası aç…</translation>
+    </message>
+    <message>
+        <source>&amp;Channels (pose map)…</source>
+        <translation>&amp;Kanallar (poz haritası)…</translation>
+    </message>
 </context>
 <context>
     <name>sb::DemoTableModel</name>
@@ -457,10 +469,6 @@ kaynak: %2</translation>
         <translation>%1 dk</translation>
     </message>
     <message>
-        <source>the skill cannot be replayed</source>
-        <translation>beceri yeniden oynatılamıyor</translation>
-    </message>
-    <message>
         <source>The snapshot grid of skill %1 could not be rendered: %2</source>
         <translation>%1 becerisinin anlık görüntü ızgarası çizilemedi: %2</translation>
     </message>
@@ -553,30 +561,6 @@ kaynak: %2</translation>
         <translation>&amp;Dosya</translation>
     </message>
     <message>
-        <source>Open data &amp;folder…</source>
-        <translation>Veri &amp;klasörü aç…</translation>
-    </message>
-    <message>
-        <source>Open data f&amp;ile…</source>
-        <translation>Veri d&amp;osyası aç…</translation>
-    </message>
-    <message>
-        <source>&amp;New project</source>
-        <translation>&amp;Yeni proje</translation>
-    </message>
-    <message>
-        <source>&amp;Open project…</source>
-        <translation>&amp;Proje aç…</translation>
-    </message>
-    <message>
-        <source>&amp;Save project</source>
-        <translation>Projeyi kayd&amp;et</translation>
-    </message>
-    <message>
-        <source>Save project &amp;as…</source>
-        <translation>Projeyi &amp;farklı kaydet…</translation>
-    </message>
-    <message>
         <source>&amp;Recent</source>
         <translation>&amp;Son kullanılanlar</translation>
     </message>
@@ -597,24 +581,12 @@ kaynak: %2</translation>
         <translation>&lt;h3&gt;skillbench %1&lt;/h3&gt;&lt;p&gt;Gösterimden robot öğrenmesi için bir çalışma ortamı: etiketsiz gösterimlerdeki becerileri VQ-CNMP modelleriyle keşfedin, etiketleyin ve onlarla plan yapın.&lt;/p&gt;&lt;p&gt;Qt %2 ile derlendi.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Several items were dropped; only %1 is imported.</source>
-        <translation>Birden çok öğe bırakıldı; yalnızca %1 içe aktarılıyor.</translation>
-    </message>
-    <message>
         <source>Skills</source>
         <translation>Beceriler</translation>
     </message>
     <message>
         <source>Training</source>
         <translation>Eğitim</translation>
-    </message>
-    <message>
-        <source>New from built-in &amp;kitchen</source>
-        <translation>Yerleşik &amp;mutfaktan yeni</translation>
-    </message>
-    <message>
-        <source>&amp;Export labels…</source>
-        <translation>Etiketleri &amp;dışa aktar…</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
@@ -629,24 +601,12 @@ kaynak: %2</translation>
         <translation>&amp;Yinele</translation>
     </message>
     <message>
-        <source>&amp;Load robot (URDF)…</source>
-        <translation>&amp;Robot yükle (URDF)…</translation>
-    </message>
-    <message>
-        <source>Use bundled &amp;UR10</source>
-        <translation>Yerleşik &amp;UR10 kullan</translation>
-    </message>
-    <message>
         <source>Labeling</source>
         <translation>Etiketleme</translation>
     </message>
     <message>
         <source>Plan</source>
         <translation>Plan</translation>
-    </message>
-    <message>
-        <source>&amp;Channels (pose map)…</source>
-        <translation>&amp;Kanallar (poz haritası)…</translation>
     </message>
 </context>
 <context>
@@ -842,10 +802,6 @@ kaynak: %2</translation>
         <translation>Durduruluyor …</translation>
     </message>
     <message>
-        <source>%1: plans: expected an array</source>
-        <translation>%1: plans: dizi bekleniyordu</translation>
-    </message>
-    <message>
         <source>Plan:</source>
         <translation>Plan:</translation>
     </message>
@@ -870,10 +826,6 @@ kaynak: %2</translation>
         <translation>Gösterilen planı projeden kaldır</translation>
     </message>
     <message>
-        <source>%1: %2.task: unknown task &apos;%3&apos;</source>
-        <translation>%1: %2.task: bilinmeyen görev &apos;%3&apos;</translation>
-    </message>
-    <message>
         <source>(new plan)</source>
         <translation>(yeni plan)</translation>
     </message>
@@ -884,6 +836,10 @@ kaynak: %2</translation>
     <message>
         <source>%1. %2</source>
         <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>A plan could not be shown: %1</source>
+        <translation>Bir plan gösterilemedi: %1</translation>
     </message>
 </context>
 <context>
@@ -1092,6 +1048,30 @@ kaynak: %2</translation>
         <source>%1[*] — skillbench</source>
         <translation>%1[*] — skillbench</translation>
     </message>
+    <message>
+        <source>New from built-in &amp;kitchen</source>
+        <translation>Yerleşik &amp;mutfaktan yeni</translation>
+    </message>
+    <message>
+        <source>&amp;New project</source>
+        <translation>&amp;Yeni proje</translation>
+    </message>
+    <message>
+        <source>&amp;Open project…</source>
+        <translation>&amp;Proje aç…</translation>
+    </message>
+    <message>
+        <source>&amp;Save project</source>
+        <translation>Projeyi kayd&amp;et</translation>
+    </message>
+    <message>
+        <source>Save project &amp;as…</source>
+        <translation>Projeyi &amp;farklı kaydet…</translation>
+    </message>
+    <message>
+        <source>Several items were dropped; only %1 is imported.</source>
+        <translation>Birden çok öğe bırakıldı; yalnızca %1 içe aktarılıyor.</translation>
+    </message>
 </context>
 <context>
     <name>sb::ProposalTableModel</name>
@@ -1299,6 +1279,14 @@ kaynak: %2</translation>
     <message>
         <source>R&amp;eset</source>
         <translation>Sı&amp;fırla</translation>
+    </message>
+    <message>
+        <source>&amp;Load robot (URDF)…</source>
+        <translation>&amp;Robot yükle (URDF)…</translation>
+    </message>
+    <message>
+        <source>Use bundled &amp;UR10</source>
+        <translation>Yerleşik &amp;UR10 kullan</translation>
     </message>
 </context>
 <context>
@@ -1573,6 +1561,14 @@ kaynak: %2</translation>
         <source>Skill %1 cannot be replayed: %2</source>
         <translation>Beceri %1 oynatılamıyor: %2</translation>
     </message>
+    <message>
+        <source>&amp;Export labels…</source>
+        <translation>Etiketleri &amp;dışa aktar…</translation>
+    </message>
+    <message>
+        <source>Skill %1 is shown by the gripper marker: %2</source>
+        <translation>%1 becerisi tutucu işaretiyle gösteriliyor: %2</translation>
+    </message>
 </context>
 <context>
     <name>sb::SkillsPanel</name>
@@ -1837,6 +1833,10 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <translation>
             <numerusform>%n beceri bulundu; sonuçlar %1 içinde.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Not continued: %1.</source>
+        <translation>Devam edilmedi: %1.</translation>
     </message>
 </context>
 <context>

@@ -15,6 +15,7 @@
 #include "widgets/data/problems_dialog.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/shell/named_action.h"
 #include "widgets/shell/project_host.h"
 #include "widgets/shell/qt_text.h"
 
@@ -157,6 +158,17 @@ void DataController::openFileWithDialog() {
         panel_->window(), tr("Open data file"), {},
         tr("Demonstrations (*.csv *.tsv *.txt *.json *.npy);;All files (*)"));
     if (!file.isEmpty()) importPath(file);
+}
+
+QList<QAction*> DataController::createFileActions() {
+    return {namedAction(
+                this, tr("Open data &folder…"), "openDataFolderAction",
+                [this] { openFolderWithDialog(); }, Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+            namedAction(
+                this, tr("Open data f&ile…"), "openDataFileAction",
+                [this] { openFileWithDialog(); }, Qt::CTRL | Qt::SHIFT | Qt::Key_I),
+            namedAction(this, tr("&Channels (pose map)…"), "channelsAction",
+                        [this] { showChannels(); })};
 }
 
 void DataController::showChannels() {

@@ -10,6 +10,7 @@
 
 #include "widgets/data/import_task.h"
 
+class QAction;
 class QWidget;
 
 namespace sb {
@@ -44,6 +45,8 @@ public:
     void importPath(const QString& path);
     void openFolderWithDialog();
     void openFileWithDialog();
+    // File > Open data folder, Open data file, Channels.
+    QList<QAction*> createFileActions();
     // The problems of an import (or of a file that failed to open) into the log and the
     // problems dialog, which opens when one is an error.
     void reportProblems(const ImportOutcome& outcome, int loaded);

@@ -10,6 +10,7 @@
 #include "widgets/robot_view/robot_view.h"
 #include "widgets/robot_view/robot_view_panel.h"
 #include "widgets/shell/app_settings.h"
+#include "widgets/shell/named_action.h"
 #include "widgets/shell/project_host.h"
 #include "widgets/shell/qt_text.h"
 
@@ -111,6 +112,13 @@ void RobotViewController::updateStatus() {
     } else {
         panel_->robotStatus()->showRobot(robot_, bundled_, failure_);
     }
+}
+
+QList<QAction*> RobotViewController::createFileActions() {
+    return {namedAction(this, tr("&Load robot (URDF)…"), "loadRobotAction",
+                        [this] { loadRobotWithDialog(center_->window()); }),
+            namedAction(this, tr("Use bundled &UR10"), "useBundledRobotAction",
+                        [this] { loadRobot({}, true); })};
 }
 
 void RobotViewController::addCameraMenu(QMenu* view) {

@@ -44,6 +44,8 @@ public:
     void loadRobotWithDialog(QWidget* parent);
     void reloadForNewPackagePaths();
 
+    // File > Load robot (URDF), Use bundled UR10.
+    QList<QAction*> createFileActions();
     // View > Camera: presets, enabled once the view exists.
     void addCameraMenu(QMenu* view);
 

@@ -1,11 +1,11 @@
-// The skillbench main window: the controllers and their docks, the project and its files.
+// The skillbench main window: the controllers, their docks and the menus.
 #include "widgets/shell/main_window.h"
 
+#include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
-#include <QHBoxLayout>
-#include <QLabel>
-#include <QProgressBar>
+#include <QMenuBar>
+#include <QMessageBox>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -19,9 +19,12 @@
 #include "widgets/planning/planning_controller.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/shell/app_settings.h"
+#include "widgets/shell/busy_indicator.h"
 #include "widgets/shell/log_view.h"
 #include "widgets/shell/project_session.h"
+#include "widgets/shell/settings_dialog.h"
 #include "widgets/shell/start_view.h"
+#include "widgets/shell/window_layout.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
 #include "widgets/training/training_controller.h"
@@ -37,8 +40,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), undoStack_(new QU
     createControllers();
     createDocks();
     createMenus();
-    createStatusBar();
-    restoreLayout();
+    busy_ = new BusyIndicator(this);
+    statusBar()->addPermanentWidget(busy_);
+    statusBar()->showMessage(tr("Ready. Open a data folder or drop one onto the window."));
+    restoreWindowLayout(*this);
     // The robot of the last session, errors and all.
     robotView_->loadRobot(robotFileSetting(), false);
 }
@@ -55,7 +60,8 @@ void MainWindow::createControllers() {
     session_ = new ProjectSession(this, log_);
     ProjectSession& host = *session_;
     robotView_ = new RobotViewController(host, center);
-    data_ = new DataController(host, *robotView_, [this] { return training_->isRunning(); }, this);
+    data_ = new DataController(
+        host, *robotView_, [this] { return training_->isRunning(); }, this);
     skills_ = new SkillsController(host, data_->panel(), *robotView_, undoStack_, this);
     labeling_ = new LabelingController(host, *skills_, *robotView_, undoStack_, this);
     training_ = new TrainingController(host, *skills_, *labeling_, this);
@@ -67,9 +73,16 @@ void MainWindow::createControllers() {
     connect(startView, &StartView::openProjectRequested, session_,
             &ProjectSession::openProjectWithDialog);
     connect(session_, &ProjectSession::dataClosed, this, [this] { showDataset(nullptr); });
-    connect(data_, &DataController::importRunning, this, &MainWindow::setImporting);
+    connect(data_, &DataController::importRunning, this,
+            [this](bool importing, const QString& what) {
+                busy_->setBusy(importing, what);
+                for (QAction* action : blockedWhileImporting_) action->setEnabled(!importing);
+            });
     connect(data_, &DataController::datasetImported, this, &MainWindow::showDataset);
-    connect(robotView_, &RobotViewController::robotLoaded, this, &MainWindow::onRobotLoaded);
+    connect(robotView_, &RobotViewController::robotLoaded, this, [this](bool ok) {
+        if (ok && robotView_->panel()) skills_->panel()->selectSkill(-1);  // showed the old one
+        planning_->setRobot(robotView_->robot());
+    });
 }
 
 QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const char* name,
@@ -95,46 +108,107 @@ void MainWindow::createDocks() {
     training->raise();
 }
 
-void MainWindow::createStatusBar() {
-    busy_ = new QWidget(this);
-    auto* layout = new QHBoxLayout(busy_);
-    layout->setContentsMargins(0, 0, 0, 0);
-    auto* label = new QLabel(busy_);
-    label->setObjectName(QStringLiteral("busyLabel"));
-    auto* bar = new QProgressBar(busy_);
-    bar->setObjectName(QStringLiteral("busyIndicator"));
-    bar->setRange(0, 0);  // no total is known: an indeterminate "working" bar
-    bar->setMaximumWidth(140);
-    bar->setMaximumHeight(statusBar()->fontMetrics().height() + 4);
-    layout->addWidget(label);
-    layout->addWidget(bar);
-    statusBar()->addPermanentWidget(busy_);
-    setImporting(false, {});
-    statusBar()->showMessage(tr("Ready. Open a data folder or drop one onto the window."));
-}
-
-void MainWindow::setImporting(bool importing, const QString& what) {
-    busy_->findChild<QLabel*>()->setText(what);
-    busy_->setVisible(importing);
-    for (QAction* action : blockedWhileImporting_) action->setEnabled(!importing);
-}
-
 void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
     labeling_->stop();  // its skills are going away
     data_->setDataset(dataset);
     training_->setDataset(dataset);
     skills_->clear();
-    if (dataset) {
+    if (dataset)
         robotView_->show();
-    } else {
-        auto* center = static_cast<QStackedWidget*>(centralWidget());
-        center->setCurrentIndex(0);  // the start view
-    }
+    else
+        static_cast<QStackedWidget*>(centralWidget())->setCurrentIndex(0);  // the start view
 }
 
-void MainWindow::onRobotLoaded(bool ok) {
-    if (ok && robotView_->panel()) skills_->panel()->selectSkill(-1);  // its replay had the old
-    planning_->setRobot(robotView_->robot());
+void MainWindow::createMenus() {
+    createFileMenu();
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->setObjectName(QStringLiteral("editMenu"));
+    // Spelled out rather than QKeySequence::Redo, which is Ctrl+Y on some platforms.
+    QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("undoAction"));
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("redoAction"));
+    redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        view->addAction(dock->toggleViewAction());
+    view->addSeparator();
+    QAction* problems = view->addAction(tr("Import &problems…"));
+    problems->setObjectName(QStringLiteral("showProblemsAction"));
+    connect(problems, &QAction::triggered, this, [this] {
+        data_->problems()->show();
+        data_->problems()->raise();
+    });
+    robotView_->addCameraMenu(view);
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addMenu(labeling_->menu());
+    tools->addSeparator();
+    QAction* settings = tools->addAction(tr("&Settings…"), this, &MainWindow::showSettings);
+    settings->setObjectName(QStringLiteral("settingsAction"));
+    settings->setMenuRole(QAction::PreferencesRole);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* about = help->addAction(tr("&About skillbench"), this, [this] {
+        QMessageBox::about(
+            this, tr("About skillbench"),
+            tr("<h3>skillbench %1</h3><p>A workbench for robot learning from demonstration: "
+               "discover the skills in unlabeled demonstrations with VQ-CNMP models, label them, "
+               "and plan with them.</p><p>Built with Qt %2.</p>")
+                .arg(QStringLiteral(SKILLBENCH_VERSION), QLatin1String(qVersion())));
+    });
+    about->setMenuRole(QAction::AboutRole);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createFileMenu() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->setObjectName(QStringLiteral("fileMenu"));
+    const QList<QAction*> data = data_->createFileActions();
+    const QList<QAction*> project = session_->createFileActions();
+    file->addActions(data);
+    file->addAction(project.front());  // New from built-in kitchen
+    file->addSeparator();
+    file->addActions(project.mid(1));
+    QAction* exportLabels = skills_->createExportAction();
+    file->addAction(exportLabels);
+    file->addSeparator();
+    file->addActions(robotView_->createFileActions());  // the robot is independent of the data
+    file->addSeparator();
+    QMenu* recent = file->addMenu(tr("&Recent"));
+    recent->setObjectName(QStringLiteral("recentMenu"));
+    session_->createRecentMenu(recent);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    quit->setMenuRole(QAction::QuitRole);
+    blockedWhileImporting_ = data + project;
+    blockedWhileImporting_ << exportLabels << recent->menuAction();
+}
+
+void MainWindow::showSettings() {
+    SettingsDialog dialog(this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const bool newPaths = dialog.packagePathsChanged();
+    if (dialog.apply()) {
+        statusBar()->showMessage(tr("The new language will be used after a restart."), 10000);
+    }
+    if (newPaths) robotView_->reloadForNewPackagePaths();
+    labeling_->applySettings();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (session_->canOpenDropped(*event->mimeData())) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    event->acceptProposedAction();
+    session_->openDropped(*event->mimeData());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -142,7 +216,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
-    saveLayout();
+    saveWindowLayout(*this);
     planning_->stopAndWait();
     data_->problems()->close();
     event->accept();

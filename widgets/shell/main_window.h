@@ -1,6 +1,5 @@
-// The skillbench main window: the feature controllers' docks (Demonstrations, Skills, Training,
-// Labeling, Plan), the Log and the 3D view, and the menus. The project lives in its
-// ProjectSession.
+// The skillbench main window: the docks of the feature controllers, the Log, the 3D view and
+// the menus. The project lives in the ProjectSession.
 #pragma once
 
 #include <QMainWindow>
@@ -9,6 +8,7 @@ class QUndoStack;
 
 namespace sb {
 
+class BusyIndicator;
 class DataController;
 class LabelingController;
 class LogView;
@@ -49,16 +49,10 @@ private:
     void createDocks();
     void createMenus();
     void createFileMenu();
-    void createStatusBar();
-    void restoreLayout();
-    void saveLayout() const;
     void showSettings();
-    void showAbout();
 
     // New data (null: none) to every dock.
     void showDataset(std::shared_ptr<const Dataset> dataset);
-    void setImporting(bool importing, const QString& what);
-    void onRobotLoaded(bool ok);
 
     QUndoStack* undoStack_;
     LogView* log_ = nullptr;
@@ -69,7 +63,7 @@ private:
     LabelingController* labeling_ = nullptr;
     TrainingController* training_ = nullptr;
     PlanningController* planning_ = nullptr;
-    QWidget* busy_ = nullptr;  // label and bar in the status bar while importing
+    BusyIndicator* busy_ = nullptr;
     QList<QAction*> blockedWhileImporting_;
 };
 

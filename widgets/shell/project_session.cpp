@@ -4,12 +4,16 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMainWindow>
+#include <QMimeData>
+#include <QStandardPaths>
 #include <QStatusBar>
+#include <QUrl>
 
 #include "core/util/diagnostic.h"
 #include "widgets/data/data_controller.h"
 #include "widgets/labeling/labeling_controller.h"
 #include "widgets/planning/planning_controller.h"
+#include "widgets/shell/named_action.h"
 #include "widgets/shell/qt_text.h"
 #include "widgets/shell/recent_files.h"
 #include "widgets/training/training_controller.h"
@@ -163,6 +167,43 @@ bool ProjectSession::confirmDiscardChanges() {
                           QMessageBox::Save);
     if (answer == QMessageBox::Save) return save();
     return answer == QMessageBox::Discard;
+}
+
+QList<QAction*> ProjectSession::createFileActions() {
+    const auto kitchen = [this] {
+        if (!confirmDiscardChanges()) return;
+        const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+        newFromKitchen(base + QStringLiteral("/kitchen-demos"));
+    };
+    const auto fresh = [this] {
+        if (confirmDiscardChanges()) newProject();
+    };
+    return {
+        namedAction(this, tr("New from built-in &kitchen"), "newFromKitchenAction", kitchen),
+        namedAction(this, tr("&New project"), "newProjectAction", fresh, QKeySequence::New),
+        namedAction(
+            this, tr("&Open project…"), "openProjectAction", [this] { openProjectWithDialog(); },
+            QKeySequence::Open),
+        namedAction(
+            this, tr("&Save project"), "saveProjectAction", [this] { save(); }, QKeySequence::Save),
+        namedAction(
+            this, tr("Save project &as…"), "saveProjectAsAction", [this] { saveAs(); },
+            QKeySequence::SaveAs)};
+}
+
+bool ProjectSession::canOpenDropped(const QMimeData& mime) const {
+    const QList<QUrl> urls = mime.urls();
+    return !urls.isEmpty() && urls.first().isLocalFile() && !features_.data->isImporting();
+}
+
+void ProjectSession::openDropped(const QMimeData& mime) {
+    const QList<QUrl> urls = mime.urls();
+    if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+    const QString path = urls.first().toLocalFile();
+    if (urls.size() > 1)
+        log(LogView::Level::Warning,
+            tr("Several items were dropped; only %1 is imported.").arg(path));
+    openPath(path, isProjectFile(path));
 }
 
 void ProjectSession::createRecentMenu(QMenu* menu) {

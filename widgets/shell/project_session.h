@@ -10,8 +10,10 @@
 
 #include "widgets/shell/project_host.h"
 
+class QAction;
 class QMainWindow;
 class QMenu;
+class QMimeData;
 
 namespace sb {
 
@@ -68,8 +70,14 @@ public:
     bool confirmDiscardChanges();
     // Tests answer the unsaved-changes question without a modal box.
     void setUnsavedChangesPrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
+    // File > New from built-in kitchen, New project, Open project, Save, Save as.
+    QList<QAction*> createFileActions();
     // File > Recent, filled into `menu`.
     void createRecentMenu(QMenu* menu);
+    // Whether a drag holds a local path that can be dropped (not while importing).
+    bool canOpenDropped(const QMimeData& mime) const;
+    // The first dropped path is opened (openPath); more are named in the log as left out.
+    void openDropped(const QMimeData& mime);
 
 signals:
     // The data goes away (New, Open): the window empties its docks.

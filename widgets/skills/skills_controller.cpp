@@ -14,6 +14,7 @@
 #include "widgets/data/demonstrations_panel.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/shell/named_action.h"
 #include "widgets/shell/project_host.h"
 #include "widgets/shell/qt_text.h"
 #include "widgets/skills/skill_table_model.h"
@@ -118,6 +119,11 @@ void SkillsController::exportLabelsWithDialog() {
     if (file.isEmpty()) return;
     if (QFileInfo(file).suffix().isEmpty()) file += QStringLiteral(".json");
     exportLabelsTo(file);
+}
+
+QAction* SkillsController::createExportAction() {
+    return namedAction(this, tr("&Export labels…"), "exportLabelsAction",
+                       [this] { exportLabelsWithDialog(); });
 }
 
 void SkillsController::showSkill(int row) {

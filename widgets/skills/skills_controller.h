@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+class QAction;
 class QUndoStack;
 class QWidget;
 
@@ -36,6 +37,8 @@ public:
     // The labels as JSON, written atomically; false (logged and shown) when the disk refuses.
     bool exportLabelsTo(const QString& file);
     void exportLabelsWithDialog();
+    // File > Export labels.
+    QAction* createExportAction();
 
 signals:
     // New skills or restored labels: what plans are made with changed.
