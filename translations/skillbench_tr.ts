@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="tr_TR">
 <context>
+    <name>sb::BusyIndicator</name>
+    <message>
+        <source>Cancel</source>
+        <translation>İptal</translation>
+    </message>
+    <message>
+        <source>Stop after the file being read; the data shown stays</source>
+        <translation>Okunan dosyadan sonra dur; gösterilen veri kalır</translation>
+    </message>
+    <message>
+        <source>%v of %m files</source>
+        <translation>%v / %m dosya</translation>
+    </message>
+</context>
+<context>
     <name>sb::ChannelPlot</name>
     <message>
         <source>Tick the channels to plot</source>
@@ -198,6 +213,14 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
     <message>
         <source>&amp;Channels (pose map)…</source>
         <translation>&amp;Kanallar (poz haritası)…</translation>
+    </message>
+    <message>
+        <source>The import of %1 was cancelled; the data shown did not change.</source>
+        <translation>%1 içe aktarımı iptal edildi; gösterilen veri değişmedi.</translation>
+    </message>
+    <message>
+        <source>Import cancelled.</source>
+        <translation>İçe aktarım iptal edildi.</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,6 @@
 # skillbench_widgets: the Qt models, docks and dialogs of the main window.
 # Qt3D draws the 3D view; it stays inside robot_view.cpp (deprecated from Qt 6.8).
-find_package(Qt6 REQUIRED COMPONENTS Concurrent 3DCore 3DRender 3DExtras 3DInput)
+find_package(Qt6 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras 3DInput)
 
 file(GLOB_RECURSE widgets_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
@@ -8,7 +8,7 @@ add_library(skillbench_widgets STATIC ${widgets_sources})
 target_include_directories(skillbench_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(skillbench_widgets PRIVATE SKILLBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skillbench_widgets PUBLIC
-    skillbench_core Qt6::Widgets Qt6::Charts Qt6::Concurrent)
+    skillbench_core Qt6::Widgets Qt6::Charts)
 target_link_libraries(skillbench_widgets PRIVATE
     Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput)
 

@@ -58,6 +58,7 @@ struct Dataset {
 struct ImportResult {
     Dataset dataset;
     std::vector<Diagnostic> problems;
+    bool cancelled = false;  // stopped between two files: the dataset is empty
 
     bool hasErrors() const;
 };

@@ -230,7 +230,8 @@ void applyPoseMap(ImportResult& result, const ImportOptions& options, const Merg
 
 }  // namespace
 
-ImportResult importDataset(const fs::path& path, const ImportOptions& options) {
+ImportResult importDataset(const fs::path& path, const ImportOptions& options,
+                           const ImportProgressFn& progress, std::stop_token stop) {
     if (options.resample != 0 && options.resample < 2) {
         failAt(path, 0, 0,
                "resample must be 0 (keep samples) or at least 2, not " +
@@ -247,7 +248,16 @@ ImportResult importDataset(const fs::path& path, const ImportOptions& options) {
         files = demoFilesIn(path);
         if (files.empty()) failAt(path, 0, 0, "folder has no .csv, .tsv, .json or .hdf5 files");
     }
-    for (const fs::path& file : files) merger.add(file, options);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        if (stop.stop_requested()) {
+            ImportResult cancelled;
+            cancelled.dataset.source = path;
+            cancelled.cancelled = true;
+            return cancelled;
+        }
+        merger.add(files[i], options);
+        if (progress) progress(i + 1, files.size());
+    }
     if (result.dataset.demos.empty()) failNothingUsable(path, files.size(), result.problems);
     applyPoseMap(result, options, merger);
     if (result.dataset.demos.empty()) failNothingUsable(path, files.size(), result.problems);

@@ -2,7 +2,10 @@
 // HDF5, through the pose map.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <stop_token>
 #include <vector>
 
 #include "core/data/demonstration.h"
@@ -17,7 +20,11 @@ namespace sb {
 // channels differing between all files, a pose map that names a missing column or stays
 // ambiguous...). After loading: time normalized to [0, 1] per demo,
 // optional resampling, standardization statistics computed, zero-variance channels warned about.
-ImportResult importDataset(const std::filesystem::path& path, const ImportOptions& options = {});
+// `progress` hears (files read, files in all) after each file, on the importing thread. A stop
+// request ends the import after the file being read, with `cancelled` set and no demos.
+using ImportProgressFn = std::function<void(std::size_t read, std::size_t files)>;
+ImportResult importDataset(const std::filesystem::path& path, const ImportOptions& options = {},
+                           const ImportProgressFn& progress = {}, std::stop_token stop = {});
 
 // Recomputes dataset.stats from its demos (used after import and after edits): mean and
 // population standard deviation over every sample of every demo, per channel. A channel whose

@@ -1,5 +1,6 @@
 // GUI test of the main window: import, demo list and filter, channel plot, problem list,
 // project save/load and the unsaved-changes question. Runs under xvfb-run (label gui).
+#include <sys/stat.h>
 #include <QChart>
 #include <QDir>
 #include <QElapsedTimer>
@@ -16,19 +17,21 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <QTranslator>
 #include <QValueAxis>
 #include <cmath>
+#include <fstream>
 
-#include "widgets/shell/app_settings.h"
 #include "widgets/data/channel_plot.h"
+#include "widgets/data/data_controller.h"
 #include "widgets/data/demo_table_model.h"
 #include "widgets/data/demonstrations_panel.h"
-#include "widgets/shell/main_window.h"
-#include "widgets/data/data_controller.h"
-#include "widgets/shell/project_session.h"
 #include "widgets/data/problem_table_model.h"
 #include "widgets/data/problems_dialog.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/shell/project_session.h"
 
 namespace {
 
@@ -113,6 +116,7 @@ private slots:
     void projectSavesAndLoads();
     void unsavedChangesAreAsked();
     void importDoesNotBlockTheWindow();
+    void importCanBeCancelled();
     void turkishTranslationIsEmbedded();
     void newFromBuiltInKitchen();
     void screenshot();
@@ -376,6 +380,39 @@ void MainWindowTest::importDoesNotBlockTheWindow() {
     QVERIFY2(ticks > 1, qPrintable(QString::number(ticks)));
     QVERIFY(!busy->isVisible());
     QVERIFY(window_->findChild<QAction*>("openDataFolderAction")->isEnabled());
+}
+
+// Cancel in the status bar ends an import between two files and keeps the data shown. The first
+// file is a named pipe, so the import waits in it until the test has pressed Cancel.
+void MainWindowTest::importCanBeCancelled() {
+    QVERIFY(importAndWait(*window_, good_));
+    const bool modified = window_->session()->isModified();
+    QDir root(temp_.path());
+    QVERIFY(root.mkpath("piped"));
+    const QString pipe = root.filePath("piped/a.csv");
+    QCOMPARE(::mkfifo(pipe.toLocal8Bit().constData(), 0600), 0);
+    writeDemo(root.filePath("piped/b.csv"), 20, 2.0, 0.0);
+
+    QSignalSpy spy(window_->data(), &sb::DataController::importFinished);
+    window_->data()->importPath(root.filePath("piped"));
+    auto* cancel = window_->findChild<QToolButton*>("cancelImportButton");
+    QVERIFY(cancel && cancel->isVisible());
+    if (const QByteArray dir = qgetenv("SKILLBENCH_SCREENSHOT_DIR"); !dir.isEmpty()) {
+        QVERIFY(window_->statusBar()->grab().save(QString::fromLocal8Bit(dir) + "/importing.png"));
+    }
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    {
+        std::ofstream writer(pipe.toStdString());  // lets the worker finish the first file
+        writer << "t,x,y,z,gripper\n0,0.1,0.2,0.3,1\n1,0.2,0.3,0.4,0\n";
+    }
+    QVERIFY(spy.wait(kImportTimeoutMs));
+    QCOMPARE(spy.first().first().toBool(), false);
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 5);  // the good folder still
+    QCOMPARE(window_->session()->isModified(), modified);
+    QVERIFY(!cancel->isVisible());
+    QCOMPARE(window_->statusBar()->currentMessage(), QString("Import cancelled."));
+    const QString log = window_->logView()->toPlainText();
+    QVERIFY2(log.contains("was cancelled; the data shown did not change"), qPrintable(log));
 }
 
 void MainWindowTest::turkishTranslationIsEmbedded() {

@@ -51,11 +51,7 @@ DataController::DataController(ProjectHost& host, RobotViewController& view,
       view_(view),
       discoveryRunning_(std::move(discoveryRunning)),
       panel_(new DemonstrationsPanel(parent)),
-      problems_(new ProblemsDialog(parent)),
-      watcher_(new QFutureWatcher<ImportOutcome>(this)) {
-    connect(watcher_, &QFutureWatcher<ImportOutcome>::finished, this,
-            &DataController::finishImport);
-}
+      problems_(new ProblemsDialog(parent)) {}
 
 void DataController::setDataset(std::shared_ptr<const Dataset> dataset) {
     dataset_ = std::move(dataset);
@@ -63,7 +59,7 @@ void DataController::setDataset(std::shared_ptr<const Dataset> dataset) {
 }
 
 void DataController::beginImport(const std::filesystem::path& source, const ImportOptions& options,
-                                 bool forProject, QFuture<ImportOutcome> future) {
+                                 bool forProject, ImportJob job) {
     if (isImporting()) {
         host_.showStatus(tr("An import is already running; wait for it to finish."));
         return;
@@ -78,12 +74,30 @@ void DataController::beginImport(const std::filesystem::path& source, const Impo
     const QString name = toQString(source.filename());
     host_.log(LogView::Level::Info, tr("Importing %1 …").arg(toQString(source)));
     emit importRunning(true, tr("Importing %1 …").arg(name));
-    watcher_->setFuture(future.isValid() ? future : sb::startImport(source, options));
+    if (!job)
+        job = [source, options](const ImportProgressFn& progress, std::stop_token stop) {
+            return runImport(source, options, progress, stop);
+        };
+    work_.start(
+        [this, job = std::move(job)](std::stop_token stop, const BackgroundWork::Post& post) {
+            const auto progress = [&post, this](std::size_t read, std::size_t files) {
+                post([this, read, files] { emit importProgress(int(read), int(files)); });
+            };
+            ImportOutcome outcome = job(progress, stop);
+            post.last([this, outcome = std::move(outcome)] { finishImport(outcome); });
+        });
 }
 
-void DataController::finishImport() {
-    const ImportOutcome outcome = watcher_->result();
+void DataController::finishImport(const ImportOutcome& outcome) {
     emit importRunning(false, {});
+    if (outcome.cancelled) {
+        host_.log(LogView::Level::Info,
+                  tr("The import of %1 was cancelled; the data shown did not change.")
+                      .arg(toQString(outcome.source)));
+        host_.showStatus(tr("Import cancelled."));
+        emit importFinished(false);
+        return;
+    }
     const int loaded = outcome.ok() ? static_cast<int>(outcome.dataset->demos.size()) : 0;
     reportProblems(outcome, loaded);
     if (!outcome.ok()) {

@@ -2,13 +2,13 @@
 // problems it met, and the Channels step that corrects the pose map of a lab's own logs.
 #pragma once
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <filesystem>
 #include <functional>
 #include <memory>
 
 #include "widgets/data/import_task.h"
+#include "widgets/shell/background_work.h"
 
 class QAction;
 class QWidget;
@@ -35,12 +35,17 @@ public:
     std::shared_ptr<const Dataset> dataset() const { return dataset_; }
     void setDataset(std::shared_ptr<const Dataset> dataset);
 
-    // Imports on a worker thread; importFinished(ok) follows. `forProject`: the data of a
-    // project being opened, which keeps the project's import options and discovery. `future`
-    // set: that import runs instead of one of `source`.
+    // What runs on the worker thread instead of reading `source` (the built-in kitchen).
+    using ImportJob = std::function<ImportOutcome(const ImportProgressFn&, std::stop_token)>;
+    // Imports on a worker thread, with importProgress per file; importFinished(ok) follows.
+    // `forProject`: the data of a project being opened, which keeps the project's import
+    // options and discovery.
     void beginImport(const std::filesystem::path& source, const ImportOptions& options,
-                     bool forProject, QFuture<ImportOutcome> future = {});
-    bool isImporting() const { return watcher_->isRunning(); }
+                     bool forProject, ImportJob job = {});
+    bool isImporting() const { return work_.isRunning(); }
+    // Ends the import after the file being read; importFinished(false) follows, and the data
+    // shown stays.
+    void cancelImport() { work_.requestStop(); }
     // A folder or a file (relative to the working directory), into the open project.
     void importPath(const QString& path);
     void openFolderWithDialog();
@@ -56,6 +61,7 @@ public:
 
 signals:
     void importRunning(bool running, const QString& what);
+    void importProgress(int read, int files);
     // A successful import's data, before the rest of the window hears of it.
     void datasetImported(std::shared_ptr<const sb::Dataset> dataset);
     // After the project took the data: `source` was imported (for a project being opened or
@@ -64,7 +70,7 @@ signals:
     void importFinished(bool ok);
 
 private:
-    void finishImport();
+    void finishImport(const ImportOutcome& outcome);
     // Shows the first demonstration on the robot; says what IK made of it.
     QString previewFirstDemo();
 
@@ -74,10 +80,10 @@ private:
     DemonstrationsPanel* panel_;
     ProblemsDialog* problems_;
     ChannelsDialog* channels_ = nullptr;
-    QFutureWatcher<ImportOutcome>* watcher_;
     std::shared_ptr<const Dataset> dataset_;
     ImportOptions pendingOptions_;
     bool pendingForProject_ = false;
+    BackgroundWork work_{this};  // last: stopped first when the controller goes
 };
 
 }  // namespace sb

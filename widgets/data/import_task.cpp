@@ -1,23 +1,24 @@
-// Runs core's importDataset on a worker thread.
+// Runs core's importDataset for the GUI.
 #include "widgets/data/import_task.h"
 
-#include <QtConcurrent/QtConcurrentRun>
 #include <chrono>
 #include <exception>
 
-#include "core/data/importer.h"
 #include "core/sim/demonstrator.h"
 
 namespace sb {
 
-ImportOutcome runImport(const std::filesystem::path& source, const ImportOptions& options) {
+ImportOutcome runImport(const std::filesystem::path& source, const ImportOptions& options,
+                        const ImportProgressFn& progress, std::stop_token stop) {
     ImportOutcome outcome;
     outcome.source = source;
     const auto start = std::chrono::steady_clock::now();
     try {
-        ImportResult result = importDataset(source, options);
+        ImportResult result = importDataset(source, options, progress, stop);
+        outcome.cancelled = result.cancelled;
         outcome.problems = std::move(result.problems);
-        outcome.dataset = std::make_shared<const Dataset>(std::move(result.dataset));
+        if (!result.cancelled)
+            outcome.dataset = std::make_shared<const Dataset>(std::move(result.dataset));
     } catch (const InputError& e) {
         outcome.problems.push_back(e.diagnostic());
     } catch (const std::exception& e) {
@@ -32,26 +33,19 @@ ImportOutcome runImport(const std::filesystem::path& source, const ImportOptions
     return outcome;
 }
 
-QFuture<ImportOutcome> startKitchenImport(const std::filesystem::path& dir, int perSkill,
-                                          std::uint64_t seed) {
-    return QtConcurrent::run([dir, perSkill, seed] {
-        try {
-            writeKitchenDataset(dir, perSkill, seed);
-        } catch (const std::exception& e) {
-            ImportOutcome failed;
-            failed.source = dir;
-            failed.problems.push_back(Diagnostic{Severity::Error, dir, 0, 0, {}, e.what()});
-            return failed;
-        }
-        ImportOutcome outcome = runImport(dir, {});
-        outcome.groundTruth = dir / "labels.json";
-        return outcome;
-    });
-}
-
-QFuture<ImportOutcome> startImport(const std::filesystem::path& source,
-                                   const ImportOptions& options) {
-    return QtConcurrent::run([source, options] { return runImport(source, options); });
+ImportOutcome runKitchenImport(const std::filesystem::path& dir, int perSkill, std::uint64_t seed,
+                               const ImportProgressFn& progress, std::stop_token stop) {
+    try {
+        writeKitchenDataset(dir, perSkill, seed);
+    } catch (const std::exception& e) {
+        ImportOutcome failed;
+        failed.source = dir;
+        failed.problems.push_back(Diagnostic{Severity::Error, dir, 0, 0, {}, e.what()});
+        return failed;
+    }
+    ImportOutcome outcome = runImport(dir, {}, progress, stop);
+    outcome.groundTruth = dir / "labels.json";
+    return outcome;
 }
 
 }  // namespace sb

@@ -18,7 +18,6 @@
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <algorithm>
 #include <exception>
 
@@ -61,8 +60,7 @@ LabelingPanel::LabelingPanel(QWidget* parent)
       threshold_(new QDoubleSpinBox(this)),
       progressText_(new QLabel(this)),
       progressBar_(new QProgressBar(this)),
-      cancel_(new QPushButton(tr("Cancel"), this)),
-      gridWatcher_(new QFutureWatcher<Grid>(this)) {
+      cancel_(new QPushButton(tr("Cancel"), this)) {
     setObjectName(QStringLiteral("labelingPanel"));
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(createProposalList());
@@ -75,11 +73,10 @@ LabelingPanel::LabelingPanel(QWidget* parent)
     layout->addLayout(createStatusRow());
     layout->addWidget(splitter, 1);
 
-    connect(gridWatcher_, &QFutureWatcher<Grid>::finished, this, &LabelingPanel::finishGrid);
     showSelected();
 }
 
-LabelingPanel::~LabelingPanel() { gridWatcher_->waitForFinished(); }
+LabelingPanel::~LabelingPanel() { gridWork_.stopAndWait(); }
 
 // The proposal table with Accept, Reject and Accept all under it.
 QWidget* LabelingPanel::createProposalList() {
@@ -223,6 +220,8 @@ void LabelingPanel::setGridOptions(const GridOptions& options) {
 }
 
 void LabelingPanel::clearGrids() {
+    gridWork_.stopAndWait();  // a grid of the old options is not kept
+    renderingSkill_ = -1;
     grids_.clear();
     gridSkill_ = -1;
     showSelected();
@@ -277,7 +276,7 @@ void LabelingPanel::requestGrid(int skillId) {
     }
     grid_->setPixmap({});
     grid_->setText(tr("Rendering the snapshot grid of skill %1…").arg(skillId));
-    if (gridWatcher_->isRunning()) return;  // finishGrid starts the wanted one
+    if (gridWork_.isRunning()) return;  // finishGrid starts the wanted one
     std::shared_ptr<const KitchenReplay> replay;
     try {
         if (!replays_) throw Error("no skill replays are available");
@@ -288,11 +287,15 @@ void LabelingPanel::requestGrid(int skillId) {
         return;
     }
     renderingSkill_ = skillId;
-    gridWatcher_->setFuture(QtConcurrent::run(renderGrid, std::move(replay), gridOptions_));
+    gridWork_.start([this, replay = std::move(replay), options = gridOptions_](
+                        std::stop_token, const BackgroundWork::Post& post) {
+        Grid grid = renderGrid(replay, options);  // a render cannot be stopped half-way
+        post.last([this, grid = std::move(grid)] { finishGrid(grid); });
+    });
 }
 
-void LabelingPanel::finishGrid() {
-    grids_.insert(renderingSkill_, gridWatcher_->result());
+void LabelingPanel::finishGrid(const Grid& grid) {
+    grids_.insert(renderingSkill_, grid);
     renderingSkill_ = -1;
     if (wantedSkill_ >= 0) requestGrid(wantedSkill_);
 }

@@ -3,7 +3,6 @@
 // Accept / Reject / Accept all above a confidence, and the progress of a labeling run.
 #pragma once
 
-#include <QFutureWatcher>
 #include <QImage>
 #include <QMap>
 #include <QWidget>
@@ -12,6 +11,7 @@
 
 #include "core/render/kitchen_replay.h"
 #include "core/render/snapshot_grid.h"
+#include "widgets/shell/background_work.h"
 
 class QDoubleSpinBox;
 class QHBoxLayout;
@@ -85,7 +85,7 @@ private:
     QWidget* createDetails();
     void showSelected();
     void requestGrid(int skillId);
-    void finishGrid();
+    void finishGrid(const Grid& grid);
     void showGridImage();
     void showLargeGrid();
 
@@ -108,10 +108,10 @@ private:
     ReplayProvider replays_;
     GridOptions gridOptions_;
     QMap<int, Grid> grids_;  // per skill id
-    QFutureWatcher<Grid>* gridWatcher_;
     int renderingSkill_ = -1;
     int wantedSkill_ = -1;  // the grid to show next; rendered when the running one is done
     int gridSkill_ = -1;
+    BackgroundWork gridWork_{this};  // last: stopped first when the panel goes
 };
 
 }  // namespace sb

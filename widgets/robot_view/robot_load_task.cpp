@@ -1,7 +1,6 @@
 // Reading a robot off the GUI thread.
 #include "widgets/robot_view/robot_load_task.h"
 
-#include <QtConcurrent/QtConcurrentRun>
 #include <chrono>
 #include <exception>
 
@@ -42,11 +41,6 @@ RobotLoadOutcome runRobotLoad(const std::filesystem::path& file, const QStringLi
     outcome.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return outcome;
-}
-
-QFuture<RobotLoadOutcome> startRobotLoad(const std::filesystem::path& file,
-                                         const QStringList& searchPaths) {
-    return QtConcurrent::run(runRobotLoad, file, searchPaths);
 }
 
 }  // namespace sb

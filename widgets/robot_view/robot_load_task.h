@@ -1,8 +1,7 @@
-// Loads a URDF and its meshes on a worker thread (big meshes take seconds), with the package
-// search paths from the settings.
+// Loads a URDF and its meshes for the GUI's worker thread (big meshes take seconds), with the
+// package search paths from the settings.
 #pragma once
 
-#include <QFuture>
 #include <QString>
 #include <QStringList>
 #include <filesystem>
@@ -28,9 +27,5 @@ PackagePaths packagePathsFrom(const QStringList& entries);
 
 // `file` empty: the bundled UR10. Never throws: a failure is the outcome's error.
 RobotLoadOutcome runRobotLoad(const std::filesystem::path& file, const QStringList& searchPaths);
-
-// runRobotLoad on Qt's global thread pool.
-QFuture<RobotLoadOutcome> startRobotLoad(const std::filesystem::path& file,
-                                         const QStringList& searchPaths);
 
 }  // namespace sb

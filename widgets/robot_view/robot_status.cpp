@@ -12,8 +12,8 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
-#include "core/util/diagnostic.h"
 #include "core/robot/kinematics.h"
+#include "core/util/diagnostic.h"
 #include "widgets/shell/qt_text.h"
 
 namespace sb {

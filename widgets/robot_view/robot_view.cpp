@@ -16,14 +16,14 @@
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QEffect>
 #include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QGraphicsApiFilter>
 #include <Qt3DRender/QParameter>
+#include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QShaderProgram>
 #include <Qt3DRender/QTechnique>
-#include <Qt3DRender/QGeometryRenderer>
-#include <Qt3DRender/QRenderCapture>
-#include <Qt3DRender/QRenderSettings>
 #include <cstring>
 
 namespace sb {

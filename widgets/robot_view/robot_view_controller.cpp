@@ -17,13 +17,7 @@
 namespace sb {
 
 RobotViewController::RobotViewController(ProjectHost& host, QStackedWidget* center)
-    : QObject(center),
-      host_(host),
-      center_(center),
-      watcher_(new QFutureWatcher<RobotLoadOutcome>(this)) {
-    connect(watcher_, &QFutureWatcher<RobotLoadOutcome>::finished, this,
-            &RobotViewController::finishLoad);
-}
+    : QObject(center), host_(host), center_(center) {}
 
 const KitchenScene& RobotViewController::scene() const {
     if (!scene_) scene_ = loadDefaultScene();
@@ -49,15 +43,20 @@ void RobotViewController::loadRobot(const QString& file, bool show) {
         return;
     }
     showWhenLoaded_ = show;
+    startLoad(file);
+}
+
+void RobotViewController::startLoad(const QString& file) {
     loadingFile_ = file.isEmpty() ? tr("the bundled UR10") : file;
-    loading_ = true;
-    watcher_->setFuture(startRobotLoad(toPath(file), packagePathsSetting()));
+    work_.start([this, file = toPath(file), paths = packagePathsSetting()](
+                    std::stop_token, const BackgroundWork::Post& post) {
+        RobotLoadOutcome outcome = runRobotLoad(file, paths);  // loadUrdf cannot be stopped
+        post.last([this, outcome = std::move(outcome)] { finishLoad(outcome); });
+    });
     updateStatus();
 }
 
-void RobotViewController::finishLoad() {
-    const RobotLoadOutcome outcome = watcher_->result();
-    loading_ = false;
+void RobotViewController::finishLoad(const RobotLoadOutcome& outcome) {
     if (!outcome.ok()) {
         failure_ = outcome.error;
         host_.log(LogView::Level::Error, tr("The robot was not loaded: %1").arg(outcome.error));
@@ -80,9 +79,7 @@ void RobotViewController::finishLoad() {
     if (!outcome.ok() && !robot_ && !outcome.bundled) {
         // Something must be drawn, and the status must say what: the bundled robot stands in.
         fallback_ = true;
-        loadingFile_ = tr("the bundled UR10");
-        loading_ = true;
-        watcher_->setFuture(startRobotLoad({}, packagePathsSetting()));
+        startLoad({});
     }
     const bool hadView = panel_ != nullptr;
     if (showWhenLoaded_ && !isLoading()) show();

@@ -2,7 +2,6 @@
 // (Qt3D is costly), the robot is read on a worker thread, and View > Camera moves the camera.
 #pragma once
 
-#include <QFutureWatcher>
 #include <QList>
 #include <QObject>
 #include <memory>
@@ -10,6 +9,7 @@
 
 #include "core/sim/scene.h"
 #include "widgets/robot_view/robot_load_task.h"
+#include "widgets/shell/background_work.h"
 
 class QAction;
 class QMenu;
@@ -38,7 +38,7 @@ public:
     // drawn stays, and with none yet the bundled UR10 stands in. `file` empty: the bundled UR10.
     // `show` opens the 3D view when done.
     void loadRobot(const QString& file, bool show);
-    bool isLoading() const { return loading_; }
+    bool isLoading() const { return work_.isRunning(); }
     // The robot replays use; null until the first load finished.
     std::shared_ptr<const RobotModel> robot() const { return robot_; }
     void loadRobotWithDialog(QWidget* parent);
@@ -53,22 +53,22 @@ signals:
     void robotLoaded(bool ok);
 
 private:
-    void finishLoad();
+    void startLoad(const QString& file);
+    void finishLoad(const RobotLoadOutcome& outcome);
     void updateStatus();
 
     ProjectHost& host_;
     QStackedWidget* center_;
     RobotViewPanel* panel_ = nullptr;
     mutable std::optional<KitchenScene> scene_;
-    QFutureWatcher<RobotLoadOutcome>* watcher_;
     std::shared_ptr<const RobotModel> robot_;
     bool bundled_ = true;
     bool showWhenLoaded_ = false;  // a load the user asked for opens the 3D view when done
     QString failure_;              // why the last load failed, shown until one succeeds
     bool fallback_ = false;        // the bundled robot is loading because the asked one failed
     QString loadingFile_;          // the file being loaded, for the status strip
-    bool loading_ = false;         // until finishLoad ran, not only the worker
     QList<QAction*> cameraActions_;
+    BackgroundWork work_{this};  // last: stopped first when the controller goes
 };
 
 }  // namespace sb

@@ -37,11 +37,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), undoStack_(new QU
     setWindowIcon(QIcon(QStringLiteral(":/icons/skillbench.svg")));
     setAcceptDrops(true);
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    busy_ = new BusyIndicator(this);
+    statusBar()->addPermanentWidget(busy_);
     createControllers();
     createDocks();
     createMenus();
-    busy_ = new BusyIndicator(this);
-    statusBar()->addPermanentWidget(busy_);
     statusBar()->showMessage(tr("Ready. Open a data folder or drop one onto the window."));
     restoreWindowLayout(*this);
     // The robot of the last session, errors and all.
@@ -78,6 +78,8 @@ void MainWindow::createControllers() {
                 busy_->setBusy(importing, what);
                 for (QAction* action : blockedWhileImporting_) action->setEnabled(!importing);
             });
+    connect(data_, &DataController::importProgress, busy_, &BusyIndicator::setProgress);
+    connect(busy_, &BusyIndicator::cancelRequested, data_, &DataController::cancelImport);
     connect(data_, &DataController::datasetImported, this, &MainWindow::showDataset);
     connect(robotView_, &RobotViewController::robotLoaded, this, [this](bool ok) {
         if (ok && robotView_->panel()) skills_->panel()->selectSkill(-1);  // showed the old one

@@ -86,8 +86,10 @@ void ProjectSession::newProject() {
 void ProjectSession::newFromKitchen(const QString& dir) {
     const std::filesystem::path target = std::filesystem::absolute(toPath(dir));
     newProject();
-    features_.data->beginImport(target, {}, false,
-                                startKitchenImport(target, kKitchenDemosPerSkill, kKitchenSeed));
+    features_.data->beginImport(
+        target, {}, false, [target](const ImportProgressFn& progress, std::stop_token stop) {
+            return runKitchenImport(target, kKitchenDemosPerSkill, kKitchenSeed, progress, stop);
+        });
 }
 
 bool ProjectSession::openProject(const QString& file) {

@@ -51,6 +51,32 @@ TEST(ImportFolder, GroundTruthFileBesideDemosIsNotADemo) {
     EXPECT_TRUE(r.problems.empty());
 }
 
+// Progress counts files in the order they are read; a stop request ends the import between two
+// files with nothing loaded.
+TEST(ImportFolder, ProgressPerFileAndStopBetweenFiles) {
+    TempDir dir;
+    for (const char* name : {"a.csv", "b.csv", "c.csv"}) dir.write(name, kGood);
+    std::vector<std::pair<std::size_t, std::size_t>> seen;
+    const ImportResult all =
+        importDataset(dir.path(), {},
+                      [&](std::size_t read, std::size_t files) { seen.emplace_back(read, files); });
+    EXPECT_FALSE(all.cancelled);
+    EXPECT_EQ(all.dataset.demos.size(), 3u);
+    const std::vector<std::pair<std::size_t, std::size_t>> expected{{1, 3}, {2, 3}, {3, 3}};
+    EXPECT_EQ(seen, expected);
+
+    std::stop_source stop;
+    const ImportResult cut = importDataset(
+        dir.path(), {},
+        [&](std::size_t read, std::size_t) {
+            if (read == 2) stop.request_stop();
+        },
+        stop.get_token());
+    EXPECT_TRUE(cut.cancelled);
+    EXPECT_TRUE(cut.dataset.demos.empty());
+    EXPECT_EQ(cut.dataset.source, dir.path());
+}
+
 TEST(ImportFolder, UnreadableFileGivesErrnoText) {
     TempDir dir;
     dir.write("a.csv", kGood);
