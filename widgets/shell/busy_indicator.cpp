@@ -22,6 +22,7 @@ BusyIndicator::BusyIndicator(QWidget* parent)
     layout->addWidget(label_);
     layout->addWidget(bar_);
     cancel_->setObjectName(QStringLiteral("cancelImportButton"));
+    cancel_->setMaximumHeight(bar_->maximumHeight());  // the status bar keeps its height
     cancel_->setText(tr("Cancel"));
     cancel_->setToolTip(tr("Stop after the file being read; the data shown stays"));
     connect(cancel_, &QToolButton::clicked, this, &BusyIndicator::cancelRequested);
