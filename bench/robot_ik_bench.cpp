@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/robot/arm_path.h"
 #include "core/robot/kinematics.h"
 #include "core/util/rng.h"
 

@@ -12,6 +12,7 @@
 #include "app/cli/robot_options.h"
 #include "core/model/checkpoint.h"
 #include "core/render/skill_replay.h"
+#include "core/robot/arm_path.h"
 #include "core/robot/kinematics.h"
 #include "core/sim/trajectory.h"
 
@@ -20,8 +21,8 @@ namespace {
 
 CommandSpec replaySpec() {
     CommandSpec spec{"replay",
-                     "--model MODEL --skill ID [--samples N] [--duration S] [--robot URDF] "
-                     "[--package-path NAME=DIR ...] [--tip LINK]",
+                     "--model MODEL --skill ID [--samples N] [--duration S] [--scene FILE] "
+                     "[--robot URDF] [--package-path NAME=DIR ...] [--tip LINK]",
                      "",
                      {},
                      "",
@@ -29,9 +30,12 @@ CommandSpec replaySpec() {
                      0};
     spec.description =
         "Decodes the skill's mean trajectory (as `decode` does), solves IK for every sample the\n"
-        "way the GUI's replay does (first sample seeded by the home posture, each next one by\n"
-        "the last solved), and prints CSV: t,<chain joints>,reachable (1 or 0; an unreachable\n"
-        "row shows the best attempt), then `unreachable: N of M samples` and their indices.\n"
+        "way the GUI's replay does (from the scene's home posture, each sample from the last,\n"
+        "with the robot standing at the scene's base), and prints CSV: t,<chain joints>,reachable.\n"
+        "A sample is reachable when IK meets it, no joint moves more than 0.5 rad from the last\n"
+        "sample and no arm link is inside a fixture of the scene; an unreachable row (0) shows\n"
+        "the joints of the last reachable one. Then `unreachable: N of M samples (C in\n"
+        "collision)`, their indices, and the reason for the first.\n"
         "The model needs the channels x,y,z,qx,qy,qz,qw,gripper (robot base frame).\n"
         "ID is the model's code index: for DIR/skills.model written by `discover` it is the\n"
         "skill id `discover` printed; for `train`'s models and selected.model it is the code.\n"
@@ -42,6 +46,7 @@ CommandSpec replaySpec() {
     spec.options.push_back({"samples", "N", "number of rows (default 100, as discover decodes)"});
     spec.options.push_back(
         {"duration", "S", "seconds from the first sample to the last (default 1)"});
+    spec.options.push_back({"scene", "FILE", "scene file (default: the built-in kitchen)"});
     spec.options.push_back({"robot", "URDF", "robot file (default: the bundled UR10)"});
     spec.options.push_back(packagePathOption());
     spec.options.push_back(
@@ -66,10 +71,14 @@ void printTable(const KinematicChain& chain, const EeTrajectory& played, const T
         }
         std::cout << ',' << (reachable ? 1 : 0) << '\n';
     }
-    std::cout << "unreachable: " << ik.unreachable.size() << " of " << played.size() << " samples";
+    std::cout << "unreachable: " << ik.unreachable.size() << " of " << played.size() << " samples ("
+              << ik.collisions << " in collision)";
     for (std::size_t k = 0; k < ik.unreachable.size(); ++k)
         std::cout << (k == 0 ? ": " : ",") << ik.unreachable[k];
     std::cout << '\n';
+    if (!ik.unreachable.empty())
+        std::cout << "first unreachable sample " << ik.unreachable.front() << ": " << ik.reasons.front()
+                  << '\n';
 }
 
 int replayCommand(const ParsedArgs& args) {
@@ -90,7 +99,11 @@ int replayCommand(const ParsedArgs& args) {
         throw std::runtime_error(robot.source.string() + ": the chain " + chain.base() + " -> " +
                                  chain.tip() + " has no moving joints to follow the skill with");
     }
-    const TrajectoryIk ik = solveTrajectoryIk(chain, played, homePosture(chain));
+    const KitchenScene scene =
+        args.has("scene") ? loadScene(args.required("scene")) : loadDefaultScene();
+    const ArmCollision world(chain, scene);
+    const TrajectoryIk ik =
+        solveTrajectoryIk(chain, played, sceneHomePosture(chain, scene, world), {}, &world);
     printTable(chain, played, ik);
     return ik.unreachable.empty() ? kExitOk : kExitFailure;
 }

@@ -38,6 +38,8 @@ struct Context {
     const KitchenScene& scene;
     CollisionWorld& world;
     const KinematicChain& chain;
+    const ArmCollision& arm;
+    Eigen::VectorXd home;  // sceneHomePosture
     const ExecutorOptions& step;
 };
 
@@ -58,7 +60,8 @@ StepOutcome runStep(const Context& c, const TrialSkills& skills, const WorldStat
         return out;
     }
     const Eigen::Vector3d target = c.scene.baseToWorld().inverse() * step.tcp;
-    const StepResult r = checkedStep(c.scene, c.world, c.chain, *skills.model, it->second,
+    // Each trial step starts from the home posture, as the trial's demonstration does.
+    const StepResult r = checkedStep(c.scene, c.world, {c.chain, &c.arm, c.home}, *skills.model, it->second,
                                      {step.skill, step.object}, target, start, c.step);
     out.residual = r.latent.residual;
     if (!r.success) out.failure = label + ": " + r.reason;
@@ -291,7 +294,9 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
     const RobotModel robot = loadUrdf(defaultRobotPath());
     const KinematicChain chain(robot, robot.root, defaultTipLink(robot));
     CollisionWorld world(scene);
-    const Context context{scene, world, chain, settings.step};
+    const ArmCollision arm(chain, scene);
+    const Context context{scene, world, chain, arm, sceneHomePosture(chain, scene, arm),
+                          settings.step};
     const std::function<void(const std::string&)> say = [&](const std::string& line) {
         if (log) log(line);
     };

@@ -136,8 +136,8 @@ Eigen::VectorXd candidateStart(const Eigen::VectorXd& code, int c, int count, do
 }
 
 // One candidate: its latent plan, IK, execution in `world` and the effect check.
-StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
-                        const KinematicChain& chain, const VqCnmp& model,
+StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world, const StepArm& arm,
+                        const VqCnmp& model,
                         const Eigen::VectorXd& start, const PlanStep& step,
                         const Eigen::Vector3d& target, const WorldState& state,
                         const PlanScene& planned, const ExecutorOptions& options) {
@@ -155,8 +155,10 @@ StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
         r.latent.reached
             ? ""
             : format(" (the latent plan ended %.3f m from its target)", r.latent.residual);
+    const Eigen::VectorXd seed =
+        arm.joints.size() == arm.chain.dof() ? arm.joints : homePosture(arm.chain);
     const TrajectoryIk ik =
-        solveTrajectoryIk(chain, r.latent.trajectory, homePosture(chain), options.ik);
+        solveTrajectoryIk(arm.chain, r.latent.trajectory, seed, options.ik, arm.collision);
     r.joints = ik.joints;
     r.unreachable = ik.unreachable;
     if (!ik.unreachable.empty()) {
@@ -164,7 +166,8 @@ StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
         r.reason = "unreachable at " +
                    format("t=%.2f s", r.latent.trajectory.samples[static_cast<std::size_t>(i)].t) +
                    " (sample " + std::to_string(i) + ", " + std::to_string(ik.unreachable.size()) +
-                   " of " + std::to_string(r.latent.trajectory.size()) + " samples)" + offTarget;
+                   " of " + std::to_string(r.latent.trajectory.size()) +
+                   " samples): " + ik.reasons.front() + offTarget;
         return r;
     }
     r.trace = execute(scene, world, state, r.latent.trajectory, options.execution);
@@ -182,8 +185,8 @@ StepResult tryCandidate(const KitchenScene& scene, CollisionWorld& world,
 
 }  // namespace
 
-StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
-                       const KinematicChain& chain, const VqCnmp& model,
+StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world, const StepArm& arm,
+                       const VqCnmp& model,
                        const Eigen::VectorXd& start, const PlanStep& step,
                        const Eigen::Vector3d& target, const WorldState& state,
                        const ExecutorOptions& options) {
@@ -194,7 +197,7 @@ StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
     StepResult first;
     for (int c = 0; c < candidates; ++c) {
         StepResult r =
-            tryCandidate(scene, world, chain, model, candidateStart(start, c, candidates, scale),
+            tryCandidate(scene, world, arm, model, candidateStart(start, c, candidates, scale),
                          step, target, state, planned, options);
         r.candidate = c;
         r.candidatesTried = c + 1;
@@ -219,7 +222,8 @@ PlanExecutor::PlanExecutor(const KitchenScene& scene, const VqCnmp& model,
       library_(library),
       chain_(chain),
       options_(options),
-      world_(std::make_unique<CollisionWorld>(scene)) {}
+      world_(std::make_unique<CollisionWorld>(scene)),
+      arm_(std::make_unique<ArmCollision>(chain, scene)) {}
 
 PlanExecutor::~PlanExecutor() = default;
 
@@ -256,7 +260,8 @@ Eigen::Vector3d PlanExecutor::stepTarget(const WorldState& state, const PlanStep
     return scene_.baseToWorld().inverse() * world;
 }
 
-StepResult PlanExecutor::runStep(const WorldState& state, const PlanStep& step) {
+StepResult PlanExecutor::runStep(const WorldState& state, const PlanStep& step,
+                                 const Eigen::VectorXd& joints) {
     StepResult r;
     r.step = step;
     r.text = stepText(scene_, step);
@@ -271,8 +276,8 @@ StepResult PlanExecutor::runStep(const WorldState& state, const PlanStep& step) 
     r.skillId = skill->skillId;
     const Eigen::Vector3d target = stepTarget(state, step, r.reason);
     if (!r.reason.empty()) return r;
-    StepResult checked =
-        checkedStep(scene_, *world_, chain_, model_, skill->latent, step, target, state, options_);
+    StepResult checked = checkedStep(scene_, *world_, {chain_, arm_.get(), joints}, model_,
+                                     skill->latent, step, target, state, options_);
     checked.text = std::move(r.text);
     checked.skillId = r.skillId;
     return checked;
@@ -303,15 +308,17 @@ PlanRun PlanExecutor::run(const WorldState& start, const Plan& plan, const GoalC
     }
     WorldState state = start;
     std::vector<WorldState> worlds = {start};
+    Eigen::VectorXd joints = sceneHomePosture(chain_, scene_, *arm_);
     for (int i = 0; i < total; ++i) {
         if (stop.stop_requested()) {
             out.stopped = true;
             out.failure = "stopped before step " + std::to_string(i + 1);
             return out;
         }
-        StepResult r = runStep(state, plan[static_cast<std::size_t>(i)]);
+        StepResult r = runStep(state, plan[static_cast<std::size_t>(i)], joints);
         out.end = state = r.trace.after;
         if (!r.success) return failAt(std::move(r), i);
+        if (!r.joints.empty()) joints = r.joints.back();
         r.index = i;
         out.steps.push_back(std::move(r));
         worlds.push_back(state);

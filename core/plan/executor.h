@@ -16,6 +16,7 @@
 #include "core/plan/latent_planner.h"
 #include "core/plan/plan_step.h"
 #include "core/plan/skill_library.h"
+#include "core/robot/arm_path.h"
 #include "core/robot/kinematics.h"
 #include "core/sim/collision.h"
 #include "core/sim/execution.h"
@@ -28,7 +29,7 @@ struct ExecutorOptions {
     // so a step plans its contact point closer.
     LatentPlanOptions latent;
     ExecutionOptions execution;
-    IkOptions ik;
+    ArmPathOptions ik;
     // Latent plans a step may try: the skill's code first, then restarts from offsets around it
     // that grow to about restartSpread times the mean distance between the model's codes by the
     // last candidate. Each is checked in the scene model (IK, execution with collisions, the
@@ -48,7 +49,7 @@ struct StepResult {
     int candidate = 0;  // which latent plan this is: 0 from the skill's code
     int candidatesTried = 0;
     std::vector<Eigen::VectorXd> joints;  // the robot's joint path, one per trajectory sample
-    std::vector<int> unreachable;         // sample indices IK could not solve
+    std::vector<int> unreachable;         // sample indices the arm cannot follow (arm_path.h)
     ExecutionTrace trace;
     bool success = false;
     std::string reason;  // why not, when !success
@@ -72,12 +73,21 @@ using GoalCheck = std::function<std::string(const std::vector<WorldState>&)>;
 // Called after every step (on the calling thread), with its index and the plan's length.
 using StepCallback = std::function<void(const StepResult&, int index, int total)>;
 
+// The arm a step moves: its chain, the check of its links against the fixtures (null: none) and
+// the joints it stands at when the step begins (empty: homePosture).
+struct StepArm {
+    const KinematicChain& chain;
+    const ArmCollision* collision = nullptr;
+    Eigen::VectorXd joints;
+};
+
 // One step's low level in `state`: the latent plans of ExecutorOptions::candidates from `start`
-// toward `target` (robot base frame), each solved by IK and executed in `world` until one runs
-// without collision and has the step's effect. Returns that one, or the first candidate with its
-// reason when none does. Fills everything of StepResult but index, text and skillId.
-StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world,
-                       const KinematicChain& chain, const VqCnmp& model,
+// toward `target` (robot base frame), each solved by IK from the arm's joints (continuous, no
+// link inside a fixture) and executed in `world` until one runs without collision and has the
+// step's effect. Returns that one, or the first candidate with its reason when none does. Fills
+// everything of StepResult but index, text and skillId.
+StepResult checkedStep(const KitchenScene& scene, CollisionWorld& world, const StepArm& arm,
+                       const VqCnmp& model,
                        const Eigen::VectorXd& start, const PlanStep& step,
                        const Eigen::Vector3d& target, const WorldState& state,
                        const ExecutorOptions& options);
@@ -93,7 +103,10 @@ public:
     PlanExecutor& operator=(const PlanExecutor&) = delete;
 
     // Runs the plan from `start` and stops at the first failed step. A step with no labeled
-    // skill fails before anything moves. `goal` (optional) is checked at the end.
+    // skill fails before anything moves. `goal` (optional) is checked at the end. The arm starts
+    // at the scene's home posture and each step from where the last one ended; a step whose path
+    // the arm cannot follow in that configuration may start in another (ik.freeStart: the arm
+    // changes configuration between two steps, at the home pose they meet at).
     PlanRun run(const WorldState& start, const Plan& plan, const GoalCheck& goal = {},
                 const StepCallback& stepDone = {}, std::stop_token stop = {});
 
@@ -104,7 +117,7 @@ public:
                                std::string& reason) const;
 
 private:
-    StepResult runStep(const WorldState& state, const PlanStep& step);
+    StepResult runStep(const WorldState& state, const PlanStep& step, const Eigen::VectorXd& joints);
 
     const KitchenScene& scene_;
     const VqCnmp& model_;
@@ -112,6 +125,7 @@ private:
     const KinematicChain& chain_;
     ExecutorOptions options_;
     std::unique_ptr<CollisionWorld> world_;
+    std::unique_ptr<ArmCollision> arm_;
 };
 
 // The trace file of `run --out`: every step with its target, latent plan, trajectory, joint

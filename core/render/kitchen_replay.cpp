@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/robot/arm_path.h"
 #include "core/sim/collision.h"
 #include "core/sim/execution.h"
 #include "core/util/diagnostic.h"
@@ -13,6 +14,7 @@ namespace {
 
 constexpr double kMeanRadius = 0.006;  // m: the decoded mean as a tube thick enough to stand out
 constexpr double kMinSigmaRadius = 0.002;
+constexpr Rgba kUnreachableColor{0.85F, 0.15F, 0.12F, 1.0F};
 
 struct BundledRobot {
     std::shared_ptr<const RobotModel> robot;
@@ -35,7 +37,8 @@ const BundledRobot& bundledRobot() {
 }  // namespace
 
 KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTrajectory played,
-                             ReplayPaths paths, std::shared_ptr<const RobotModel> robot)
+                             ReplayPaths paths, std::shared_ptr<const RobotModel> robot,
+                             std::vector<std::size_t> segments)
     : scene_(std::move(scene)),
       played_(std::move(played)),
       paths_(std::move(paths)),
@@ -51,10 +54,10 @@ KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTraj
         execution.step(s);
         states_.push_back(execution.state());
     }
-    solveJoints();
+    solveJoints(segments);
 }
 
-void KitchenReplay::solveJoints() {
+void KitchenReplay::solveJoints(const std::vector<std::size_t>& segments) {
     if (!robot_) return;
     try {
         chain_.emplace(*robot_, robot_->root, defaultTipLink(*robot_));
@@ -62,21 +65,34 @@ void KitchenReplay::solveJoints() {
         armProblem_ = std::string("the robot has no chain to its tip: ") + e.what();
         return;  // nothing to pose
     }
-    const Eigen::VectorXd seed = homePosture(*chain_);
-    home_ = jointValues(seed, 1.0);
-    const TrajectoryIk ik = solveTrajectoryIk(*chain_, played_, seed);
-    unreachable_ = ik.unreachable;
+    const ArmCollision world(*chain_, scene_);
+    Eigen::VectorXd q = sceneHomePosture(*chain_, scene_, world);
+    home_ = jointValues(q, 1.0);
+    std::vector<std::size_t> bounds{0};
+    for (std::size_t s : segments)
+        if (s > bounds.back() && s < played_.size()) bounds.push_back(s);
+    bounds.push_back(played_.size());
     joints_.reserve(played_.size());
-    Eigen::VectorXd last = seed;
-    auto next = unreachable_.begin();
-    for (std::size_t i = 0; i < played_.size(); ++i) {
-        if (next != unreachable_.end() && *next == static_cast<int>(i)) {
-            ++next;
-        } else {
-            last = ik.joints[i];
+    for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
+        std::vector<Eigen::Isometry3d> targets;
+        for (std::size_t i = bounds[k]; i < bounds[k + 1]; ++i)
+            targets.push_back(tcpPose(played_.samples[i]));
+        const TrajectoryIk ik = solveTrajectoryIk(*chain_, targets, q, {}, &world);
+        for (std::size_t u = 0; u < ik.unreachable.size(); ++u) {
+            unreachable_.push_back(static_cast<int>(bounds[k]) + ik.unreachable[u]);
+            reasons_.push_back(ik.reasons[u]);
         }
-        joints_.push_back(jointValues(last, played_.samples[i].gripper));
+        collisions_ += ik.collisions;
+        for (std::size_t i = 0; i < ik.joints.size(); ++i)
+            joints_.push_back(jointValues(ik.joints[i], played_.samples[bounds[k] + i].gripper));
+        if (!ik.joints.empty()) q = ik.joints.back();
     }
+}
+
+std::string KitchenReplay::unreachableReason(std::size_t sample) const {
+    const auto it = std::lower_bound(unreachable_.begin(), unreachable_.end(), static_cast<int>(sample));
+    if (it == unreachable_.end() || *it != static_cast<int>(sample)) return {};
+    return reasons_[static_cast<std::size_t>(it - unreachable_.begin())];
 }
 
 JointValues KitchenReplay::jointValues(const Eigen::VectorXd& q, double gripper) const {
@@ -117,11 +133,16 @@ SceneDescription KitchenReplay::describe(double t) const {
     }
     const std::size_t i = sampleAt(t);
     SceneDescription out = describeKitchen(scene_, states_[i]);
-    if (chain_) {
-        addRobotLinks(out, robotLinkVisuals(*robot_, joints_[i], scene_.baseToWorld()));
-    }
     const bool unreachable =
         std::binary_search(unreachable_.begin(), unreachable_.end(), static_cast<int>(i));
+    if (chain_) {
+        std::vector<LinkVisual> links = robotLinkVisuals(*robot_, joints_[i], scene_.baseToWorld());
+        // Where the arm was last clear, in red: it cannot follow the trajectory here.
+        if (unreachable) {
+            for (LinkVisual& l : links) l.color = kUnreachableColor;
+        }
+        addRobotLinks(out, links);
+    }
     if (!chain_ || unreachable) {
         const EeSample& s = played_.samples[i];
         addGripper(out, scene_, scene_.baseToWorld() * tcpPose(s), s.gripper);

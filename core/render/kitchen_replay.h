@@ -27,12 +27,16 @@ struct ReplayPaths {
 class KitchenReplay {
 public:
     // Runs `played` from `start` once, keeping the world after each sample, and solves IK for
-    // every sample (seeded by the one before) so the arm can be drawn. Collisions are not
+    // every sample (robot/arm_path.h: from the scene's home posture, continuous, no link inside
+    // a fixture) so the arm can be drawn. The gripper's collisions with the world are not
     // checked: a replay shows what the trajectory does even where execution would stop.
     // `robot` null: the bundled UR10. A robot without a chain from its root to its default tip
     // is not drawn; the gripper marker stands in for it.
+    // `segments`: the samples where a new motion begins (a plan's steps, ascending); at each
+    // the arm may change configuration, as the executor lets it between steps.
     KitchenReplay(KitchenScene scene, const WorldState& start, EeTrajectory played,
-                  ReplayPaths paths = {}, std::shared_ptr<const RobotModel> robot = nullptr);
+                  ReplayPaths paths = {}, std::shared_ptr<const RobotModel> robot = nullptr,
+                  std::vector<std::size_t> segments = {});
 
     std::size_t samples() const { return played_.size(); }
     // Seconds from the first sample to the last.
@@ -48,15 +52,21 @@ public:
     // Joint values at a sample (empty without a robot). An unreachable sample keeps the values
     // of the last reachable one.
     const JointValues& jointsAt(std::size_t sample) const { return joints_[sample]; }
-    // Indices of the samples IK could not reach, ascending.
+    // Indices of the samples the arm cannot follow (out of reach, a link inside a fixture, a
+    // joint jump), ascending; they are drawn with the arm in red where it was last clear.
     const std::vector<int>& unreachableSamples() const { return unreachable_; }
+    // Why the arm cannot follow this sample ("forearm_link would be inside the counter"); empty
+    // when it can.
+    std::string unreachableReason(std::size_t sample) const;
+    // How many of them IK reaches, but only with a link inside a fixture.
+    int collisionSamples() const { return collisions_; }
 
     // Kitchen, robot at the sample (plus the gripper marker at the target where the sample is
     // unreachable or no robot is drawn) and the paths. The camera frames the whole kitchen.
     SceneDescription describe(double t) const;
 
 private:
-    void solveJoints();
+    void solveJoints(const std::vector<std::size_t>& segments);
     JointValues jointValues(const Eigen::VectorXd& q, double gripper) const;
     void addPaths(SceneDescription& out) const;
 
@@ -69,6 +79,8 @@ private:
     std::optional<KinematicChain> chain_;
     std::vector<JointValues> joints_;  // one per sample of played_ when there is a chain
     std::vector<int> unreachable_;
+    std::vector<std::string> reasons_;  // one per unreachable sample
+    int collisions_ = 0;
     JointValues home_;
     std::string armProblem_;
 };

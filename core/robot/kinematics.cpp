@@ -53,6 +53,7 @@ KinematicChain::KinematicChain(const RobotModel& robot, const std::string& base,
         lo.push_back(bounded ? j->limits.lower : -inf);
         hi.push_back(bounded ? j->limits.upper : inf);
     }
+    bool moved = false;
     for (const Joint* j : path) {
         Step s{j->origin, j->type, j->axis, -1, 1.0, 0.0, j->child};
         const std::string& driver = j->mimic ? j->mimic->joint : j->name;
@@ -63,6 +64,11 @@ KinematicChain::KinematicChain(const RobotModel& robot, const std::string& base,
         if (j->type != JointType::Fixed) {
             const auto it = std::find(names_.begin(), names_.end(), driver);
             if (it != names_.end()) s.variable = static_cast<int>(it - names_.begin());
+        }
+        moved = moved || s.variable >= 0;
+        if (moved) {
+            for (const Visual& v : robot.links[static_cast<std::size_t>(robot.findLink(j->child))].visuals)
+                visuals_.push_back({steps_.size(), j->child, v});
         }
         steps_.push_back(std::move(s));
     }
@@ -218,35 +224,11 @@ IkResult solveIk(const KinematicChain& chain, const Eigen::Isometry3d& target,
     return best;
 }
 
-TrajectoryIk solveTrajectoryIk(const KinematicChain& chain,
-                               const std::vector<Eigen::Isometry3d>& targets,
-                               const Eigen::VectorXd& seed, const IkOptions& options) {
-    TrajectoryIk out;
-    Eigen::VectorXd q = seed;
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-        const IkResult r = solveIk(chain, targets[i], q, options);
-        if (!r.success) out.unreachable.push_back(static_cast<int>(i));
-        out.maxPositionError = std::max(out.maxPositionError, r.positionError);
-        out.maxOrientationError = std::max(out.maxOrientationError, r.orientationError);
-        out.joints.push_back(r.q);
-        if (r.success) q = r.q;  // a failed sample's stretched pose would be a poor seed
-    }
-    return out;
-}
-
 Eigen::Isometry3d tcpPose(const EeSample& sample) {
     Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();
     tcp.linear() = sample.orientation.normalized().toRotationMatrix();
     tcp.translation() = sample.position;
     return tcp;
-}
-
-TrajectoryIk solveTrajectoryIk(const KinematicChain& chain, const EeTrajectory& trajectory,
-                               const Eigen::VectorXd& seed, const IkOptions& options) {
-    std::vector<Eigen::Isometry3d> targets;
-    targets.reserve(trajectory.size());
-    for (const EeSample& s : trajectory.samples) targets.push_back(tcpPose(s));
-    return solveTrajectoryIk(chain, targets, seed, options);
 }
 
 }  // namespace sb

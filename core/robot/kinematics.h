@@ -11,7 +11,6 @@
 namespace sb {
 
 struct EeSample;
-struct EeTrajectory;
 
 // The motion of a joint of this type about (or along) its unit axis at `value` (rad or m), in
 // the joint frame; identity for a fixed joint.
@@ -42,6 +41,15 @@ public:
     // Clamps to the joint limits.
     Eigen::VectorXd clamp(const Eigen::VectorXd& q) const;
 
+    // A visual of a link that a joint of the chain moves, with the index of its link in
+    // linkPoses(). Links fixed to the base (standing on what the robot is mounted on) have none.
+    struct MovingVisual {
+        std::size_t link;
+        std::string name;  // of the link
+        Visual visual;
+    };
+    const std::vector<MovingVisual>& movingVisuals() const { return visuals_; }
+
 private:
     struct Step {
         Eigen::Isometry3d origin;
@@ -59,6 +67,7 @@ private:
     std::string tip_;
     std::vector<Step> steps_;
     std::vector<std::string> names_;
+    std::vector<MovingVisual> visuals_;
     Eigen::VectorXd lower_;
     Eigen::VectorXd upper_;
 };
@@ -96,23 +105,7 @@ IkResult solveIk(const KinematicChain& chain, const Eigen::Isometry3d& target,
                  const Eigen::VectorXd& seed, const IkOptions& options = {},
                  const Eigen::VectorXd& posture = {});
 
-struct TrajectoryIk {
-    std::vector<Eigen::VectorXd> joints;  // one per sample; the best attempt when unreachable
-    std::vector<int> unreachable;         // sample indices IK could not solve
-    double maxPositionError = 0.0;
-    double maxOrientationError = 0.0;
-};
-
-// IK of each pose seeded by the last solved sample (the first by `seed`), so the arm moves
-// continuously.
-TrajectoryIk solveTrajectoryIk(const KinematicChain& chain,
-                               const std::vector<Eigen::Isometry3d>& targets,
-                               const Eigen::VectorXd& seed, const IkOptions& options = {});
-
 // A sample's TCP pose in the robot base frame, the frame trajectories are written in.
 Eigen::Isometry3d tcpPose(const EeSample& sample);
-// Trajectory IK with the TCP pose of every sample as its target.
-TrajectoryIk solveTrajectoryIk(const KinematicChain& chain, const EeTrajectory& trajectory,
-                               const Eigen::VectorXd& seed, const IkOptions& options = {});
 
 }  // namespace sb

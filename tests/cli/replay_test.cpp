@@ -41,7 +41,7 @@ TEST_F(ReplayCli, PrintsUr10JointsPerSampleAndTheSummary) {
     }
     // The decoded mean stays near demos the UR10 performed, so it is reachable; the exit code
     // follows the summary either way.
-    EXPECT_EQ(out[21], "unreachable: 0 of 20 samples") << r.out;
+    EXPECT_EQ(out[21], "unreachable: 0 of 20 samples (0 in collision)") << r.out;
     EXPECT_EQ(unreachable, 0);
     EXPECT_EQ(r.exitCode, 0) << r.err;
 }
@@ -61,10 +61,12 @@ TEST_F(ReplayCli, ArmThatCannotReachSaysWhichSamples) {
         {"replay", "--model", model(), "--skill", "0", "--samples", "5", "--robot", urdf.string()});
     EXPECT_EQ(r.exitCode, 1) << r.err;
     const auto out = lines(r.out);
-    ASSERT_EQ(out.size(), 7u) << r.out << r.err;
+    ASSERT_EQ(out.size(), 8u) << r.out << r.err;
     EXPECT_EQ(out[0], "t,j1,j2,reachable");
     for (size_t i = 1; i <= 5; ++i) EXPECT_EQ(out[i].back(), '0') << out[i];
-    EXPECT_EQ(out[6], "unreachable: 5 of 5 samples: 0,1,2,3,4");
+    EXPECT_EQ(out[6], "unreachable: 5 of 5 samples (0 in collision): 0,1,2,3,4");
+    EXPECT_EQ(out[7].rfind("first unreachable sample 0: out of reach (the nearest pose is ", 0), 0u)
+        << out[7];
 }
 
 TEST_F(ReplayCli, RobotErrorsNameTheFileOrTheLink) {

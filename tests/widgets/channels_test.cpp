@@ -15,6 +15,7 @@
 #include "widgets/data/channels_dialog.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/data/data_controller.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/shell/project_session.h"
 
 namespace {
@@ -56,7 +57,7 @@ void ChannelsTest::initTestCase() {
 
 void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
     sb::MainWindow window;
-    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(window);
     window.resize(1500, 950);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -91,7 +92,12 @@ void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
     QCOMPARE(map.gripperOpen, 100.0);
     QCOMPARE(map.gripperClosed, 50.0);
     QVERIFY(std::abs(map.frameTranslation.z() + 0.93) < 1e-9);
-    QVERIFY2(dialog->previewText().contains(QStringLiteral("reaches all")),
+    // In the right frame the log is within reach; where its spline dips to 2.5 cm above the
+    // counter the UR10's wrist would be inside it, and the preview says so rather than blame
+    // the frame.
+    QVERIFY2(!dialog->previewText().contains(QStringLiteral("Check the position unit")),
+             qPrintable(dialog->previewText()));
+    QVERIFY2(dialog->previewText().contains(QStringLiteral("on the robot in the 3D view")),
              qPrintable(dialog->previewText()));
     QVERIFY(window.session()->isModified());
 

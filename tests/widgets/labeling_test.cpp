@@ -31,6 +31,7 @@
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/training/training_panel.h"
 
 namespace {
@@ -102,7 +103,7 @@ void LabelingTest::initTestCase() {
 
 void LabelingTest::labelsUndoSaveReopenExport() {
     sb::MainWindow window;
-    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(window);
     window.resize(1500, 950);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -193,7 +194,7 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     QCOMPARE(saved[0]["author"].get<std::string>(), std::string("labeler"));
     QCOMPARE(saved[0]["discovery"].get<std::string>(), std::string("labels.discovery"));
     sb::MainWindow reopened;
-    reopened.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(reopened);
     QVERIFY(openAndWait(reopened, project_));
     sb::SkillTableModel* again = reopened.skills()->panel()->model();
     QCOMPARE(again->labels(), model->labels());
@@ -220,7 +221,7 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     doc["labels"].push_back({{"skill", 999}, {"label", "x"}, {"discovery", "labels.discovery"}});
     std::ofstream(project_.toStdString()) << doc.dump();
     sb::MainWindow stale;
-    stale.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(stale);
     QVERIFY(openAndWait(stale, project_));
     QCOMPARE(stale.skills()->panel()->model()->labels().size(), size_t(2));
     QVERIFY(stale.logView()->toPlainText().contains(

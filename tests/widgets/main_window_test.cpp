@@ -2,6 +2,7 @@
 // project save/load and the unsaved-changes question. Runs under xvfb-run (label gui).
 #include <sys/stat.h>
 #include <QChart>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -9,6 +10,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QSettings>
 #include <QSignalSpy>
@@ -30,8 +32,15 @@
 #include "widgets/data/problem_table_model.h"
 #include "widgets/data/problems_dialog.h"
 #include "widgets/shell/app_settings.h"
+#include "widgets/planning/plan_panel.h"
+#include "widgets/planning/planning_controller.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
+#include "widgets/shell/qt_text.h"
+#include "widgets/skills/skill_table_model.h"
+#include "widgets/skills/skills_controller.h"
+#include "widgets/skills/skills_panel.h"
+#include "tests/widgets/quiet_prompts.h"
 
 namespace {
 
@@ -115,6 +124,7 @@ private slots:
     void nothingUsableFailsWithProblem();
     void projectSavesAndLoads();
     void unsavedChangesAreAsked();
+    void openingDataAsksWhereItGoes();
     void importDoesNotBlockTheWindow();
     void importCanBeCancelled();
     void turkishTranslationIsEmbedded();
@@ -159,7 +169,7 @@ void MainWindowTest::initTestCase() {
 
 void MainWindowTest::init() {
     window_ = new sb::MainWindow;
-    window_->session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(*window_);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_));
 }
@@ -343,6 +353,68 @@ void MainWindowTest::unsavedChangesAreAsked() {
     QVERIFY(QFileInfo(file).size() > 0);
 }
 
+// With a project holding data, File > Open data asks: Cancel changes nothing, New Project leaves
+// the saved project as it was, Replace Data keeps the project but drops all that came from the
+// old data (skills, labels, proposals, plans, the replay in the 3D view).
+void MainWindowTest::openingDataAsksWhereItGoes() {
+    using Target = sb::ProjectHost::DataTarget;
+    sb::ProjectSession* session = window_->session();
+    QVERIFY(importAndWait(*window_, good_));
+    session->changeProject([](sb::Project& p) {
+        p.skills = nlohmann::json::array({{{"id", 0}}});
+        p.labels = nlohmann::json::array({{{"skill", 0}, {"text", "pick(tomato, pot)"}}});
+        sb::LabelProposal proposal;
+        proposal.text = "pick(tomato, left of stove)";
+        proposal.provider = "offline";
+        proposal.time = "2026-12-18T09:00:00Z";
+        p.proposals.push_back(proposal);
+    });
+    window_->planning()->panel()->goalEdit()->setText("at(tomato, pot)");
+    QVERIFY(!session->project().plans.empty());
+    const QString file = temp_.filePath("asked.sbproj");
+    QVERIFY(session->saveProjectTo(file));
+
+    int asked = 0;
+    QString askedAbout;
+    Target answer = Target::Cancel;
+    session->setOpenDataPrompt([&](const QString& source) {
+        ++asked;
+        askedAbout = source;
+        return answer;
+    });
+    window_->data()->importPath(mixed_);
+    QCOMPARE(asked, 1);
+    QCOMPARE(askedAbout, mixed_);
+    QVERIFY(!window_->data()->isImporting());
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 5);
+    QVERIFY(!session->isModified());
+
+    answer = Target::NewProject;
+    QVERIFY(importAndWait(*window_, mixed_));
+    QCOMPARE(asked, 2);
+    QVERIFY(session->projectFile().isEmpty());
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 3);
+    QVERIFY(session->project().skills.empty() && session->project().plans.empty());
+    QCOMPARE(sb::loadProject(sb::toPath(file)).skills.size(), 1u);  // the saved one untouched
+
+    QSignalSpy opened(window_->data(), &sb::DataController::importFinished);
+    QVERIFY(session->openProject(file));
+    QVERIFY(opened.wait(kImportTimeoutMs));
+    QCOMPARE(window_->planning()->panel()->planCombo()->count(), 1);
+    answer = Target::ReplaceData;
+    QVERIFY(importAndWait(*window_, mixed_));
+    QCOMPARE(asked, 3);
+    QCOMPARE(session->projectFile(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(session->isModified());
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 3);
+    const sb::Project& p = session->project();
+    QVERIFY(p.skills.empty() && p.labels.empty() && p.plans.empty() && p.proposals.empty());
+    QVERIFY(p.discoveryDir.empty());
+    QCOMPARE(sb::toQString(p.datasetSource), QFileInfo(mixed_).absoluteFilePath());
+    QVERIFY(window_->planning()->panel()->goalEdit()->text().isEmpty());
+    QVERIFY(window_->skills()->panel()->model()->rowCount() == 0);
+}
+
 void MainWindowTest::importDoesNotBlockTheWindow() {
     QDir root(temp_.path());
     QVERIFY(root.mkpath("large"));
@@ -469,7 +541,7 @@ void MainWindowTest::screenshot() {
     QVERIFY(importAndWait(translated, root.filePath("kitchen")));
     QTest::qWait(300);
     QVERIFY(translated.grab().save(dir + "/main_window_tr.png"));
-    translated.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(translated);
     QCoreApplication::removeTranslator(&turkish);
 }
 

@@ -41,6 +41,7 @@
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/training/training_panel.h"
 
 namespace {
@@ -133,7 +134,7 @@ void ProposalsTest::initTestCase() {
 }
 
 void ProposalsTest::openWindow(sb::MainWindow& window) {
-    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(window);
     window.resize(1500, 950);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -265,7 +266,7 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     // Saved and reopened: the proposals come back, nothing modified.
     QVERIFY(window.session()->saveProjectTo(project_));
     sb::MainWindow reopened;
-    reopened.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(reopened);
     QVERIFY(openAndWait(reopened, project_));
     QCOMPARE(reopened.labeling()->panel()->model()->proposals(), proposals->proposals());
     QCOMPARE(reopened.session()->project().proposals, proposals->proposals());

@@ -38,6 +38,7 @@
 #include "widgets/skills/skills_panel.h"
 #include "widgets/training/loss_chart.h"
 #include "widgets/training/training_controller.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/training/training_panel.h"
 
 namespace {
@@ -114,7 +115,7 @@ void TrainingTest::initTestCase() {
 
 void TrainingTest::init() {
     window_ = new sb::MainWindow;
-    window_->session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(*window_);
     window_->training()->setStopPrompt([] { return true; });
     window_->resize(1500, 950);
     window_->show();
@@ -251,7 +252,7 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     QVERIFY(window_->session()->saveProjectTo(projectFile));
     const auto written = fs::last_write_time(folder / "report.json");
     sb::MainWindow reopened;
-    reopened.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(reopened);
     reopened.show();
     QVERIFY(openAndWait(reopened, projectFile));
     QCOMPARE(reopened.session()->project().discoveryDir, folder);
@@ -266,7 +267,7 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     // A corrupt model: a warning naming the file, the demos still load.
     std::ofstream(folder / "selected.model", std::ios::binary) << "not a model";
     sb::MainWindow broken;
-    broken.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    sb::test::quietPrompts(broken);
     QVERIFY(openAndWait(broken, projectFile));
     QCOMPARE(broken.data()->panel()->model()->rowCount(), 20);
     QCOMPARE(broken.skills()->panel()->model()->rowCount(), 0);

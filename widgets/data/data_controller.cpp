@@ -126,8 +126,11 @@ void DataController::finishImport(const ImportOutcome& outcome) {
             // The map as decided, so reopening the project reads the columns alike.
             p.importOptions.pose = poseMapSpecOf(outcome.dataset->poseMap);
             p.groundTruth = outcome.groundTruth;
-            // Skills found in other data do not describe these demonstrations.
+            // Skills found in other data do not describe these demonstrations, nor do the
+            // models, labels, proposals and plans made from them.
             p.discoveryDir.clear();
+            p.models = p.skills = p.labels = p.plans = nlohmann::json::array();
+            p.proposals.clear();
         });
     }
     emit imported(outcome.source, pendingForProject_);
@@ -158,6 +161,9 @@ void DataController::reportProblems(const ImportOutcome& outcome, int loaded) {
 void DataController::clearProblems() { problems_->setProblems({}, 0, {}); }
 
 void DataController::importPath(const QString& path) {
+    // While busy, beginImport says why it cannot start; no question first.
+    const bool busy = isImporting() || discoveryRunning_();
+    if (!busy && host_.prepareForData(path) == ProjectHost::DataTarget::Cancel) return;
     beginImport(std::filesystem::absolute(toPath(path)), {}, false);
 }
 
@@ -218,8 +224,8 @@ QString DataController::previewFirstDemo() {
     const KitchenScene& scene = view_.scene();
     auto replay = std::make_shared<const KitchenReplay>(scene, replayStart(scene, path), path,
                                                         std::move(paths), view_.robot());
-    const std::vector<int>& unreachable = replay->unreachableSamples();
-    view->setReplay(std::move(replay));
+    const std::vector<int> unreachable = replay->unreachableSamples();
+    view->setReplay(replay);
     // Outside the robot's workspace box is nonsense even where IK finds an arm pose for it.
     const RobotSpec& robot = scene.robot;
     std::vector<int> outside;
@@ -239,15 +245,25 @@ QString DataController::previewFirstDemo() {
             .arg(outside.size())
             .arg(samples)
             .arg(id, firstTime(outside));
-    if (!unreachable.empty())
-        return tr("Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). "
-                  "Check the position unit and the frame.")
+    if (unreachable.empty())
+        return tr("Preview: %1 on the robot in the 3D view; it reaches all %2 samples.")
+            .arg(id)
+            .arg(samples);
+    const QString why = toQString(replay->unreachableReason(std::size_t(unreachable.front())));
+    // Reached, but only through the furniture: the map is right, the motion too close.
+    if (replay->collisionSamples() == int(unreachable.size()))
+        return tr("Preview: %1 on the robot in the 3D view. At %2 of %3 samples (the first at "
+                  "%4 s) the arm would have to go through the furniture (%5); they are drawn "
+                  "in red.")
+            .arg(id)
             .arg(unreachable.size())
             .arg(samples)
-            .arg(id, firstTime(unreachable));
-    return tr("Preview: %1 on the robot in the 3D view; it reaches all %2 samples.")
-        .arg(id)
-        .arg(samples);
+            .arg(firstTime(unreachable), why);
+    return tr("Preview: the robot cannot follow %1 of %2 samples of %3 (the first at %4 s: "
+              "%5). Check the position unit and the frame.")
+        .arg(unreachable.size())
+        .arg(samples)
+        .arg(id, firstTime(unreachable), why);
 }
 
 }  // namespace sb

@@ -46,7 +46,10 @@ public:
     // Ends the import after the file being read; importFinished(false) follows, and the data
     // shown stays.
     void cancelImport() { work_.requestStop(); }
-    // A folder or a file (relative to the working directory), into the open project.
+    // A folder or a file (relative to the working directory). When the project holds data,
+    // asks first whether to open it in a new project or to replace the project's data
+    // (ProjectHost::prepareForData). Either way the project keeps nothing derived from other
+    // data: skills, models, labels, proposals and plans go when the import succeeds.
     void importPath(const QString& path);
     void openFolderWithDialog();
     void openFileWithDialog();

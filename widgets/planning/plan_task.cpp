@@ -108,8 +108,14 @@ void PlanTask::run(RunRequest request) {
             if (!played.samples.empty() && !stop.stop_requested()) {
                 ReplayPaths paths;
                 paths.mean = played;
-                out.replay = std::make_shared<const KitchenReplay>(r.scene, r.start, played,
-                                                                   std::move(paths), robot);
+                std::vector<std::size_t> firstSamples;  // of each step, where the arm may
+                std::size_t sample = 0;                 // change configuration as it did
+                for (const StepResult& step : out.run.steps) {
+                    firstSamples.push_back(sample);
+                    sample += step.latent.trajectory.size();
+                }
+                out.replay = std::make_shared<const KitchenReplay>(
+                    r.scene, r.start, played, std::move(paths), robot, std::move(firstSamples));
             }
         } catch (const std::exception& e) {
             out.error = whatOf(e);

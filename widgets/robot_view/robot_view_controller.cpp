@@ -37,6 +37,12 @@ RobotViewPanel* RobotViewController::show() {
     return panel_;
 }
 
+void RobotViewController::showAtRest() {
+    const bool created = panel_ == nullptr;
+    show();
+    if (!created) panel_->showKitchen(scene(), initialState(scene()));
+}
+
 void RobotViewController::loadRobot(const QString& file, bool show) {
     if (isLoading()) {
         host_.showStatus(tr("A robot is being loaded; wait for it to finish."));

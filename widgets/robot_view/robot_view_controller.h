@@ -29,6 +29,8 @@ public:
 
     // The kitchen view at rest, created on first use, brought to the front.
     RobotViewPanel* show();
+    // show(), with the kitchen in its initial state and no replay.
+    void showAtRest();
     RobotViewPanel* panel() const { return panel_; }  // null until first shown
     // The default kitchen the view shows (read on first use).
     const KitchenScene& scene() const;

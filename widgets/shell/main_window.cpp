@@ -116,7 +116,7 @@ void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
     training_->setDataset(dataset);
     skills_->clear();
     if (dataset)
-        robotView_->show();
+        robotView_->showAtRest();  // a replay of the old data would show skills now gone
     else
         static_cast<QStackedWidget*>(centralWidget())->setCurrentIndex(0);  // the start view
 }

@@ -24,6 +24,12 @@ public:
     // The data shown; null before an import.
     virtual const Dataset* dataset() const = 0;
 
+    // Where data the user opens goes while a project holds data: nowhere, into a new project, or
+    // in place of this project's data (its skills, labels, proposals and plans go with it).
+    enum class DataTarget { Cancel, NewProject, ReplaceData };
+    // Asks before `source` is imported; after NewProject the window is already empty.
+    virtual DataTarget prepareForData(const QString& source) = 0;
+
     virtual void log(LogView::Level level, const QString& text) = 0;
     virtual void showStatus(const QString& text) = 0;
 };

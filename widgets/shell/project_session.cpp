@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QMainWindow>
 #include <QMimeData>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QUrl>
@@ -62,8 +63,46 @@ void ProjectSession::showStatus(const QString& text) {
 }
 
 void ProjectSession::dataImported(const std::filesystem::path& source, bool forProject) {
-    if (!forProject) recent_->add(toQString(source), false);
+    if (!forProject) {
+        recent_->add(toQString(source), false);
+        // The import dropped what was derived from the old data; the docks show that.
+        features_.labeling->restoreProposals();
+        features_.planning->restorePlans();
+    }
     features_.training->dataImported(forProject);
+}
+
+ProjectHost::DataTarget ProjectSession::prepareForData(const QString& source) {
+    if (project_.datasetSource.empty()) return DataTarget::ReplaceData;  // nothing to lose
+    const DataTarget answer = dataPrompt_ ? dataPrompt_(source) : askDataTarget(source);
+    if (answer != DataTarget::NewProject) return answer;
+    if (!confirmDiscardChanges()) return DataTarget::Cancel;
+    newProject();
+    return answer;
+}
+
+ProjectHost::DataTarget ProjectSession::askDataTarget(const QString& source) {
+    const auto count = [](const nlohmann::json& items) { return int(items.size()); };
+    const QString dropped =
+        tr("%n skill(s)", nullptr, count(project_.skills)) + QStringLiteral(", ") +
+        tr("%n label(s)", nullptr, count(project_.labels)) + QStringLiteral(", ") +
+        tr("%n proposal(s)", nullptr, int(project_.proposals.size())) + QStringLiteral(", ") +
+        tr("%n plan(s)", nullptr, count(project_.plans));
+    QMessageBox box(QMessageBox::Question, tr("Open data"),
+                    tr("This project already holds the data of %1.")
+                        .arg(toQString(project_.datasetSource.filename())),
+                    QMessageBox::Cancel, window_);
+    box.setInformativeText(
+        tr("Open %1 in a new project, or replace this project's data? Replacing drops what was "
+           "found in the old data: %2.")
+            .arg(toQString(toPath(source).filename()), dropped));
+    QPushButton* fresh = box.addButton(tr("Open in &New Project"), QMessageBox::AcceptRole);
+    QPushButton* replace = box.addButton(tr("&Replace Data"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(fresh);
+    box.exec();
+    if (box.clickedButton() == fresh) return DataTarget::NewProject;
+    if (box.clickedButton() == replace) return DataTarget::ReplaceData;
+    return DataTarget::Cancel;
 }
 
 void ProjectSession::replaceProject(Project project, const QString& file) {

@@ -30,6 +30,8 @@ class ProjectSession : public QObject, public ProjectHost {
 public:
     // Asked when unsaved changes would be lost: Save, Discard or Cancel.
     using SavePrompt = std::function<QMessageBox::StandardButton()>;
+    // Asked when data is opened while the project holds data (the argument names the data).
+    using DataPrompt = std::function<DataTarget(const QString& source)>;
     // The controllers a new or opened project is handed to.
     struct Features {
         DataController* data = nullptr;
@@ -47,6 +49,7 @@ public:
     QString projectFile() const override { return file_; }
     void changeProject(const std::function<void(Project&)>& edit) override;
     const Dataset* dataset() const override;
+    DataTarget prepareForData(const QString& source) override;
     void log(LogView::Level level, const QString& text) override;
     void showStatus(const QString& text) override;
 
@@ -70,6 +73,8 @@ public:
     bool confirmDiscardChanges();
     // Tests answer the unsaved-changes question without a modal box.
     void setUnsavedChangesPrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
+    // Tests answer the open-data question without a modal box.
+    void setOpenDataPrompt(DataPrompt prompt) { dataPrompt_ = std::move(prompt); }
     // File > New from built-in kitchen, New project, Open project, Save, Save as.
     QList<QAction*> createFileActions();
     // File > Recent, filled into `menu`.
@@ -85,6 +90,7 @@ signals:
 
 private:
     void dataImported(const std::filesystem::path& source, bool forProject);
+    DataTarget askDataTarget(const QString& source);
     void openRecent(const QString& path, bool isProject);
     // The project replaced: running work stopped, proposals and plans restored, data closed.
     void replaceProject(Project project, const QString& file);
@@ -97,6 +103,7 @@ private:
     QString file_;
     bool modified_ = false;
     SavePrompt savePrompt_;
+    DataPrompt dataPrompt_;
     RecentMenu* recent_ = nullptr;
 };
 

@@ -65,7 +65,7 @@
   <link name="wrist_3_link">
     <visual>
       <origin xyz="0 0 -0.02"/>
-      <geometry><cylinder radius="0.045" length="0.04"/></geometry>
+      <geometry><cylinder radius="0.0315" length="0.04"/></geometry>
       <material name="dark"/>
     </visual>
   </link>

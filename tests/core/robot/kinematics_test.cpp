@@ -1,4 +1,5 @@
 // FK against the published UR10 DH kinematics, the Jacobian, IK round trips, trajectory IK.
+#include "core/robot/arm_path.h"
 #include "core/robot/kinematics.h"
 
 #include <gtest/gtest.h>
@@ -160,11 +161,14 @@ TEST(Kinematics, TrajectoryIkReportsUnreachableSamples) {
         path.push_back(t);
     }
     path[7].translation() = Eigen::Vector3d(3.0, 0.0, 0.0);  // far beyond the 1.3 m reach
-    IkOptions options;
+    ArmPathOptions options;
     options.restarts = 2;
     const TrajectoryIk r = solveTrajectoryIk(tool, path, home, options);
     ASSERT_EQ(r.joints.size(), path.size());
     EXPECT_EQ(r.unreachable, std::vector<int>{7});
+    ASSERT_EQ(r.reasons.size(), 1U);
+    EXPECT_NE(r.reasons[0].find("out of reach"), std::string::npos) << r.reasons[0];
+    EXPECT_EQ(r.joints[7], r.joints[6]);  // an unreachable sample is drawn where the arm was
     // Seeded by the previous sample, neighbouring solutions stay close.
     EXPECT_LT((r.joints[3] - r.joints[2]).cwiseAbs().maxCoeff(), 0.1);
 }

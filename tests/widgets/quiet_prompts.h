@@ -1,0 +1,16 @@
+// The questions a main window asks, answered without a modal box: unsaved changes are discarded
+// and data opened into a project replaces its data.
+#pragma once
+
+#include "widgets/shell/main_window.h"
+#include "widgets/shell/project_session.h"
+
+namespace sb::test {
+
+inline void quietPrompts(sb::MainWindow& window) {
+    window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+    window.session()->setOpenDataPrompt(
+        [](const QString&) { return sb::ProjectHost::DataTarget::ReplaceData; });
+}
+
+}  // namespace sb::test
