@@ -7,16 +7,20 @@ namespace sb::cli {
 
 int runEvalTasks(const std::vector<std::string>& args);
 int runEvalLowLevel(const std::vector<std::string>& args);
+int runEvalPlanner(const std::vector<std::string>& args);
 
 namespace {
 
 constexpr char kEvalUsage[] =
     "usage: skillbench-cli eval tasks [options]\n"
     "       skillbench-cli eval low-level [options]\n"
+    "       skillbench-cli eval planner [options]\n"
     "\n"
     "  tasks      plan and run every task of the task suite; validity and success per task\n"
     "             and per length class\n"
     "  low-level  latent planning success per task type and demos per skill (paper's table)\n"
+    "  planner    the symbolic planner alone over the task suite: plan lengths, side effects,\n"
+    "             planning time\n"
     "\n"
     "`skillbench-cli eval SUBCOMMAND --help` shows a subcommand's options.\n";
 
@@ -30,8 +34,9 @@ int runEval(const std::vector<std::string>& args) {
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "tasks") return runEvalTasks(rest);
     if (args[0] == "low-level") return runEvalLowLevel(rest);
+    if (args[0] == "planner") return runEvalPlanner(rest);
     std::cerr << "skillbench-cli eval: unknown evaluation '" << args[0]
-              << "' (expected tasks or low-level)\n";
+              << "' (expected tasks, low-level or planner)\n";
     return kExitUsage;
 }
 

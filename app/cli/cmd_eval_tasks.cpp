@@ -72,7 +72,12 @@ int evalTasksCommand(const ParsedArgs& args) {
     if (args.valueOr("planner", "symbolic") != "symbolic")
         planner = [&](const KitchenScene& kitchen, const WorldState& start, const Goal& goal) {
             const HighLevelPlan p = planGoal(args, kitchen, start, goal);
-            return PlanResult{p.found, p.plan, p.failure};
+            PlanResult r;
+            r.found = p.found;
+            r.plan = p.plan;
+            r.failure = p.failure;
+            r.sideEffects = p.sideEffects;
+            return r;
         };
     const TaskSkills taskSkills{*skills.model, skills.labels, skills.codeOfSkill};
     std::array<Tally, 3> byClass{};

@@ -21,8 +21,11 @@ CommandSpec planSpec() {
     spec.description =
         "Plans the goal (the goal language of docs/goals.md, e.g. \"in(tomato, pot) and\n"
         "poured(salt, pot)\") from the scene's initial state and prints the numbered steps,\n"
-        "ending with `n. Done`. Exits with 1 and the reason when there is no plan. With skills\n"
-        "(--project, or --model and --labels) it also warns about steps no labeled skill can do.";
+        "ending with `n. Done`, then its side effects, if any: what it changes that the goal did\n"
+        "not ask for (a blocker left elsewhere, an object put into the pot; the symbolic planner\n"
+        "leaves only those it cannot avoid). Exits with 1 and the reason when there is no plan.\n"
+        "With skills (--project, or --model and --labels) it also warns about steps no labeled\n"
+        "skill can do.";
     spec.options.push_back({"goal", "GOAL", "the goal, in the goal language"});
     for (const OptionSpec& o : plannerOptions()) spec.options.push_back(o);
     for (const OptionSpec& o : skillOptions()) spec.options.push_back(o);
@@ -41,6 +44,8 @@ int planCommand(const ParsedArgs& args) {
         return kExitFailure;
     }
     std::cout << planText(scene, plan.plan);
+    if (!plan.sideEffects.empty()) std::cout << "side effects:\n";
+    for (const std::string& effect : plan.sideEffects) std::cout << "  - " << effect << '\n';
     if (hasSkillSource(args)) {
         const LabeledSkills skills = labeledSkills(args);
         const SkillLibrary library(scene, *skills.model, skills.labels, skills.codeOfSkill);

@@ -3,13 +3,14 @@
 
 #include <filesystem>
 
-#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
 #include "core/plan/llm_planner.h"
+#include "core/plan/side_effects.h"
 #include "core/plan/skill_library.h"
 #include "core/plan/symbolic_planner.h"
 #include "core/project/project.h"
 #include "core/robot/robot_model.h"
+#include "core/util/diagnostic.h"
 
 namespace sb::cli {
 namespace {
@@ -70,6 +71,7 @@ HighLevelPlan planGoal(const ParsedArgs& args, const KitchenScene& scene, const 
         out.plan = r.plan;
         out.failure = r.failure;
         out.planner = "symbolic";
+        out.sideEffects = r.sideEffects;
         return out;
     }
     if (planner != "llm") throw UsageError("--planner " + planner + ": expected symbolic or llm");
@@ -81,6 +83,7 @@ HighLevelPlan planGoal(const ParsedArgs& args, const KitchenScene& scene, const 
     out.plan = r.plan;
     out.failure = r.reason;
     out.planner = "llm (" + r.provider + (r.model.empty() ? "" : ":" + r.model) + ")";
+    if (out.found) out.sideEffects = planSideEffects(scene, start, out.plan, goal);
     return out;
 }
 

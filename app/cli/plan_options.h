@@ -31,7 +31,8 @@ struct HighLevelPlan {
     bool found = false;
     Plan plan;
     std::string failure;
-    std::string planner;  // "symbolic", or "llm (openai:gpt-...)"
+    std::string planner;                   // "symbolic", or "llm (openai:gpt-...)"
+    std::vector<std::string> sideEffects;  // what the plan changes beyond the goal
 };
 
 // Plans with the planner --planner names (symbolic by default). The LLM gets --instruction

@@ -3,6 +3,9 @@
 // the same split explains most goals that cannot be met before any search.
 #include "core/plan/symbolic_planner.h"
 
+#include "core/plan/object_goal.h"
+#include "core/plan/side_effects.h"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -14,148 +17,13 @@
 namespace sb {
 namespace {
 
-constexpr int kInfinity = INT_MAX / 4;
-
-// A condition on one object: the object is (or is not) at a region, in the pot, poured, held.
-struct Literal {
-    GoalPredicate predicate = GoalPredicate::At;  // At, In, Poured or Holding
-    int region = -1;
-    bool negated = false;
-};
-
-// The object as the heuristic sees it: where it is (a region index, kHeld or kNowhere), and
-// whether it was poured. The pot is its region index.
-struct Abstract {
-    int location = 0;
-    bool poured = false;
-};
-
-constexpr int kHeldOffset = 0;     // location = regions + kHeldOffset
-constexpr int kNowhereOffset = 1;  // placed outside every region: nothing can pick it
-
-bool literalHolds(const KitchenScene& scene, const Literal& l, const Abstract& a) {
-    const int regions = static_cast<int>(scene.regions.size());
-    bool v = false;
-    switch (l.predicate) {
-        case GoalPredicate::At:
-            v = a.location == l.region;
-            break;
-        case GoalPredicate::In:
-            v = a.location == scene.potRegion();
-            break;
-        case GoalPredicate::Poured:
-            v = a.poured;
-            break;
-        case GoalPredicate::Holding:
-            v = a.location == regions + kHeldOffset;
-            break;
-        default:
-            break;
-    }
-    return v != l.negated;
-}
-
-// An order both of whose sides are plain conditions on the same object.
-struct LocalOrder {
-    int order = -1;  // index into goal.orders, the bit in Node::seen
-    Literal first;
-    Literal then;
-};
-
-// Per object: its literals, its local orders, and the table of shortest ways to meet them from
-// every (abstract state, local order bits).
-struct ObjectGoal {
-    std::vector<Literal> literals;
-    std::vector<LocalOrder> orders;
-    std::vector<int> distance;  // index: (location * 2 + poured) << orders.size() | bits
-};
-
-bool isLiteralPredicate(GoalPredicate p) {
-    return p == GoalPredicate::At || p == GoalPredicate::In || p == GoalPredicate::Poured ||
-           p == GoalPredicate::Holding;
-}
-
-Abstract abstractOf(const KitchenScene& scene, const WorldState& state, int object) {
-    const ObjectState& o = state.objects[object];
-    const int regions = static_cast<int>(scene.regions.size());
-    Abstract a;
-    a.poured = o.poured;
-    if (o.status == ObjectStatus::Held) {
-        a.location = regions + kHeldOffset;
-    } else if (o.status == ObjectStatus::InPot) {
-        a.location = scene.potRegion();
-    } else {
-        const int r = regionOf(scene, state, object);
-        a.location = r >= 0 ? r : regions + kNowhereOffset;
-    }
-    return a;
-}
-
-bool goesIntoPot(const SceneObject& o) { return o.has("ingredient") && !o.has("pourable"); }
-
-// Where one action can take the object, on its own (no blocking, no full regions).
-std::vector<Abstract> abstractMoves(const KitchenScene& scene, int object, const Abstract& a) {
-    const int regions = static_cast<int>(scene.regions.size());
-    const int pot = scene.potRegion();
-    const SceneObject& obj = scene.objects[object];
-    std::vector<Abstract> out;
-    if (a.location < regions && a.location != pot) {
-        out.push_back({regions + kHeldOffset, a.poured});
-    } else if (a.location == regions + kHeldOffset) {
-        for (int r = 0; r < regions; ++r) {
-            if (r != pot || goesIntoPot(obj)) out.push_back({r, a.poured});
-        }
-        if (pot >= 0 && obj.has("pourable") && !a.poured) out.push_back({a.location, true});
-    }
-    return out;
-}
-
-// Order bits after entering `a`, or -1 when a local order breaks there.
-int enterBits(const KitchenScene& scene, const ObjectGoal& g, const Abstract& a, int bits) {
-    for (std::size_t k = 0; k < g.orders.size(); ++k) {
-        if (bits & (1 << k)) continue;
-        if (literalHolds(scene, g.orders[k].then, a)) return -1;
-        if (literalHolds(scene, g.orders[k].first, a)) bits |= 1 << k;
-    }
-    return bits;
-}
-
-// Shortest ways to the object's literals from every abstract state, by relaxing until stable
-// (a few dozen states).
-void fillDistances(const KitchenScene& scene, int object, ObjectGoal& g) {
-    const int locations = static_cast<int>(scene.regions.size()) + 2;
-    const int bitCount = static_cast<int>(g.orders.size());
-    const int size = (locations * 2) << bitCount;
-    g.distance.assign(size, kInfinity);
-    const auto index = [&](const Abstract& a, int bits) {
-        return ((a.location * 2 + (a.poured ? 1 : 0)) << bitCount) | bits;
-    };
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (int loc = 0; loc < locations; ++loc) {
-            for (int p = 0; p < 2; ++p) {
-                const Abstract a{loc, p == 1};
-                for (int bits = 0; bits < (1 << bitCount); ++bits) {
-                    int best = g.distance[index(a, bits)];
-                    const bool done =
-                        std::all_of(g.literals.begin(), g.literals.end(),
-                                    [&](const Literal& l) { return literalHolds(scene, l, a); });
-                    if (done) best = 0;
-                    for (const Abstract& next : abstractMoves(scene, object, a)) {
-                        const int nb = enterBits(scene, g, next, bits);
-                        if (nb >= 0) best = std::min(best, 1 + g.distance[index(next, nb)]);
-                    }
-                    if (best < g.distance[index(a, bits)]) {
-                        g.distance[index(a, bits)] = best;
-                        changed = true;
-                    }
-                }
-            }
-        }
-    }
-}
-
-Literal literalOf(const GoalCondition& c) { return {c.predicate, c.region, c.negated}; }
+using object_goal::Abstract;
+using object_goal::abstractOf;
+using object_goal::kInfinity;
+using object_goal::Literal;
+using object_goal::literalHolds;
+using object_goal::objectDistance;
+using object_goal::ObjectGoal;
 
 std::string literalText(const KitchenScene& scene, int object, const Literal& l) {
     GoalCondition c;
@@ -164,63 +32,6 @@ std::string literalText(const KitchenScene& scene, int object, const Literal& l)
     c.region = l.predicate == GoalPredicate::Holding ? -1 : l.region;
     c.negated = l.negated;
     return conditionText(scene, c);
-}
-
-// The goal split per object. Conditions on several objects become one literal per object
-// (empty, hand-empty, every); the few that do not split (not hand-empty, not empty) are left to
-// the search.
-std::vector<ObjectGoal> splitGoal(const KitchenScene& scene, const WorldState& start,
-                                  const Goal& goal) {
-    std::vector<ObjectGoal> out(scene.objects.size());
-    const int pot = scene.potRegion();
-    std::vector<int> present;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        if (start.objects[i].status != ObjectStatus::Absent) present.push_back(int(i));
-    }
-    for (const GoalCondition& c : goal.conditions) {
-        if (!c.property.empty()) {
-            for (const int o : quantifiedObjects(scene, start, c.property))
-                out[o].literals.push_back(literalOf(c));
-        } else if (c.predicate == GoalPredicate::HandEmpty && !c.negated) {
-            for (const int o : present)
-                out[o].literals.push_back({GoalPredicate::Holding, -1, true});
-        } else if (c.predicate == GoalPredicate::Empty && !c.negated) {
-            for (const int o : present) {
-                if (c.region == pot) {
-                    out[o].literals.push_back({GoalPredicate::In, pot, true});
-                } else {
-                    out[o].literals.push_back({GoalPredicate::At, c.region, true});
-                }
-            }
-        } else if (isLiteralPredicate(c.predicate)) {
-            out[c.object].literals.push_back(literalOf(c));
-        }
-    }
-    for (std::size_t k = 0; k < goal.orders.size(); ++k) {
-        const GoalOrder& o = goal.orders[k];
-        const bool local = o.first.property.empty() && o.then.property.empty() &&
-                           isLiteralPredicate(o.first.predicate) &&
-                           isLiteralPredicate(o.then.predicate) && o.first.object == o.then.object;
-        if (local && out[o.first.object].orders.size() < 8) {
-            out[o.first.object].orders.push_back(
-                {static_cast<int>(k), literalOf(o.first), literalOf(o.then)});
-        }
-    }
-    for (std::size_t i = 0; i < out.size(); ++i) fillDistances(scene, static_cast<int>(i), out[i]);
-    return out;
-}
-
-int localBits(const ObjectGoal& g, std::uint32_t seen) {
-    int bits = 0;
-    for (std::size_t k = 0; k < g.orders.size(); ++k) {
-        if (seen & (1U << g.orders[k].order)) bits |= 1 << k;
-    }
-    return bits;
-}
-
-int objectDistance(const ObjectGoal& g, const Abstract& a, std::uint32_t seen) {
-    const int bitCount = static_cast<int>(g.orders.size());
-    return g.distance[((a.location * 2 + (a.poured ? 1 : 0)) << bitCount) | localBits(g, seen)];
 }
 
 int heuristic(const KitchenScene& scene, const std::vector<ObjectGoal>& goals,
@@ -253,10 +64,10 @@ std::string objectImpossible(const KitchenScene& scene, const WorldState& state,
         if (o.status == ObjectStatus::InPot)
             return what + " cannot hold: " + obj.name +
                    " is in the pot, and nothing can be taken out of the pot";
-        if (l.predicate == GoalPredicate::In && !l.negated && !goesIntoPot(obj))
+        if (l.predicate == GoalPredicate::In && !l.negated && !object_goal::goesIntoPot(obj))
             return what + " cannot hold: only solid ingredients go into the pot (" + obj.name +
                    " is poured instead)";
-        if (a.location == int(scene.regions.size()) + kNowhereOffset)
+        if (a.location == object_goal::nowhereLocation(scene))
             return what + " cannot hold: " + obj.name +
                    " stands at no location it can be picked from";
     }
@@ -388,7 +199,7 @@ PlanResult planSymbolic(const KitchenScene& scene, const WorldState& start, cons
         result.failure = "the goal has more than 32 orders";
         return result;
     }
-    const std::vector<ObjectGoal> goals = splitGoal(scene, start, goal);
+    const std::vector<ObjectGoal> goals = object_goal::splitGoal(scene, start, goal);
     Node root{start, -1, {}, 0, 0};
     enterOrders(scene, goal, start, root.seen);
     result.failure = explainImpossible(scene, start, goal, goals, root.seen);
@@ -415,6 +226,7 @@ PlanResult planSymbolic(const KitchenScene& scene, const WorldState& start, cons
             result.found = true;
             result.plan = planTo(nodes, top.node);
             result.failure.clear();
+            result.sideEffects = planSideEffects(scene, start, result.plan, goal);
             return result;
         }
         if (++result.expanded > options.maxStates) {

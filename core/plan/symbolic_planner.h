@@ -20,6 +20,8 @@ struct PlanResult {
     Plan plan;            // shortest, when found
     std::string failure;  // why there is no plan, when not found
     int expanded = 0;     // states taken off the open list
+    // What the plan changes that the goal did not ask for (see side_effects.h), when found.
+    std::vector<std::string> sideEffects = {};
 };
 
 // A shortest plan (fewest actions) from `start` to a state meeting the goal's conditions, along
