@@ -7,8 +7,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/grid_options.h"
 #include "core/model/checkpoint.h"
-#include "core/util/atomic_file.h"
 #include "core/project/labels.h"
+#include "core/util/atomic_file.h"
 #include "core/util/number_text.h"
 #include "core/vlm/skill_labeling.h"
 

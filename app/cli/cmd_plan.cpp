@@ -45,6 +45,8 @@ int planCommand(const ParsedArgs& args) {
     }
     std::cout << planText(scene, plan.plan);
     if (!plan.sideEffects.empty()) std::cout << "side effects:\n";
+    if (!plan.sideEffects.empty() && !plan.sideEffectsUnavoidable)
+        std::cout << "  (the fewest among the shortest plans; a longer plan might change less)\n";
     for (const std::string& effect : plan.sideEffects) std::cout << "  - " << effect << '\n';
     if (hasSkillSource(args)) {
         const LabeledSkills skills = labeledSkills(args);

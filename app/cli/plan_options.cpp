@@ -72,6 +72,7 @@ HighLevelPlan planGoal(const ParsedArgs& args, const KitchenScene& scene, const 
         out.failure = r.failure;
         out.planner = "symbolic";
         out.sideEffects = r.sideEffects;
+        out.sideEffectsUnavoidable = r.sideEffectsUnavoidable;
         return out;
     }
     if (planner != "llm") throw UsageError("--planner " + planner + ": expected symbolic or llm");

@@ -33,6 +33,7 @@ struct HighLevelPlan {
     std::string failure;
     std::string planner;                   // "symbolic", or "llm (openai:gpt-...)"
     std::vector<std::string> sideEffects;  // what the plan changes beyond the goal
+    bool sideEffectsUnavoidable = false;   // the symbolic planner showed no plan changes less
 };
 
 // Plans with the planner --planner names (symbolic by default). The LLM gets --instruction

@@ -22,6 +22,7 @@ PlannerTrial planTrial(const KitchenScene& scene, const Task& task, int variatio
     trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     trial.found = r.found;
     trial.expanded = r.expanded;
+    trial.settled = !r.sideEffectsUnavoidable;
     trial.failure = r.failure;
     if (!r.found) return trial;
     trial.valid = planFailure(kitchen, start, r.plan, goal).empty();
@@ -79,6 +80,7 @@ PlannerFigures plannerFigures(const std::vector<PlannerTrial>& trials) {
         f.plansWithSideEffects += t.sideEffects > 0;
         f.irreversible += t.irreversible;
         f.plansWithIrreversible += t.irreversible > 0;
+        f.settled += t.settled;
     }
     if (f.trials > 0) f.secondsMean /= f.trials;
     f.lengthMedian = median(lengths);

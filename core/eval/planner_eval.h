@@ -19,6 +19,7 @@ struct PlannerTrial {
     int length = 0;      // actions
     int sideEffects = 0;
     int irreversible = 0;  // of which objects put into the pot or poured
+    bool settled = false;  // the search settled for the shortest plans (sideEffectStates)
     std::vector<std::string> sideEffectTexts;
     int expanded = 0;      // states the search took off its open list
     double seconds = 0.0;  // planSymbolic's wall time
@@ -42,6 +43,7 @@ struct PlannerFigures {
     int plansWithSideEffects = 0;
     int irreversible = 0;
     int plansWithIrreversible = 0;
+    int settled = 0;
     double secondsMean = 0.0;
     double secondsMedian = 0.0;
     double secondsMax = 0.0;

@@ -18,9 +18,12 @@ std::vector<TaskTrial> runTaskTrials(const KitchenScene& scene, const Task& task
         const WorldState start = initialState(kitchen);
         TaskTrial& trial = out.emplace_back();
         trial.variation = v;
-        const PlanResult shortest = planSymbolic(kitchen, start, goal);
+        PlannerOptions fewestSteps;
+        fewestSteps.avoidSideEffects = false;
+        const PlanResult shortest = planSymbolic(kitchen, start, goal, fewestSteps);
         trial.length = lengthClass(shortest.found ? int(shortest.plan.size()) : 0);
-        const PlanResult plan = planner ? planner(kitchen, start, goal) : shortest;
+        const PlanResult plan =
+            planner ? planner(kitchen, start, goal) : planSymbolic(kitchen, start, goal);
         const std::string invalid =
             plan.found ? planFailure(kitchen, start, plan.plan, goal) : plan.failure;
         if (!invalid.empty()) {

@@ -35,9 +35,9 @@ struct TaskTrial {
 };
 
 // The task in its first `trials` kitchens (all of them when it has fewer). An empty `planner`
-// is the symbolic one: the shortest plan, already made for the length class, is the plan.
-// Throws InputError for
-// a variation the scene cannot hold (see variationScene).
+// is the symbolic one (fewest side effects, then fewest steps). The length class is that of the
+// shortest plan, side effects ignored, whoever planned. Throws InputError for a variation the
+// scene cannot hold (see variationScene).
 std::vector<TaskTrial> runTaskTrials(const KitchenScene& scene, const Task& task, int trials,
                                      const GoalPlanner& planner, const TaskSkills& skills,
                                      const KinematicChain& arm,

@@ -39,14 +39,21 @@ int nowhereLocation(const KitchenScene& scene);
 int placeCount(const KitchenScene& scene);
 inline int placeIndex(const Abstract& a) { return a.location * 2 + (a.poured ? 1 : 0); }
 
-// Side effects of one object's final place, worst kind first so that the defaulted comparison
-// is the planner's order: an irreversible change (put into the pot, poured) outweighs any number
-// of moved objects.
+// An irreversible side effect (put into the pot, poured) weighs as much as this many moved objects.
+constexpr int kIrreversibleWeight = 2;
+
+// Side effects of one object's final place, or of a whole state. Ordered by weight, then by
+// irreversible ones: the planner's order.
 struct SideEffectCost {
     int irreversible = 0;
     int moved = 0;
 
-    auto operator<=>(const SideEffectCost&) const = default;
+    int weight() const { return kIrreversibleWeight * irreversible + moved; }
+    bool operator==(const SideEffectCost&) const = default;
+    std::strong_ordering operator<=>(const SideEffectCost& o) const {
+        if (weight() != o.weight()) return weight() <=> o.weight();
+        return irreversible <=> o.irreversible;
+    }
     SideEffectCost& operator+=(const SideEffectCost& o) {
         irreversible += o.irreversible;
         moved += o.moved;

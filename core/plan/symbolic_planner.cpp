@@ -1,6 +1,6 @@
-// A* over world states. The heuristic splits the goal into conditions on single objects (an
-// action moves one object only, so the sum of each object's own shortest way is admissible), and
-// the same split explains most goals that cannot be met before any search.
+// A* over world states for the plan with the fewest side effects, then the fewest steps. The
+// heuristic splits the goal into conditions on single objects (object_goal.h), and the same split
+// explains most goals that cannot be met before any search.
 #include "core/plan/symbolic_planner.h"
 
 #include "core/plan/object_goal.h"
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -24,6 +25,7 @@ using object_goal::Literal;
 using object_goal::literalHolds;
 using object_goal::objectDistance;
 using object_goal::ObjectGoal;
+using object_goal::SideEffectCost;
 
 std::string literalText(const KitchenScene& scene, int object, const Literal& l) {
     GoalCondition c;
@@ -32,18 +34,6 @@ std::string literalText(const KitchenScene& scene, int object, const Literal& l)
     c.region = l.predicate == GoalPredicate::Holding ? -1 : l.region;
     c.negated = l.negated;
     return conditionText(scene, c);
-}
-
-int heuristic(const KitchenScene& scene, const std::vector<ObjectGoal>& goals,
-              const WorldState& state, std::uint32_t seen) {
-    int h = 0;
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-        if (goals[i].literals.empty() && goals[i].orders.empty()) continue;
-        const int d = objectDistance(goals[i], abstractOf(scene, state, int(i)), seen);
-        if (d >= kInfinity) return kInfinity;
-        h += d;
-    }
-    return h;
 }
 
 // Why one object can never meet its literals, in words.
@@ -166,6 +156,12 @@ std::vector<PlanStep> candidateSteps(const KitchenScene& scene, const WorldState
     return out;
 }
 
+// A plan's cost: the side effects of its final state and its steps.
+struct Cost {
+    SideEffectCost effects;
+    int steps = 0;
+};
+
 struct Node {
     WorldState state;
     int parent = -1;
@@ -175,11 +171,24 @@ struct Node {
 };
 
 struct OpenEntry {
-    int f;
-    int g;
-    int node;
-    bool operator<(const OpenEntry& o) const {  // a max-heap: smallest f, then deepest first
-        return f != o.f ? f > o.f : g < o.g;
+    Cost f;
+    int g = 0;
+    int node = 0;
+    bool complete = false;  // f is the exact cost of ending the plan at this node
+};
+
+// The open list's order (a max-heap): least f, side effects first or steps first; then deepest.
+struct Later {
+    bool stepsFirst = false;
+    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+        const auto key = [&](const Cost& c) {
+            const int w = c.effects.weight();
+            const int irreversible = c.effects.irreversible;
+            return stepsFirst ? std::tuple(c.steps, w, irreversible)
+                              : std::tuple(w, irreversible, c.steps);
+        };
+        if (key(a.f) != key(b.f)) return key(a.f) > key(b.f);
+        return a.g != b.g ? a.g < b.g : a.complete < b.complete;
     }
 };
 
@@ -188,6 +197,123 @@ Plan planTo(const std::vector<Node>& nodes, int n) {
     for (; nodes[n].parent >= 0; n = nodes[n].parent) plan.push_back(nodes[n].step);
     std::reverse(plan.begin(), plan.end());
     return plan;
+}
+
+// A* on Cost. The estimate adds to g the per-object bounds of object_goal.h: the steps still
+// needed, and the side effects of the best final place each object can still reach. Both only
+// grow along an action (it moves one object, whose reachable places can only shrink), so the
+// estimate is consistent and a state's first expansion is along its cheapest way. A goal state's
+// true side effects can exceed its bound (a blocker not yet put back): it then goes back on the
+// open list as a complete plan with its exact cost, and the search goes on from it.
+class Search {
+public:
+    Search(const KitchenScene& scene, const Goal& goal, const PlannerOptions& options,
+           const std::vector<ObjectGoal>& goals, bool stepsFirst)
+        : scene_(scene), goal_(goal), options_(options), goals_(goals), open_(Later{stepsFirst}) {}
+
+    // At most `limit` expansions; limitReached() tells that failure from the others.
+    PlanResult run(Node root, int limit, std::stop_token stop);
+    bool limitReached() const { return limitReached_; }
+
+private:
+    // A lower bound on the cost from `s` to the end of a plan; steps >= kInfinity when none.
+    Cost estimate(const WorldState& s, std::uint32_t seen) const;
+    SideEffectCost sideEffectsOf(const WorldState& s) const;
+    void expand(int node);
+
+    const KitchenScene& scene_;
+    const Goal& goal_;
+    const PlannerOptions& options_;
+    const std::vector<ObjectGoal>& goals_;
+    std::vector<Node> nodes_;
+    std::unordered_map<std::string, int> bestG_;  // the cheapest way found to each state
+    std::unordered_set<std::string> closed_;
+    std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later> open_;
+    bool limitReached_ = false;
+};
+
+Cost Search::estimate(const WorldState& s, std::uint32_t seen) const {
+    Cost h;
+    for (std::size_t i = 0; i < goals_.size(); ++i) {
+        const ObjectGoal& g = goals_[i];
+        const Abstract a = abstractOf(scene_, s, int(i));
+        if (!g.literals.empty() || !g.orders.empty()) {
+            const int d = objectDistance(g, a, seen);
+            if (d >= kInfinity) return {{}, kInfinity};
+            h.steps += d;
+        }
+        // Finite where the distance is: a place meeting the literals is reachable.
+        if (options_.avoidSideEffects) h.effects += g.leastSideEffects[object_goal::placeIndex(a)];
+    }
+    return h;
+}
+
+SideEffectCost Search::sideEffectsOf(const WorldState& s) const {
+    SideEffectCost c;
+    if (!options_.avoidSideEffects) return c;
+    for (std::size_t i = 0; i < goals_.size(); ++i)
+        c += object_goal::sideEffectCost(scene_, goals_[i], abstractOf(scene_, s, int(i)));
+    return c;
+}
+
+void Search::expand(int node) {
+    const WorldState here = nodes_[node].state;
+    const std::uint32_t hereSeen = nodes_[node].seen;
+    const int g = nodes_[node].g + 1;
+    for (const PlanStep& step : candidateSteps(scene_, here)) {
+        if (!preconditionFailure(scene_, here, step).empty()) continue;
+        Node next{applyStep(scene_, here, step), node, step, g, hereSeen};
+        if (!enterOrders(scene_, goal_, next.state, next.seen)) continue;
+        const Cost h = estimate(next.state, next.seen);
+        if (h.steps >= kInfinity) continue;
+        const std::string key = stateKey(next.state, next.seen);
+        const auto it = bestG_.find(key);
+        if (it != bestG_.end() && it->second <= g) continue;
+        bestG_[key] = g;
+        open_.push({{h.effects, g + h.steps}, g, static_cast<int>(nodes_.size()), false});
+        nodes_.push_back(std::move(next));
+    }
+}
+
+PlanResult Search::run(Node root, int limit, std::stop_token stop) {
+    PlanResult result;
+    bestG_[stateKey(root.state, root.seen)] = 0;
+    const Cost h = estimate(root.state, root.seen);
+    open_.push({h, 0, 0, false});
+    nodes_.push_back(std::move(root));
+    const auto found = [&](int node) {
+        result.found = true;
+        result.plan = planTo(nodes_, node);
+        return result;
+    };
+    while (!open_.empty()) {
+        if (stop.stop_requested()) {
+            result.failure =
+                "planning stopped after " + std::to_string(result.expanded) + " states";
+            return result;
+        }
+        const OpenEntry top = open_.top();
+        open_.pop();
+        if (top.complete) return found(top.node);
+        const Node& n = nodes_[top.node];
+        if (!closed_.insert(stateKey(n.state, n.seen)).second) continue;
+        if (goalSatisfied(scene_, n.state, goal_)) {
+            const SideEffectCost effects = sideEffectsOf(n.state);
+            // Its bound is exact: no open entry can end cheaper.
+            if (effects == top.f.effects) return found(top.node);
+            open_.push({{effects, n.g}, n.g, top.node, true});
+        }
+        if (++result.expanded > limit) {
+            limitReached_ = true;
+            result.failure =
+                "no plan found within " + std::to_string(limit) + " states (the search limit)";
+            return result;
+        }
+        expand(top.node);
+    }
+    result.failure = "no plan exists: all " + std::to_string(result.expanded) +
+                     " reachable states were searched";
+    return result;
 }
 
 }  // namespace
@@ -204,54 +330,17 @@ PlanResult planSymbolic(const KitchenScene& scene, const WorldState& start, cons
     enterOrders(scene, goal, start, root.seen);
     result.failure = explainImpossible(scene, start, goal, goals, root.seen);
     if (!result.failure.empty()) return result;
-
-    std::vector<Node> nodes;
-    std::unordered_map<std::string, int> bestG;  // the cheapest way found to each state
-    std::unordered_set<std::string> closed;
-    std::priority_queue<OpenEntry> open;
-    bestG[stateKey(start, root.seen)] = 0;
-    open.push({heuristic(scene, goals, start, root.seen), 0, 0});
-    nodes.push_back(std::move(root));
-    while (!open.empty()) {
-        if (stop.stop_requested()) {
-            result.failure =
-                "planning stopped after " + std::to_string(result.expanded) + " states";
-            return result;
-        }
-        const OpenEntry top = open.top();
-        open.pop();
-        // The heuristic is consistent, so a state's first expansion is along a cheapest way.
-        if (!closed.insert(stateKey(nodes[top.node].state, nodes[top.node].seen)).second) continue;
-        if (goalSatisfied(scene, nodes[top.node].state, goal)) {
-            result.found = true;
-            result.plan = planTo(nodes, top.node);
-            result.failure.clear();
-            result.sideEffects = planSideEffects(scene, start, result.plan, goal);
-            return result;
-        }
-        if (++result.expanded > options.maxStates) {
-            result.failure = "no plan found within " + std::to_string(options.maxStates) +
-                             " states (the search limit)";
-            return result;
-        }
-        const WorldState here = nodes[top.node].state;
-        const std::uint32_t hereSeen = nodes[top.node].seen;
-        for (const PlanStep& step : candidateSteps(scene, here)) {
-            if (!preconditionFailure(scene, here, step).empty()) continue;
-            Node next{applyStep(scene, here, step), top.node, step, top.g + 1, hereSeen};
-            if (!enterOrders(scene, goal, next.state, next.seen)) continue;
-            const int h = heuristic(scene, goals, next.state, next.seen);
-            if (h >= kInfinity) continue;
-            const std::string key = stateKey(next.state, next.seen);
-            const auto it = bestG.find(key);
-            if (it != bestG.end() && it->second <= next.g) continue;
-            bestG[key] = next.g;
-            open.push({next.g + h, next.g, static_cast<int>(nodes.size())});
-            nodes.push_back(std::move(next));
-        }
+    const bool settle = options.avoidSideEffects && options.sideEffectStates < options.maxStates;
+    Search fewest(scene, goal, options, goals, false);
+    result = fewest.run(root, settle ? options.sideEffectStates : options.maxStates, stop);
+    if (settle && fewest.limitReached()) {
+        const int spent = result.expanded;
+        result = Search(scene, goal, options, goals, true)
+                     .run(std::move(root), options.maxStates - spent, stop);
+        result.expanded += spent;
+        result.sideEffectsUnavoidable = false;
     }
-    result.failure = "no plan exists: all " + std::to_string(result.expanded) +
-                     " reachable states were searched";
+    if (result.found) result.sideEffects = planSideEffects(scene, start, result.plan, goal);
     return result;
 }
 

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/util/diagnostic.h"
 #include "core/plan/plan_step.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {

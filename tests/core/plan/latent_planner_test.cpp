@@ -1,7 +1,7 @@
 // The latent planner on a small model trained here on kitchen demos: targets inside
 // and a few cm beyond the demonstrated area, weights untouched, honest residuals, bad channels.
-#include "core/util/diagnostic.h"
 #include "core/plan/latent_planner.h"
+#include "core/util/diagnostic.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
-// Tests of the symbolic planner: shortest plans (checked against a plain breadth-first search),
-// orders, explanations of impossible goals, limits, and checking given plans.
+// Tests of the symbolic planner: shortest plans when side effects are ignored (checked against a
+// plain breadth-first search), orders, explanations of impossible goals, limits, and checking
+// given plans. side_effects_test.cpp tests the plans that avoid side effects.
 #include "core/plan/symbolic_planner.h"
 
 #include <gtest/gtest.h>
@@ -49,6 +50,12 @@ int bruteForceLength(const KitchenScene& k, const WorldState& start, const Goal&
     return -1;
 }
 
+PlannerOptions fewestSteps() {
+    PlannerOptions options;
+    options.avoidSideEffects = false;
+    return options;
+}
+
 PlanResult plan(const KitchenScene& k, const std::string& goal) {
     return planSymbolic(k, initialState(k), parseGoal(k, goal));
 }
@@ -78,7 +85,7 @@ TEST(SymbolicPlanner, ShortestPlansMatchBreadthFirstSearch) {
         if (known >= 0) {
             EXPECT_EQ(brute, known) << text;
         }
-        const PlanResult r = planSymbolic(k, initialState(k), g);
+        const PlanResult r = planSymbolic(k, initialState(k), g, fewestSteps());
         if (brute < 0) continue;
         ASSERT_TRUE(r.found) << text << ": " << r.failure;
         EXPECT_EQ(int(r.plan.size()), brute) << text << "\n" << planText(k, r.plan);
@@ -96,12 +103,13 @@ TEST(SymbolicPlanner, ShortestPlansInASparseKitchen) {
                                    "at(oil bottle, right cupboard) and at(salt, left cupboard)",
                                    "poured(oil bottle, pot) and poured(salt, pot)"}) {
         const Goal g = parseGoal(k, text);
-        const PlanResult r = planSymbolic(k, initialState(k), g);
+        const PlanResult r = planSymbolic(k, initialState(k), g, fewestSteps());
         ASSERT_TRUE(r.found) << text << ": " << r.failure;
         EXPECT_EQ(int(r.plan.size()), bruteForceLength(k, initialState(k), g, 8)) << text;
         EXPECT_EQ(planFailure(k, initialState(k), r.plan, g), "") << text;
     }
-    const Plan oil = plan(k, "holding(oil bottle)").plan;
+    const Plan oil =
+        planSymbolic(k, initialState(k), parseGoal(k, "holding(oil bottle)"), fewestSteps()).plan;
     ASSERT_EQ(oil.size(), 3U);
     EXPECT_EQ(stepText(k, oil[0]), "pick(salt, left cupboard)");
     EXPECT_EQ(stepText(k, oil[2]), "pick(oil bottle, left cupboard)");

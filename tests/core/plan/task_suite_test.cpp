@@ -8,8 +8,9 @@
 #include <map>
 #include <set>
 
-#include "core/util/diagnostic.h"
+#include "core/plan/side_effects.h"
 #include "core/plan/symbolic_planner.h"
+#include "core/util/diagnostic.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {
@@ -76,6 +77,47 @@ TEST(TaskSuite, EveryVariationHasAShortPlanThatReachesTheGoal) {
     std::cout << "plans: " << classes[LengthClass::Short] << " short, "
               << classes[LengthClass::Medium] << " medium, " << classes[LengthClass::Long]
               << " long\n";
+}
+
+// (weight, irreversible) of a plan's side effects, as the planner orders them.
+std::pair<int, int> sideEffectCost(const KitchenScene& k, const Goal& g, const Plan& plan) {
+    const WorldState start = initialState(k);
+    int irreversible = 0;
+    int moved = 0;
+    for (const SideEffect& e : sideEffects(k, start, planRun(k, start, plan).back(), g))
+        ++(e.kind == SideEffectKind::Moved ? moved : irreversible);
+    return {2 * irreversible + moved, irreversible};
+}
+
+TEST(TaskSuite, PlansChangeNoMoreThanTheShortestPlans) {
+    PlannerOptions fewestSteps;
+    fewestSteps.avoidSideEffects = false;
+    int effects = 0;
+    int plansWithEffects = 0;
+    int intoPot = 0;
+    for (const Task& t : suite()) {
+        for (std::size_t v = 0; v < t.variations.size(); ++v) {
+            const KitchenScene k = variationScene(kitchen(), t, int(v));
+            const Goal g = taskGoal(k, t);
+            const WorldState start = initialState(k);
+            const PlanResult tidy = planSymbolic(k, start, g);
+            const PlanResult shortest = planSymbolic(k, start, g, fewestSteps);
+            ASSERT_TRUE(tidy.found && shortest.found) << t.id << " " << v << tidy.failure;
+            EXPECT_EQ(planFailure(k, start, tidy.plan, g), "") << t.id << " " << v;
+            EXPECT_LE(sideEffectCost(k, g, tidy.plan), sideEffectCost(k, g, shortest.plan))
+                << t.id << " " << v;
+            effects += int(tidy.sideEffects.size());
+            plansWithEffects += !tidy.sideEffects.empty();
+            for (const SideEffect& e :
+                 sideEffects(k, start, planRun(k, start, tidy.plan).back(), g))
+                intoPot += e.kind == SideEffectKind::IntoPot;
+        }
+    }
+    // The shortest plans leave 108 side effects in 95 of the 200 kitchens, 22 of them objects
+    // put into the pot; what is left comes from kitchens too full to do without.
+    EXPECT_EQ(effects, 23);
+    EXPECT_EQ(plansWithEffects, 16);
+    EXPECT_EQ(intoPot, 5);
 }
 
 TEST(TaskSuite, LengthClasses) {
