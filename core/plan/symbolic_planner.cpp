@@ -1,161 +1,31 @@
-// A* over world states. The heuristic splits the goal into conditions on single objects (an
-// action moves one object only, so the sum of each object's own shortest way is admissible), and
-// the same split explains most goals that cannot be met before any search.
+// A* over world states for the plan with the fewest side effects, then the fewest steps. The
+// heuristic splits the goal into conditions on single objects (object_goal.h), and the same split
+// explains most goals that cannot be met before any search.
 #include "core/plan/symbolic_planner.h"
+
+#include "core/plan/object_goal.h"
+#include "core/plan/side_effects.h"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstdint>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
 namespace sb {
 namespace {
 
-constexpr int kInfinity = INT_MAX / 4;
-
-// A condition on one object: the object is (or is not) at a region, in the pot, poured, held.
-struct Literal {
-    GoalPredicate predicate = GoalPredicate::At;  // At, In, Poured or Holding
-    int region = -1;
-    bool negated = false;
-};
-
-// The object as the heuristic sees it: where it is (a region index, kHeld or kNowhere), and
-// whether it was poured. The pot is its region index.
-struct Abstract {
-    int location = 0;
-    bool poured = false;
-};
-
-constexpr int kHeldOffset = 0;     // location = regions + kHeldOffset
-constexpr int kNowhereOffset = 1;  // placed outside every region: nothing can pick it
-
-bool literalHolds(const KitchenScene& scene, const Literal& l, const Abstract& a) {
-    const int regions = static_cast<int>(scene.regions.size());
-    bool v = false;
-    switch (l.predicate) {
-        case GoalPredicate::At:
-            v = a.location == l.region;
-            break;
-        case GoalPredicate::In:
-            v = a.location == scene.potRegion();
-            break;
-        case GoalPredicate::Poured:
-            v = a.poured;
-            break;
-        case GoalPredicate::Holding:
-            v = a.location == regions + kHeldOffset;
-            break;
-        default:
-            break;
-    }
-    return v != l.negated;
-}
-
-// An order both of whose sides are plain conditions on the same object.
-struct LocalOrder {
-    int order = -1;  // index into goal.orders, the bit in Node::seen
-    Literal first;
-    Literal then;
-};
-
-// Per object: its literals, its local orders, and the table of shortest ways to meet them from
-// every (abstract state, local order bits).
-struct ObjectGoal {
-    std::vector<Literal> literals;
-    std::vector<LocalOrder> orders;
-    std::vector<int> distance;  // index: (location * 2 + poured) << orders.size() | bits
-};
-
-bool isLiteralPredicate(GoalPredicate p) {
-    return p == GoalPredicate::At || p == GoalPredicate::In || p == GoalPredicate::Poured ||
-           p == GoalPredicate::Holding;
-}
-
-Abstract abstractOf(const KitchenScene& scene, const WorldState& state, int object) {
-    const ObjectState& o = state.objects[object];
-    const int regions = static_cast<int>(scene.regions.size());
-    Abstract a;
-    a.poured = o.poured;
-    if (o.status == ObjectStatus::Held) {
-        a.location = regions + kHeldOffset;
-    } else if (o.status == ObjectStatus::InPot) {
-        a.location = scene.potRegion();
-    } else {
-        const int r = regionOf(scene, state, object);
-        a.location = r >= 0 ? r : regions + kNowhereOffset;
-    }
-    return a;
-}
-
-bool goesIntoPot(const SceneObject& o) { return o.has("ingredient") && !o.has("pourable"); }
-
-// Where one action can take the object, on its own (no blocking, no full regions).
-std::vector<Abstract> abstractMoves(const KitchenScene& scene, int object, const Abstract& a) {
-    const int regions = static_cast<int>(scene.regions.size());
-    const int pot = scene.potRegion();
-    const SceneObject& obj = scene.objects[object];
-    std::vector<Abstract> out;
-    if (a.location < regions && a.location != pot) {
-        out.push_back({regions + kHeldOffset, a.poured});
-    } else if (a.location == regions + kHeldOffset) {
-        for (int r = 0; r < regions; ++r) {
-            if (r != pot || goesIntoPot(obj)) out.push_back({r, a.poured});
-        }
-        if (pot >= 0 && obj.has("pourable") && !a.poured) out.push_back({a.location, true});
-    }
-    return out;
-}
-
-// Order bits after entering `a`, or -1 when a local order breaks there.
-int enterBits(const KitchenScene& scene, const ObjectGoal& g, const Abstract& a, int bits) {
-    for (std::size_t k = 0; k < g.orders.size(); ++k) {
-        if (bits & (1 << k)) continue;
-        if (literalHolds(scene, g.orders[k].then, a)) return -1;
-        if (literalHolds(scene, g.orders[k].first, a)) bits |= 1 << k;
-    }
-    return bits;
-}
-
-// Shortest ways to the object's literals from every abstract state, by relaxing until stable
-// (a few dozen states).
-void fillDistances(const KitchenScene& scene, int object, ObjectGoal& g) {
-    const int locations = static_cast<int>(scene.regions.size()) + 2;
-    const int bitCount = static_cast<int>(g.orders.size());
-    const int size = (locations * 2) << bitCount;
-    g.distance.assign(size, kInfinity);
-    const auto index = [&](const Abstract& a, int bits) {
-        return ((a.location * 2 + (a.poured ? 1 : 0)) << bitCount) | bits;
-    };
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (int loc = 0; loc < locations; ++loc) {
-            for (int p = 0; p < 2; ++p) {
-                const Abstract a{loc, p == 1};
-                for (int bits = 0; bits < (1 << bitCount); ++bits) {
-                    int best = g.distance[index(a, bits)];
-                    const bool done =
-                        std::all_of(g.literals.begin(), g.literals.end(),
-                                    [&](const Literal& l) { return literalHolds(scene, l, a); });
-                    if (done) best = 0;
-                    for (const Abstract& next : abstractMoves(scene, object, a)) {
-                        const int nb = enterBits(scene, g, next, bits);
-                        if (nb >= 0) best = std::min(best, 1 + g.distance[index(next, nb)]);
-                    }
-                    if (best < g.distance[index(a, bits)]) {
-                        g.distance[index(a, bits)] = best;
-                        changed = true;
-                    }
-                }
-            }
-        }
-    }
-}
-
-Literal literalOf(const GoalCondition& c) { return {c.predicate, c.region, c.negated}; }
+using object_goal::Abstract;
+using object_goal::abstractOf;
+using object_goal::kInfinity;
+using object_goal::Literal;
+using object_goal::literalHolds;
+using object_goal::objectDistance;
+using object_goal::ObjectGoal;
+using object_goal::SideEffectCost;
 
 std::string literalText(const KitchenScene& scene, int object, const Literal& l) {
     GoalCondition c;
@@ -164,75 +34,6 @@ std::string literalText(const KitchenScene& scene, int object, const Literal& l)
     c.region = l.predicate == GoalPredicate::Holding ? -1 : l.region;
     c.negated = l.negated;
     return conditionText(scene, c);
-}
-
-// The goal split per object. Conditions on several objects become one literal per object
-// (empty, hand-empty, every); the few that do not split (not hand-empty, not empty) are left to
-// the search.
-std::vector<ObjectGoal> splitGoal(const KitchenScene& scene, const WorldState& start,
-                                  const Goal& goal) {
-    std::vector<ObjectGoal> out(scene.objects.size());
-    const int pot = scene.potRegion();
-    std::vector<int> present;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        if (start.objects[i].status != ObjectStatus::Absent) present.push_back(int(i));
-    }
-    for (const GoalCondition& c : goal.conditions) {
-        if (!c.property.empty()) {
-            for (const int o : quantifiedObjects(scene, start, c.property))
-                out[o].literals.push_back(literalOf(c));
-        } else if (c.predicate == GoalPredicate::HandEmpty && !c.negated) {
-            for (const int o : present)
-                out[o].literals.push_back({GoalPredicate::Holding, -1, true});
-        } else if (c.predicate == GoalPredicate::Empty && !c.negated) {
-            for (const int o : present) {
-                if (c.region == pot) {
-                    out[o].literals.push_back({GoalPredicate::In, pot, true});
-                } else {
-                    out[o].literals.push_back({GoalPredicate::At, c.region, true});
-                }
-            }
-        } else if (isLiteralPredicate(c.predicate)) {
-            out[c.object].literals.push_back(literalOf(c));
-        }
-    }
-    for (std::size_t k = 0; k < goal.orders.size(); ++k) {
-        const GoalOrder& o = goal.orders[k];
-        const bool local = o.first.property.empty() && o.then.property.empty() &&
-                           isLiteralPredicate(o.first.predicate) &&
-                           isLiteralPredicate(o.then.predicate) && o.first.object == o.then.object;
-        if (local && out[o.first.object].orders.size() < 8) {
-            out[o.first.object].orders.push_back(
-                {static_cast<int>(k), literalOf(o.first), literalOf(o.then)});
-        }
-    }
-    for (std::size_t i = 0; i < out.size(); ++i) fillDistances(scene, static_cast<int>(i), out[i]);
-    return out;
-}
-
-int localBits(const ObjectGoal& g, std::uint32_t seen) {
-    int bits = 0;
-    for (std::size_t k = 0; k < g.orders.size(); ++k) {
-        if (seen & (1U << g.orders[k].order)) bits |= 1 << k;
-    }
-    return bits;
-}
-
-int objectDistance(const ObjectGoal& g, const Abstract& a, std::uint32_t seen) {
-    const int bitCount = static_cast<int>(g.orders.size());
-    return g.distance[((a.location * 2 + (a.poured ? 1 : 0)) << bitCount) | localBits(g, seen)];
-}
-
-int heuristic(const KitchenScene& scene, const std::vector<ObjectGoal>& goals,
-              const WorldState& state, std::uint32_t seen) {
-    int h = 0;
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-        if (goals[i].literals.empty() && goals[i].orders.empty()) continue;
-        const int d = objectDistance(goals[i], abstractOf(scene, state, int(i)), seen);
-        if (d >= kInfinity) return kInfinity;
-        h += d;
-    }
-    return h;
 }
 
 // Why one object can never meet its literals, in words.
@@ -253,10 +54,10 @@ std::string objectImpossible(const KitchenScene& scene, const WorldState& state,
         if (o.status == ObjectStatus::InPot)
             return what + " cannot hold: " + obj.name +
                    " is in the pot, and nothing can be taken out of the pot";
-        if (l.predicate == GoalPredicate::In && !l.negated && !goesIntoPot(obj))
+        if (l.predicate == GoalPredicate::In && !l.negated && !object_goal::goesIntoPot(obj))
             return what + " cannot hold: only solid ingredients go into the pot (" + obj.name +
                    " is poured instead)";
-        if (a.location == int(scene.regions.size()) + kNowhereOffset)
+        if (a.location == object_goal::nowhereLocation(scene))
             return what + " cannot hold: " + obj.name +
                    " stands at no location it can be picked from";
     }
@@ -355,6 +156,12 @@ std::vector<PlanStep> candidateSteps(const KitchenScene& scene, const WorldState
     return out;
 }
 
+// A plan's cost: the side effects of its final state and its steps.
+struct Cost {
+    SideEffectCost effects;
+    int steps = 0;
+};
+
 struct Node {
     WorldState state;
     int parent = -1;
@@ -364,11 +171,24 @@ struct Node {
 };
 
 struct OpenEntry {
-    int f;
-    int g;
-    int node;
-    bool operator<(const OpenEntry& o) const {  // a max-heap: smallest f, then deepest first
-        return f != o.f ? f > o.f : g < o.g;
+    Cost f;
+    int g = 0;
+    int node = 0;
+    bool complete = false;  // f is the exact cost of ending the plan at this node
+};
+
+// The open list's order (a max-heap): least f, side effects first or steps first; then deepest.
+struct Later {
+    bool stepsFirst = false;
+    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+        const auto key = [&](const Cost& c) {
+            const int w = c.effects.weight();
+            const int irreversible = c.effects.irreversible;
+            return stepsFirst ? std::tuple(c.steps, w, irreversible)
+                              : std::tuple(w, irreversible, c.steps);
+        };
+        if (key(a.f) != key(b.f)) return key(a.f) > key(b.f);
+        return a.g != b.g ? a.g < b.g : a.complete < b.complete;
     }
 };
 
@@ -377,6 +197,123 @@ Plan planTo(const std::vector<Node>& nodes, int n) {
     for (; nodes[n].parent >= 0; n = nodes[n].parent) plan.push_back(nodes[n].step);
     std::reverse(plan.begin(), plan.end());
     return plan;
+}
+
+// A* on Cost. The estimate adds to g the per-object bounds of object_goal.h: the steps still
+// needed, and the side effects of the best final place each object can still reach. Both only
+// grow along an action (it moves one object, whose reachable places can only shrink), so the
+// estimate is consistent and a state's first expansion is along its cheapest way. A goal state's
+// true side effects can exceed its bound (a blocker not yet put back): it then goes back on the
+// open list as a complete plan with its exact cost, and the search goes on from it.
+class Search {
+public:
+    Search(const KitchenScene& scene, const Goal& goal, const PlannerOptions& options,
+           const std::vector<ObjectGoal>& goals, bool stepsFirst)
+        : scene_(scene), goal_(goal), options_(options), goals_(goals), open_(Later{stepsFirst}) {}
+
+    // At most `limit` expansions; limitReached() tells that failure from the others.
+    PlanResult run(Node root, int limit, std::stop_token stop);
+    bool limitReached() const { return limitReached_; }
+
+private:
+    // A lower bound on the cost from `s` to the end of a plan; steps >= kInfinity when none.
+    Cost estimate(const WorldState& s, std::uint32_t seen) const;
+    SideEffectCost sideEffectsOf(const WorldState& s) const;
+    void expand(int node);
+
+    const KitchenScene& scene_;
+    const Goal& goal_;
+    const PlannerOptions& options_;
+    const std::vector<ObjectGoal>& goals_;
+    std::vector<Node> nodes_;
+    std::unordered_map<std::string, int> bestG_;  // the cheapest way found to each state
+    std::unordered_set<std::string> closed_;
+    std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later> open_;
+    bool limitReached_ = false;
+};
+
+Cost Search::estimate(const WorldState& s, std::uint32_t seen) const {
+    Cost h;
+    for (std::size_t i = 0; i < goals_.size(); ++i) {
+        const ObjectGoal& g = goals_[i];
+        const Abstract a = abstractOf(scene_, s, int(i));
+        if (!g.literals.empty() || !g.orders.empty()) {
+            const int d = objectDistance(g, a, seen);
+            if (d >= kInfinity) return {{}, kInfinity};
+            h.steps += d;
+        }
+        // Finite where the distance is: a place meeting the literals is reachable.
+        if (options_.avoidSideEffects) h.effects += g.leastSideEffects[object_goal::placeIndex(a)];
+    }
+    return h;
+}
+
+SideEffectCost Search::sideEffectsOf(const WorldState& s) const {
+    SideEffectCost c;
+    if (!options_.avoidSideEffects) return c;
+    for (std::size_t i = 0; i < goals_.size(); ++i)
+        c += object_goal::sideEffectCost(scene_, goals_[i], abstractOf(scene_, s, int(i)));
+    return c;
+}
+
+void Search::expand(int node) {
+    const WorldState here = nodes_[node].state;
+    const std::uint32_t hereSeen = nodes_[node].seen;
+    const int g = nodes_[node].g + 1;
+    for (const PlanStep& step : candidateSteps(scene_, here)) {
+        if (!preconditionFailure(scene_, here, step).empty()) continue;
+        Node next{applyStep(scene_, here, step), node, step, g, hereSeen};
+        if (!enterOrders(scene_, goal_, next.state, next.seen)) continue;
+        const Cost h = estimate(next.state, next.seen);
+        if (h.steps >= kInfinity) continue;
+        const std::string key = stateKey(next.state, next.seen);
+        const auto it = bestG_.find(key);
+        if (it != bestG_.end() && it->second <= g) continue;
+        bestG_[key] = g;
+        open_.push({{h.effects, g + h.steps}, g, static_cast<int>(nodes_.size()), false});
+        nodes_.push_back(std::move(next));
+    }
+}
+
+PlanResult Search::run(Node root, int limit, std::stop_token stop) {
+    PlanResult result;
+    bestG_[stateKey(root.state, root.seen)] = 0;
+    const Cost h = estimate(root.state, root.seen);
+    open_.push({h, 0, 0, false});
+    nodes_.push_back(std::move(root));
+    const auto found = [&](int node) {
+        result.found = true;
+        result.plan = planTo(nodes_, node);
+        return result;
+    };
+    while (!open_.empty()) {
+        if (stop.stop_requested()) {
+            result.failure =
+                "planning stopped after " + std::to_string(result.expanded) + " states";
+            return result;
+        }
+        const OpenEntry top = open_.top();
+        open_.pop();
+        if (top.complete) return found(top.node);
+        const Node& n = nodes_[top.node];
+        if (!closed_.insert(stateKey(n.state, n.seen)).second) continue;
+        if (goalSatisfied(scene_, n.state, goal_)) {
+            const SideEffectCost effects = sideEffectsOf(n.state);
+            // Its bound is exact: no open entry can end cheaper.
+            if (effects == top.f.effects) return found(top.node);
+            open_.push({{effects, n.g}, n.g, top.node, true});
+        }
+        if (++result.expanded > limit) {
+            limitReached_ = true;
+            result.failure =
+                "no plan found within " + std::to_string(limit) + " states (the search limit)";
+            return result;
+        }
+        expand(top.node);
+    }
+    result.failure = "no plan exists: all " + std::to_string(result.expanded) +
+                     " reachable states were searched";
+    return result;
 }
 
 }  // namespace
@@ -388,58 +325,22 @@ PlanResult planSymbolic(const KitchenScene& scene, const WorldState& start, cons
         result.failure = "the goal has more than 32 orders";
         return result;
     }
-    const std::vector<ObjectGoal> goals = splitGoal(scene, start, goal);
+    const std::vector<ObjectGoal> goals = object_goal::splitGoal(scene, start, goal);
     Node root{start, -1, {}, 0, 0};
     enterOrders(scene, goal, start, root.seen);
     result.failure = explainImpossible(scene, start, goal, goals, root.seen);
     if (!result.failure.empty()) return result;
-
-    std::vector<Node> nodes;
-    std::unordered_map<std::string, int> bestG;  // the cheapest way found to each state
-    std::unordered_set<std::string> closed;
-    std::priority_queue<OpenEntry> open;
-    bestG[stateKey(start, root.seen)] = 0;
-    open.push({heuristic(scene, goals, start, root.seen), 0, 0});
-    nodes.push_back(std::move(root));
-    while (!open.empty()) {
-        if (stop.stop_requested()) {
-            result.failure =
-                "planning stopped after " + std::to_string(result.expanded) + " states";
-            return result;
-        }
-        const OpenEntry top = open.top();
-        open.pop();
-        // The heuristic is consistent, so a state's first expansion is along a cheapest way.
-        if (!closed.insert(stateKey(nodes[top.node].state, nodes[top.node].seen)).second) continue;
-        if (goalSatisfied(scene, nodes[top.node].state, goal)) {
-            result.found = true;
-            result.plan = planTo(nodes, top.node);
-            result.failure.clear();
-            return result;
-        }
-        if (++result.expanded > options.maxStates) {
-            result.failure = "no plan found within " + std::to_string(options.maxStates) +
-                             " states (the search limit)";
-            return result;
-        }
-        const WorldState here = nodes[top.node].state;
-        const std::uint32_t hereSeen = nodes[top.node].seen;
-        for (const PlanStep& step : candidateSteps(scene, here)) {
-            if (!preconditionFailure(scene, here, step).empty()) continue;
-            Node next{applyStep(scene, here, step), top.node, step, top.g + 1, hereSeen};
-            if (!enterOrders(scene, goal, next.state, next.seen)) continue;
-            const int h = heuristic(scene, goals, next.state, next.seen);
-            if (h >= kInfinity) continue;
-            const std::string key = stateKey(next.state, next.seen);
-            const auto it = bestG.find(key);
-            if (it != bestG.end() && it->second <= next.g) continue;
-            bestG[key] = next.g;
-            open.push({next.g + h, next.g, static_cast<int>(nodes.size())});
-            nodes.push_back(std::move(next));
-        }
+    const bool settle = options.avoidSideEffects && options.sideEffectStates < options.maxStates;
+    Search fewest(scene, goal, options, goals, false);
+    result = fewest.run(root, settle ? options.sideEffectStates : options.maxStates, stop);
+    if (settle && fewest.limitReached()) {
+        const int spent = result.expanded;
+        result = Search(scene, goal, options, goals, true)
+                     .run(std::move(root), options.maxStates - spent, stop);
+        result.expanded += spent;
+        result.sideEffectsUnavoidable = false;
     }
-    result.failure = "no plan exists: all " + std::to_string(result.expanded) +
-                     " reachable states were searched";
+    if (result.found) result.sideEffects = planSideEffects(scene, start, result.plan, goal);
     return result;
 }
 
