@@ -4,6 +4,7 @@
 #include <QChart>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
@@ -125,6 +126,8 @@ private slots:
     void projectSavesAndLoads();
     void unsavedChangesAreAsked();
     void openingDataAsksWhereItGoes();
+    void layoutIsRestoredAndReset();
+    void fitsSmallScreens();
     void importDoesNotBlockTheWindow();
     void importCanBeCancelled();
     void turkishTranslationIsEmbedded();
@@ -413,6 +416,65 @@ void MainWindowTest::openingDataAsksWhereItGoes() {
     QCOMPARE(sb::toQString(p.datasetSource), QFileInfo(mixed_).absoluteFilePath());
     QVERIFY(window_->planning()->panel()->goalEdit()->text().isEmpty());
     QVERIFY(window_->skills()->panel()->model()->rowCount() == 0);
+}
+
+// Dock sizes come back as saved (the window restores them once shown), and View > Reset layout
+// brings back every dock at the default sizes.
+void MainWindowTest::layoutIsRestoredAndReset() {
+    QVERIFY(importAndWait(*window_, good_));
+    window_->resize(1500, 950);
+    auto* demos = window_->findChild<QDockWidget*>("demonstrationsDock");
+    auto* skills = window_->findChild<QDockWidget*>("skillsDock");
+    QVERIFY(demos && skills);
+    QTRY_COMPARE(window_->width(), 1500);
+    window_->resizeDocks({demos, skills}, {540, 340}, Qt::Horizontal);
+    QTRY_VERIFY(std::abs(demos->width() - 540) < 12);
+    const int savedDemos = demos->width(), savedSkills = skills->width();
+    QVERIFY(window_->close());
+
+    sb::MainWindow reopened;
+    sb::test::quietPrompts(reopened);
+    reopened.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&reopened));
+    auto* demos2 = reopened.findChild<QDockWidget*>("demonstrationsDock");
+    auto* skills2 = reopened.findChild<QDockWidget*>("skillsDock");
+    QTRY_VERIFY2(std::abs(demos2->width() - savedDemos) <= 4,
+                 qPrintable(QString("%1 vs %2").arg(demos2->width()).arg(savedDemos)));
+    QVERIFY2(std::abs(skills2->width() - savedSkills) <= 4,
+             qPrintable(QString("%1 vs %2").arg(skills2->width()).arg(savedSkills)));
+
+    skills2->hide();
+    auto* reset = reopened.findChild<QAction*>("resetLayoutAction");
+    QVERIFY(reset);
+    reset->trigger();
+    QTRY_VERIFY(skills2->isVisible());
+    QTRY_VERIFY2(std::abs(demos2->width() - 460) <= 12, qPrintable(QString::number(demos2->width())));
+    reopened.close();
+}
+
+// The window fits a 1024 x 640 screen; screenshots at three screen sizes.
+void MainWindowTest::fitsSmallScreens() {
+    QVERIFY(importAndWait(*window_, good_));
+    const QSize least = window_->minimumSizeHint().expandedTo(window_->minimumSize());
+
+    QVERIFY2(least.width() <= 1024 && least.height() <= 640,
+             qPrintable(QString("%1 x %2").arg(least.width()).arg(least.height())));
+    const QByteArray dir = qgetenv("SKILLBENCH_SCREENSHOT_DIR");
+    auto* skills = window_->findChild<QDockWidget*>("skillsDock");
+    int lastWidth = 0;
+    for (const QSize size : {QSize(1024, 640), QSize(1366, 768), QSize(1920, 1080)}) {
+        window_->resize(size);
+        QTRY_COMPARE(window_->size(), size);
+        // Docks keep their share of a growing window.
+        QTest::qWait(100);  // the docks follow the window in the next layout pass
+        QTRY_VERIFY2(skills->width() > lastWidth, qPrintable(QString::number(skills->width())));
+        lastWidth = skills->width();
+        if (!dir.isEmpty()) {
+            QTest::qWait(100);
+            QVERIFY(window_->grab().save(QString::fromLocal8Bit(dir) +
+                                         QString("/window-%1x%2.png").arg(size.width()).arg(size.height())));
+        }
+    }
 }
 
 void MainWindowTest::importDoesNotBlockTheWindow() {

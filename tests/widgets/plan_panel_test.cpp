@@ -113,6 +113,7 @@ class PlanPanelTest : public QObject {
 private slots:
     void goalErrorsShowInline();
     void planEditUndoRun();
+    void sideEffectsAreSaidBeforeRun();
     void severalPlansInTheProject();
 };
 
@@ -162,6 +163,7 @@ void PlanPanelTest::planEditUndoRun() {
     QCOMPARE(cell(steps, 1, sb::PlanStepModel::Location), QString("pot"));
     QCOMPARE(steps.invalidRow(), -1);
     QVERIFY(!planned.isEmpty());
+    QVERIFY2(panel.statusText().contains("with no side effects"), qPrintable(panel.statusText()));
 
     // No model, no labels: Run says why it is disabled.
     QVERIFY(!panel.runButton()->isEnabled());
@@ -238,6 +240,23 @@ void PlanPanelTest::planEditUndoRun() {
     bad[0]["steps"][0]["object"] = "banana";
     QVERIFY(restoreError(reopened, bad).contains("plans[0].steps[0].object"));
     QCOMPARE(reopened.stepModel()->plan(), steps.plan());
+}
+
+// In the full default kitchen the oil bottle can reach the right cupboard only if two objects go
+// into the pot (no other place is free): the status says so before Run.
+void PlanPanelTest::sideEffectsAreSaidBeforeRun() {
+    sb::PlanPanel panel;
+    panel.setScene(sb::loadDefaultScene());
+    panel.resize(900, 420);
+    panel.show();
+    panel.goalEdit()->setText("at(oil bottle, right cupboard)");
+    QVERIFY(panel.plan());
+    QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), kTimeoutMs);
+    const QString status = panel.statusText();
+    QVERIFY2(status.contains("the plan also changes what the goal did not ask for"),
+             qPrintable(status));
+    QVERIFY2(status.contains("put into the pot"), qPrintable(status));
+    shoot(panel, "plan-side-effects");
 }
 
 void PlanPanelTest::severalPlansInTheProject() {

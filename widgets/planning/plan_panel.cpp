@@ -285,7 +285,7 @@ bool PlanPanel::plan() {
     planner_ = request.llm ? QStringLiteral("llm") : QStringLiteral("symbolic");
     updateButtons();
     showStatus(request.llm ? tr("Asking %1 …").arg(toQString(provider_->model))
-                           : tr("Searching for a shortest plan …"));
+                           : tr("Searching for a plan with the fewest side effects …"));
     task_->plan(std::move(request));
     return true;
 }
@@ -305,14 +305,22 @@ void PlanPanel::onPlanned(const PlanOutcome& outcome) {
     if (!outcome.plan.empty() || outcome.found)
         steps_->edit(outcome.plan, tr("Plan %1").arg(goal_->text()));
     planner_ = planner;  // the edit above marks the steps as planned, not hand-edited
-    if (outcome.found) {
-        showStatus(tr("%n step(s) planned. Press Run to execute them.", nullptr,
-                      static_cast<int>(outcome.plan.size())));
+    if (outcome.found && !outcome.sideEffects.isEmpty()) {
+        // Said before Run: what else in the kitchen the plan changes.
+        showStatus(tr("%n step(s) planned; the plan also changes what the goal did not ask "
+                      "for: %1. Press Run to execute them.",
+                      nullptr, static_cast<int>(outcome.plan.size()))
+                       .arg(outcome.sideEffects.join(QStringLiteral("; "))));
+    } else if (outcome.found) {
+        showStatus(tr("%n step(s) planned, with no side effects. Press Run to execute them.",
+                      nullptr, static_cast<int>(outcome.plan.size())));
     } else {
         showStatus(tr("No valid plan: %1").arg(outcome.reason), true);
     }
+    QString effects;
+    for (const QString& e : outcome.sideEffects) effects += tr("side effect: %1").arg(e) + '\n';
     emit logMessage(outcome.found ? LogView::Level::Info : LogView::Level::Warning,
-                    toQString(planText(kitchen(), outcome.plan)) + outcome.reason);
+                    toQString(planText(kitchen(), outcome.plan)) + effects + outcome.reason);
 }
 
 QString PlanPanel::runBlocker() const {

@@ -46,7 +46,8 @@ QWidget* PlanPanel::createGoalBox() {
     form->addRow(tr("Goal:"), createGoalField(box));
 
     symbolic_ = new QRadioButton(tr("&Symbolic"), box);
-    symbolic_->setToolTip(tr("A shortest plan by search over the kitchen's symbolic state"));
+    symbolic_->setToolTip(tr("Search over the kitchen's symbolic state: the plan that changes "
+                             "least beyond the goal, then the shortest"));
     symbolic_->setChecked(true);
     llm_ = new QRadioButton(tr("&LLM"), box);
     auto* group = new QButtonGroup(box);

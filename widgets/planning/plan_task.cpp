@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "core/plan/llm_planner.h"
+#include "core/plan/side_effects.h"
 #include "core/plan/symbolic_planner.h"
 #include "core/vlm/vlm_error.h"
 #include "widgets/shell/qt_text.h"
@@ -25,6 +26,10 @@ PlanOutcome planOn(const PlanRequest& r, std::stop_token stop) {
             out.plan = result.plan;
             out.found = result.valid;
             out.reason = toQString(result.reason);
+            if (out.found) {
+                for (const std::string& e : planSideEffects(r.scene, r.start, out.plan, r.goal))
+                    out.sideEffects << toQString(e);
+            }
             return out;
         }
         const PlanResult result = planSymbolic(r.scene, r.start, r.goal, {}, stop);
@@ -32,6 +37,7 @@ PlanOutcome planOn(const PlanRequest& r, std::stop_token stop) {
         out.found = result.found;
         out.plan = result.plan;
         out.reason = toQString(result.failure);
+        for (const std::string& e : result.sideEffects) out.sideEffects << toQString(e);
     } catch (const VlmError& e) {
         out.stopped = e.kind() == VlmErrorKind::Cancelled;
         if (!out.stopped) out.error = whatOf(e);

@@ -4,6 +4,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -33,6 +34,7 @@ struct PlanOutcome {
     QString reason;  // why there is no (valid) plan
     QString error;   // the planner failed (network, render); the plan is empty
     bool stopped = false;
+    QStringList sideEffects;  // what the plan changes that the goal did not ask for
 };
 
 struct RunRequest {

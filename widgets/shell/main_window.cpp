@@ -6,6 +6,7 @@
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -41,9 +42,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), undoStack_(new QU
     statusBar()->addPermanentWidget(busy_);
     createControllers();
     createDocks();
+    layout_ = new WindowLayout(*this);  // the docks as createDocks placed them: the default
     createMenus();
     statusBar()->showMessage(tr("Ready. Open a data folder or drop one onto the window."));
-    restoreWindowLayout(*this);
+    layout_->restore();
     // The robot of the last session, errors and all.
     robotView_->loadRobot(robotFileSetting(), false);
 }
@@ -91,7 +93,13 @@ QDockWidget* MainWindow::addDock(QWidget* panel, const QString& title, const cha
                                  Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(QString::fromLatin1(name));
-    dock->setWidget(panel);
+    // A dock smaller than its panel scrolls rather than squeezing its text to "…", so the
+    // window fits a laptop screen.
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    dock->setWidget(scroll);
     addDockWidget(area, dock);
     return dock;
 }
@@ -146,6 +154,8 @@ void MainWindow::createMenus() {
         data_->problems()->show();
         data_->problems()->raise();
     });
+    QAction* reset = view->addAction(tr("&Reset layout"), layout_, &WindowLayout::reset);
+    reset->setObjectName(QStringLiteral("resetLayoutAction"));
     robotView_->addCameraMenu(view);
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
@@ -218,7 +228,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
-    saveWindowLayout(*this);
+    layout_->save();
     planning_->stopAndWait();
     data_->problems()->close();
     event->accept();

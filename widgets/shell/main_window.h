@@ -9,6 +9,7 @@ class QUndoStack;
 namespace sb {
 
 class BusyIndicator;
+class WindowLayout;
 class DataController;
 class LabelingController;
 class LogView;
@@ -64,6 +65,7 @@ private:
     TrainingController* training_ = nullptr;
     PlanningController* planning_ = nullptr;
     BusyIndicator* busy_ = nullptr;
+    WindowLayout* layout_ = nullptr;
     QList<QAction*> blockedWhileImporting_;
 };
 
