@@ -45,27 +45,48 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>%n proposal(s) made: accept or reject them.</source>
-        <translation>
-            <numerusform>%n proposal made: accept or reject it.</numerusform>
-            <numerusform>%n proposals made: accept or reject them.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>accept %n proposal(s) at or above %1</source>
         <translation>
             <numerusform>accept %n proposal at or above %1</numerusform>
             <numerusform>accept %n proposals at or above %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n proposal(s) made.</source>
+        <translation>
+            <numerusform>%n proposal made.</numerusform>
+            <numerusform>%n proposals made.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) waiting: accept or reject them.</source>
+        <translation>
+            <numerusform>%n proposal waiting: accept or reject it.</numerusform>
+            <numerusform>%n proposals waiting: accept or reject them.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::PlanPanel</name>
     <message numerus="yes">
-        <source>%n step(s) planned. Press Run to execute them.</source>
+        <source>%n step(s) planned; the plan also changes what the goal did not ask for: %1. Press Run to execute them.</source>
         <translation>
-            <numerusform>%n step planned. Press Run to execute it.</numerusform>
-            <numerusform>%n steps planned. Press Run to execute them.</numerusform>
+            <numerusform>%n step planned; the plan also changes what the goal did not ask for: %1. Press Run to execute it.</numerusform>
+            <numerusform>%n steps planned; the plan also changes what the goal did not ask for: %1. Press Run to execute them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) planned, with no side effects. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n step planned, with no side effects. Press Run to execute it.</numerusform>
+            <numerusform>%n steps planned, with no side effects. Press Run to execute them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s), not run yet. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n step, not run yet. Press Run to execute it.</numerusform>
+            <numerusform>%n steps, not run yet. Press Run to execute them.</numerusform>
         </translation>
     </message>
 </context>
@@ -90,6 +111,37 @@
         <translation>
             <numerusform>%n demonstration loaded</numerusform>
             <numerusform>%n demonstrations loaded</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::ProjectSession</name>
+    <message numerus="yes">
+        <source>%n skill(s)</source>
+        <translation>
+            <numerusform>%n skill</numerusform>
+            <numerusform>%n skills</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n label</numerusform>
+            <numerusform>%n labels</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s)</source>
+        <translation>
+            <numerusform>%n proposal</numerusform>
+            <numerusform>%n proposals</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plan(s)</source>
+        <translation>
+            <numerusform>%n plan</numerusform>
+            <numerusform>%n plans</numerusform>
         </translation>
     </message>
 </context>

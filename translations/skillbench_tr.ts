@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="tr_TR">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>3D view › play or pause the replay</source>
+        <translation>3B görünüm › oynatmayı başlat veya duraklat</translation>
+    </message>
+    <message>
+        <source>Skills › label the selected skill with entry 1–9, 10</source>
+        <translation>Beceriler › seçili beceriyi 1–9, 10. girdiyle etiketle</translation>
+    </message>
+    <message>
+        <source>Skills › next unlabeled skill</source>
+        <translation>Beceriler › sonraki etiketsiz beceri</translation>
+    </message>
+    <message>
+        <source>Skills › clear the label</source>
+        <translation>Beceriler › etiketi sil</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Klavye kısayolları</translation>
+    </message>
+</context>
+<context>
     <name>sb::BusyIndicator</name>
     <message>
         <source>Cancel</source>
@@ -195,10 +218,6 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
         <translation>Önizleme: %3 gösteriminin %2 örneğinden %1 tanesi robotun çalışma alanının dışında (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
     </message>
     <message>
-        <source>Preview: the robot cannot reach %1 of %2 samples of %3 (the first at %4 s). Check the position unit and the frame.</source>
-        <translation>Önizleme: robot %3 gösteriminin %2 örneğinden %1 tanesine ulaşamıyor (ilki %4 s&apos;de). Konum birimini ve çerçeveyi kontrol edin.</translation>
-    </message>
-    <message>
         <source>Preview: %1 on the robot in the 3D view; it reaches all %2 samples.</source>
         <translation>Önizleme: %1 3B görünümde robotta; %2 örneğin hepsine ulaşıyor.</translation>
     </message>
@@ -221,6 +240,14 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
     <message>
         <source>Import cancelled.</source>
         <translation>İçe aktarım iptal edildi.</translation>
+    </message>
+    <message>
+        <source>Preview: %1 on the robot in the 3D view. At %2 of %3 samples (the first at %4 s) the arm would have to go through the furniture (%5); they are drawn in red.</source>
+        <translation>Önizleme: %1 3B görünümde robotta. %3 örneğin %2 tanesinde (ilki %4 s'de) kol mobilyanın içinden geçmek zorunda kalırdı (%5); bu kareler kırmızı çizilir.</translation>
+    </message>
+    <message>
+        <source>Preview: the robot cannot follow %1 of %2 samples of %3 (the first at %4 s: %5). Check the position unit and the frame.</source>
+        <translation>Önizleme: robot %3 verisinin %2 örneğinden %1 tanesini izleyemiyor (ilki %4 s'de: %5). Konum birimini ve çerçeveyi denetleyin.</translation>
     </message>
 </context>
 <context>
@@ -350,12 +377,6 @@ kaynak: %2</translation>
         <source>Labeling cancelled: %1 of %2 skill(s) labeled.</source>
         <translation>Etiketleme iptal edildi: %2 beceriden %1 tanesi etiketlendi.</translation>
     </message>
-    <message numerus="yes">
-        <source>%n proposal(s) made: accept or reject them.</source>
-        <translation>
-            <numerusform>%n öneri yapıldı: kabul edin ya da reddedin.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Labeling stopped: the skills changed.</source>
         <translation>Etiketleme durduruldu: beceriler değişti.</translation>
@@ -372,6 +393,22 @@ kaynak: %2</translation>
         <source>accept %n proposal(s) at or above %1</source>
         <translation>
             <numerusform>%1 ve üstündeki %n öneriyi kabul et</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) made.</source>
+        <translation>
+            <numerusform>%n öneri yapıldı.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No proposal is waiting.</source>
+        <translation>Bekleyen öneri yok.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s) waiting: accept or reject them.</source>
+        <translation>
+            <numerusform>%n öneri bekliyor: kabul edin veya reddedin.</numerusform>
         </translation>
     </message>
 </context>
@@ -631,6 +668,14 @@ kaynak: %2</translation>
         <source>Plan</source>
         <translation>Plan</translation>
     </message>
+    <message>
+        <source>&amp;Reset layout</source>
+        <translation>Düzeni &amp;sıfırla</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Klavye kısayolları</translation>
+    </message>
 </context>
 <context>
     <name>sb::PlanPanel</name>
@@ -661,10 +706,6 @@ kaynak: %2</translation>
     <message>
         <source>&amp;Symbolic</source>
         <translation>&amp;Sembolik</translation>
-    </message>
-    <message>
-        <source>A shortest plan by search over the kitchen&apos;s symbolic state</source>
-        <translation>Mutfağın sembolik durumu üzerinde aramayla bulunan en kısa plan</translation>
     </message>
     <message>
         <source>&amp;LLM</source>
@@ -739,10 +780,6 @@ kaynak: %2</translation>
         <translation>%1 modeline soruluyor …</translation>
     </message>
     <message>
-        <source>Searching for a shortest plan …</source>
-        <translation>En kısa plan aranıyor …</translation>
-    </message>
-    <message>
         <source>Planning failed: %1</source>
         <translation>Planlama başarısız: %1</translation>
     </message>
@@ -753,12 +790,6 @@ kaynak: %2</translation>
     <message>
         <source>Plan %1</source>
         <translation>Plan: %1</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n step(s) planned. Press Run to execute them.</source>
-        <translation>
-            <numerusform>%n adım planlandı. Yürütmek için Çalıştır&apos;a basın.</numerusform>
-        </translation>
     </message>
     <message>
         <source>No valid plan: %1</source>
@@ -863,6 +894,44 @@ kaynak: %2</translation>
     <message>
         <source>A plan could not be shown: %1</source>
         <translation>Bir plan gösterilemedi: %1</translation>
+    </message>
+    <message>
+        <source>Searching for a plan with the fewest side effects …</source>
+        <translation>En az yan etkili plan aranıyor …</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) planned; the plan also changes what the goal did not ask for: %1. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n adım planlandı; plan hedefin istemediği şeyleri de değiştiriyor: %1. Çalıştırmak için Çalıştır'a basın.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s) planned, with no side effects. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n adım planlandı, yan etkisiz. Çalıştırmak için Çalıştır'a basın.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>side effect: %1</source>
+        <translation>yan etki: %1</translation>
+    </message>
+    <message>
+        <source>Search over the kitchen&apos;s symbolic state: the plan that changes least beyond the goal, then the shortest</source>
+        <translation>Mutfağın sembolik durumunda arama: hedefin ötesinde en az şeyi değiştiren, sonra en kısa plan</translation>
+    </message>
+    <message>
+        <source>Type a goal or choose a task, then Plan.</source>
+        <translation>Bir hedef yazın veya bir görev seçin, sonra Planla'ya basın.</translation>
+    </message>
+    <message>
+        <source>Press Plan to find the steps.</source>
+        <translation>Adımları bulmak için Planla'ya basın.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n step(s), not run yet. Press Run to execute them.</source>
+        <translation>
+            <numerusform>%n adım, henüz çalıştırılmadı. Çalıştırmak için Çalıştır'a basın.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1094,6 +1163,50 @@ kaynak: %2</translation>
     <message>
         <source>Several items were dropped; only %1 is imported.</source>
         <translation>Birden çok öğe bırakıldı; yalnızca %1 içe aktarılıyor.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n skill(s)</source>
+        <translation>
+            <numerusform>%n beceri</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n label(s)</source>
+        <translation>
+            <numerusform>%n etiket</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n proposal(s)</source>
+        <translation>
+            <numerusform>%n öneri</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plan(s)</source>
+        <translation>
+            <numerusform>%n plan</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Open data</source>
+        <translation>Veri aç</translation>
+    </message>
+    <message>
+        <source>This project already holds the data of %1.</source>
+        <translation>Bu proje zaten %1 verisini içeriyor.</translation>
+    </message>
+    <message>
+        <source>Open %1 in a new project, or replace this project&apos;s data? Replacing drops what was found in the old data: %2.</source>
+        <translation>%1 yeni bir projede mi açılsın, yoksa bu projenin verisi mi değiştirilsin? Değiştirmek eski veride bulunanları siler: %2.</translation>
+    </message>
+    <message>
+        <source>Open in &amp;New Project</source>
+        <translation>&amp;Yeni projede aç</translation>
+    </message>
+    <message>
+        <source>&amp;Replace Data</source>
+        <translation>Veriyi &amp;değiştir</translation>
     </message>
 </context>
 <context>
@@ -1485,6 +1598,10 @@ kaynak: %2</translation>
     <message>
         <source>not set</source>
         <translation>ayarlanmamış</translation>
+    </message>
+    <message>
+        <source>System default (English)</source>
+        <translation>Sistem varsayılanı (İngilizce)</translation>
     </message>
 </context>
 <context>

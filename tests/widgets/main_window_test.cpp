@@ -13,6 +13,7 @@
 #include <QLineSeries>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenuBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
@@ -38,6 +39,7 @@
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
 #include "widgets/shell/qt_text.h"
+#include "widgets/shell/shortcuts_dialog.h"
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
@@ -128,6 +130,7 @@ private slots:
     void openingDataAsksWhereItGoes();
     void layoutIsRestoredAndReset();
     void fitsSmallScreens();
+    void shortcutsAreListed();
     void importDoesNotBlockTheWindow();
     void importCanBeCancelled();
     void turkishTranslationIsEmbedded();
@@ -474,6 +477,16 @@ void MainWindowTest::fitsSmallScreens() {
             QVERIFY(window_->grab().save(QString::fromLocal8Bit(dir) +
                                          QString("/window-%1x%2.png").arg(size.width()).arg(size.height())));
         }
+    }
+}
+
+// Help > Keyboard shortcuts lists what the menus hold, read from them, and the panels' keys.
+void MainWindowTest::shortcutsAreListed() {
+    QVERIFY(window_->findChild<QAction*>("shortcutsAction"));
+    const QString table = sb::shortcutTable(*window_->menuBar());
+    for (const char* expected : {"File › Open data folder", "Ctrl+Shift+O", "Edit › Undo",
+                                 "Ctrl+Shift+Z", "Space", "Enter"}) {
+        QVERIFY2(table.contains(QString::fromUtf8(expected)), expected);
     }
 }
 

@@ -235,6 +235,11 @@ void PlanPanelTest::planEditUndoRun() {
     QCOMPARE(reopened.stepModel()->plan(), steps.plan());
     QVERIFY(cell(*reopened.stepModel(), 1, sb::PlanStepModel::Result).startsWith("✓"));
     QVERIFY(reopened.plansJson() == saved);
+    // The status tells of the plan shown: the reopened run, then a new empty plan.
+    QVERIFY2(reopened.statusText().startsWith("✓"), qPrintable(reopened.statusText()));
+    reopened.newPlan();
+    QVERIFY2(!reopened.statusText().contains("Done"), qPrintable(reopened.statusText()));
+    reopened.deletePlan();
 
     nlohmann::json bad = saved;
     bad[0]["steps"][0]["object"] = "banana";

@@ -249,6 +249,11 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     const int accepted = window.labeling()->acceptProposalsAbove(threshold);
     QCOMPARE(accepted, expected);
     QCOMPARE(static_cast<int>(skills->labels().size()), expected);
+    // The status counts what still waits, not what was once proposed.
+    const QString status = window.labeling()->panel()->progressLabel()->text();
+    QVERIFY2(n - accepted == 0 ? status == "No proposal is waiting."
+                               : status.startsWith(QString("%1 proposal").arg(n - accepted)),
+             qPrintable(status));
     stack->undo();
     QVERIFY(skills->labels().empty());
     QCOMPARE(proposals->rowCount(), n);
@@ -271,6 +276,8 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     QCOMPARE(reopened.labeling()->panel()->model()->proposals(), proposals->proposals());
     QCOMPARE(reopened.session()->project().proposals, proposals->proposals());
     QVERIFY(!reopened.session()->isModified());
+    QVERIFY2(reopened.labeling()->panel()->progressLabel()->text().contains("waiting"),
+             qPrintable(reopened.labeling()->panel()->progressLabel()->text()));
     QVERIFY(reopened.skills()->panel()
                 ->model()
                 ->index(row, sb::SkillTableModel::kLabelColumn)

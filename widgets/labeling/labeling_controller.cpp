@@ -194,7 +194,8 @@ void LabelingController::finish(const LabelingOutcome& outcome) {
                    .arg(outcome.requested);
         host_.log(LogView::Level::Info, text);
     } else {
-        text = tr("%n proposal(s) made: accept or reject them.", nullptr, outcome.proposed);
+        text = tr("%n proposal(s) made.", nullptr, outcome.proposed) + QLatin1Char(' ') +
+               pendingText();
         host_.log(LogView::Level::Info, text);
     }
     panel_->showFinished(text);
@@ -210,8 +211,15 @@ void LabelingController::stop() {
     updateActions();
 }
 
+QString LabelingController::pendingText() const {
+    const int pending = panel_->model()->rowCount();
+    return pending == 0 ? tr("No proposal is waiting.")
+                        : tr("%n proposal(s) waiting: accept or reject them.", nullptr, pending);
+}
+
 void LabelingController::onProposalsChanged() {
     skills_.panel()->model()->setProposals(panel_->model()->proposals());
+    if (!isLabeling()) panel_->showFinished(pendingText());
     if (restoring_) return;
     host_.changeProject([this](Project& p) { p.proposals = panel_->model()->proposals(); });
 }
@@ -221,6 +229,7 @@ void LabelingController::restoreProposals() {
     panel_->model()->setProposals(host_.project().proposals);
     panel_->clearGrids();
     restoring_ = false;
+    panel_->showFinished(panel_->model()->rowCount() > 0 ? pendingText() : QString());
     updateActions();
 }
 

@@ -58,6 +58,8 @@ private:
     void onProposed(const LabelProposal& proposal);
     void finish(const LabelingOutcome& outcome);
     void onProposalsChanged();
+    // How many proposals wait for an answer, as the panel's status says it.
+    QString pendingText() const;
     std::shared_ptr<const KitchenReplay> replayOfSkill(int skillId) const;
 
     ProjectHost& host_;

@@ -115,6 +115,8 @@ private:
     // The shown plan as a plan file entry; null with neither goal nor steps.
     nlohmann::json shownPlanJson() const;
     bool shownPlanEmpty() const;  // neither goal nor steps
+    // What the status says of the plan shown: its last run, or what to do next.
+    QString shownPlanStatus() const;
     // Checks one entry of Project::plans and finds its kitchen; throws sb::InputError naming
     // the field.
     struct LoadedPlan;

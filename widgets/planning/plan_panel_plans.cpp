@@ -79,6 +79,17 @@ void PlanPanel::showPlan(const nlohmann::json& plan) {
     fillPlan(plan);
     showingPlan_ = false;
     updateButtons();
+    showStatus(shownPlanStatus(), ran_ && !runSuccess_);
+}
+
+QString PlanPanel::shownPlanStatus() const {
+    if (ran_ && runSuccess_) return tr("✓ Done: every step ran and the goal holds.");
+    if (ran_) return tr("✗ %1").arg(runFailure_);
+    if (steps_->plan().empty())
+        return goal_->text().trimmed().isEmpty() ? tr("Type a goal or choose a task, then Plan.")
+                                                 : tr("Press Plan to find the steps.");
+    return tr("%n step(s), not run yet. Press Run to execute them.", nullptr,
+              static_cast<int>(steps_->plan().size()));
 }
 
 void PlanPanel::fillPlan(const nlohmann::json& plan) {

@@ -24,6 +24,7 @@
 #include "widgets/shell/log_view.h"
 #include "widgets/shell/project_session.h"
 #include "widgets/shell/settings_dialog.h"
+#include "widgets/shell/shortcuts_dialog.h"
 #include "widgets/shell/start_view.h"
 #include "widgets/shell/window_layout.h"
 #include "widgets/skills/skills_controller.h"
@@ -166,6 +167,9 @@ void MainWindow::createMenus() {
     settings->setMenuRole(QAction::PreferencesRole);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this,
+                                    [this] { showShortcuts(this, *menuBar()); });
+    keys->setObjectName(QStringLiteral("shortcutsAction"));
     QAction* about = help->addAction(tr("&About skillbench"), this, [this] {
         QMessageBox::about(
             this, tr("About skillbench"),

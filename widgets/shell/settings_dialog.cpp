@@ -36,7 +36,10 @@ SettingsDialog::SettingsDialog(QWidget* parent)
     setWindowTitle(tr("Settings"));
 
     language_->setObjectName(QStringLiteral("languageCombo"));
-    language_->addItem(tr("System default (%1)").arg(QLocale::system().nativeLanguageName()),
+    // The C locale (no LANG set) has no language name: say which language that means.
+    const QString system = QLocale::system().nativeLanguageName();
+    language_->addItem(system.isEmpty() ? tr("System default (English)")
+                                        : tr("System default (%1)").arg(system),
                        QString());
     // Each language is named in itself, so a user who cannot read the current one finds theirs.
     language_->addItem(QStringLiteral("English"), QStringLiteral("en"));
