@@ -267,5 +267,12 @@
             <numerusform>Found %n skills; results in %1.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>K = %1 is more than the %n demonstration(s): at most %n skill(s) can be found, and the other codes stay unused.</source>
+        <translation>
+            <numerusform>K = %1 is more than the %n demonstration: at most %n skill can be found, and the other codes stay unused.</numerusform>
+            <numerusform>K = %1 is more than the %n demonstrations: at most %n skills can be found, and the other codes stay unused.</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

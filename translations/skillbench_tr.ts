@@ -243,11 +243,11 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
     </message>
     <message>
         <source>Preview: %1 on the robot in the 3D view. At %2 of %3 samples (the first at %4 s) the arm would have to go through the furniture (%5); they are drawn in red.</source>
-        <translation>Önizleme: %1 3B görünümde robotta. %3 örneğin %2 tanesinde (ilki %4 s'de) kol mobilyanın içinden geçmek zorunda kalırdı (%5); bu kareler kırmızı çizilir.</translation>
+        <translation>Önizleme: %1 3B görünümde robotta. %3 örneğin %2 tanesinde (ilki %4 s&apos;de) kol mobilyanın içinden geçmek zorunda kalırdı (%5); bu kareler kırmızı çizilir.</translation>
     </message>
     <message>
         <source>Preview: the robot cannot follow %1 of %2 samples of %3 (the first at %4 s: %5). Check the position unit and the frame.</source>
-        <translation>Önizleme: robot %3 verisinin %2 örneğinden %1 tanesini izleyemiyor (ilki %4 s'de: %5). Konum birimini ve çerçeveyi denetleyin.</translation>
+        <translation>Önizleme: robot %3 verisinin %2 örneğinden %1 tanesini izleyemiyor (ilki %4 s&apos;de: %5). Konum birimini ve çerçeveyi denetleyin.</translation>
     </message>
 </context>
 <context>
@@ -902,13 +902,13 @@ kaynak: %2</translation>
     <message numerus="yes">
         <source>%n step(s) planned; the plan also changes what the goal did not ask for: %1. Press Run to execute them.</source>
         <translation>
-            <numerusform>%n adım planlandı; plan hedefin istemediği şeyleri de değiştiriyor: %1. Çalıştırmak için Çalıştır'a basın.</numerusform>
+            <numerusform>%n adım planlandı; plan hedefin istemediği şeyleri de değiştiriyor: %1. Çalıştırmak için Çalıştır&apos;a basın.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n step(s) planned, with no side effects. Press Run to execute them.</source>
         <translation>
-            <numerusform>%n adım planlandı, yan etkisiz. Çalıştırmak için Çalıştır'a basın.</numerusform>
+            <numerusform>%n adım planlandı, yan etkisiz. Çalıştırmak için Çalıştır&apos;a basın.</numerusform>
         </translation>
     </message>
     <message>
@@ -921,16 +921,16 @@ kaynak: %2</translation>
     </message>
     <message>
         <source>Type a goal or choose a task, then Plan.</source>
-        <translation>Bir hedef yazın veya bir görev seçin, sonra Planla'ya basın.</translation>
+        <translation>Bir hedef yazın veya bir görev seçin, sonra Planla&apos;ya basın.</translation>
     </message>
     <message>
         <source>Press Plan to find the steps.</source>
-        <translation>Adımları bulmak için Planla'ya basın.</translation>
+        <translation>Adımları bulmak için Planla&apos;ya basın.</translation>
     </message>
     <message numerus="yes">
         <source>%n step(s), not run yet. Press Run to execute them.</source>
         <translation>
-            <numerusform>%n adım, henüz çalıştırılmadı. Çalıştırmak için Çalıştır'a basın.</numerusform>
+            <numerusform>%n adım, henüz çalıştırılmadı. Çalıştırmak için Çalıştır&apos;a basın.</numerusform>
         </translation>
     </message>
 </context>
@@ -1603,6 +1603,10 @@ kaynak: %2</translation>
         <source>System default (English)</source>
         <translation>Sistem varsayılanı (İngilizce)</translation>
     </message>
+    <message>
+        <source>A number key in the Skills list labels and &amp;moves on to the next unlabeled skill</source>
+        <translation>Beceriler listesinde bir sayı tuşu etiketler ve sonraki etiketsiz beceriye &amp;geçer</translation>
+    </message>
 </context>
 <context>
     <name>sb::SkillTableModel</name>
@@ -1729,16 +1733,24 @@ kaynak: %2</translation>
         <translation>Henüz beceri yok: Eğitim panelinde bir keşif çalıştırın.</translation>
     </message>
     <message>
-        <source>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: label the selected skill&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: next unlabeled · &lt;b&gt;Delete&lt;/b&gt;: clear · double-click: type a label</source>
-        <translation>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: seçili beceriyi etiketle&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: sonraki etiketsiz · &lt;b&gt;Delete&lt;/b&gt;: temizle · çift tıklama: etiket yaz</translation>
-    </message>
-    <message>
         <source>Label with…</source>
         <translation>Şununla etiketle…</translation>
     </message>
     <message>
         <source>Propose labels with the offline labeler or a vision-language model, for the selected skill or for all</source>
         <translation>Seçili beceri ya da tümü için çevrimdışı etiketleyiciyle veya bir görsel-dil modeliyle etiket öner</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: label the selected skill and move on</source>
+        <translation>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: seçili beceriyi etiketle ve sonrakine geç</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: label the selected skill</source>
+        <translation>&lt;b&gt;1&lt;/b&gt;–&lt;b&gt;9&lt;/b&gt;, &lt;b&gt;0&lt;/b&gt;: seçili beceriyi etiketle</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: next unlabeled · &lt;b&gt;Delete&lt;/b&gt;: clear · double-click: type a label</source>
+        <translation>&lt;br&gt;&lt;b&gt;Enter&lt;/b&gt;: sonraki etiketsiz · &lt;b&gt;Delete&lt;/b&gt;: sil · çift tık: etiket yaz</translation>
     </message>
 </context>
 <context>
@@ -1977,6 +1989,12 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>Not continued: %1.</source>
         <translation>Devam edilmedi: %1.</translation>
+    </message>
+    <message numerus="yes">
+        <source>K = %1 is more than the %n demonstration(s): at most %n skill(s) can be found, and the other codes stay unused.</source>
+        <translation>
+            <numerusform>K = %1, %n gösterimden fazla: en çok %n beceri bulunabilir, diğer kodlar kullanılmadan kalır.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -133,8 +133,18 @@ void LabelingTest::labelsUndoSaveReopenExport() {
     QCOMPARE(model->label(0)->members, model->skills()[0].members);
     QVERIFY(window.session()->isModified());
     QCOMPARE(stack->count(), 1);
+    // The key moved on to the next unlabeled skill (on by default, Settings turns it off).
+    QCOMPARE(skills->selectedSkill(), 1);
+    sb::setMoveOnAfterLabelSetting(false);
+    QTest::keyClick(table, Qt::Key_2);
+    QCOMPARE(skills->selectedSkill(), 1);
+    QCOMPARE(labelText(*model, 1), QString::fromStdString(schema[1]));
+    sb::setMoveOnAfterLabelSetting(true);
+    stack->undo();
+    QVERIFY(!model->label(1));
 
     // Enter moves to the next unlabeled skill; free text through the model.
+    skills->selectSkill(0);
     QTest::keyClick(table, Qt::Key_Return);
     QCOMPARE(skills->selectedSkill(), 1);
     const QModelIndex second = model->index(1, sb::SkillTableModel::kLabelColumn);

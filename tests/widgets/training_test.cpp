@@ -150,6 +150,15 @@ void TrainingTest::badSettingsAreNamed() {
     QVERIFY(!panel->start());
     QVERIFY2(panel->statusText().contains("given twice"), qPrintable(panel->statusText()));
 
+    // More codes than demonstrations: allowed, with a warning.
+    const int demos = static_cast<int>(window_->session()->dataset()->demos.size());
+    panel->sizesEdit()->setText(QString::number(demos + 1));
+    QVERIFY(start->isEnabled());
+    QVERIFY2(panel->statusText().startsWith(QString("K = %1 is more than the").arg(demos + 1)),
+             qPrintable(panel->statusText()));
+    panel->sizesEdit()->setText(QString::number(demos));
+    QVERIFY2(panel->statusText().isEmpty(), qPrintable(panel->statusText()));
+
     panel->sizesEdit()->setText("3");
     for (int i = 0; i < panel->channelList()->count(); ++i)
         panel->channelList()->item(i)->setCheckState(Qt::Unchecked);

@@ -9,6 +9,7 @@
 namespace sb {
 namespace {
 constexpr char kLanguageKey[] = "ui/language";
+constexpr char kMoveOnKey[] = "labeling/moveOnAfterLabel";
 constexpr char kPackagePathsKey[] = "robot/packagePaths";
 constexpr char kRobotFileKey[] = "robot/urdf";
 constexpr char kVlmProviderKey[] = "vlm/provider";
@@ -30,6 +31,10 @@ QString& sessionApiKey() {
 QString languageSetting() { return QSettings().value(kLanguageKey).toString(); }
 
 void setLanguageSetting(const QString& code) { QSettings().setValue(kLanguageKey, code); }
+
+bool moveOnAfterLabelSetting() { return QSettings().value(kMoveOnKey, true).toBool(); }
+
+void setMoveOnAfterLabelSetting(bool on) { QSettings().setValue(kMoveOnKey, on); }
 
 QStringList packagePathsSetting() { return QSettings().value(kPackagePathsKey).toStringList(); }
 

@@ -16,6 +16,11 @@ inline constexpr char kApplicationName[] = "skillbench";
 // Language codes stored in the settings: "" follows the system, else "en" or "tr".
 QString languageSetting();
 void setLanguageSetting(const QString& code);
+
+// Whether a number key in the Skills list, after labeling, moves on to the next unlabeled skill
+// (on by default, as Label Studio does).
+bool moveOnAfterLabelSetting();
+void setMoveOnAfterLabelSetting(bool on);
 // The locale the interface uses for a language code ("" = the system's).
 QLocale localeForLanguage(const QString& code);
 

@@ -38,9 +38,9 @@ SettingsDialog::SettingsDialog(QWidget* parent)
     language_->setObjectName(QStringLiteral("languageCombo"));
     // The C locale (no LANG set) has no language name: say which language that means.
     const QString system = QLocale::system().nativeLanguageName();
-    language_->addItem(system.isEmpty() ? tr("System default (English)")
-                                        : tr("System default (%1)").arg(system),
-                       QString());
+    language_->addItem(
+        system.isEmpty() ? tr("System default (English)") : tr("System default (%1)").arg(system),
+        QString());
     // Each language is named in itself, so a user who cannot read the current one finds theirs.
     language_->addItem(QStringLiteral("English"), QStringLiteral("en"));
     language_->addItem(QStringLiteral("Türkçe"), QStringLiteral("tr"));
@@ -50,6 +50,12 @@ SettingsDialog::SettingsDialog(QWidget* parent)
     auto* note = new QLabel(tr("A new language takes effect when skillbench is restarted."), this);
     note->setWordWrap(true);
     note->setEnabled(false);
+
+    moveOn_ = new QCheckBox(tr("A number key in the Skills list labels and &moves on to the "
+                               "next unlabeled skill"),
+                            this);
+    moveOn_->setObjectName(QStringLiteral("moveOnCheck"));
+    moveOn_->setChecked(moveOnAfterLabelSetting());
 
     auto* form = new QFormLayout;
     form->addRow(tr("&Language:"), language_);
@@ -62,6 +68,8 @@ SettingsDialog::SettingsDialog(QWidget* parent)
     auto* generalLayout = new QVBoxLayout(general);
     generalLayout->addLayout(form);
     generalLayout->addWidget(note);
+    generalLayout->addSpacing(8);
+    generalLayout->addWidget(moveOn_);
     generalLayout->addSpacing(8);
     generalLayout->addWidget(createRobotSection(), 1);
     tabs_->setObjectName(QStringLiteral("settingsTabs"));
@@ -298,6 +306,7 @@ QStringList SettingsDialog::packagePaths() const {
 
 bool SettingsDialog::apply() {
     setLanguageSetting(language());
+    setMoveOnAfterLabelSetting(moveOn_->isChecked());
     setPackagePathsSetting(packagePaths());
     setVlmSettings(vlm());
     setVlmApiKey(apiKey(), rememberKey());

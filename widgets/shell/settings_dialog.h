@@ -57,6 +57,7 @@ private:
     QLineEdit* model_ = nullptr;
     QLineEdit* key_ = nullptr;
     QCheckBox* rememberKey_ = nullptr;
+    QCheckBox* moveOn_ = nullptr;
     QLabel* keyHelp_ = nullptr;
     QDoubleSpinBox* timeout_ = nullptr;
     QSpinBox* rows_ = nullptr;

@@ -13,8 +13,9 @@
 #include <algorithm>
 
 #include "core/project/label_schema.h"
-#include "widgets/skills/label_delegate.h"
+#include "widgets/shell/app_settings.h"
 #include "widgets/shell/qt_text.h"
+#include "widgets/skills/label_delegate.h"
 #include "widgets/skills/skill_table_model.h"
 
 namespace sb {
@@ -169,8 +170,11 @@ void SkillsPanel::updateLegend() {
         }
         rows += QStringLiteral("</tr>");
     }
-    legend_->setText(tr("<b>1</b>–<b>9</b>, <b>0</b>: label the selected skill<br><b>Enter</b>: "
-                        "next unlabeled · <b>Delete</b>: clear · double-click: type a label") +
+    legend_->setText((moveOnAfterLabelSetting()
+                          ? tr("<b>1</b>–<b>9</b>, <b>0</b>: label the selected skill and move on")
+                          : tr("<b>1</b>–<b>9</b>, <b>0</b>: label the selected skill")) +
+                     tr("<br><b>Enter</b>: next unlabeled · <b>Delete</b>: clear · double-click: "
+                        "type a label") +
                      QStringLiteral("<table cellspacing=2>%1</table>").arg(rows));
 }
 
@@ -181,7 +185,8 @@ bool SkillsPanel::eventFilter(QObject* watched, QEvent* event) {
     const auto* key = static_cast<QKeyEvent*>(event);
     const bool plain = (key->modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier;
     if (plain && key->key() >= Qt::Key_0 && key->key() <= Qt::Key_9) {
-        assignSchemaEntry(key->key() - Qt::Key_0);
+        if (assignSchemaEntry(key->key() - Qt::Key_0) && moveOnAfterLabelSetting())
+            selectNextUnlabeled();
         return true;
     }
     if (plain && (key->key() == Qt::Key_Return || key->key() == Qt::Key_Enter)) {

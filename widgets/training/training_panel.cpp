@@ -202,9 +202,11 @@ void TrainingPanel::setDataset(std::shared_ptr<const Dataset> dataset) {
     fillChannels();
     setRunning(isRunning());
     if (!isRunning()) {
+        const QString warning = sizesWarning(foldSettings(nullptr));
         showStatus(dataset_
                        ? tr("Press Start to discover the skills in the %n demonstration(s).",
-                            nullptr, static_cast<int>(dataset_->demos.size()))
+                            nullptr, static_cast<int>(dataset_->demos.size())) +
+                             (warning.isEmpty() ? QString() : QLatin1Char(' ') + warning)
                        : tr("Load demonstrations, then press Start to discover their skills."));
     }
 }
@@ -273,13 +275,25 @@ void TrainingPanel::showStatus(const QString& text, bool error) {
 
 void TrainingPanel::checkSizes() {
     QString error;
-    foldSettings(&error);
+    const FoldSettings settings = foldSettings(&error);
     setRunning(isRunning());  // Start only with usable sizes
     if (!error.isEmpty()) {
         showStatus(error, true);
     } else if (!isRunning()) {
-        showStatus({});
+        showStatus(sizesWarning(settings));
     }
+}
+
+QString TrainingPanel::sizesWarning(const FoldSettings& settings) const {
+    if (!dataset_ || settings.sizes.empty()) return {};
+    const int demos = static_cast<int>(dataset_->demos.size());
+    const int largest = *std::max_element(settings.sizes.begin(), settings.sizes.end());
+    if (largest <= demos) return {};
+    // Allowed (a size is an upper bound), but worth a word before minutes of training.
+    return tr("K = %1 is more than the %n demonstration(s): at most %n skill(s) can be found, "
+              "and the other codes stay unused.",
+              nullptr, demos)
+        .arg(largest);
 }
 
 void TrainingPanel::setRunning(bool running) {

@@ -84,6 +84,8 @@ private:
     void fillChannels();
     std::vector<std::string> checkedChannels() const;
     void checkSizes();
+    // What to say of sizes larger than the number of demonstrations; empty when none is.
+    QString sizesWarning(const FoldSettings& settings) const;
     void setRunning(bool running);
     void showStatus(const QString& text, bool error = false);
     void onRunProgress(int run, const TrainProgress& progress);
