@@ -16,8 +16,9 @@
 
 namespace sb {
 
-// The paths drawn beside a replay: the demonstrations thin, the decoded mean thick, sigma as a
-// band around the mean (one radius per mean sample, in metres; empty for none).
+// The paths drawn beside a replay: the demonstrations thin (grey beside a mean, one colour each
+// without), the decoded mean thick, sigma as a band around the mean (one radius per mean
+// sample, in metres; empty for none).
 struct ReplayPaths {
     std::vector<EeTrajectory> demos;
     EeTrajectory mean;
@@ -39,6 +40,7 @@ public:
                   std::vector<std::size_t> segments = {});
 
     std::size_t samples() const { return played_.size(); }
+    const EeTrajectory& played() const { return played_; }
     // Seconds from the first sample to the last.
     double duration() const;
     // The sample at normalized time t in [0, 1] (clamped), nearest in time.

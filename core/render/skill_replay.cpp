@@ -56,6 +56,38 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
                                                  std::move(robot));
 }
 
+namespace {
+
+// Every k-th sample, so at most `most` remain (the last one kept).
+EeTrajectory thinned(const EeTrajectory& path, std::size_t most) {
+    if (path.size() <= most || most < 2) return path;
+    EeTrajectory out;
+    out.hasGripper = path.hasGripper;
+    const double step = double(path.size() - 1) / double(most - 1);
+    for (std::size_t i = 0; i < most; ++i)
+        out.samples.push_back(path.samples[std::size_t(std::lround(double(i) * step))]);
+    return out;
+}
+
+}  // namespace
+
+std::shared_ptr<const KitchenReplay> demoReplay(const KitchenScene& scene, const Dataset& dataset,
+                                                const std::vector<int>& demos,
+                                                std::size_t maxSamples,
+                                                std::shared_ptr<const RobotModel> robot) {
+    ReplayPaths paths;
+    for (int d : demos) {
+        const Demonstration& demo = dataset.demos.at(std::size_t(d));
+        paths.demos.push_back(thinned(trajectoryFromMatrix(demo.time * seconds(demo), demo.values,
+                                                           dataset.channels, &dataset.poseMap),
+                                      maxSamples));
+    }
+    EeTrajectory played = paths.demos.empty() ? EeTrajectory{} : paths.demos.front();
+    const WorldState start = replayStart(scene, played);
+    return std::make_shared<const KitchenReplay>(scene, start, std::move(played), std::move(paths),
+                                                 std::move(robot));
+}
+
 EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration) {
     const Decoding decoded = model.decode(code, VqCnmp::evenTimes(samples));
     try {

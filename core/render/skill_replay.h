@@ -23,6 +23,15 @@ std::shared_ptr<const KitchenReplay> skillReplay(const KitchenScene& scene, cons
                                                  const std::vector<std::string>& channels,
                                                  std::shared_ptr<const RobotModel> robot = nullptr);
 
+// Demonstrations as a replay: the first of `demos` (indices into the dataset) played by `robot`
+// (null: the bundled UR10) from sb::replayStart, every one of them drawn as a path. Each is
+// thinned to at most `maxSamples` evenly spaced samples (the last kept), so IK stays quick
+// enough for the GUI thread. Throws sb::Error when the pose map gives no position.
+std::shared_ptr<const KitchenReplay> demoReplay(const KitchenScene& scene, const Dataset& dataset,
+                                                const std::vector<int>& demos,
+                                                std::size_t maxSamples,
+                                                std::shared_ptr<const RobotModel> robot = nullptr);
+
 // The skill's decoded mean as a base-frame trajectory over its members' mean duration (1 s for
 // a member without one), as the replay, the snapshot grid and the labelers play it. Throws
 // sb::Error when the skill has no decoding or `channels` (the model's) hold no position.

@@ -34,7 +34,11 @@
 #include "widgets/data/problem_table_model.h"
 #include "widgets/data/problems_dialog.h"
 #include "widgets/shell/app_settings.h"
+#include "core/render/kitchen_replay.h"
 #include "widgets/planning/plan_panel.h"
+#include "widgets/robot_view/robot_view_controller.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/robot_view/timeline.h"
 #include "widgets/planning/planning_controller.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
@@ -585,6 +589,30 @@ void MainWindowTest::newFromBuiltInKitchen() {
              std::filesystem::path(dir.toStdString()) / "labels.json");
     QVERIFY(QFileInfo::exists(dir + "/labels.json"));
     QVERIFY(window_->session()->isModified());
+
+    // The selected demo is drawn in 3D and the robot plays it; two demos, two paths.
+    QTRY_VERIFY(!window_->robotView()->isLoading());
+    sb::RobotViewPanel* view = window_->robotView()->panel();
+    QTRY_VERIFY(view && view->replay());
+    const auto paths = [&] {
+        int n = 0;
+        for (const sb::Polyline& p : view->shownScene().polylines) n += p.id.rfind("demo/", 0) == 0;
+        return n;
+    };
+    QCOMPARE(paths(), 1);
+    window_->data()->panel()->selectDemos({1, 2});
+    QCOMPARE(paths(), 2);
+    const sb::KitchenReplay& replay = *view->replay();
+    QVERIFY(replay.hasRobot());
+    QVERIFY(replay.unreachableSamples().empty());
+    const auto wrist = [&]() -> Eigen::Vector3d {
+        for (const sb::Drawable& d : view->shownScene().drawables)
+            if (d.id.rfind("robot/wrist_3_link", 0) == 0) return d.pose.translation();
+        return Eigen::Vector3d::Constant(-1.0);
+    };
+    const Eigen::Vector3d atStart = wrist();
+    view->timeline()->setTime(0.5);  // normalized: halfway through the demo
+    QVERIFY2((wrist() - atStart).norm() > 0.05, "Play moves the robot along the demo");
 }
 
 // Renders the main window the way a user sees it; SKILLBENCH_SCREENSHOT_DIR keeps the PNGs.

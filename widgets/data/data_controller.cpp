@@ -6,7 +6,7 @@
 #include <QFileDialog>
 #include <algorithm>
 
-#include "core/render/kitchen_replay.h"
+#include "core/render/skill_replay.h"
 #include "core/sim/demonstrator.h"
 #include "core/util/diagnostic.h"
 #include "widgets/data/channels_dialog.h"
@@ -24,17 +24,6 @@ namespace sb {
 namespace {
 
 constexpr std::size_t kPreviewSamples = 200;  // IK runs for each on the GUI thread
-
-// Every k-th sample, so at most kPreviewSamples remain (the last one kept).
-EeTrajectory thinned(const EeTrajectory& path) {
-    if (path.size() <= kPreviewSamples) return path;
-    EeTrajectory out;
-    out.hasGripper = path.hasGripper;
-    const double step = double(path.size() - 1) / double(kPreviewSamples - 1);
-    for (std::size_t i = 0; i < kPreviewSamples; ++i)
-        out.samples.push_back(path.samples[std::size_t(std::lround(double(i) * step))]);
-    return out;
-}
 
 bool needsChannelsStep(const PoseMap& map) {
     // The kitchen demonstrator's own columns need no correcting; a lab's logs are shown.
@@ -209,23 +198,17 @@ void DataController::showChannels() {
 }
 
 QString DataController::previewFirstDemo() {
-    const Demonstration& demo = dataset_->demos.front();
-    const QString id = toQString(demo.id);
-    EeTrajectory path;
+    const QString id = toQString(dataset_->demos.front().id);
+    const KitchenScene& scene = view_.scene();
+    std::shared_ptr<const KitchenReplay> replay;
     try {
-        path = thinned(trajectoryFromMatrix(demo.time * std::max(demo.duration, 1e-9), demo.values,
-                                            dataset_->channels, &dataset_->poseMap));
+        replay = demoReplay(scene, *dataset_, {0}, kPreviewSamples, view_.robot());
     } catch (const Error&) {
         return tr("No position is mapped, so %1 cannot be shown on the robot.").arg(id);
     }
-    RobotViewPanel* view = view_.show();
-    ReplayPaths paths;
-    paths.demos.push_back(path);
-    const KitchenScene& scene = view_.scene();
-    auto replay = std::make_shared<const KitchenReplay>(scene, replayStart(scene, path), path,
-                                                        std::move(paths), view_.robot());
+    const EeTrajectory& path = replay->played();
     const std::vector<int> unreachable = replay->unreachableSamples();
-    view->setReplay(replay);
+    view_.show()->setReplay(replay);
     // Outside the robot's workspace box is nonsense even where IK finds an arm pose for it.
     const RobotSpec& robot = scene.robot;
     std::vector<int> outside;

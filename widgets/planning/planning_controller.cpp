@@ -24,7 +24,8 @@ PlanningController::PlanningController(ProjectHost& host, SkillsController& skil
             [this](LogView::Level level, const QString& text) { host_.log(level, text); });
     connect(panel_, &PlanPanel::kitchenChanged, this,
             [this](const KitchenScene& scene, const WorldState& state) {
-                view_.show()->showKitchen(scene, state);
+                // Restored plans wait until the user turns to them; the view keeps the data.
+                if (!restoring_) view_.show()->showKitchen(scene, state);
             });
     connect(panel_, &PlanPanel::replayReady, this,
             [this](std::shared_ptr<const KitchenReplay> replay) {

@@ -85,7 +85,10 @@ void MainWindow::createControllers() {
     connect(busy_, &BusyIndicator::cancelRequested, data_, &DataController::cancelImport);
     connect(data_, &DataController::datasetImported, this, &MainWindow::showDataset);
     connect(robotView_, &RobotViewController::robotLoaded, this, [this](bool ok) {
-        if (ok && robotView_->panel()) skills_->panel()->selectSkill(-1);  // showed the old one
+        if (ok && robotView_->panel()) {
+            skills_->panel()->selectSkill(-1);  // showed the old one
+            skills_->showSelectedDemos();       // with the new robot
+        }
         planning_->setRobot(robotView_->robot());
     });
 }
@@ -121,13 +124,14 @@ void MainWindow::createDocks() {
 
 void MainWindow::showDataset(std::shared_ptr<const Dataset> dataset) {
     labeling_->stop();  // its skills are going away
-    data_->setDataset(dataset);
-    training_->setDataset(dataset);
     skills_->clear();
+    // A replay of the old data would show skills now gone; the new data's first demo follows.
     if (dataset)
-        robotView_->showAtRest();  // a replay of the old data would show skills now gone
+        robotView_->showAtRest();
     else
         static_cast<QStackedWidget*>(centralWidget())->setCurrentIndex(0);  // the start view
+    data_->setDataset(dataset);
+    training_->setDataset(dataset);
 }
 
 void MainWindow::createMenus() {

@@ -21,6 +21,12 @@
 #include "widgets/skills/skills_panel.h"
 
 namespace sb {
+namespace {
+
+// Samples of a demonstration played in the 3D view: IK runs for each on the GUI thread.
+constexpr std::size_t kDemoReplaySamples = 300;
+
+}  // namespace
 
 SkillsController::SkillsController(ProjectHost& host, DemonstrationsPanel* demos,
                                    RobotViewController& view, QUndoStack* undo, QWidget* parent)
@@ -139,7 +145,9 @@ void SkillsController::showSkill(int row) {
         if (const Demonstration* demo = dataset->find(id))
             members.push_back(static_cast<int>(demo - dataset->demos.data()));
     }
+    selectingMembers_ = true;  // shown with the skill below, not as demos
     demos_->selectDemos(members);
+    selectingMembers_ = false;
     skillDemos_ = demos_->selectedDemos();
     plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), panel_->channels(), skill.decoded});
     RobotViewPanel* view = view_.show();
@@ -159,10 +167,27 @@ void SkillsController::showSkill(int row) {
 }
 
 void SkillsController::onDemoSelectionChanged(const std::vector<int>& demos) {
-    // The user picked other demos: the band no longer belongs to what is shown.
-    if (!demos_->plot()->band() || demos == skillDemos_) return;
-    demos_->plot()->setBand(std::nullopt);
-    panel_->selectSkill(-1);
+    if (selectingMembers_) return;
+    if (demos_->plot()->band()) {
+        if (demos == skillDemos_) return;
+        // The user picked other demos: the band no longer belongs to what is shown.
+        demos_->plot()->setBand(std::nullopt);
+        panel_->selectSkill(-1);
+    }
+    showDemos(demos);
+}
+
+void SkillsController::showSelectedDemos() { showDemos(demos_->selectedDemos()); }
+
+void SkillsController::showDemos(const std::vector<int>& demos) {
+    const Dataset* dataset = host_.dataset();
+    if (!dataset || demos.empty()) return;
+    try {
+        view_.show()->setReplay(
+            demoReplay(view_.scene(), *dataset, demos, kDemoReplaySamples, view_.robot()));
+    } catch (const Error&) {
+        // No position is mapped: the plot shows the channels, the 3D view stays as it was.
+    }
 }
 
 }  // namespace sb

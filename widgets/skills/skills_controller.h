@@ -31,6 +31,8 @@ public:
     // belong to them.
     void setReport(const DiscoveryReport& report);
     void clear();
+    // The selected demos in the 3D view again (after the robot changed).
+    void showSelectedDemos();
     // Gives the skills the project's labels that belong to them (same discovery folder, skill id
     // and members); the others are dropped with a log line. skillsChanged follows.
     void restoreLabels();
@@ -48,7 +50,10 @@ signals:
 
 private:
     void showSkill(int row);
+    // A skill's band goes when the user picks other demos; the demos picked are shown in 3D.
     void onDemoSelectionChanged(const std::vector<int>& demos);
+    // The demos as coloured paths in the 3D view, the robot playing the first.
+    void showDemos(const std::vector<int>& demos);
     void onLabelsChanged();
     std::string discoveryName() const;
 
@@ -57,7 +62,8 @@ private:
     RobotViewController& view_;
     SkillsPanel* panel_;
     bool restoring_ = false;       // restored labels are not edits: the project stays unmodified
-    std::vector<int> skillDemos_;  // the demos selected for the skill whose band is shown
+    std::vector<int> skillDemos_;    // the demos selected for the skill whose band is shown
+    bool selectingMembers_ = false;  // showSkill is selecting the skill's demos
 };
 
 }  // namespace sb
