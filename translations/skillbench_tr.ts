@@ -756,10 +756,6 @@ kaynak: %2</translation>
         <translation>(projenin mutfağında yazılan hedef)</translation>
     </message>
     <message>
-        <source>Column %1: %2</source>
-        <translation>Sütun %1: %2</translation>
-    </message>
-    <message>
         <source>Ask %1 for the plan, then check it against the kitchen</source>
         <translation>Planı %1 modelinden iste, ardından mutfağa göre denetle</translation>
     </message>
@@ -932,6 +928,34 @@ kaynak: %2</translation>
         <translation>
             <numerusform>%n adım, henüz çalıştırılmadı. Çalıştırmak için Çalıştır&apos;a basın.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Column %1: </source>
+        <translation>Sütun %1: </translation>
+    </message>
+    <message>
+        <source>Line %1, column %2: </source>
+        <translation>Satır %1, sütun %2: </translation>
+    </message>
+    <message>
+        <source>Enter: plan · Shift+Enter: new line · words complete as you type</source>
+        <translation>Enter: planla · Shift+Enter: yeni satır · sözcükler yazarken tamamlanır</translation>
+    </message>
+    <message>
+        <source>Rena&amp;me…</source>
+        <translation>Yeniden a&amp;dlandır…</translation>
+    </message>
+    <message>
+        <source>Give the shown plan a name of your own</source>
+        <translation>Gösterilen plana kendi adınızı verin</translation>
+    </message>
+    <message>
+        <source>Rename plan</source>
+        <translation>Planı yeniden adlandır</translation>
+    </message>
+    <message>
+        <source>Name (empty: named after its task or goal):</source>
+        <translation>Ad (boş: görevinin veya hedefinin adını alır):</translation>
     </message>
 </context>
 <context>
@@ -1779,12 +1803,12 @@ kaynak: %2</translation>
         <translation>Oynat / duraklat (Boşluk)</translation>
     </message>
     <message>
-        <source>Time (Left / Right: one sample)</source>
-        <translation>Zaman (Sol / Sağ: bir örnek)</translation>
-    </message>
-    <message>
         <source>Playback speed</source>
         <translation>Oynatma hızı</translation>
+    </message>
+    <message>
+        <source>Time: click to go there (Left / Right: one sample)</source>
+        <translation>Zaman: oraya gitmek için tıklayın (Sol / Sağ: bir örnek)</translation>
     </message>
 </context>
 <context>

@@ -58,6 +58,7 @@ nlohmann::json planToJson(const KitchenScene& scene, const PlanRecord& plan) {
              {"location", scene.regions.at(static_cast<std::size_t>(s.skill.region)).name}});
     }
     nlohmann::json out = {{"goal", plan.goal}, {"planner", plan.planner}, {"steps", steps}};
+    if (!plan.name.empty()) out["name"] = plan.name;
     if (!plan.source.task.empty()) {
         out["task"] = plan.source.task;
         out["variation"] = plan.source.variation;
@@ -86,6 +87,7 @@ PlanRecord planFromJson(const KitchenScene& scene, const nlohmann::json& json,
     const JsonFields f(json, field, file);
     PlanRecord plan;
     plan.source = planSourceFromJson(json, file, field);
+    if (f.has("name")) plan.name = f.text("name");
     plan.goal = f.text("goal");
     plan.planner = f.text("planner");
     f.forEach("steps", [&](const JsonFields& s) { plan.steps.push_back(readStep(scene, s)); });

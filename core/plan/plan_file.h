@@ -31,6 +31,7 @@ struct PlanSource {
 
 struct PlanRecord {
     PlanSource source;
+    std::string name;     // what the user named it; empty: named after its task or goal
     std::string goal;     // the goal in the goal language (docs/goals.md)
     std::string planner;  // "symbolic", "llm" or "edited"
     Plan steps;
@@ -40,7 +41,8 @@ struct PlanRecord {
     std::string failure;  // the run's failure, when ran and !success
 };
 
-// {"task", "variation", "goal", "planner", "steps": [{"action", "object", "location"}],
+// {"name" (optional), "task", "variation", "goal", "planner", "steps": [{"action", "object",
+// "location"}],
 //  "lastRun": {"success", "failure", "steps": [{"success", "reason", "residual", ...}]}}.
 nlohmann::json planToJson(const KitchenScene& scene, const PlanRecord& plan);
 

@@ -42,6 +42,7 @@ KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTraj
     : scene_(std::move(scene)),
       played_(std::move(played)),
       paths_(std::move(paths)),
+      segments_(std::move(segments)),
       start_(start),
       robot_(robot ? std::move(robot) : bundledRobot().robot) {
     if (!robot_) armProblem_ = bundledRobot().error;
@@ -54,10 +55,11 @@ KitchenReplay::KitchenReplay(KitchenScene scene, const WorldState& start, EeTraj
         execution.step(s);
         states_.push_back(execution.state());
     }
-    solveJoints(segments);
+    std::sort(segments_.begin(), segments_.end());
+    solveJoints();
 }
 
-void KitchenReplay::solveJoints(const std::vector<std::size_t>& segments) {
+void KitchenReplay::solveJoints() {
     if (!robot_) return;
     try {
         chain_.emplace(*robot_, robot_->root, defaultTipLink(*robot_));
@@ -69,7 +71,7 @@ void KitchenReplay::solveJoints(const std::vector<std::size_t>& segments) {
     Eigen::VectorXd q = sceneHomePosture(*chain_, scene_, world);
     home_ = jointValues(q, 1.0);
     std::vector<std::size_t> bounds{0};
-    for (std::size_t s : segments)
+    for (std::size_t s : segments_)
         if (s > bounds.back() && s < played_.size()) bounds.push_back(s);
     bounds.push_back(played_.size());
     joints_.reserve(played_.size());
@@ -123,6 +125,23 @@ std::size_t KitchenReplay::sampleAt(double t) const {
     if (i >= played_.size()) return played_.size() - 1;
     if (i > 0 && time - played_.samples[i - 1].t < played_.samples[i].t - time) --i;
     return i;
+}
+
+std::vector<double> KitchenReplay::segmentStarts() const {
+    std::vector<double> out;
+    if (played_.samples.empty()) return out;
+    const double span = duration();
+    for (std::size_t s : segments_) {
+        const std::size_t i = std::min(s, played_.size() - 1);
+        out.push_back(span > 0.0 ? (played_.samples[i].t - played_.samples.front().t) / span : 0.0);
+    }
+    return out;
+}
+
+int KitchenReplay::segmentAt(double t) const {
+    if (segments_.empty()) return -1;
+    const auto it = std::upper_bound(segments_.begin(), segments_.end(), sampleAt(t));
+    return std::max(0, static_cast<int>(it - segments_.begin()) - 1);
 }
 
 SceneDescription KitchenReplay::describe(double t) const {

@@ -46,6 +46,10 @@ public:
     // The sample at normalized time t in [0, 1] (clamped), nearest in time.
     std::size_t sampleAt(double t) const;
     const WorldState& stateAt(std::size_t sample) const { return states_[sample]; }
+    // The normalized time at which each segment (plan step) begins; empty without segments.
+    std::vector<double> segmentStarts() const;
+    // The segment playing at normalized time t; -1 without segments.
+    int segmentAt(double t) const;
 
     // Whether the arm is drawn; false when the robot had no usable chain.
     bool hasRobot() const { return chain_.has_value(); }
@@ -68,13 +72,14 @@ public:
     SceneDescription describe(double t) const;
 
 private:
-    void solveJoints(const std::vector<std::size_t>& segments);
+    void solveJoints();
     JointValues jointValues(const Eigen::VectorXd& q, double gripper) const;
     void addPaths(SceneDescription& out) const;
 
     KitchenScene scene_;
     EeTrajectory played_;
     ReplayPaths paths_;
+    std::vector<std::size_t> segments_;
     WorldState start_;
     std::vector<WorldState> states_;  // one per sample of played_
     std::shared_ptr<const RobotModel> robot_;

@@ -10,8 +10,8 @@
 #include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
-#include <QLineSeries>
 #include <QLineEdit>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QSettings>
@@ -27,19 +27,21 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/render/kitchen_replay.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/channel_plot.h"
 #include "widgets/data/data_controller.h"
 #include "widgets/data/demo_table_model.h"
 #include "widgets/data/demonstrations_panel.h"
 #include "widgets/data/problem_table_model.h"
 #include "widgets/data/problems_dialog.h"
-#include "widgets/shell/app_settings.h"
-#include "core/render/kitchen_replay.h"
+#include "widgets/planning/goal_edit.h"
 #include "widgets/planning/plan_panel.h"
+#include "widgets/planning/planning_controller.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
 #include "widgets/robot_view/timeline.h"
-#include "widgets/planning/planning_controller.h"
+#include "widgets/shell/app_settings.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
 #include "widgets/shell/qt_text.h"
@@ -47,7 +49,6 @@
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
-#include "tests/widgets/quiet_prompts.h"
 
 namespace {
 
@@ -455,7 +456,8 @@ void MainWindowTest::layoutIsRestoredAndReset() {
     QVERIFY(reset);
     reset->trigger();
     QTRY_VERIFY(skills2->isVisible());
-    QTRY_VERIFY2(std::abs(demos2->width() - 460) <= 12, qPrintable(QString::number(demos2->width())));
+    QTRY_VERIFY2(std::abs(demos2->width() - 460) <= 12,
+                 qPrintable(QString::number(demos2->width())));
     reopened.close();
 }
 
@@ -478,8 +480,9 @@ void MainWindowTest::fitsSmallScreens() {
         lastWidth = skills->width();
         if (!dir.isEmpty()) {
             QTest::qWait(100);
-            QVERIFY(window_->grab().save(QString::fromLocal8Bit(dir) +
-                                         QString("/window-%1x%2.png").arg(size.width()).arg(size.height())));
+            QVERIFY(window_->grab().save(
+                QString::fromLocal8Bit(dir) +
+                QString("/window-%1x%2.png").arg(size.width()).arg(size.height())));
         }
     }
 }

@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QCompleter>
 #include <QDir>
+#include <QFont>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -25,8 +26,11 @@
 #include "core/sim/demonstrator.h"
 #include "core/util/diagnostic.h"
 #include "tests/support/temp_dir.h"
+#include "widgets/planning/goal_edit.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/planning/plan_step_model.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/robot_view/timeline.h"
 
 namespace {
 
@@ -128,6 +132,20 @@ void PlanPanelTest::goalErrorsShowInline() {
     QVERIFY(panel.goalError()->text().contains("pan"));
     QVERIFY(!panel.planButton()->isEnabled());
     shoot(panel, "plan-goal-error");
+    // A goal over several lines: the error names the line and the column in it.
+    panel.goalEdit()->setText("in(tomato, pot) and\nin(salt, pan)");
+    QVERIFY2(panel.goalError()->text().startsWith("Line 2, column 10:"),
+             qPrintable(panel.goalError()->text()));
+    // Shift+Enter starts a new line; Enter plans.
+    panel.goalEdit()->setText("in(tomato, pot)");
+    QTest::keyClick(panel.goalEdit(), Qt::Key_Return, Qt::ShiftModifier);
+    QTest::keyClicks(panel.goalEdit(), "and in(potato, pot)");
+    QCOMPARE(panel.goalEdit()->text(), QString("in(tomato, pot)\nand in(potato, pot)"));
+    QVERIFY(panel.goalError()->isHidden());
+    QTest::keyClick(panel.goalEdit(), Qt::Key_Return);
+    QVERIFY(panel.isRunning() || panel.statusText().contains("planned"));
+    QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), kTimeoutMs);
+    QVERIFY2(panel.stepModel()->rowCount() >= 4, qPrintable(panel.statusText()));
 
     // Completion: the tail of a location name being typed.
     panel.goalEdit()->clear();
@@ -225,6 +243,25 @@ void PlanPanelTest::planEditUndoRun() {
     QVERIFY(replay->samples() > 100);  // both steps, one after the other
     QVERIFY(replay->duration() > 0);
 
+    // The replay and the step list are one: the timeline carries a mark per step, and the step
+    // being played is highlighted, until another replay takes the view.
+    sb::RobotViewPanel view;
+    view.setReplay(replay);
+    const std::vector<double> marks = view.timeline()->marks();
+    QCOMPARE(marks.size(), std::size_t(2));
+    QCOMPARE(marks[0], 0.0);
+    QVERIFY(marks[1] > 0.2 && marks[1] < 0.8);
+    panel.showReplayTime(replay.get(), 0.0);
+    QCOMPARE(steps.playedRow(), 0);
+    panel.showReplayTime(replay.get(), marks[1] + 0.02);
+    QCOMPARE(steps.playedRow(), 1);
+    QVERIFY(steps.data(steps.index(1, 0), Qt::BackgroundRole).isValid());
+    QVERIFY(steps.data(steps.index(1, 0), Qt::FontRole).value<QFont>().bold());
+    QVERIFY(!steps.data(steps.index(0, 0), Qt::BackgroundRole).isValid());
+    shoot(panel, "plan-replay-step-2");
+    panel.showReplayTime(nullptr, 0.5);
+    QCOMPARE(steps.playedRow(), -1);
+
     // Saved and restored with the last run's results.
     const nlohmann::json saved = panel.plansJson();
     QCOMPARE(saved.size(), std::size_t(1));
@@ -293,7 +330,8 @@ void PlanPanelTest::severalPlansInTheProject() {
     panel.setPlansJson(plans, "p.sbproj");
     QCOMPARE(panel.planCombo()->count(), 2);
     QCOMPARE(panel.planCombo()->itemText(0), QString("1. holding(salt)"));
-    QCOMPARE(panel.planCombo()->itemText(1), QString("2. in(tomato, pot)"));
+    // A plan of a task is named after the task.
+    QCOMPARE(panel.planCombo()->itemText(1), QString("2. Place a tomato into the pot"));
     QCOMPARE(panel.goalEdit()->text(), QString("holding(salt)"));
     QVERIFY(cell(*panel.stepModel(), 0, sb::PlanStepModel::Result).contains("candidate plan 4"));
     const nlohmann::json saved = panel.plansJson();
@@ -337,6 +375,25 @@ void PlanPanelTest::severalPlansInTheProject() {
     QVERIFY(restoreError(panel, bad).contains("plans[1].steps[0].object"));
     QCOMPARE(panel.planCombo()->count(), 2);
     QVERIFY(panel.plansJson() == saved);
+
+    // Names: a long goal is named by its first atoms; a name of the user's is kept in the
+    // project, and an empty one brings the automatic name back.
+    panel.newPlan();
+    QVERIFY(!panel.renamePlanButton()->isEnabled());  // nothing to name yet
+    panel.goalEdit()->setText("in(tomato, pot) and in(salt, pot) and in(milk, pot)");
+    QCOMPARE(panel.planCombo()->currentText(), QString("3. in(tomato, pot) and in(salt, pot) …"));
+    QVERIFY(panel.renamePlanButton()->isEnabled());
+    panel.renamePlan("  Stew ");
+    QCOMPARE(panel.planCombo()->currentText(), QString("3. Stew"));
+    QCOMPARE(panel.plansJson()[2]["name"].get<std::string>(), "Stew");
+    panel.selectPlan(0);
+    QCOMPARE(panel.planCombo()->itemText(2), QString("3. Stew"));
+    panel.selectPlan(2);
+    panel.renamePlan("");
+    QVERIFY(!panel.plansJson()[2].contains("name"));
+    QCOMPARE(panel.planCombo()->currentText(), QString("3. in(tomato, pot) and in(salt, pot) …"));
+    shoot(panel, "plan-names");
+    panel.deletePlan();
 
     // Nothing to delete in an empty list.
     panel.setPlansJson(nlohmann::json::array(), "p.sbproj");

@@ -155,6 +155,17 @@ void RobotViewTest::playStepAndKeysMoveTheTime() {
     QTRY_VERIFY(timeline->time() < 0.5);
     QVERIFY(timeline->isPlaying());
     timeline->pause();
+
+    // A click on the track goes to that time at once (not one page step towards it).
+    QWidget* track = timeline->track();
+    timeline->setTime(0.1);
+    QTest::mouseClick(track, Qt::LeftButton, {},
+                      QPoint(track->width() * 3 / 4, track->height() / 2));
+    QVERIFY2(std::abs(timeline->time() - 0.75) < 0.03,
+             qPrintable(QString::number(timeline->time())));
+    QTest::mouseClick(track, Qt::LeftButton, {}, QPoint(track->width() / 5, track->height() / 2));
+    QVERIFY2(std::abs(timeline->time() - 0.2) < 0.03,
+             qPrintable(QString::number(timeline->time())));
 }
 
 // Clicking into the 3D view gives the keyboard to its Qt3D window; Space and the arrows still

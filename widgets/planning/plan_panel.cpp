@@ -22,12 +22,15 @@
 #include "core/plan/plan_file.h"
 #include "core/plan/skill_library.h"
 #include "core/util/diagnostic.h"
+#include "widgets/planning/goal_edit.h"
 #include "widgets/planning/plan_step_model.h"
 #include "widgets/planning/plan_task.h"
 #include "widgets/shell/qt_text.h"
 
 namespace sb {
 namespace {
+
+constexpr int kShownStepRows = 8;
 
 // Combos for the action, object and location of a step; a choice is one undoable edit.
 class StepDelegate : public QStyledItemDelegate {
@@ -95,13 +98,14 @@ PlanPanel::PlanPanel(QWidget* parent)
         problem_->setText(steps_->problem());
         problem_->setVisible(!steps_->problem().isEmpty());
         updateButtons();
+        replay_.reset();  // it played other steps
         if (showingPlan_) return;
         ran_ = false;
         planner_ = QStringLiteral("edited");
         emit plansChanged();
     });
     // The list names each plan by its goal.
-    connect(goal_, &QLineEdit::textChanged, this, &PlanPanel::refreshPlanList);
+    connect(goal_, &GoalEdit::textChanged, this, &PlanPanel::refreshPlanList);
     connect(this, &PlanPanel::plansChanged, this, &PlanPanel::refreshPlanList);
     refreshPlanList();
     showStatus(tr("Type a goal or pick a task, then press Plan."));
@@ -137,6 +141,10 @@ QWidget* PlanPanel::createSteps() {
     view_->setToolTip(
         tr("Double-click an action, object or location to change it; drag a row "
            "to reorder"));
+    // At least eight steps in view; the dock scrolls when it is smaller than that.
+    view_->setMinimumHeight(view_->horizontalHeader()->sizeHint().height() +
+                            kShownStepRows * view_->verticalHeader()->defaultSectionSize() +
+                            2 * view_->frameWidth());
     row->addWidget(view_, 1);
     connect(view_->selectionModel(), &QItemSelectionModel::currentChanged, this,
             &PlanPanel::updateButtons);
@@ -357,6 +365,7 @@ void PlanPanel::updateButtons() {
     goal_->setEnabled(!busy);
     planCombo_->setEnabled(!busy);
     newPlan_->setEnabled(!busy);
+    renamePlan_->setEnabled(!busy && !shownPlanEmpty());
     deletePlan_->setEnabled(!busy && (plans_.size() > 1 || !shownPlanEmpty()));
 }
 
@@ -413,8 +422,15 @@ void PlanPanel::onRan(const RunOutcome& outcome) {
     }
     emit logMessage(run.success ? LogView::Level::Info : LogView::Level::Warning,
                     toQString(planRunText(run)));
-    if (outcome.replay) emit replayReady(outcome.replay);
+    replay_ = outcome.replay;
+    if (replay_) emit replayReady(replay_);
     emit plansChanged();
+}
+
+void PlanPanel::showReplayTime(const KitchenReplay* shown, double t) {
+    const int step = replay_ && shown == replay_.get() ? replay_->segmentAt(t) : -1;
+    steps_->setPlayedRow(step);
+    if (steps_->playedRow() >= 0) view_->scrollTo(steps_->index(step, 0));
 }
 
 void PlanPanel::cancel() {

@@ -22,7 +22,6 @@ class QComboBox;
 class QCompleter;
 class QLabel;
 class QLayout;
-class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QRadioButton;
@@ -32,6 +31,7 @@ class QUndoStack;
 
 namespace sb {
 
+class GoalEdit;
 class PlanStepModel;
 class PlanTask;
 struct PlanOutcome;
@@ -73,6 +73,10 @@ public:
     void selectPlan(int index);
     void newPlan();
     void deletePlan();
+    // Names the shown plan; an empty name restores the automatic one (its task, or the start
+    // of its goal). The Rename button asks for it.
+    void renamePlan(const QString& name);
+    QPushButton* renamePlanButton() const { return renamePlan_; }
 
     // Plans the goal on a worker thread; false (with the reason shown) when it cannot start.
     bool plan();
@@ -80,12 +84,15 @@ public:
     bool run();
     void cancel();
     void stopAndWait();
+    // The 3D view shows `shown` at normalized time t: while that is the last run's replay, the
+    // step it plays is highlighted (and scrolled to); otherwise none is.
+    void showReplayTime(const KitchenReplay* shown, double t);
     bool isRunning() const;
 
     // The kitchen the steps refer to (a task variation or the project's).
     const KitchenScene& kitchen() const;
     PlanStepModel* stepModel() const { return steps_; }
-    QLineEdit* goalEdit() const { return goal_; }
+    GoalEdit* goalEdit() const { return goal_; }
     QLabel* goalError() const { return goalError_; }
     QCompleter* completer() const { return completer_; }
     QComboBox* planCombo() const { return planCombo_; }
@@ -126,6 +133,9 @@ private:
     void fillPlan(const nlohmann::json& plan);
     void refreshPlanList();
     QString planListText(int index) const;
+    // A plan's name when the user gave none: the task's title while the goal is the task's,
+    // else the first atoms of the goal.
+    QString automaticName(const QString& goal, const std::string& taskId) const;
     QWidget* createSteps();
     QLayout* createStepButtons(QWidget* box);
     void chooseTask();
@@ -151,9 +161,11 @@ private:
     std::optional<ProviderConfig> provider_;
     QUndoStack* ownStack_;
     QString planner_ = QStringLiteral("edited");
+    QString name_;  // the shown plan's, as the user named it
     bool ran_ = false;
     bool runSuccess_ = false;
     QString runFailure_;
+    std::shared_ptr<const KitchenReplay> replay_;  // of the last run
     // The Plan list: entries as Project::plans holds them (null: a new, empty plan); the shown
     // one's entry is refreshed from the widgets when another is shown or the list is saved.
     std::vector<nlohmann::json> plans_{nlohmann::json()};
@@ -165,9 +177,10 @@ private:
     QComboBox* planCombo_ = nullptr;
     QPushButton* newPlan_ = nullptr;
     QPushButton* deletePlan_ = nullptr;
+    QPushButton* renamePlan_ = nullptr;
     QComboBox* taskCombo_ = nullptr;
     QSpinBox* variation_ = nullptr;
-    QLineEdit* goal_ = nullptr;
+    GoalEdit* goal_ = nullptr;
     QCompleter* completer_ = nullptr;
     QLabel* goalError_ = nullptr;
     QRadioButton* symbolic_ = nullptr;

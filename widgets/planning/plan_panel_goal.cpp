@@ -9,7 +9,6 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
@@ -18,10 +17,20 @@
 #include <algorithm>
 
 #include "core/util/diagnostic.h"
+#include "widgets/planning/goal_edit.h"
 #include "widgets/planning/plan_step_model.h"
 #include "widgets/shell/qt_text.h"
 
 namespace sb {
+namespace {
+
+// "Column 12: " on a one-line goal, "Line 2, column 5: " on a longer one.
+QString errorPlace(const QString& text, const Diagnostic& d) {
+    if (!text.contains('\n')) return PlanPanel::tr("Column %1: ").arg(d.column);
+    return PlanPanel::tr("Line %1, column %2: ").arg(d.line).arg(d.column);
+}
+
+}  // namespace
 
 QWidget* PlanPanel::createGoalBox() {
     auto* box = new QWidget(this);
@@ -46,8 +55,9 @@ QWidget* PlanPanel::createGoalBox() {
     form->addRow(tr("Goal:"), createGoalField(box));
 
     symbolic_ = new QRadioButton(tr("&Symbolic"), box);
-    symbolic_->setToolTip(tr("Search over the kitchen's symbolic state: the plan that changes "
-                             "least beyond the goal, then the shortest"));
+    symbolic_->setToolTip(
+        tr("Search over the kitchen's symbolic state: the plan that changes "
+           "least beyond the goal, then the shortest"));
     symbolic_->setChecked(true);
     llm_ = new QRadioButton(tr("&LLM"), box);
     auto* group = new QButtonGroup(box);
@@ -74,20 +84,18 @@ QWidget* PlanPanel::createGoalBox() {
 
 // The goal line with word completion, and the parse error under it.
 QLayout* PlanPanel::createGoalField(QWidget* box) {
-    goal_ = new QLineEdit(box);
+    goal_ = new GoalEdit(box);
     goal_->setPlaceholderText(tr("e.g. in(tomato, pot) and every sour at left of stove"));
-    goal_->setClearButtonEnabled(true);
+    goal_->setToolTip(tr("Enter: plan · Shift+Enter: new line · words complete as you type"));
     completer_ = new QCompleter(new QStringListModel(this), this);
     completer_->setCaseSensitivity(Qt::CaseInsensitive);
     completer_->setCompletionMode(QCompleter::PopupCompletion);
-    completer_->setWidget(goal_);
+    goal_->setCompleter(completer_);
     connect(completer_, qOverload<const QString&>(&QCompleter::activated), this,
             &PlanPanel::insertCompletion);
-    connect(goal_, &QLineEdit::textEdited, this, &PlanPanel::completeWord);
-    connect(goal_, &QLineEdit::textChanged, this, &PlanPanel::parseGoalText);
-    connect(goal_, &QLineEdit::returnPressed, this, [this] {
-        if (!completer_->popup()->isVisible()) plan();
-    });
+    connect(goal_, &GoalEdit::textEdited, this, &PlanPanel::completeWord);
+    connect(goal_, &GoalEdit::textChanged, this, &PlanPanel::parseGoalText);
+    connect(goal_, &GoalEdit::returnPressed, this, &PlanPanel::plan);
     goalError_ = new QLabel(box);
     goalError_->setStyleSheet(QString::fromLatin1(kPlanErrorStyle));
     goalError_->setWordWrap(true);
@@ -109,7 +117,7 @@ void PlanPanel::parseGoalText() {
             goalValue_ = parseGoal(kitchen(), text.toStdString());
         } catch (const InputError& e) {
             const Diagnostic& d = e.diagnostic();
-            goalError_->setText(tr("Column %1: %2").arg(d.column).arg(toQString(d.message)));
+            goalError_->setText(errorPlace(goal_->text(), d) + toQString(d.message));
             goalError_->show();
         }
     }
@@ -130,7 +138,9 @@ void PlanPanel::completeWord() {
         if (completer_->completionCount() == 1 &&
             completer_->currentCompletion().compare(prefix, Qt::CaseInsensitive) == 0)
             break;
-        completer_->complete();
+        QRect at = goal_->cursorRect();
+        at.setWidth(std::max(200, completer_->popup()->sizeHintForColumn(0) + 24));
+        completer_->complete(at);
         return;
     }
     completer_->popup()->hide();

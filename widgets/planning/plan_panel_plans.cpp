@@ -1,6 +1,7 @@
 // The Plan panel's list of plans: the project keeps several, one is shown and edited at a time.
 #include <QComboBox>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -8,6 +9,7 @@
 
 #include "core/plan/plan_file.h"
 #include "core/util/diagnostic.h"
+#include "widgets/planning/goal_edit.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/planning/plan_step_model.h"
 #include "widgets/shell/qt_text.h"
@@ -30,9 +32,19 @@ QLayout* PlanPanel::createPlanList(QWidget* box) {
     newPlan_->setToolTip(tr("Start another plan; the shown one stays in the list"));
     deletePlan_ = new QPushButton(tr("Dele&te"), box);
     deletePlan_->setToolTip(tr("Remove the shown plan from the project"));
+    renamePlan_ = new QPushButton(tr("Rena&me…"), box);
+    renamePlan_->setToolTip(tr("Give the shown plan a name of your own"));
     row->addWidget(planCombo_, 1);
     row->addWidget(newPlan_);
+    row->addWidget(renamePlan_);
     row->addWidget(deletePlan_);
+    connect(renamePlan_, &QPushButton::clicked, this, [this] {
+        bool ok = false;
+        const QString name = QInputDialog::getText(
+            this, tr("Rename plan"), tr("Name (empty: named after its task or goal):"),
+            QLineEdit::Normal, name_, &ok);
+        if (ok) renamePlan(name);
+    });
     connect(planCombo_, &QComboBox::activated, this, &PlanPanel::selectPlan);
     connect(newPlan_, &QPushButton::clicked, this, &PlanPanel::newPlan);
     connect(deletePlan_, &QPushButton::clicked, this, &PlanPanel::deletePlan);
@@ -44,6 +56,7 @@ nlohmann::json PlanPanel::shownPlanJson() const {
     PlanRecord record;
     const int t = taskCombo_->currentIndex() - 1;
     if (t >= 0) record.source = {tasks_[static_cast<std::size_t>(t)].id, variation_->value() - 1};
+    record.name = name_.toStdString();
     record.goal = goal_->text().toStdString();
     record.planner = planner_.toStdString();
     record.steps = steps_->plan();
@@ -109,6 +122,7 @@ void PlanPanel::fillPlan(const nlohmann::json& plan) {
             taskCombo_->setCurrentIndex(0);
         }
         goal_->clear();
+        name_.clear();
         chooseTask();
         steps_->setPlan({});
         planner_ = QStringLiteral("edited");
@@ -129,6 +143,7 @@ void PlanPanel::fillPlan(const nlohmann::json& plan) {
     applyKitchen(std::move(loaded.kitchen));
     const PlanRecord& record = loaded.record;
     goal_->setText(toQString(record.goal));
+    name_ = toQString(record.name);
     steps_->setPlan(record.steps, record.ran ? record.results : std::vector<StepSummary>{});
     planner_ = toQString(record.planner);
     ran_ = record.ran;
@@ -144,14 +159,39 @@ QString PlanPanel::planListText(int index) const {
     // The shown plan from the widgets (no serializing per keystroke), the others as saved.
     const nlohmann::json& saved = plans_[static_cast<std::size_t>(index)];
     const bool shown = index == shown_;
-    QString goal = shown             ? goal_->text().trimmed()
-                   : saved.is_null() ? QString()
-                                     : toQString(saved.value("goal", std::string())).trimmed();
-    if (goal.isEmpty()) {
-        const bool empty = shown ? shownPlanEmpty() : saved.is_null();
-        goal = empty ? tr("(new plan)") : tr("(no goal)");
+    const auto field = [&saved](const char* key) {
+        return saved.is_object() ? toQString(saved.value(key, std::string())) : QString();
+    };
+    QString name = shown ? name_ : field("name");
+    if (name.isEmpty()) {
+        const int t = taskCombo_->currentIndex() - 1;
+        const std::string task = !shown   ? field("task").toStdString()
+                                 : t >= 0 ? tasks_[static_cast<std::size_t>(t)].id
+                                          : std::string();
+        name = automaticName(shown ? goal_->text() : field("goal"), task);
     }
-    return tr("%1. %2").arg(index + 1).arg(goal);
+    if (name.isEmpty()) {
+        const bool empty = shown ? shownPlanEmpty() : saved.is_null();
+        name = empty ? tr("(new plan)") : tr("(no goal)");
+    }
+    return tr("%1. %2").arg(index + 1).arg(name);
+}
+
+QString PlanPanel::automaticName(const QString& goal, const std::string& taskId) const {
+    const QString text = goal.simplified();
+    for (const Task& t : tasks_)
+        if (t.id == taskId && text == toQString(t.goal).simplified()) return toQString(t.name);
+    constexpr int kLongest = 40;
+    if (text.size() <= kLongest) return text;
+    // Cut after a whole atom: before the last " and " that leaves it short enough.
+    const int cut = static_cast<int>(text.left(kLongest).lastIndexOf(QStringLiteral(" and ")));
+    return (cut > 0 ? text.left(cut) : text.left(kLongest)) + QStringLiteral(" …");
+}
+
+void PlanPanel::renamePlan(const QString& name) {
+    if (name.trimmed() == name_) return;
+    name_ = name.trimmed();
+    emit plansChanged();  // and the list shows the name
 }
 
 void PlanPanel::refreshPlanList() {

@@ -3,6 +3,7 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QFont>
 #include <QMimeData>
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -74,6 +75,7 @@ void PlanStepModel::setPlan(Plan plan, std::vector<StepSummary> results) {
     beginResetModel();
     plan_ = std::move(plan);
     results_ = std::move(results);
+    playedRow_ = -1;
     validate();
     endResetModel();
     emit planChanged();
@@ -132,6 +134,15 @@ void PlanStepModel::setResult(int row, const StepSummary& summary) {
         results_.resize(static_cast<std::size_t>(row + 1));
     results_[static_cast<std::size_t>(row)] = summary;
     emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
+}
+
+void PlanStepModel::setPlayedRow(int row) {
+    if (row < 0 || row >= rowCount()) row = -1;
+    if (row == playedRow_) return;
+    const int before = playedRow_;
+    playedRow_ = row;
+    for (int r : {before, row})
+        if (r >= 0) emit dataChanged(index(r, 0), index(r, ColumnCount - 1));
 }
 
 void PlanStepModel::validate() {
@@ -221,7 +232,15 @@ QVariant PlanStepModel::data(const QModelIndex& index, int role) const {
             return {};
         case Qt::BackgroundRole:
             if (invalid) return QBrush(QColor(255, 220, 220));
+            if (row == playedRow_) return QBrush(QColor(255, 236, 170));
             return {};
+        case Qt::FontRole:
+            if (row != playedRow_) return {};
+            {
+                QFont bold;
+                bold.setBold(true);
+                return bold;
+            }
         case Qt::ForegroundRole:
             if (index.column() == Result && row < static_cast<int>(results_.size()))
                 return QBrush(failed ? QColor(170, 0, 0) : QColor(0, 120, 0));

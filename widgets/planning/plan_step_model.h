@@ -49,6 +49,11 @@ public:
     void setResult(int row, const StepSummary& summary);
     const std::vector<StepSummary>& results() const { return results_; }
 
+    // The step the 3D replay is playing, highlighted (-1: none); kept until the next change of
+    // the steps.
+    void setPlayedRow(int row);
+    int playedRow() const { return playedRow_; }
+
     // The first step whose precondition fails (-1: all can run) and why; or, when all can run,
     // what the plan misses of the goal (invalidRow() is then -1).
     int invalidRow() const { return invalidRow_; }
@@ -86,6 +91,7 @@ private:
     QUndoStack* stack_ = nullptr;
     int kitchenGeneration_ = 0;
     int invalidRow_ = -1;
+    int playedRow_ = -1;
     QString problem_;
 };
 

@@ -8,6 +8,7 @@
 #include "widgets/planning/plan_panel.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/robot_view/timeline.h"
 #include "widgets/shell/project_host.h"
 #include "widgets/shell/qt_text.h"
 #include "widgets/skills/skill_table_model.h"
@@ -27,10 +28,7 @@ PlanningController::PlanningController(ProjectHost& host, SkillsController& skil
                 // Restored plans wait until the user turns to them; the view keeps the data.
                 if (!restoring_) view_.show()->showKitchen(scene, state);
             });
-    connect(panel_, &PlanPanel::replayReady, this,
-            [this](std::shared_ptr<const KitchenReplay> replay) {
-                view_.show()->setReplay(std::move(replay));
-            });
+    connect(panel_, &PlanPanel::replayReady, this, &PlanningController::playRun);
     connect(panel_, &PlanPanel::plansChanged, this, [this] {
         if (restoring_) return;
         host_.changeProject([this](Project& p) { p.plans = panel_->plansJson(); });
@@ -38,6 +36,19 @@ PlanningController::PlanningController(ProjectHost& host, SkillsController& skil
     connect(&skills_, &SkillsController::skillsChanged, this, &PlanningController::updateSkills);
     connect(&skills_, &SkillsController::labelsEdited, this,
             [this] { panel_->setLabels(skills_.panel()->model()->labels()); });
+}
+
+void PlanningController::playRun(std::shared_ptr<const KitchenReplay> replay) {
+    RobotViewPanel* view = view_.show();
+    connect(view->timeline(), &Timeline::timeChanged, this, &PlanningController::followReplay,
+            Qt::UniqueConnection);
+    view->setReplay(std::move(replay));
+    followReplay(0.0);
+    view->timeline()->play();
+}
+
+void PlanningController::followReplay(double t) {
+    if (const RobotViewPanel* view = view_.panel()) panel_->showReplayTime(view->replay(), t);
 }
 
 void PlanningController::setRobot(std::shared_ptr<const RobotModel> robot) {

@@ -10,6 +10,7 @@ class QWidget;
 
 namespace sb {
 
+class KitchenReplay;
 class PlanPanel;
 class ProjectHost;
 struct RobotModel;
@@ -32,6 +33,10 @@ public:
     void stopAndWait();
 
 private:
+    // Shows a run's replay and plays it at once, the step being played highlighted.
+    void playRun(std::shared_ptr<const KitchenReplay> replay);
+    void followReplay(double t);  // the timeline moved
+
     ProjectHost& host_;
     SkillsController& skills_;
     RobotViewController& view_;

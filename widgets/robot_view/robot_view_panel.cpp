@@ -45,6 +45,7 @@ RobotViewPanel::~RobotViewPanel() = default;
 
 void RobotViewPanel::showKitchen(const KitchenScene& scene, const WorldState& state) {
     timeline_->pause();
+    timeline_->setMarks({}, {});
     replay_.reset();
     // A replay of nothing draws the robot at home, posed as every replay's first frame is.
     const KitchenReplay rest(scene, state, EeTrajectory{}, {}, robot_);
@@ -61,6 +62,11 @@ void RobotViewPanel::setReplay(std::shared_ptr<const KitchenReplay> replay) {
     replay_ = std::move(replay);
     if (!replay_) return;
     timeline_->setLength(replay_->duration(), static_cast<int>(replay_->samples()));
+    // A plan's replay: one mark per step, numbered as the step list is.
+    std::vector<double> starts = replay_->segmentStarts();
+    QStringList labels;
+    for (std::size_t i = 0; i < starts.size(); ++i) labels << QString::number(i + 1);
+    timeline_->setMarks(std::move(starts), labels);
     timeline_->setTime(0.0);
     display(replay_->describe(0.0));
     frameOnce(shown_);

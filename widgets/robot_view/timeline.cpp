@@ -6,9 +6,12 @@
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
+#include <QStyleOptionSlider>
 #include <QToolButton>
 #include <algorithm>
 #include <cmath>
@@ -22,10 +25,81 @@ const double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
 
 }  // namespace
 
+// The time slider: a click anywhere on the groove seeks there (and may go on dragging), and
+// each mark is a tick with its label above the groove.
+class TimelineTrack : public QSlider {
+public:
+    explicit TimelineTrack(QWidget* parent) : QSlider(Qt::Horizontal, parent) {
+        setMinimumHeight(fontMetrics().height() + 18);
+    }
+
+    void setMarks(std::vector<double> times, QStringList labels) {
+        times_ = std::move(times);
+        labels_ = std::move(labels);
+        update();
+    }
+    const std::vector<double>& marks() const { return times_; }
+
+protected:
+    void mousePressEvent(QMouseEvent* event) override {
+        if (event->button() == Qt::LeftButton) {
+            QStyleOptionSlider option;
+            initStyleOption(&option);
+            const QRect handle =
+                style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
+            if (!handle.contains(event->position().toPoint()))
+                setValue(valueAt(event->position().toPoint().x()));
+        }
+        QSlider::mousePressEvent(event);
+    }
+
+    void paintEvent(QPaintEvent* event) override {
+        QSlider::paintEvent(event);
+        if (times_.empty()) return;
+        QPainter painter(this);
+        painter.setPen(palette().color(QPalette::WindowText));
+        const QFontMetrics metrics = fontMetrics();
+        int lastRight = -1000;
+        for (std::size_t i = 0; i < times_.size(); ++i) {
+            const int x = xAt(times_[i]);
+            painter.drawLine(x, height() - 6, x, height() - 1);
+            const QString label = i < static_cast<std::size_t>(labels_.size())
+                                      ? labels_[static_cast<int>(i)]
+                                      : QString();
+            const int w = metrics.horizontalAdvance(label);
+            if (x - w / 2 <= lastRight + 4) continue;  // crowded: the tick alone
+            painter.drawText(x - w / 2, metrics.ascent(), label);
+            lastRight = x + w / 2;
+        }
+    }
+
+private:
+    QRect groove() const {
+        QStyleOptionSlider option;
+        initStyleOption(&option);
+        const int handle =
+            style()
+                ->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this)
+                .width();
+        return rect().adjusted(handle / 2, 0, -(handle - handle / 2), 0);
+    }
+    int xAt(double t) const {
+        const QRect g = groove();
+        return g.left() + static_cast<int>(std::lround(t * g.width()));
+    }
+    int valueAt(int x) const {
+        const QRect g = groove();
+        return QStyle::sliderValueFromPosition(minimum(), maximum(), x - g.left(), g.width());
+    }
+
+    std::vector<double> times_;
+    QStringList labels_;
+};
+
 Timeline::Timeline(QWidget* parent)
     : QWidget(parent),
       play_(new QToolButton(this)),
-      slider_(new QSlider(Qt::Horizontal, this)),
+      slider_(new TimelineTrack(this)),
       clock_(new QLabel(this)),
       speed_(new QComboBox(this)),
       loop_(new QCheckBox(tr("Loop"), this)) {
@@ -34,7 +108,7 @@ Timeline::Timeline(QWidget* parent)
     play_->setToolTip(tr("Play / pause (Space)"));
     play_->setFocusPolicy(Qt::NoFocus);
     slider_->setRange(0, kSliderSteps);
-    slider_->setToolTip(tr("Time (Left / Right: one sample)"));
+    slider_->setToolTip(tr("Time: click to go there (Left / Right: one sample)"));
     slider_->setFocusPolicy(Qt::NoFocus);
     for (double s : kSpeeds) speed_->addItem(QStringLiteral("%1\u00d7").arg(s), s);
     speed_->setCurrentIndex(2);
@@ -64,6 +138,14 @@ void Timeline::setLength(double seconds, int samples) {
     samples_ = std::max(2, samples);
     showTime();
 }
+
+void Timeline::setMarks(std::vector<double> times, QStringList labels) {
+    slider_->setMarks(std::move(times), std::move(labels));
+}
+
+const std::vector<double>& Timeline::marks() const { return slider_->marks(); }
+
+QWidget* Timeline::track() const { return slider_; }
 
 double Timeline::speed() const { return speed_->currentData().toDouble(); }
 

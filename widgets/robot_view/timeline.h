@@ -2,16 +2,19 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QStringList>
 #include <QTimer>
 #include <QWidget>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QLabel;
-class QSlider;
 class QToolButton;
 
 namespace sb {
+
+class TimelineTrack;
 
 class Timeline : public QWidget {
     Q_OBJECT
@@ -27,6 +30,11 @@ public:
     void setSpeed(double factor);  // one of 0.25, 0.5, 1, 2, 4; others pick the nearest
     bool loops() const;
     void setLoop(bool loop);
+    // Marks drawn on the track at these normalized times, labeled (a plan's steps); empty: none.
+    void setMarks(std::vector<double> times, QStringList labels);
+    const std::vector<double>& marks() const;
+    // The track; a click on it seeks to that time.
+    QWidget* track() const;
 
 public slots:
     void setTime(double t);
@@ -48,7 +56,7 @@ private:
     void showTime();
 
     QToolButton* play_;
-    QSlider* slider_;
+    TimelineTrack* slider_;
     QLabel* clock_;
     QComboBox* speed_;
     QCheckBox* loop_;

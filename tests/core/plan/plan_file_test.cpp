@@ -31,6 +31,7 @@ protected:
 TEST_F(PlanFileTest, PlanWithItsLastRunRoundTrips) {
     PlanRecord plan;
     plan.source = {"09_tomato_into_pot", 3};
+    plan.name = "Tomato soup";
     plan.goal = "in(tomato, pot)";
     plan.planner = "symbolic";
     plan.steps = {step("pick(left of stove)", "tomato"), step("place(pot)", "tomato")};
@@ -45,6 +46,7 @@ TEST_F(PlanFileTest, PlanWithItsLastRunRoundTrips) {
     const PlanRecord back = planFromJson(scene_, json, "p.sbproj", "plans[0]");
     EXPECT_EQ(back.source.task, "09_tomato_into_pot");
     EXPECT_EQ(back.source.variation, 3);
+    EXPECT_EQ(back.name, "Tomato soup");
     EXPECT_EQ(back.goal, plan.goal);
     EXPECT_EQ(back.planner, "symbolic");
     EXPECT_EQ(back.steps, plan.steps);
@@ -68,6 +70,7 @@ TEST_F(PlanFileTest, PlanNeverRunHasNoResultsAndNoTask) {
     const nlohmann::json json = planToJson(scene_, plan);
     EXPECT_FALSE(json.contains("lastRun"));
     EXPECT_FALSE(json.contains("task"));
+    EXPECT_FALSE(json.contains("name"));  // named after its goal
     const PlanRecord back = planFromJson(scene_, json, "p.sbproj", "plans[0]");
     EXPECT_TRUE(back.source.task.empty());
     EXPECT_FALSE(back.ran);
@@ -94,6 +97,10 @@ TEST_F(PlanFileTest, BadFieldsNameTheField) {
     nlohmann::json noGoal = json;
     noGoal.erase("goal");
     EXPECT_NE(errorOf(noGoal).find("plans[0].goal"), std::string::npos);
+
+    nlohmann::json badName = json;
+    badName["name"] = 3;
+    EXPECT_NE(errorOf(badName).find("plans[0].name"), std::string::npos) << errorOf(badName);
 
     nlohmann::json badVariation = json;
     badVariation["task"] = "09_tomato_into_pot";

@@ -39,6 +39,16 @@ TEST(KitchenReplay, SampleAtMapsNormalizedTimeToTheNearestSample) {
     EXPECT_EQ(replay.sampleAt(0.6), 2U);   // t = 2.4
     EXPECT_EQ(replay.sampleAt(0.8), 3U);   // t = 3.2, nearer 4 than 2
     EXPECT_EQ(replay.sampleAt(2.0), 3U);
+    EXPECT_TRUE(replay.segmentStarts().empty());
+    EXPECT_EQ(replay.segmentAt(0.5), -1);
+
+    // Two steps, the second from sample 2 (t = 2 of 4): its mark at 0.5, and it plays from there.
+    const KitchenReplay steps(kitchen(), initialState(kitchen()), t, {}, nullptr, {0, 2});
+    EXPECT_EQ(steps.segmentStarts(), (std::vector<double>{0.0, 0.5}));
+    EXPECT_EQ(steps.segmentAt(0.0), 0);
+    EXPECT_EQ(steps.segmentAt(0.3), 0);  // sample 1
+    EXPECT_EQ(steps.segmentAt(0.5), 1);
+    EXPECT_EQ(steps.segmentAt(1.0), 1);
 }
 
 TEST(KitchenReplay, PickedObjectRidesWithTheGripper) {
