@@ -274,5 +274,12 @@
             <numerusform>K = %1 is more than the %n demonstrations: at most %n skills can be found, and the other codes stay unused.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Saved discovery: %n skill(s) found with K = %1 over %2 runs; results in %3.</source>
+        <translation>
+            <numerusform>Saved discovery: %n skill found with K = %1 over %2 runs; results in %3.</numerusform>
+            <numerusform>Saved discovery: %n skills found with K = %1 over %2 runs; results in %3.</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

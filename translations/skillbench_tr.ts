@@ -2020,6 +2020,20 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
             <numerusform>K = %1, %n gösterimden fazla: en çok %n beceri bulunabilir, diğer kodlar kullanılmadan kalır.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1 of %2 runs on disk</source>
+        <translation>%1 / %2 çalıştırma diskte</translation>
+    </message>
+    <message>
+        <source>Saved discovery in %1: %2 of %3 runs finished. Start continues from them.</source>
+        <translation>%1 içinde kayıtlı keşif: %3 çalıştırmadan %2 tanesi bitti. Başlat onlardan devam eder.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved discovery: %n skill(s) found with K = %1 over %2 runs; results in %3.</source>
+        <translation>
+            <numerusform>Kayıtlı keşif: %2 çalıştırmada K = %1 ile %n beceri bulundu; sonuçlar %3 içinde.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::TrainingProgress</name>

@@ -6,11 +6,11 @@
 #include <string>
 #include <utility>
 
-#include "core/util/diagnostic.h"
-#include "core/util/text_file.h"
 #include "core/discovery/discovery.h"
+#include "core/util/diagnostic.h"
 #include "core/util/json_fields.h"
 #include "core/util/number_text.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 
@@ -88,6 +88,9 @@ json runJson(const RunResult& r, const std::vector<std::string>& demoIds) {
     json assignment = json::object();
     for (size_t d = 0; d < demoIds.size() && d < r.assignment.size(); ++d)
         assignment[demoIds[d]] = r.assignment[d];
+    json curve = json::array();
+    for (const LossPoint& p : r.curve)
+        curve.push_back({p.iteration, number(p.total), number(p.vq)});
     return {{"size", r.size},
             {"seed", r.seed},
             {"loss", lossJson(r.loss)},
@@ -96,7 +99,26 @@ json runJson(const RunResult& r, const std::vector<std::string>& demoIds) {
             {"seconds", r.seconds},
             {"codesUsed", r.codesUsed},
             {"usage", r.usage},
-            {"assignment", assignment}};
+            {"assignment", assignment},
+            {"curve", curve}};
+}
+
+// "curve": [[iteration, total, vq], ...], a loss that was not finite as null.
+std::vector<LossPoint> curveFrom(const Fields& f) {
+    std::vector<LossPoint> curve;
+    const json& points = f.array("curve");
+    const auto value = [](const json& v) {
+        return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const json& p = points[i];
+        const bool ok = p.is_array() && p.size() == 3 && p[0].is_number_integer() &&
+                        (p[1].is_number() || p[1].is_null()) &&
+                        (p[2].is_number() || p[2].is_null());
+        if (!ok) f.fail("curve", "entry " + std::to_string(i) + " is not [iteration, total, vq]");
+        curve.push_back({p[0].get<int>(), value(p[1]), value(p[2])});
+    }
+    return curve;
 }
 
 RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
@@ -118,6 +140,7 @@ RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
         r.assignment.push_back(int(assignment.integer(id, 0, r.size - 1)));
     if (f.at("assignment").size() != demoIds.size())
         f.fail("assignment", "names demonstrations that are not in demoIds");
+    if (f.has("curve")) r.curve = curveFrom(f);  // older reports have none
     return r;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -97,13 +98,18 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
             try {
                 ModelConfig model = settings.model;
                 model.codes = keys[i].size;
-                TrainProgressFn progress;
-                if (callbacks.progress)
-                    progress = [&, i](const TrainProgress& p) { callbacks.progress(int(i), p); };
+                std::vector<LossPoint> curve;
+                const TrainProgressFn progress = [&, i](const TrainProgress& p) {
+                    // The VQ term is not trained in the warm-up: no point to draw there.
+                    const double vq = p.warmup ? std::nan("") : p.loss.vq;
+                    curve.push_back({p.iteration, p.loss.total, vq});
+                    if (callbacks.progress) callbacks.progress(int(i), p);
+                };
                 const TrainResult trained =
                     train(dataset, model, settings.train, keys[i].seed, progress, halt.get_token());
                 if (trained.cancelled) return;
                 results[i] = resultOf(keys[i], trained);
+                results[i]->curve = std::move(curve);
                 if (callbacks.finished) callbacks.finished(int(i), *results[i], trained.model);
             } catch (...) {
                 const std::lock_guard lock(errorMutex);

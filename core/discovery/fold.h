@@ -22,6 +22,14 @@ struct FoldSettings {
     int jobs = 0;       // worker threads; 0 = std::thread::hardware_concurrency()
 };
 
+// A point of a run's loss curve, as reported every progress interval.
+struct LossPoint {
+    int iteration = 0;
+    double total = 0.0;
+    double vq = 0.0;  // NaN in the warm-up, when the VQ term is not trained
+    bool operator==(const LossPoint&) const = default;
+};
+
 // One finished run.
 struct RunResult {
     int size = 0;
@@ -33,6 +41,7 @@ struct RunResult {
     int codesUsed = 0;
     int iterations = 0;
     double seconds = 0.0;
+    std::vector<LossPoint> curve;  // the loss every progress interval, for the loss charts
 };
 
 // The runs of a fold in a fixed order: size-major, then seed.

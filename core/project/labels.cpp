@@ -9,10 +9,12 @@ namespace sb {
 using nlohmann::json;
 
 json labelToJson(const SkillLabel& label) {
-    return {
+    json out = {
         {"skill", label.skillId},     {"label", label.text},          {"action", label.action},
         {"location", label.location}, {"source", label.source},       {"author", label.author},
         {"time", label.time},         {"discovery", label.discovery}, {"members", label.members}};
+    if (label.confidence) out["confidence"] = *label.confidence;
+    return out;
 }
 
 SkillLabel labelFromJson(const json& j, const std::filesystem::path& file,
@@ -30,6 +32,11 @@ SkillLabel labelFromJson(const json& j, const std::filesystem::path& file,
     label.author = optionalText("author");
     label.time = optionalText("time");
     label.discovery = optionalText("discovery");
+    if (f.has("confidence")) {
+        label.confidence = f.number("confidence");
+        if (*label.confidence < 0 || *label.confidence > 1)
+            f.fail("confidence", "must lie in [0, 1]");
+    }
     if (f.has("members")) {
         const json& members = f.array("members");
         for (size_t i = 0; i < members.size(); ++i) {

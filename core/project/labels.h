@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct SkillLabel {
     std::string time;                  // ISO 8601, UTC
     std::string discovery;             // name of the discovery folder whose skill this labels
     std::vector<std::string> members;  // the skill's demo ids when it was labeled
+    // How sure the labeler that proposed it was, in [0, 1], when a machine did ("confidence",
+    // kept when the proposal is accepted); none for a label a person typed.
+    std::optional<double> confidence;
 
     bool operator==(const SkillLabel&) const = default;
 };

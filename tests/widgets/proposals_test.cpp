@@ -29,19 +29,19 @@
 #include "core/sim/demonstrator.h"
 #include "tests/support/http_test_server.h"
 #include "tests/support/vlm_replies.h"
-#include "widgets/shell/app_settings.h"
+#include "tests/widgets/quiet_prompts.h"
+#include "widgets/data/data_controller.h"
 #include "widgets/labeling/labeling_controller.h"
 #include "widgets/labeling/labeling_panel.h"
-#include "widgets/shell/main_window.h"
-#include "widgets/data/data_controller.h"
-#include "widgets/shell/project_session.h"
-#include "widgets/training/training_controller.h"
 #include "widgets/labeling/proposal_table_model.h"
+#include "widgets/shell/app_settings.h"
+#include "widgets/shell/main_window.h"
+#include "widgets/shell/project_session.h"
 #include "widgets/shell/settings_dialog.h"
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
-#include "tests/widgets/quiet_prompts.h"
+#include "widgets/training/training_controller.h"
 #include "widgets/training/training_panel.h"
 
 namespace {
@@ -50,7 +50,8 @@ constexpr int kTimeoutMs = 120000;
 
 bool openAndWait(sb::MainWindow& window, const QString& file) {
     QSignalSpy spy(window.data(), &sb::DataController::importFinished);
-    return window.session()->openProject(file) && spy.wait(kTimeoutMs) && spy.first().first().toBool();
+    return window.session()->openProject(file) && spy.wait(kTimeoutMs) &&
+           spy.first().first().toBool();
 }
 
 // Starts a run and waits for its end; nullopt when it did not start or did not end in time.
@@ -215,7 +216,12 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     QCOMPARE(skills->label(row)->members, skills->skills()[size_t(row)].members);
     QCOMPARE(proposals->rowCount(), n - 1);
     QCOMPARE(label.data().toString(), QString::fromStdString(first.text));
+    // The accepted label keeps the labeler's confidence, in the table and in the project.
+    QCOMPARE(skills->label(row)->confidence, std::optional<double>(first.confidence));
+    QCOMPARE(skills->index(row, sb::SkillTableModel::kConfidenceColumn).data().toString(),
+             QString::number(first.confidence, 'f', 2));
     QCOMPARE(window.session()->project().labels.size(), size_t(1));
+    QCOMPARE(window.session()->project().labels[0]["confidence"].get<double>(), first.confidence);
     stack->undo();
     QVERIFY(!skills->label(row));
     QCOMPARE(proposals->rowCount(), n);
@@ -278,7 +284,8 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     QVERIFY(!reopened.session()->isModified());
     QVERIFY2(reopened.labeling()->panel()->progressLabel()->text().contains("waiting"),
              qPrintable(reopened.labeling()->panel()->progressLabel()->text()));
-    QVERIFY(reopened.skills()->panel()
+    QVERIFY(reopened.skills()
+                ->panel()
                 ->model()
                 ->index(row, sb::SkillTableModel::kLabelColumn)
                 .data()

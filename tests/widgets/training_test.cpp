@@ -23,6 +23,7 @@
 
 #include "core/discovery/discovery.h"
 #include "core/sim/demonstrator.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/channel_plot.h"
 #include "widgets/data/data_controller.h"
 #include "widgets/data/demo_table_model.h"
@@ -38,7 +39,6 @@
 #include "widgets/skills/skills_panel.h"
 #include "widgets/training/loss_chart.h"
 #include "widgets/training/training_controller.h"
-#include "tests/widgets/quiet_prompts.h"
 #include "widgets/training/training_panel.h"
 
 namespace {
@@ -270,6 +270,18 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     QVERIFY(!reopened.training()->panel()->isRunning());
     QVERIFY(!reopened.session()->isModified());
     QCOMPARE(fs::last_write_time(folder / "report.json"), written);
+    // The Training dock tells of the saved discovery: its settings, loss curves and summary.
+    sb::TrainingPanel* again = reopened.training()->panel();
+    QVERIFY2(again->statusText().startsWith("Saved discovery: "), qPrintable(again->statusText()));
+    QVERIFY2(again->statusText().contains(QStringLiteral("K = %1").arg(done.count.size)),
+             qPrintable(again->statusText()));
+    QCOMPARE(again->iterationsSpin()->value(), 1500);
+    QCOMPARE(again->seedsSpin()->value(), panel->seedsSpin()->value());
+    QCOMPARE(again->sizesEdit()->text(), panel->sizesEdit()->text());
+    for (int run = 0; run < 4; ++run)
+        QVERIFY(again->lossChart()->pointCount(run, sb::LossChart::Kind::Total) > 0);
+    QVERIFY(again->overallBar()->format().contains("4 of 4 runs"));
+    QVERIFY(!saveShot(reopened, "training_reopened.png", temp_.path()).isEmpty());
     reopened.skills()->panel()->selectSkill(rows - 1);
     QVERIFY(reopened.data()->panel()->plot()->band().has_value());
 

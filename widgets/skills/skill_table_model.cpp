@@ -8,10 +8,10 @@
 #include <QUndoStack>
 
 #include "core/project/label_schema.h"
-#include "widgets/skills/label_commands.h"
 #include "widgets/labeling/labeling_task.h"
 #include "widgets/labeling/proposal_table_model.h"
 #include "widgets/shell/qt_text.h"
+#include "widgets/skills/label_commands.h"
 
 namespace sb {
 
@@ -68,6 +68,7 @@ SkillLabel SkillTableModel::labelFromProposal(int row, const LabelProposal& prop
     label.author = author_.toStdString();
     label.time = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
     label.discovery = discoveryName_;
+    label.confidence = proposal.confidence;
     if (row >= 0 && row < rowCount()) label.members = skills_[static_cast<size_t>(row)].members;
     return label;
 }
@@ -140,7 +141,8 @@ QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
                 if (label) return toQString(label->source);
                 return proposed ? proposalSource(*pending) : QString();
             case kConfidenceColumn:
-                // Labels keep no confidence (core's SkillLabel has none); proposals do.
+                // An accepted proposal keeps its confidence; a label typed by a person has none.
+                if (label && label->confidence) return QString::number(*label->confidence, 'f', 2);
                 return proposed ? QString::number(pending->confidence, 'f', 2) : QString();
         }
     } else if (role == Qt::TextAlignmentRole &&

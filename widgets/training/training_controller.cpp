@@ -118,6 +118,7 @@ void TrainingController::loadDiscovery() {
     try {
         const DiscoveryReport report = loadDiscoveryFolder(dir, *host_.dataset());
         skills_.setReport(report);
+        panel_->showReport(report, dir);
         host_.log(LogView::Level::Info, tr("Loaded %n discovered skill(s) from %1.", nullptr,
                                            static_cast<int>(report.skills.size()))
                                             .arg(toQString(dir)));

@@ -21,6 +21,7 @@
 
 #include "core/data/channel_selection.h"
 #include "core/data/ground_truth.h"
+#include "core/discovery/discovery.h"
 #include "widgets/shell/qt_text.h"
 #include "widgets/training/discovery_task.h"
 #include "widgets/training/loss_chart.h"
@@ -422,14 +423,7 @@ void TrainingPanel::onFinished(const DiscoveryOutcome& outcome) {
         showStatus(text);
         emit logMessage(LogView::Level::Info, text);
     } else {
-        const Selection& selection = outcome.report.selection;
-        if (selection.run >= 0 && selection.run < static_cast<int>(outcome.report.runs.size())) {
-            const RunResult& chosen = outcome.report.runs[size_t(selection.run)];
-            const auto key =
-                std::find(keys_.begin(), keys_.end(), RunKey{chosen.size, chosen.seed});
-            chart_->setRunState(static_cast<int>(key - keys_.begin()),
-                                LossChart::RunState::Selected);
-        }
+        markSelected(outcome.report);
         progress_->end(
             tr("Done in %1").arg(TrainingProgress::clockText(progress_->elapsedSeconds())), true);
         const QString text = tr("Found %n skill(s); results in %1.", nullptr,
@@ -439,6 +433,67 @@ void TrainingPanel::onFinished(const DiscoveryOutcome& outcome) {
         emit logMessage(LogView::Level::Info, text);
     }
     emit discoveryFinished(outcome);
+}
+
+void TrainingPanel::markSelected(const DiscoveryReport& report) {
+    const Selection& selection = report.selection;
+    if (selection.run < 0 || selection.run >= static_cast<int>(report.runs.size())) return;
+    const RunResult& chosen = report.runs[static_cast<std::size_t>(selection.run)];
+    const auto key = std::find(keys_.begin(), keys_.end(), RunKey{chosen.size, chosen.seed});
+    if (key != keys_.end())
+        chart_->setRunState(static_cast<int>(key - keys_.begin()), LossChart::RunState::Selected);
+}
+
+void TrainingPanel::showReport(const DiscoveryReport& report, const std::filesystem::path& dir) {
+    if (isRunning()) return;
+    showSettings(report);
+    keys_ = foldRuns(report.settings);
+    chart_->reset(static_cast<int>(keys_.size()), report.settings.train.iterations);
+    for (const RunResult& r : report.runs) {
+        const auto key = std::find(keys_.begin(), keys_.end(), RunKey{r.size, r.seed});
+        if (key == keys_.end()) continue;
+        const int run = static_cast<int>(key - keys_.begin());
+        for (const LossPoint& p : r.curve) chart_->addPoint(run, p.iteration, p.total, p.vq);
+        chart_->setRunState(run, LossChart::RunState::Finished);
+    }
+    markSelected(report);
+    const int runs = static_cast<int>(report.runs.size());
+    const int total = static_cast<int>(keys_.size());
+    const bool complete = runs >= total && !report.skills.empty();
+    progress_->end(tr("%1 of %2 runs on disk").arg(runs).arg(total), complete);
+    const QString where = toQString(dir);
+    if (!complete) {
+        showStatus(tr("Saved discovery in %1: %2 of %3 runs finished. Start continues from them.")
+                       .arg(where)
+                       .arg(runs)
+                       .arg(total));
+        return;
+    }
+    showStatus(tr("Saved discovery: %n skill(s) found with K = %1 over %2 runs; results in %3.",
+                  nullptr, static_cast<int>(report.skills.size()))
+                   .arg(report.count.size)
+                   .arg(runs)
+                   .arg(where));
+}
+
+// The fields as the saved discovery was run, so Start with them continues it.
+void TrainingPanel::showSettings(const DiscoveryReport& report) {
+    const FoldSettings& s = report.settings;
+    QStringList sizes;
+    for (int size : s.sizes) sizes << QString::number(size);
+    sizes_->setText(sizes.join(QLatin1Char(',')));
+    seeds_->setValue(s.seeds);
+    firstSeed_->setValue(static_cast<int>(s.firstSeed));
+    iterations_->setValue(s.train.iterations);
+    batch_->setValue(s.train.batch);
+    learningRate_->setValue(s.train.learningRate);
+    latent_->setValue(s.model.latent);
+    for (int i = 0; i < channels_->count(); ++i) {
+        const std::string name = channels_->item(i)->text().toStdString();
+        const bool used = std::find(report.channels.begin(), report.channels.end(), name) !=
+                          report.channels.end();
+        channels_->item(i)->setCheckState(used ? Qt::Checked : Qt::Unchecked);
+    }
 }
 
 }  // namespace sb

@@ -27,6 +27,7 @@ class DiscoveryTask;
 class LossChart;
 class TrainingProgress;
 struct DiscoveryOutcome;
+struct DiscoveryReport;
 
 class TrainingPanel : public QWidget {
     Q_OBJECT
@@ -45,6 +46,11 @@ public:
     void setGroundTruth(const std::filesystem::path& file) { truth_ = file; }
     // A new project: the next Start asks the folder provider again.
     void forgetFolder() { dir_.clear(); }
+
+    // A discovery saved in `dir` (a reopened project): its settings into the fields, the loss
+    // curves of its runs (the selected one highlighted) and a summary in the status. Ignored
+    // while a discovery runs.
+    void showReport(const DiscoveryReport& report, const std::filesystem::path& dir);
 
     // Validates the fields and starts on a worker thread; false (with the reason shown) if not.
     bool start();
@@ -92,6 +98,8 @@ private:
     void onRunFinished(int run, const RunResult& result);
     void onFinished(const DiscoveryOutcome& outcome);
     QString stoppedText(int finished) const;
+    void showSettings(const DiscoveryReport& report);
+    void markSelected(const DiscoveryReport& report);
 
     std::shared_ptr<const Dataset> dataset_;
     FolderFn folderFn_;

@@ -8,8 +8,8 @@
 #include <limits>
 #include <set>
 
-#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
+#include "core/util/diagnostic.h"
 #include "tests/core/discovery/tiny_fold.h"
 #include "tests/support/temp_dir.h"
 
@@ -236,9 +236,11 @@ DiscoveryReport handMadeReport() {
     run.codesUsed = 2;
     run.iterations = 300;
     run.seconds = 0.123456789;
+    run.curve = {{100, -0.5, 0.75}, {200, -1.0, 0.5}, {300, -1.25, 0.25}};
     r.runs.push_back(run);
     run.size = 3;
     run.loss.total = std::numeric_limits<double>::quiet_NaN();  // a diverged run
+    run.curve = {{100, std::numeric_limits<double>::quiet_NaN(), 0.5}};
     run.assignment = {2, 2, 0};
     run.usage = {1, 0, 2};
     r.runs.push_back(run);
@@ -275,6 +277,10 @@ TEST(DiscoveryReport, JsonRoundTrip) {
     expectSameRun(back.runs[0], r.runs[0]);
     EXPECT_TRUE(std::isnan(back.runs[1].loss.total));
     EXPECT_EQ(back.runs[1].assignment, r.runs[1].assignment);
+    // The loss curves, for the Training dock of a reopened project.
+    EXPECT_EQ(back.runs[0].curve, r.runs[0].curve);
+    ASSERT_EQ(back.runs[1].curve.size(), 1u);
+    EXPECT_TRUE(std::isnan(back.runs[1].curve[0].total));
     EXPECT_EQ(back.count.paperSkills, 3);
     EXPECT_EQ(back.count.reason, "because");
     ASSERT_EQ(back.count.evidence.size(), 1u);
@@ -296,6 +302,20 @@ TEST(DiscoveryReport, AReportFromBeforeTimeFeaturesHasNone) {
     nlohmann::json j = reportToJson(handMadeReport());
     j["settings"].erase("timeFeatures");
     EXPECT_EQ(reportFromJson(j, "report.json").settings.model.timeFeatures, 0);
+}
+
+TEST(DiscoveryReport, AReportWithoutLossCurvesLoadsAndABrokenCurveIsNamed) {
+    nlohmann::json j = reportToJson(handMadeReport());
+    j["runs"][0].erase("curve");
+    EXPECT_TRUE(reportFromJson(j, "report.json").runs[0].curve.empty());
+    j["runs"][1]["curve"][0] = {100, "low"};
+    try {
+        reportFromJson(j, "report.json");
+        FAIL() << "broken curve accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.diagnostic().field, "runs[1].curve");
+        EXPECT_NE(e.diagnostic().message.find("entry 0"), std::string::npos);
+    }
 }
 
 TEST(DiscoveryReport, ErrorsNameTheFileAndTheField) {

@@ -1,7 +1,7 @@
 // Fold bookkeeping: run order, settings checks, results independent of the number of
 // workers, resuming without redoing runs, cancellation and errors in a worker.
-#include "core/util/diagnostic.h"
 #include "core/discovery/fold.h"
+#include "core/util/diagnostic.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,6 @@
 
 namespace sb {
 namespace {
-
 
 TEST(FoldRuns, SizeMajorThenSeed) {
     FoldSettings s;
@@ -87,6 +86,10 @@ TEST(RunFold, OneOrTwoWorkersGiveTheSameRuns) {
         EXPECT_EQ(one[i].iterations, s.train.iterations);
         EXPECT_DOUBLE_EQ(one[i].commitment, s.model.beta * one[i].loss.vq);
         EXPECT_GT(one[i].seconds, 0.0);
+        // The loss curve, one point per progress report, ending at the last iteration.
+        ASSERT_FALSE(one[i].curve.empty());
+        EXPECT_EQ(one[i].curve.back().iteration, s.train.iterations);
+        EXPECT_EQ(one[i].curve, two[i].curve) << i;
     }
 }
 

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/util/diagnostic.h"
 #include "core/project/project.h"
+#include "core/util/diagnostic.h"
 #include "tests/core/project/test_folder.h"
 
 namespace sb {
@@ -44,7 +44,12 @@ TEST(Labels, RoundTripThroughASavedProject) {
     free.text = "wipe the table";
     free.author = "ben";
     free.time = "2026-12-13T16:21:00Z";
-    const std::vector<SkillLabel> labels = {schemaLabel(), free};
+    SkillLabel accepted = schemaLabel();  // a machine's proposal, accepted: its confidence stays
+    accepted.skillId = 3;
+    accepted.source = "offline";
+    accepted.confidence = 0.75;
+    const std::vector<SkillLabel> labels = {schemaLabel(), free, accepted};
+    EXPECT_FALSE(labelsToJson(labels)[0].contains("confidence"));  // typed by a person
 
     Project project;
     project.datasetSource = dir.path() / "data";
@@ -61,6 +66,7 @@ TEST(Labels, OlderFieldsMayBeMissing) {
     EXPECT_EQ(labels[0].skillId, 2);
     EXPECT_EQ(labels[0].source, "human");
     EXPECT_TRUE(labels[0].members.empty());
+    EXPECT_FALSE(labels[0].confidence.has_value());
 }
 
 TEST(Labels, BadFieldsAreNamed) {
@@ -76,6 +82,10 @@ TEST(Labels, BadFieldsAreNamed) {
     EXPECT_EQ(d.field, "labels[0].label");
     d = diagnosticOf(json::parse(R"([{"skill": 1, "label": "x", "members": ["a", 2]}])"));
     EXPECT_EQ(d.field, "labels[0].members[1]");
+    d = diagnosticOf(json::parse(R"([{"skill": 1, "label": "x", "confidence": 1.5}])"));
+    EXPECT_EQ(d.field, "labels[0].confidence");
+    d = diagnosticOf(json::parse(R"([{"skill": 1, "label": "x", "confidence": "high"}])"));
+    EXPECT_EQ(d.field, "labels[0].confidence");
     d = diagnosticOf(json::parse(R"([3])"));
     EXPECT_EQ(d.field, "labels[0]");
     d = diagnosticOf(json::object());
