@@ -66,6 +66,25 @@ RunResult resultOf(const RunKey& key, const TrainResult& trained) {
     return r;
 }
 
+std::function<void(const TrainProgress&)> progressOf(const FoldCallbacks& callbacks, int run) {
+    if (!callbacks.progress) return {};
+    return [&callbacks, run](const TrainProgress& p) { callbacks.progress(run, p); };
+}
+
+// One run of the fold, its loss curve kept in `curve`.
+TrainResult trainRun(const Dataset& dataset, const FoldSettings& settings, const RunKey& key,
+                     std::vector<LossPoint>& curve, const TrainProgressFn& report,
+                     const std::stop_source& halt) {
+    ModelConfig model = settings.model;
+    model.codes = key.size;
+    const TrainProgressFn progress = [&](const TrainProgress& p) {
+        // The VQ term is not trained in the warm-up: no point to draw there.
+        curve.push_back({p.iteration, p.loss.total, p.warmup ? std::nan("") : p.loss.vq});
+        if (report) report(p);
+    };
+    return train(dataset, model, settings.train, key.seed, progress, halt.get_token());
+}
+
 }  // namespace
 
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
@@ -96,17 +115,9 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
             if (n >= pending.size()) return;
             const size_t i = pending[n];
             try {
-                ModelConfig model = settings.model;
-                model.codes = keys[i].size;
                 std::vector<LossPoint> curve;
-                const TrainProgressFn progress = [&, i](const TrainProgress& p) {
-                    // The VQ term is not trained in the warm-up: no point to draw there.
-                    const double vq = p.warmup ? std::nan("") : p.loss.vq;
-                    curve.push_back({p.iteration, p.loss.total, vq});
-                    if (callbacks.progress) callbacks.progress(int(i), p);
-                };
-                const TrainResult trained =
-                    train(dataset, model, settings.train, keys[i].seed, progress, halt.get_token());
+                const TrainResult trained = trainRun(dataset, settings, keys[i], curve,
+                                                     progressOf(callbacks, int(i)), halt);
                 if (trained.cancelled) return;
                 results[i] = resultOf(keys[i], trained);
                 results[i]->curve = std::move(curve);

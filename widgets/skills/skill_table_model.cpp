@@ -140,8 +140,7 @@ QVariant SkillTableModel::data(const QModelIndex& index, int role) const {
             case kSourceColumn:
                 if (label) return toQString(label->source);
                 return proposed ? proposalSource(*pending) : QString();
-            case kConfidenceColumn:
-                // An accepted proposal keeps its confidence; a label typed by a person has none.
+            case kConfidenceColumn:  // an accepted proposal keeps it; a typed label has none
                 if (label && label->confidence) return QString::number(*label->confidence, 'f', 2);
                 return proposed ? QString::number(pending->confidence, 'f', 2) : QString();
         }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -89,7 +90,13 @@ TEST(RunFold, OneOrTwoWorkersGiveTheSameRuns) {
         // The loss curve, one point per progress report, ending at the last iteration.
         ASSERT_FALSE(one[i].curve.empty());
         EXPECT_EQ(one[i].curve.back().iteration, s.train.iterations);
-        EXPECT_EQ(one[i].curve, two[i].curve) << i;
+        ASSERT_EQ(one[i].curve.size(), two[i].curve.size());
+        for (size_t k = 0; k < one[i].curve.size(); ++k) {
+            const LossPoint &a = one[i].curve[k], &b = two[i].curve[k];
+            EXPECT_EQ(a.iteration, b.iteration);
+            EXPECT_EQ(a.total, b.total);
+            EXPECT_TRUE(a.vq == b.vq || (std::isnan(a.vq) && std::isnan(b.vq))) << k;  // warm-up
+        }
     }
 }
 
