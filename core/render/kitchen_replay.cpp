@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/render/demo_palette.h"
 #include "core/robot/arm_path.h"
 #include "core/sim/collision.h"
 #include "core/sim/execution.h"
@@ -154,13 +155,9 @@ SceneDescription KitchenReplay::describe(double t) const {
 
 void KitchenReplay::addPaths(SceneDescription& out) const {
     // Beside a decoded mean the demos are its grey context; alone, each has its own colour.
-    static constexpr Rgba kDemoColours[] = {
-        {0.12F, 0.47F, 0.71F, 1.0F}, {1.0F, 0.5F, 0.05F, 1.0F},  {0.17F, 0.63F, 0.17F, 1.0F},
-        {0.84F, 0.15F, 0.16F, 1.0F}, {0.58F, 0.4F, 0.74F, 1.0F}, {0.55F, 0.34F, 0.29F, 1.0F}};
     const bool alone = paths_.mean.size() < 2;
     for (std::size_t d = 0; d < paths_.demos.size(); ++d) {
-        const Rgba colour =
-            alone ? kDemoColours[d % std::size(kDemoColours)] : Rgba{0.35F, 0.35F, 0.4F, 1.0F};
+        const Rgba colour = alone ? demoColour(d) : Rgba{0.35F, 0.35F, 0.4F, 1.0F};
         out.polylines.push_back({"demo/" + std::to_string(d), worldPath(scene_, paths_.demos[d]),
                                  colour, alone ? 2.0F : 1.0F});
     }
