@@ -87,6 +87,28 @@ Kanallarını çizmek için bir veri klasörü açın.</translation>
         <source>%1 mean</source>
         <translation>%1 ortalaması</translation>
     </message>
+    <message>
+        <source>Wheel: zoom the time around the mouse. Ctrl+wheel: zoom the values.
+Drag: pan. Double-click: the whole plot. Hover a line to read its values.</source>
+        <translation>Tekerlek: zamanı farenin olduğu yerde yakınlaştırır. Ctrl+tekerlek: değerleri yakınlaştırır.
+Sürükleme: kaydırır. Çift tıklama: grafiğin tamamı. Değerlerini okumak için fareyi bir çizginin üzerine getirin.</translation>
+    </message>
+    <message>
+        <source>Reset zoom</source>
+        <translation>Yakınlaştırmayı sıfırla</translation>
+    </message>
+    <message>
+        <source>Show the whole plot again (double-clicking the plot does too)</source>
+        <translation>Grafiğin tamamını yeniden göster (grafiğe çift tıklamak da aynısını yapar)</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 sn</translation>
+    </message>
+    <message>
+        <source>t = %1 (normalized)</source>
+        <translation>t = %1 (normalize edilmiş)</translation>
+    </message>
 </context>
 <context>
     <name>sb::ChannelsDialog</name>

@@ -230,9 +230,10 @@ void MainWindowTest::plotShowsSelectedDemosAndChannels() {
     panel->selectDemos({1, 3});
     QCOMPARE(plot->demos(), (std::vector<int>{1, 3}));
     QCOMPARE(plot->shownChannels(), (std::vector<int>{0, 1, 2}));  // x, y, z by default
-    QCOMPARE(chart->series().size(), 6);
-    // Several channels: the legend names each channel once.
-    // (The legend lays its markers out on the next event loop pass, hence QTRY.)
+    // Two lines per channel, and a legend key per channel.
+    QCOMPARE(chart->series().size(), 9);
+    // Several demos: the legend names each demo once (in its colour), then each channel (in its
+    // pen style). (The legend lays its markers out on the next event loop pass, hence QTRY.)
     const auto visibleMarkers = [chart] {
         QStringList labels;
         for (QLegendMarker* marker : chart->legend()->markers()) {
@@ -240,10 +241,10 @@ void MainWindowTest::plotShowsSelectedDemosAndChannels() {
         }
         return labels;
     };
-    QTRY_COMPARE(visibleMarkers(), (QStringList{"x", "y", "z"}));
+    QTRY_COMPARE(visibleMarkers(), (QStringList{"demo_001", "demo_003", "x", "y", "z"}));
 
     plot->setChannelShown(3, true);
-    QCOMPARE(chart->series().size(), 8);
+    QCOMPARE(chart->series().size(), 12);
     QVERIFY(seriesNames(chart).contains("gripper"));
 
     // One channel: one line per demo, named after it.

@@ -1,11 +1,10 @@
-// Plot of the chosen channels of the selected demonstrations.
+// Plot of the chosen channels of the selected demonstrations, with the replay's cursor.
 #include "widgets/data/channel_plot.h"
 
 #include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
-#include <QCursor>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
@@ -14,12 +13,14 @@
 #include <QListWidget>
 #include <QResizeEvent>
 #include <QStackedWidget>
-#include <QToolTip>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
 #include <set>
 
+#include "core/render/demo_palette.h"
+#include "widgets/data/plot_navigator.h"
 #include "widgets/shell/qt_text.h"
 
 namespace sb {
@@ -32,6 +33,15 @@ QColor paletteColor(int i) {
         {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
     return kColors[i % 10];
 }
+
+// The colour of the i-th selected demo's path in the 3D view.
+QColor demoColor(int i) {
+    const Rgba c = demoColour(static_cast<std::size_t>(i));
+    return QColor::fromRgbF(c[0], c[1], c[2], c[3]);
+}
+
+// The replay plays a demo without a recorded duration over one second.
+double replaySeconds(const Demonstration& demo) { return demo.duration > 0 ? demo.duration : 1.0; }
 
 Qt::PenStyle penStyle(int i) {
     static const Qt::PenStyle kStyles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine,
@@ -46,10 +56,13 @@ ChannelPlot::ChannelPlot(QWidget* parent)
       channels_(new QListWidget(this)),
       timeAxis_(new QComboBox(this)),
       note_(new QLabel(this)),
+      resetZoom_(new QToolButton(this)),
       stack_(new QStackedWidget(this)),
       message_(new QLabel(this)),
       chart_(new QChart),
-      view_(new QChartView(chart_, this)) {
+      view_(new QChartView(chart_, this)),
+      navigator_(new PlotNavigator(
+          view_, [this](const QLineSeries& s, QPointF p) { return describePoint(s, p); }, this)) {
     setObjectName(QStringLiteral("channelPlot"));
 
     channels_->setObjectName(QStringLiteral("channelList"));
@@ -58,12 +71,8 @@ ChannelPlot::ChannelPlot(QWidget* parent)
     channels_->setWrapping(true);
     channels_->setResizeMode(QListView::Adjust);
     channels_->setSpacing(2);
+    // Another channel keeps the time zoom: it is the same stretch of the demos.
     connect(channels_, &QListWidget::itemChanged, this, &ChannelPlot::rebuild);
-
-    timeAxis_->setObjectName(QStringLiteral("timeAxisCombo"));
-    timeAxis_->addItem(tr("Time in seconds"));
-    timeAxis_->addItem(tr("Normalized time"));
-    connect(timeAxis_, &QComboBox::currentIndexChanged, this, &ChannelPlot::rebuild);
 
     note_->setObjectName(QStringLiteral("plotNote"));
     note_->setWordWrap(true);
@@ -75,21 +84,18 @@ ChannelPlot::ChannelPlot(QWidget* parent)
 
     chart_->setMargins(QMargins(4, 4, 4, 4));
     chart_->legend()->setAlignment(Qt::AlignBottom);
+    // Line markers show the pen style, which tells the channels apart when colours are demos.
+    chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
     view_->setObjectName(QStringLiteral("channelChartView"));
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setMinimumHeight(180);
+    view_->setToolTip(
+        tr("Wheel: zoom the time around the mouse. Ctrl+wheel: zoom the values.\n"
+           "Drag: pan. Double-click: the whole plot. Hover a line to read its values."));
     stack_->addWidget(message_);
     stack_->addWidget(view_);
 
-    controls_ = new QWidget(this);
-    auto* controls = new QHBoxLayout(controls_);
-    controls->setContentsMargins(0, 0, 0, 0);
-    auto* channelsLabel = new QLabel(tr("Channels:"), this);
-    channelsLabel->setBuddy(channels_);
-    controls->addWidget(channelsLabel);
-    controls->addStretch(1);
-    controls->addWidget(timeAxis_);
-
+    controls_ = makeControls();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(controls_);
@@ -101,6 +107,31 @@ ChannelPlot::ChannelPlot(QWidget* parent)
     rebuild();
 }
 
+QWidget* ChannelPlot::makeControls() {
+    timeAxis_->setObjectName(QStringLiteral("timeAxisCombo"));
+    timeAxis_->addItem(tr("Time in seconds"));
+    timeAxis_->addItem(tr("Normalized time"));
+    connect(timeAxis_, &QComboBox::currentIndexChanged, this, &ChannelPlot::rebuildUnzoomed);
+
+    resetZoom_->setObjectName(QStringLiteral("resetZoomButton"));
+    resetZoom_->setText(tr("Reset zoom"));
+    resetZoom_->setToolTip(tr("Show the whole plot again (double-clicking the plot does too)"));
+    resetZoom_->setEnabled(false);
+    connect(resetZoom_, &QToolButton::clicked, navigator_, &PlotNavigator::resetZoom);
+    connect(navigator_, &PlotNavigator::zoomChanged, resetZoom_, &QToolButton::setEnabled);
+
+    auto* controls = new QWidget(this);
+    auto* row = new QHBoxLayout(controls);
+    row->setContentsMargins(0, 0, 0, 0);
+    auto* channelsLabel = new QLabel(tr("Channels:"), this);
+    channelsLabel->setBuddy(channels_);
+    row->addWidget(channelsLabel);
+    row->addStretch(1);
+    row->addWidget(resetZoom_);
+    row->addWidget(timeAxis_);
+    return controls;
+}
+
 void ChannelPlot::setDataset(std::shared_ptr<const Dataset> dataset) {
     dataset_ = std::move(dataset);
     demos_.clear();
@@ -110,17 +141,37 @@ void ChannelPlot::setDataset(std::shared_ptr<const Dataset> dataset) {
     controls_->setVisible(dataset_ != nullptr);
     channels_->setVisible(dataset_ != nullptr);
     fitChannelList();
-    rebuild();
+    rebuildUnzoomed();
 }
 
 void ChannelPlot::setDemos(std::vector<int> demos) {
     demos_ = std::move(demos);
-    rebuild();
+    rebuildUnzoomed();
 }
 
 void ChannelPlot::setBand(std::optional<PlotBand> band) {
     band_ = std::move(band);
-    rebuild();
+    rebuildUnzoomed();
+}
+
+void ChannelPlot::setCursor(double normalizedTime) {
+    cursor_ = std::clamp(normalizedTime, 0.0, 1.0);
+    navigator_->setCursor(cursorTime());
+}
+
+std::optional<double> ChannelPlot::cursorTime() const {
+    if (!cursor_ || !dataset_ || demos_.empty() || stack_->currentWidget() != view_)
+        return std::nullopt;
+    if (timeAxis() == TimeAxis::Normalized) return *cursor_;
+    const Demonstration& first = dataset_->demos[static_cast<size_t>(demos_.front())];
+    return *cursor_ * (band_ ? bandDuration() : replaySeconds(first));
+}
+
+double ChannelPlot::bandDuration() const {
+    // Every member, as the skill's replay counts them (not only the lines drawn).
+    double total = 0.0;
+    for (int d : demos_) total += replaySeconds(dataset_->demos[static_cast<size_t>(d)]);
+    return demos_.empty() ? 1.0 : total / static_cast<double>(demos_.size());
 }
 
 void ChannelPlot::setChannelShown(int channel, bool shown) {
@@ -203,16 +254,31 @@ QLineSeries* ChannelPlot::makeSeries(const Demonstration& demo, int channel, boo
         points.append({demo.time(n - 1) * scale, demo.values(n - 1, channel)});
     }
     series->replace(points);
-    const QString channelName = toQString(dataset_->channels[static_cast<size_t>(channel)]);
-    series->setProperty("sbTip", QStringLiteral("%1 · %2").arg(toQString(demo.id), channelName));
-    connect(series, &QLineSeries::hovered, series, [series](const QPointF& p, bool state) {
-        if (!state) return;
-        QToolTip::showText(QCursor::pos(), QStringLiteral("%1\n(%2, %3)")
-                                               .arg(series->property("sbTip").toString())
-                                               .arg(p.x(), 0, 'g', 4)
-                                               .arg(p.y(), 0, 'g', 4));
-    });
+    // What the hover read-out names (describePoint).
+    series->setProperty("sbWho", toQString(demo.id));
+    series->setProperty("sbChannel", channelName(channel));
     return series;
+}
+
+QString ChannelPlot::channelName(int channel) const {
+    return toQString(dataset_->channels[static_cast<size_t>(channel)]);
+}
+
+QString ChannelPlot::describePoint(const QLineSeries& series, QPointF point) const {
+    const QString who = series.property("sbWho").toString();
+    if (who.isEmpty()) return {};  // the legend's channel key
+    const QString time = timeAxis() == TimeAxis::Seconds
+                             ? tr("t = %1 s").arg(point.x(), 0, 'f', 2)
+                             : tr("t = %1 (normalized)").arg(point.x(), 0, 'f', 3);
+    const QString value = QStringLiteral("%1 = %2")
+                              .arg(series.property("sbChannel").toString())
+                              .arg(point.y(), 0, 'g', 4);
+    return who + '\n' + time + '\n' + value;
+}
+
+void ChannelPlot::rebuildUnzoomed() {
+    navigator_->forgetZoom();
+    rebuild();
 }
 
 void ChannelPlot::rebuild() {
@@ -221,6 +287,7 @@ void ChannelPlot::rebuild() {
         chart_->removeAxis(axis);
         delete axis;
     }
+    navigator_->setAxes(nullptr, nullptr);
     if (!dataset_ || dataset_->demos.empty()) {
         showMessage(tr("No demonstrations loaded.\nOpen a data folder to plot its channels."));
         return;
@@ -237,6 +304,9 @@ void ChannelPlot::rebuild() {
     const int demoCount = std::min<int>(static_cast<int>(demos_.size()), kMaxDemos);
     addLines(channels, demoCount);
     stack_->setCurrentWidget(view_);
+    navigator_->setAxes(qobject_cast<QValueAxis*>(chart_->axes(Qt::Horizontal).value(0)),
+                        qobject_cast<QValueAxis*>(chart_->axes(Qt::Vertical).value(0)));
+    navigator_->setCursor(cursorTime());
 
     const int hidden = static_cast<int>(demos_.size()) - demoCount;
     note_->setText(hidden > 0 ? tr("Showing the first %1 of %2 selected demonstrations.")
@@ -248,12 +318,14 @@ void ChannelPlot::rebuild() {
 
 void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
     const bool seconds = timeAxis() == TimeAxis::Seconds;
-    // One channel: colours tell demos apart. Several: colours tell channels apart, and the
-    // legend lists each channel once (hover a line to see its demo).
-    const bool colorByDemo = channels.size() == 1;
+    // Several demos: each in the colour of its path in the 3D view, the pen style telling the
+    // channels apart. One demo, or a skill's demos (grey context in the 3D view): a colour per
+    // channel, and the legend lists each channel once (hover a line to see its demo).
+    const bool colorByDemo = demoCount >= 2 && !band_;
     auto* x = new QValueAxis;
     auto* y = new QValueAxis;
     x->setTitleText(seconds ? tr("Time (s)") : tr("Normalized time"));
+    if (channels.size() == 1) y->setTitleText(channelName(channels.front()));
     chart_->addAxis(x, Qt::AlignBottom);
     chart_->addAxis(y, Qt::AlignLeft);
     double xMax = 0.0, yMin = 0.0, yMax = 0.0;
@@ -262,10 +334,8 @@ void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
         const Demonstration& demo = dataset_->demos[static_cast<size_t>(demos_[d])];
         for (size_t c = 0; c < channels.size(); ++c) {
             QLineSeries* series = makeSeries(demo, channels[c], seconds);
-            styleSeries(series, demo, channels[c], d, colorByDemo);
+            styleSeries(series, demo, channels[c], static_cast<int>(c), d, colorByDemo);
             chart_->addSeries(series);
-            series->attachAxis(x);
-            series->attachAxis(y);
             if (demo.samples() == 0) continue;
             const auto column = demo.values.col(channels[c]);
             yMin = first ? column.minCoeff() : std::min(yMin, column.minCoeff());
@@ -275,42 +345,46 @@ void ChannelPlot::addLines(const std::vector<int>& channels, int demoCount) {
         }
     }
     if (band_) {
-        // Decoded in normalized time; the demos that formed the skill say how long it lasts.
-        double duration = 0.0;
-        for (int d = 0; d < demoCount; ++d)
-            duration += dataset_->demos[static_cast<size_t>(demos_[d])].duration;
-        const double scale = seconds && demoCount > 0 ? duration / demoCount : 1.0;
-        for (int channel : channels) {
-            const QColor color =
-                colorByDemo ? QColor(40, 40, 40) : paletteColor(channel).darker(130);
-            addBand(channel, scale, color, yMin, yMax);
-        }
-        for (QAbstractSeries* series : chart_->series()) {
-            if (series->attachedAxes().isEmpty()) {
-                series->attachAxis(x);
-                series->attachAxis(y);
-            }
-        }
+        // Decoded in normalized time; stretched over the seconds its replay takes.
+        const double scale = seconds ? bandDuration() : 1.0;
+        for (int channel : channels)
+            addBand(channel, scale, paletteColor(channel).darker(130), yMin, yMax);
+    }
+    if (colorByDemo && channels.size() > 1) addChannelKey(channels);
+    for (QAbstractSeries* series : chart_->series()) {
+        series->attachAxis(x);
+        series->attachAxis(y);
     }
     const double pad = yMax > yMin ? 0.05 * (yMax - yMin) : 0.5;
     x->setRange(0.0, xMax > 0.0 ? xMax : 1.0);
     y->setRange(yMin - pad, yMax + pad);
     x->applyNiceNumbers();
     y->applyNiceNumbers();
-    styleLegend(colorByDemo);
+    styleLegend();
 }
 
-// Named and coloured by its demo (one channel shown) or by its channel, dashed per demo.
-void ChannelPlot::styleSeries(QLineSeries* series, const Demonstration& demo, int channel,
+void ChannelPlot::addChannelKey(const std::vector<int>& channels) {
+    for (size_t c = 0; c < channels.size(); ++c) {
+        auto* key = new QLineSeries;  // no points: only its legend marker shows
+        key->setName(channelName(channels[c]));
+        QPen pen(QColor(110, 110, 110));
+        pen.setWidthF(1.5);
+        pen.setStyle(penStyle(static_cast<int>(c)));
+        key->setPen(pen);
+        chart_->addSeries(key);
+    }
+}
+
+// Coloured by its demo and styled by its channel, or coloured by its channel, dashed per demo.
+void ChannelPlot::styleSeries(QLineSeries* series, const Demonstration& demo, int channel, int slot,
                               int demoIndex, bool colorByDemo) const {
-    series->setName(colorByDemo ? toQString(demo.id) : toQString(dataset_->channels[channel]));
-    QColor color = paletteColor(colorByDemo ? demoIndex : channel);
+    series->setName(colorByDemo ? toQString(demo.id) : channelName(channel));
+    QColor color = colorByDemo ? demoColor(demoIndex) : paletteColor(channel);
     // Under a band the demos are context: lighter, so the band reads first.
     if (band_) color.setAlpha(150);
     QPen pen(color);
     pen.setWidthF(band_ ? 1.0 : 1.5);
-    // Same colour for a channel in every demo: the dash pattern tells demos apart.
-    if (!colorByDemo) pen.setStyle(penStyle(demoIndex));
+    pen.setStyle(penStyle(colorByDemo ? slot : demoIndex));
     series->setPen(pen);
 }
 
@@ -344,14 +418,16 @@ void ChannelPlot::addBand(int channel, double timeScale, QColor color, double& y
     pen.setWidthF(2.5);
     mean->setPen(pen);
     mean->setName(tr("%1 mean").arg(band_->name));
+    mean->setProperty("sbWho", mean->name());
+    mean->setProperty("sbChannel", toQString(name));
     chart_->addSeries(area);
     chart_->addSeries(mean);
 }
 
-void ChannelPlot::styleLegend(bool colorByDemo) {
+void ChannelPlot::styleLegend() {
+    // One marker per name: a demo's first line (its colour), a channel's first line, or key.
     QLegend* legend = chart_->legend();
     legend->setVisible(true);
-    if (colorByDemo) return;
     std::set<QString> seen;
     for (QAbstractSeries* series : chart_->series()) {
         const bool firstOfName = seen.insert(series->name()).second;

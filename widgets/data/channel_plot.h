@@ -1,6 +1,8 @@
-// Plot of the chosen channels of the selected demonstrations over time (Qt Charts).
+// Plot of the chosen channels of the selected demonstrations over time (Qt Charts), with the
+// replay's time as a cursor. The mouse zooms and pans it and reads out the nearest point.
 #pragma once
 
+#include <QPointF>
 #include <QWidget>
 #include <memory>
 #include <optional>
@@ -18,8 +20,11 @@ class QLabel;
 class QLineSeries;
 class QListWidget;
 class QStackedWidget;
+class QToolButton;
 
 namespace sb {
+
+class PlotNavigator;
 
 // A decoded skill drawn over the demonstrations that formed it: per channel, its mean and a
 // mean ± sigma band.
@@ -56,26 +61,44 @@ public:
     void setTimeAxis(TimeAxis axis);
     TimeAxis timeAxis() const;
 
+    // The replay's time (0 ... 1 of the replay) as a vertical line: the first demo's time, or
+    // the band's (stretched to its demos' mean duration, as the skill is replayed).
+    void setCursor(double normalizedTime);
+    // Where the cursor is drawn, in time-axis units; nullopt when none is drawn.
+    std::optional<double> cursorTime() const;
+
     QChart* chart() const { return chart_; }
     QChartView* chartView() const { return view_; }
     QListWidget* channelList() const { return channels_; }
+    PlotNavigator* navigator() const { return navigator_; }
+    QToolButton* resetZoomButton() const { return resetZoom_; }
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    QWidget* makeControls();
     void fitChannelList();
     void fillChannelList();
+    // New lines to look at: the zoom goes back to the full view.
+    void rebuildUnzoomed();
     void rebuild();
     // Adds one line per (demo, channel) for the first demoCount selected demos, with axes.
     void addLines(const std::vector<int>& channels, int demoCount);
+    // A grey line per channel in its pen style, for the legend (lines coloured by demo).
+    void addChannelKey(const std::vector<int>& channels);
     void showMessage(const QString& text);
+    QString channelName(int channel) const;
     QLineSeries* makeSeries(const Demonstration& demo, int channel, bool seconds) const;
-    void styleSeries(QLineSeries* series, const Demonstration& demo, int channel, int demoIndex,
-                     bool colorByDemo) const;
+    // `slot`: the channel's place among those shown.
+    void styleSeries(QLineSeries* series, const Demonstration& demo, int channel, int slot,
+                     int demoIndex, bool colorByDemo) const;
     // The band's area and mean line for one plot channel; widens [yMin, yMax] to hold them.
     void addBand(int channel, double timeScale, QColor color, double& yMin, double& yMax);
-    void styleLegend(bool colorByDemo);
+    void styleLegend();
+    // The seconds the band's skill is replayed over: its demos' mean duration.
+    double bandDuration() const;
+    QString describePoint(const QLineSeries& series, QPointF point) const;
 
     std::shared_ptr<const Dataset> dataset_;
     std::vector<int> demos_;
@@ -84,10 +107,13 @@ private:
     QListWidget* channels_;
     QComboBox* timeAxis_;
     QLabel* note_;
+    QToolButton* resetZoom_;
     QStackedWidget* stack_;
     QLabel* message_;
     QChart* chart_;
     QChartView* view_;
+    PlotNavigator* navigator_;
+    std::optional<double> cursor_;  // normalized replay time
 };
 
 }  // namespace sb

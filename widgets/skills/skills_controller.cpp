@@ -14,6 +14,7 @@
 #include "widgets/data/demonstrations_panel.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/robot_view/timeline.h"
 #include "widgets/shell/named_action.h"
 #include "widgets/shell/project_host.h"
 #include "widgets/shell/qt_text.h"
@@ -25,6 +26,13 @@ namespace {
 
 // Samples of a demonstration played in the 3D view: IK runs for each on the GUI thread.
 constexpr std::size_t kDemoReplaySamples = 300;
+
+// `view`, whose replay is what `plot` shows: the plot's cursor follows its timeline.
+RobotViewPanel* followedBy(RobotViewPanel* view, ChannelPlot* plot) {
+    QObject::connect(view->timeline(), &Timeline::timeChanged, plot, &ChannelPlot::setCursor,
+                     Qt::UniqueConnection);
+    return view;
+}
 
 }  // namespace
 
@@ -150,7 +158,7 @@ void SkillsController::showSkill(int row) {
     selectingMembers_ = false;
     skillDemos_ = demos_->selectedDemos();
     plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), panel_->channels(), skill.decoded});
-    RobotViewPanel* view = view_.show();
+    RobotViewPanel* view = followedBy(view_.show(), plot);
     try {
         auto replay =
             skillReplay(view_.scene(), *dataset, skill, panel_->channels(), view_.robot());
@@ -183,8 +191,9 @@ void SkillsController::showDemos(const std::vector<int>& demos) {
     const Dataset* dataset = host_.dataset();
     if (!dataset || demos.empty()) return;
     try {
-        view_.show()->setReplay(
-            demoReplay(view_.scene(), *dataset, demos, kDemoReplaySamples, view_.robot()));
+        followedBy(view_.show(), demos_->plot())
+            ->setReplay(
+                demoReplay(view_.scene(), *dataset, demos, kDemoReplaySamples, view_.robot()));
     } catch (const Error&) {
         // No position is mapped: the plot shows the channels, the 3D view stays as it was.
     }
