@@ -16,6 +16,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSet>
 #include <QSettings>
@@ -134,6 +135,14 @@ QString shotDir() {
     if (dir.isEmpty()) dir = QStringLiteral("/tmp/plotshots");
     QDir().mkpath(dir);
     return dir;
+}
+
+// A mouse move handed straight to the widget and handled at once: the X server's pointer, which
+// the other GUI tests sharing the display move and cover, plays no part.
+void hover(QWidget* widget, QPoint at) {
+    QMouseEvent move(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(widget, &move);
 }
 
 }  // namespace
@@ -311,8 +320,8 @@ void ChannelsTest::plotReadsOutTheNearestPointUnderTheMouse() {
     QVERIFY(!readout->isVisible());
 
     // Half way through demo_b (3 s) its x is -0.5; demo_a's x there is 0.75, far off.
-    QTest::mouseMove(viewport, pixelOf(plot, {3.0, -0.5}) + QPoint(4, -3));
-    QTRY_VERIFY(readout->isVisible());
+    hover(viewport, pixelOf(plot, {3.0, -0.5}) + QPoint(4, -3));
+    QVERIFY(readout->isVisible());
     const QStringList lines = readout->text().split('\n');
     QCOMPARE(lines.size(), 3);
     QCOMPARE(lines[0], QStringLiteral("demo_b"));
@@ -321,16 +330,16 @@ void ChannelsTest::plotReadsOutTheNearestPointUnderTheMouse() {
     QVERIFY2(std::abs(lines[2].mid(4).toDouble() + 0.5) < 0.03, qPrintable(lines[2]));
 
     // demo_a's x half way (2 s) is 0.5: another line, another demo.
-    QTest::mouseMove(viewport, pixelOf(plot, {2.0, 0.5}));
-    QTRY_COMPARE(readout->text(), QStringLiteral("demo_a\nt = 2.00 s\nx = 0.5"));
+    hover(viewport, pixelOf(plot, {2.0, 0.5}));
+    QCOMPARE(readout->text(), QStringLiteral("demo_a\nt = 2.00 s\nx = 0.5"));
 
     // Far from every line, and outside the plot: nothing to read.
-    QTest::mouseMove(viewport, pixelOf(plot, {5.4, 1.0}));
-    QTRY_VERIFY(!readout->isVisible());
-    QTest::mouseMove(viewport, pixelOf(plot, {3.0, -0.5}));
-    QTRY_VERIFY(readout->isVisible());
-    QTest::mouseMove(viewport, QPoint(2, 2));
-    QTRY_VERIFY(!readout->isVisible());
+    hover(viewport, pixelOf(plot, {5.4, 1.0}));
+    QVERIFY(!readout->isVisible());
+    hover(viewport, pixelOf(plot, {3.0, -0.5}));
+    QVERIFY(readout->isVisible());
+    hover(viewport, QPoint(2, 2));
+    QVERIFY(!readout->isVisible());
 }
 
 void ChannelsTest::plotCursorIsTheReplayTimeOnItsTimeAxis() {
@@ -406,8 +415,8 @@ void ChannelsTest::twoDemosTakeTheColoursOfTheirPathsAndTheLegendNamesThem() {
     // Zoomed in, with the replay half way: what the user sees in the dock.
     plot.setCursor(0.5);
     wheel(plot, plotAreaPoint(plot, 0.4, 0.5), 240);
-    QTest::mouseMove(plot.chartView()->viewport(), pixelOf(plot, {3.0, -0.5}));
-    QTRY_VERIFY(plot.navigator()->readout()->isVisible());
+    hover(plot.chartView()->viewport(), pixelOf(plot, {3.0, -0.5}));
+    QVERIFY(plot.navigator()->readout()->isVisible());
     QVERIFY(plot.grab().save(shotDir() + "/channel_plot_two_demos.png"));
 
     // One demo: a colour per channel again, and the legend names the channels.

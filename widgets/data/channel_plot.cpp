@@ -159,6 +159,11 @@ void ChannelPlot::setCursor(double normalizedTime) {
     navigator_->setCursor(cursorTime());
 }
 
+void ChannelPlot::clearCursor() {
+    cursor_.reset();
+    navigator_->setCursor(std::nullopt);
+}
+
 std::optional<double> ChannelPlot::cursorTime() const {
     if (!cursor_ || !dataset_ || demos_.empty() || stack_->currentWidget() != view_)
         return std::nullopt;

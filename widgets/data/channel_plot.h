@@ -64,6 +64,7 @@ public:
     // The replay's time (0 ... 1 of the replay) as a vertical line: the first demo's time, or
     // the band's (stretched to its demos' mean duration, as the skill is replayed).
     void setCursor(double normalizedTime);
+    void clearCursor();  // no replay of what the plot shows is on screen
     // Where the cursor is drawn, in time-axis units; nullopt when none is drawn.
     std::optional<double> cursorTime() const;
 

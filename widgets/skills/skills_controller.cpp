@@ -27,13 +27,6 @@ namespace {
 // Samples of a demonstration played in the 3D view: IK runs for each on the GUI thread.
 constexpr std::size_t kDemoReplaySamples = 300;
 
-// `view`, whose replay is what `plot` shows: the plot's cursor follows its timeline.
-RobotViewPanel* followedBy(RobotViewPanel* view, ChannelPlot* plot) {
-    QObject::connect(view->timeline(), &Timeline::timeChanged, plot, &ChannelPlot::setCursor,
-                     Qt::UniqueConnection);
-    return view;
-}
-
 }  // namespace
 
 SkillsController::SkillsController(ProjectHost& host, DemonstrationsPanel* demos,
@@ -158,7 +151,6 @@ void SkillsController::showSkill(int row) {
     selectingMembers_ = false;
     skillDemos_ = demos_->selectedDemos();
     plot->setBand(PlotBand{tr("Skill %1").arg(skill.id), panel_->channels(), skill.decoded});
-    RobotViewPanel* view = followedBy(view_.show(), plot);
     try {
         auto replay =
             skillReplay(view_.scene(), *dataset, skill, panel_->channels(), view_.robot());
@@ -166,11 +158,30 @@ void SkillsController::showSkill(int row) {
             host_.showStatus(tr("Skill %1 is shown by the gripper marker: %2")
                                  .arg(skill.id)
                                  .arg(toQString(replay->armProblem())));
-        view->setReplay(std::move(replay));
+        play(std::move(replay));
     } catch (const Error& e) {
         host_.showStatus(tr("Skill %1 cannot be replayed: %2")
                              .arg(skill.id)
                              .arg(toQString(std::string(e.what()))));
+    }
+}
+
+void SkillsController::play(std::shared_ptr<const KitchenReplay> replay) {
+    RobotViewPanel* view = view_.show();
+    connect(view->timeline(), &Timeline::timeChanged, this, &SkillsController::followTimeline,
+            Qt::UniqueConnection);
+    played_ = replay;
+    view->setReplay(std::move(replay));
+    followTimeline(view->timeline()->time());
+}
+
+void SkillsController::followTimeline(double t) {
+    const RobotViewPanel* view = view_.panel();
+    const auto played = played_.lock();
+    if (view && played && view->replay() == played.get()) {
+        demos_->plot()->setCursor(t);
+    } else {
+        demos_->plot()->clearCursor();  // a plan's replay, or the kitchen at rest
     }
 }
 
@@ -191,9 +202,7 @@ void SkillsController::showDemos(const std::vector<int>& demos) {
     const Dataset* dataset = host_.dataset();
     if (!dataset || demos.empty()) return;
     try {
-        followedBy(view_.show(), demos_->plot())
-            ->setReplay(
-                demoReplay(view_.scene(), *dataset, demos, kDemoReplaySamples, view_.robot()));
+        play(demoReplay(view_.scene(), *dataset, demos, kDemoReplaySamples, view_.robot()));
     } catch (const Error&) {
         // No position is mapped: the plot shows the channels, the 3D view stays as it was.
     }

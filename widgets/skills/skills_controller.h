@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QObject>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ class QWidget;
 namespace sb {
 
 class DemonstrationsPanel;
+class KitchenReplay;
 class ProjectHost;
 class RobotViewController;
 class SkillsPanel;
@@ -54,6 +56,10 @@ private:
     void onDemoSelectionChanged(const std::vector<int>& demos);
     // The demos as coloured paths in the 3D view, the robot playing the first.
     void showDemos(const std::vector<int>& demos);
+    // Shows `replay` (of what the plot shows) in the 3D view; the plot's cursor follows its
+    // timeline while it is the one shown.
+    void play(std::shared_ptr<const KitchenReplay> replay);
+    void followTimeline(double t);
     void onLabelsChanged();
     std::string discoveryName() const;
 
@@ -61,9 +67,10 @@ private:
     DemonstrationsPanel* demos_;
     RobotViewController& view_;
     SkillsPanel* panel_;
-    bool restoring_ = false;       // restored labels are not edits: the project stays unmodified
+    bool restoring_ = false;         // restored labels are not edits: the project stays unmodified
     std::vector<int> skillDemos_;    // the demos selected for the skill whose band is shown
     bool selectingMembers_ = false;  // showSkill is selecting the skill's demos
+    std::weak_ptr<const KitchenReplay> played_;  // the last replay play() showed
 };
 
 }  // namespace sb
