@@ -1470,6 +1470,21 @@ kaynak: %2</translation>
         <source>Use bundled &amp;UR10</source>
         <translation>Yerleşik &amp;UR10 kullan</translation>
     </message>
+    <message>
+        <source>Camera: %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sb::RobotViewPanel</name>
+    <message>
+        <source>Camera</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>sb::SettingsDialog</name>

@@ -156,7 +156,9 @@ Camera presetCamera(CameraPreset preset, const Eigen::AlignedBox3d& bounds, doub
             direction = -Eigen::Vector3d::UnitY();
             break;
         case CameraPreset::Reset:
-            direction = Eigen::Vector3d(-1.0, -0.6, 0.8).normalized();
+            // Over the robot's right shoulder and high (about 45 degrees): the gripper and the
+            // counter in front of it are not hidden behind the arm, and both cupboards show.
+            direction = Eigen::Vector3d(-0.7, -0.9, 1.2).normalized();
             break;
     }
     c.eye = c.center + distance * direction;

@@ -21,6 +21,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolBar>
 #include <QToolButton>
 #include <QTranslator>
 #include <QValueAxis>
@@ -28,6 +29,7 @@
 #include <fstream>
 
 #include "core/render/kitchen_replay.h"
+#include "core/render/offscreen_renderer.h"
 #include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/channel_plot.h"
 #include "widgets/data/data_controller.h"
@@ -38,6 +40,7 @@
 #include "widgets/planning/goal_edit.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/planning/planning_controller.h"
+#include "widgets/robot_view/robot_view.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
 #include "widgets/robot_view/timeline.h"
@@ -617,6 +620,23 @@ void MainWindowTest::newFromBuiltInKitchen() {
     const Eigen::Vector3d atStart = wrist();
     view->timeline()->setTime(0.5);  // normalized: halfway through the demo
     QVERIFY2((wrist() - atStart).norm() > 0.05, "Play moves the robot along the demo");
+
+    // The default camera frames the workspace with the gripper in view; the presets are small
+    // buttons over the view and Ctrl+digit shortcuts.
+    const sb::Camera& camera = view->view()->camera();
+    const auto pixel = sb::projectToPixel(camera, 800, 500, wrist());
+    QVERIFY(pixel && pixel->x() > 40 && pixel->x() < 760 && pixel->y() > 25 && pixel->y() < 475);
+    QVERIFY((camera.eye - camera.center).normalized().z() > 0.6);  // high: the arm hides less
+    auto* bar = view->cameraBar();
+    QVERIFY(bar && bar->isVisible());
+    QStringList shortcuts;
+    for (QAction* a : bar->actions())
+        if (!a->shortcut().isEmpty()) shortcuts << a->shortcut().toString();
+    QCOMPARE(shortcuts, (QStringList{"Ctrl+1", "Ctrl+2", "Ctrl+3", "Ctrl+4", "Ctrl+0"}));
+    auto* top = qobject_cast<QToolButton*>(bar->widgetForAction(bar->actions()[2]));
+    QVERIFY(top);
+    QTest::mouseClick(top, Qt::LeftButton);
+    QVERIFY((view->view()->camera().eye - view->view()->camera().center).normalized().z() > 0.9);
 }
 
 // Renders the main window the way a user sees it; SKILLBENCH_SCREENSHOT_DIR keeps the PNGs.

@@ -32,6 +32,7 @@ RobotViewPanel* RobotViewController::show() {
         panel_->showKitchen(scene(), initialState(scene()));
         updateStatus();
         for (QAction* action : cameraActions_) action->setEnabled(true);
+        panel_->addCameraButtons(cameraActions_);
     }
     center_->setCurrentWidget(panel_);
     return panel_;
@@ -126,15 +127,24 @@ QList<QAction*> RobotViewController::createFileActions() {
 
 void RobotViewController::addCameraMenu(QMenu* view) {
     QMenu* camera = view->addMenu(tr("&Camera"));
-    const std::pair<CameraPreset, QString> presets[] = {{CameraPreset::Front, tr("&Front")},
-                                                        {CameraPreset::Top, tr("&Top")},
-                                                        {CameraPreset::Left, tr("&Left")},
-                                                        {CameraPreset::Right, tr("&Right")},
-                                                        {CameraPreset::Reset, tr("R&eset")}};
-    for (const auto& [preset, name] : presets) {
-        QAction* action = camera->addAction(name, this, [this, preset = preset] {
+    struct Preset {
+        CameraPreset preset;
+        QString name;
+        Qt::Key key;  // with Ctrl
+    };
+    const Preset presets[] = {{CameraPreset::Front, tr("&Front"), Qt::Key_1},
+                              {CameraPreset::Top, tr("&Top"), Qt::Key_2},
+                              {CameraPreset::Left, tr("&Left"), Qt::Key_3},
+                              {CameraPreset::Right, tr("&Right"), Qt::Key_4},
+                              {CameraPreset::Reset, tr("R&eset"), Qt::Key_0}};
+    for (const Preset& p : presets) {
+        QAction* action = camera->addAction(p.name, this, [this, preset = p.preset] {
             if (panel_) panel_->view()->showPreset(preset);
         });
+        action->setShortcut(QKeySequence(Qt::CTRL | p.key));
+        action->setToolTip(tr("Camera: %1 (%2)")
+                               .arg(QString(p.name).remove('&'))
+                               .arg(action->shortcut().toString(QKeySequence::NativeText)));
         action->setObjectName(QStringLiteral("cameraPreset%1").arg(cameraActions_.size()));
         action->setEnabled(panel_ != nullptr);
         cameraActions_.append(action);

@@ -4,6 +4,9 @@
 
 #include <QAction>
 #include <QCoreApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 #include "core/render/robot_visuals.h"
@@ -21,7 +24,15 @@ RobotViewPanel::RobotViewPanel(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    layout->addWidget(status_);
+    auto* top = new QHBoxLayout;
+    top->setContentsMargins(0, 0, 4, 0);
+    top->addWidget(status_, 1);
+    cameraBar_ = new QToolBar(tr("Camera"), this);
+    cameraBar_->setObjectName(QStringLiteral("cameraBar"));
+    cameraBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    cameraBar_->hide();  // until it has the presets
+    top->addWidget(cameraBar_);
+    layout->addLayout(top);
     layout->addWidget(view_, 1);
     layout->addWidget(timeline_);
     connect(timeline_, &Timeline::timeChanged, this, &RobotViewPanel::showTime);
@@ -42,6 +53,13 @@ RobotViewPanel::RobotViewPanel(QWidget* parent)
 }
 
 RobotViewPanel::~RobotViewPanel() = default;
+
+void RobotViewPanel::addCameraButtons(const QList<QAction*>& actions) {
+    if (!cameraBar_->actions().isEmpty()) return;
+    cameraBar_->addWidget(new QLabel(tr("Camera:"), cameraBar_));
+    cameraBar_->addActions(actions);
+    cameraBar_->show();
+}
 
 void RobotViewPanel::showKitchen(const KitchenScene& scene, const WorldState& state) {
     timeline_->pause();

@@ -2,10 +2,14 @@
 // it, replaying a trajectory in the kitchen (the grasped object follows the gripper).
 #pragma once
 
+#include <QList>
 #include <QWidget>
 #include <memory>
 
 #include "core/render/kitchen_replay.h"
+
+class QAction;
+class QToolBar;
 
 namespace sb {
 
@@ -29,6 +33,9 @@ public:
     // Replaces what is shown by this replay, from its start. The camera is framed on the kitchen
     // the first time only, so a user's camera survives switching skills.
     void setReplay(std::shared_ptr<const KitchenReplay> replay);
+    // The camera presets as small buttons beside the robot's status, over the view.
+    void addCameraButtons(const QList<QAction*>& actions);
+    QToolBar* cameraBar() const { return cameraBar_; }
 
     RobotView* view() const { return view_; }
     RobotStatusStrip* robotStatus() const { return status_; }
@@ -43,6 +50,7 @@ private:
     void display(SceneDescription scene);
 
     RobotStatusStrip* status_;
+    QToolBar* cameraBar_;
     RobotView* view_;
     Timeline* timeline_;
     std::shared_ptr<const KitchenReplay> replay_;
