@@ -1472,18 +1472,18 @@ kaynak: %2</translation>
     </message>
     <message>
         <source>Camera: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1 (%2)</translation>
     </message>
 </context>
 <context>
     <name>sb::RobotViewPanel</name>
     <message>
         <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera</translation>
     </message>
     <message>
         <source>Camera:</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera:</translation>
     </message>
 </context>
 <context>
