@@ -1825,8 +1825,24 @@ kaynak: %2</translation>
         <translation>Proje aç…</translation>
     </message>
     <message>
-        <source>&lt;p&gt;Load demonstrations to see the kitchen, the robot and the demonstrations&apos; paths in 3D, with a timeline to play them back.&lt;/p&gt;&lt;p&gt;Open a folder of demonstrations (&lt;b&gt;File › Open data folder…&lt;/b&gt;), a single data file or a saved project, or make demonstrations with &lt;b&gt;File › New from built-in kitchen&lt;/b&gt;. You can also drop a folder or a file onto this window.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Supported: CSV/TSV (one demo per file, or a demo-id column), JSON and NumPy .npy.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Mutfağı, robotu ve gösterimlerin yollarını, onları oynatmak için bir zaman çizelgesiyle birlikte 3B olarak görmek için gösterimleri yükleyin.&lt;/p&gt;&lt;p&gt;Bir gösterim klasörü (&lt;b&gt;Dosya › Veri klasörü aç…&lt;/b&gt;), tek bir veri dosyası ya da kayıtlı bir proje açın veya &lt;b&gt;Dosya › Yerleşik mutfaktan yeni&lt;/b&gt; ile gösterimler oluşturun. Bu pencereye bir klasör ya da dosya da bırakabilirsiniz.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Desteklenenler: CSV/TSV (dosya başına bir gösterim ya da bir gösterim kimliği sütunu), JSON ve NumPy .npy.&lt;/p&gt;</translation>
+        <source>New from built-in kitchen</source>
+        <translation>Yerleşik mutfaktan yeni</translation>
+    </message>
+    <message>
+        <source>40 scripted demonstrations of the ten kitchen skills, in a new project</source>
+        <translation>On mutfak becerisinin 40 betikli gösterimi, yeni bir projede</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Load demonstrations to see the kitchen, the robot and the demonstrations&apos; paths in 3D, with a timeline to play them back.&lt;/p&gt;&lt;p&gt;Open a folder of demonstrations (&lt;b&gt;File › Open data folder…&lt;/b&gt;), a single data file or a saved project, or make demonstrations with &lt;b&gt;New from built-in kitchen&lt;/b&gt;. You can also drop a folder or a file onto this window.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Supported: CSV/TSV (one demo per file, or a demo-id column), JSON and NumPy .npy.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Mutfağı, robotu ve gösterimlerin yollarını, onları oynatmak için bir zaman çizelgesiyle birlikte 3B olarak görmek için gösterimleri yükleyin.&lt;/p&gt;&lt;p&gt;Bir gösterim klasörü (&lt;b&gt;Dosya › Veri klasörü aç…&lt;/b&gt;), tek bir veri dosyası ya da kayıtlı bir proje açın veya &lt;b&gt;Yerleşik mutfaktan yeni&lt;/b&gt; ile gösterimler oluşturun. Bu pencereye bir klasör ya da dosya da bırakabilirsiniz.&lt;/p&gt;&lt;p style=&quot;color:gray&quot;&gt;Desteklenenler: CSV/TSV (dosya başına bir gösterim ya da bir gösterim kimliği sütunu), JSON ve NumPy .npy.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Recent projects&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Son projeler&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>%1  —  %2</source>
+        <translation>%1  —  %2</translation>
     </message>
 </context>
 <context>

@@ -14,6 +14,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
@@ -48,7 +49,9 @@
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
 #include "widgets/shell/qt_text.h"
+#include "widgets/shell/recent_files.h"
 #include "widgets/shell/shortcuts_dialog.h"
+#include "widgets/shell/start_view.h"
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
@@ -143,6 +146,7 @@ private slots:
     void importCanBeCancelled();
     void turkishTranslationIsEmbedded();
     void newFromBuiltInKitchen();
+    void startPageOffersTheKitchenAndRecentProjects();
     void screenshot();
 
 private:
@@ -637,6 +641,32 @@ void MainWindowTest::newFromBuiltInKitchen() {
     QVERIFY(top);
     QTest::mouseClick(top, Qt::LeftButton);
     QVERIFY((view->view()->camera().eye - view->view()->camera().center).normalized().z() > 0.9);
+}
+
+// The start page: a button for the built-in kitchen, and the recent projects that still exist,
+// each opening with one click.
+void MainWindowTest::startPageOffersTheKitchenAndRecentProjects() {
+    QVERIFY(importAndWait(*window_, good_));
+    const QString file = QFileInfo(temp_.filePath("recent.sbproj")).absoluteFilePath();
+    QVERIFY(window_->session()->saveProjectTo(file));
+    sb::RecentFiles(QStringLiteral("recent/projects")).add(temp_.filePath("gone.sbproj"));
+    window_->session()->newProject();
+    auto* start = window_->findChild<sb::StartView*>(QStringLiteral("startView"));
+    QVERIFY(start && start->isVisible());
+    QVERIFY(window_->findChild<QPushButton*>(QStringLiteral("startKitchen"))->isVisible());
+    const QList<QPushButton*> recent = start->recentButtons();
+    QVERIFY(!recent.isEmpty());
+    QVERIFY2(recent.front()->text().startsWith("recent"), qPrintable(recent.front()->text()));
+    for (QPushButton* b : recent) QVERIFY(!b->toolTip().contains("gone.sbproj"));  // not there
+    QVERIFY(recent.front()->isVisible());
+    QTRY_VERIFY(recent.front()->width() > 0);  // laid out at the next turn of the event loop
+    const QString shot = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
+    if (!shot.isEmpty()) window_->grab().save(shot + "/start_page.png");
+    QSignalSpy imported(window_->data(), &sb::DataController::importFinished);
+    QTest::mouseClick(recent.front(), Qt::LeftButton);
+    QVERIFY(imported.wait(kImportTimeoutMs));
+    QCOMPARE(window_->session()->projectFile(), file);
+    QCOMPARE(window_->data()->panel()->model()->rowCount(), 5);
 }
 
 // Renders the main window the way a user sees it; SKILLBENCH_SCREENSHOT_DIR keeps the PNGs.

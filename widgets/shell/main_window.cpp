@@ -75,6 +75,10 @@ void MainWindow::createControllers() {
             &DataController::openFolderWithDialog);
     connect(startView, &StartView::openProjectRequested, session_,
             &ProjectSession::openProjectWithDialog);
+    connect(startView, &StartView::kitchenRequested, this,
+            [this] { findChild<QAction*>(QStringLiteral("newFromKitchenAction"))->trigger(); });
+    connect(startView, &StartView::openRecentRequested, session_,
+            [this](const QString& file) { session_->openRecent(file, true); });
     connect(session_, &ProjectSession::dataClosed, this, [this] { showDataset(nullptr); });
     connect(data_, &DataController::importRunning, this,
             [this](bool importing, const QString& what) {

@@ -68,6 +68,8 @@ public:
     void openProjectWithDialog();
     // A dropped or recent path: data imports into the open project, a project replaces it.
     void openPath(const QString& path, bool isProject);
+    // openPath, for a path that may have gone since it was listed (then it leaves the list).
+    void openRecent(const QString& path, bool isProject);
     // Asks whether to stop a running discovery, then what to do with unsaved changes; true
     // means "go ahead".
     bool confirmDiscardChanges();
@@ -91,7 +93,6 @@ signals:
 private:
     void dataImported(const std::filesystem::path& source, bool forProject);
     DataTarget askDataTarget(const QString& source);
-    void openRecent(const QString& path, bool isProject);
     // The project replaced: running work stopped, proposals and plans restored, data closed.
     void replaceProject(Project project, const QString& file);
     void setModified(bool modified);

@@ -1,6 +1,8 @@
 // The central area until data is loaded.
 #include "widgets/shell/start_view.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QIcon>
 #include <QLabel>
@@ -8,14 +10,22 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "widgets/shell/recent_files.h"
+
 namespace sb {
+namespace {
+constexpr int kShownRecent = 5;
+}
 
 StartView::StartView(QWidget* parent)
     : QWidget(parent),
       title_(new QLabel(this)),
       body_(new QLabel(this)),
       openFolder_(new QPushButton(tr("Open data folder…"), this)),
-      openProject_(new QPushButton(tr("Open project…"), this)) {
+      openProject_(new QPushButton(tr("Open project…"), this)),
+      kitchen_(new QPushButton(tr("New from built-in kitchen"), this)),
+      recent_(new QWidget(this)),
+      recentList_(new QVBoxLayout(recent_)) {
     setObjectName(QStringLiteral("startView"));
     setAutoFillBackground(true);
     QPalette pal = palette();
@@ -46,12 +56,25 @@ StartView::StartView(QWidget* parent)
     openProject_->setObjectName(QStringLiteral("startOpenProject"));
     connect(openFolder_, &QPushButton::clicked, this, &StartView::openFolderRequested);
     connect(openProject_, &QPushButton::clicked, this, &StartView::openProjectRequested);
+    kitchen_->setObjectName(QStringLiteral("startKitchen"));
+    kitchen_->setToolTip(
+        tr("40 scripted demonstrations of the ten kitchen skills, in a new "
+           "project"));
+    connect(kitchen_, &QPushButton::clicked, this, &StartView::kitchenRequested);
+    recent_->setObjectName(QStringLiteral("startRecent"));
+    recentList_->setContentsMargins(0, 0, 0, 0);
+    recentList_->setSpacing(2);
 
     auto* buttons = new QHBoxLayout;
     buttons->addStretch(1);
+    buttons->addWidget(kitchen_);
     buttons->addWidget(openFolder_);
     buttons->addWidget(openProject_);
     buttons->addStretch(1);
+    auto* recentRow = new QHBoxLayout;
+    recentRow->addStretch(1);
+    recentRow->addWidget(recent_);
+    recentRow->addStretch(1);
 
     auto* layout = new QVBoxLayout(this);
     layout->addStretch(1);
@@ -66,14 +89,53 @@ StartView::StartView(QWidget* parent)
     layout->addLayout(bodyRow);
     layout->addSpacing(16);
     layout->addLayout(buttons);
+    layout->addSpacing(16);
+    layout->addLayout(recentRow);
     layout->addStretch(2);
     body_->setText(
         tr("<p>Load demonstrations to see the kitchen, the robot and the demonstrations' paths "
            "in 3D, with a timeline to play them back.</p><p>Open a folder of demonstrations "
            "(<b>File › Open data folder…</b>), a single data file or a saved project, or make "
-           "demonstrations with <b>File › New from built-in kitchen</b>. You can also drop a "
+           "demonstrations with <b>New from built-in kitchen</b>. You can also drop a "
            "folder or a file onto this window.</p><p style=\"color:gray\">Supported: CSV/TSV "
            "(one demo per file, or a demo-id column), JSON and NumPy .npy.</p>"));
+}
+
+void StartView::showEvent(QShowEvent* event) {
+    fillRecent();
+    QWidget::showEvent(event);
+}
+
+void StartView::fillRecent() {
+    while (QLayoutItem* item = recentList_->takeAt(0)) {
+        delete item->widget();
+        delete item;
+    }
+    QStringList files;
+    for (const QString& file : RecentFiles(QStringLiteral("recent/projects")).entries())
+        if (QFileInfo::exists(file) && files.size() < kShownRecent) files << file;
+    recent_->setVisible(!files.isEmpty());
+    if (files.isEmpty()) return;
+    recentList_->addWidget(new QLabel(tr("<b>Recent projects</b>"), recent_));
+    // Added to a page on screen: shown now, not at the next turn of the event loop.
+    for (const QString& file : files) {
+        const QFileInfo info(file);
+        auto* button = new QPushButton(
+            tr("%1  —  %2").arg(info.completeBaseName(), QDir::toNativeSeparators(info.path())),
+            recent_);
+        button->setFlat(true);
+        button->setStyleSheet(QStringLiteral("text-align: left;"));
+        button->setMinimumHeight(button->sizeHint().height());
+        button->setToolTip(QDir::toNativeSeparators(file));
+        connect(button, &QPushButton::clicked, this,
+                [this, file] { emit openRecentRequested(file); });
+        recentList_->addWidget(button);
+    }
+    for (QWidget* w : recent_->findChildren<QWidget*>()) w->show();
+}
+
+QList<QPushButton*> StartView::recentButtons() const {
+    return recent_->findChildren<QPushButton*>();
 }
 
 }  // namespace sb

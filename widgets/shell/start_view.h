@@ -5,6 +5,7 @@
 
 class QLabel;
 class QPushButton;
+class QVBoxLayout;
 
 namespace sb {
 
@@ -14,15 +15,28 @@ class StartView : public QWidget {
 public:
     explicit StartView(QWidget* parent = nullptr);
 
+    // The recent projects offered (read again each time the page is shown).
+    QList<QPushButton*> recentButtons() const;
+
 signals:
     void openFolderRequested();
     void openProjectRequested();
+    void kitchenRequested();
+    void openRecentRequested(const QString& projectFile);
+
+protected:
+    void showEvent(QShowEvent* event) override;
 
 private:
+    void fillRecent();
+
     QLabel* title_;
     QLabel* body_;
     QPushButton* openFolder_;
     QPushButton* openProject_;
+    QPushButton* kitchen_;
+    QWidget* recent_;  // a heading and one button per recent project that still exists
+    QVBoxLayout* recentList_;
 };
 
 }  // namespace sb
