@@ -52,6 +52,31 @@ StartView::StartView(QWidget* parent)
     body_->setFixedWidth(560);
     body_->setTextFormat(Qt::RichText);
 
+    auto* layout = new QVBoxLayout(this);
+    layout->addStretch(1);
+    layout->addWidget(icon);
+    layout->addSpacing(8);
+    layout->addWidget(title_);
+    layout->addSpacing(8);
+    auto* bodyRow = new QHBoxLayout;
+    bodyRow->addStretch(1);
+    bodyRow->addWidget(body_);
+    bodyRow->addStretch(1);
+    layout->addLayout(bodyRow);
+    layout->addSpacing(16);
+    layout->addLayout(createButtons());
+    layout->addStretch(2);
+    body_->setText(
+        tr("<p>Load demonstrations to see the kitchen, the robot and the demonstrations' paths "
+           "in 3D, with a timeline to play them back.</p><p>Open a folder of demonstrations "
+           "(<b>File › Open data folder…</b>), a single data file or a saved project, or make "
+           "demonstrations with <b>New from built-in kitchen</b>. You can also drop a "
+           "folder or a file onto this window.</p><p style=\"color:gray\">Supported: CSV/TSV "
+           "(one demo per file, or a demo-id column), JSON and NumPy .npy.</p>"));
+}
+
+// The three ways in, and under them the recent projects.
+QLayout* StartView::createButtons() {
     openFolder_->setObjectName(QStringLiteral("startOpenFolder"));
     openProject_->setObjectName(QStringLiteral("startOpenProject"));
     connect(openFolder_, &QPushButton::clicked, this, &StartView::openFolderRequested);
@@ -76,29 +101,11 @@ StartView::StartView(QWidget* parent)
     recentRow->addWidget(recent_);
     recentRow->addStretch(1);
 
-    auto* layout = new QVBoxLayout(this);
-    layout->addStretch(1);
-    layout->addWidget(icon);
-    layout->addSpacing(8);
-    layout->addWidget(title_);
-    layout->addSpacing(8);
-    auto* bodyRow = new QHBoxLayout;
-    bodyRow->addStretch(1);
-    bodyRow->addWidget(body_);
-    bodyRow->addStretch(1);
-    layout->addLayout(bodyRow);
-    layout->addSpacing(16);
-    layout->addLayout(buttons);
-    layout->addSpacing(16);
-    layout->addLayout(recentRow);
-    layout->addStretch(2);
-    body_->setText(
-        tr("<p>Load demonstrations to see the kitchen, the robot and the demonstrations' paths "
-           "in 3D, with a timeline to play them back.</p><p>Open a folder of demonstrations "
-           "(<b>File › Open data folder…</b>), a single data file or a saved project, or make "
-           "demonstrations with <b>New from built-in kitchen</b>. You can also drop a "
-           "folder or a file onto this window.</p><p style=\"color:gray\">Supported: CSV/TSV "
-           "(one demo per file, or a demo-id column), JSON and NumPy .npy.</p>"));
+    auto* column = new QVBoxLayout;
+    column->addLayout(buttons);
+    column->addSpacing(16);
+    column->addLayout(recentRow);
+    return column;
 }
 
 void StartView::showEvent(QShowEvent* event) {

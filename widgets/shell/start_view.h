@@ -4,6 +4,7 @@
 #include <QWidget>
 
 class QLabel;
+class QLayout;
 class QPushButton;
 class QVBoxLayout;
 
@@ -28,6 +29,7 @@ protected:
     void showEvent(QShowEvent* event) override;
 
 private:
+    QLayout* createButtons();
     void fillRecent();
 
     QLabel* title_;
