@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -14,6 +15,8 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -193,6 +196,21 @@ void ProposalsTest::offlineLabelAllAcceptRejectUndo() {
     panel->selectProposal(a);
     QTRY_COMPARE_WITH_TIMEOUT(panel->gridSkill(), first.skillId, kTimeoutMs);
     QVERIFY(!panel->gridLabel()->pixmap().isNull());
+    // Readable in the dock: cells at least 160 px wide, the whole grid within the scroll range.
+    const QPixmap shown = panel->gridLabel()->pixmap();
+    QVERIFY2(shown.width() >= sb::LabelingPanel::kMinCellWidth * 4,
+             qPrintable(QString::number(shown.width())));
+    QScrollArea* area = panel->gridArea();
+    QCOMPARE(panel->gridLabel()->size(), shown.size());
+    QVERIFY(area->verticalScrollBar()->maximum() + area->viewport()->height() >= shown.height());
+    // A click enlarges it; the enlarged view closes with its Close button.
+    QTest::mouseClick(panel->gridLabel(), Qt::LeftButton);
+    QTRY_VERIFY(panel->largeGrid() && panel->largeGrid()->isVisible());
+    auto* close =
+        panel->largeGrid()->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Close);
+    QVERIFY(close);
+    QTest::mouseClick(close, Qt::LeftButton);
+    QTRY_VERIFY(!panel->largeGrid());
     QCOMPARE(window.skills()->panel()->selectedSkill(), row);  // the skill judged is the one shown
     QVERIFY(panel->findChild<QLabel*>("proposalSourceText")->text().contains("offline"));
     QCOMPARE(panel->findChild<QPlainTextEdit*>("proposalAnalysis")->toPlainText(),

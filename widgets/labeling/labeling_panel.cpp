@@ -3,6 +3,7 @@
 
 #include <QDateTime>
 #include <QDialog>
+#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -15,6 +16,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -161,14 +163,18 @@ QHBoxLayout* LabelingPanel::createStatusRow() {
 
 QWidget* LabelingPanel::createDetails() {
     auto* details = new QWidget(this);
-    grid_ = new QLabel(details);
+    gridArea_ = new QScrollArea(details);
+    gridArea_->setObjectName(QStringLiteral("snapshotGridArea"));
+    gridArea_->setMinimumSize(200, 150);
+    gridArea_->setAlignment(Qt::AlignCenter);
+    gridArea_->setWidgetResizable(false);
+    grid_ = new QLabel(gridArea_);
     grid_->setObjectName(QStringLiteral("snapshotGridLabel"));
     grid_->setAlignment(Qt::AlignCenter);
-    grid_->setMinimumSize(200, 150);
-    // Ignored: the pixmap follows the label's size, never the other way round.
-    grid_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
-    grid_->setFrameShape(QFrame::StyledPanel);
+    grid_->setWordWrap(true);
+    gridArea_->setWidget(grid_);
     grid_->installEventFilter(this);
+    gridArea_->viewport()->installEventFilter(this);
 
     label_ = selectableLabel(details);
     label_->setObjectName(QStringLiteral("proposalLabelText"));
@@ -194,7 +200,7 @@ QWidget* LabelingPanel::createDetails() {
 
     auto* layout = new QHBoxLayout(details);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(grid_, 3);
+    layout->addWidget(gridArea_, 3);
     layout->addLayout(text, 2);
     return details;
 }
@@ -235,9 +241,8 @@ void LabelingPanel::showSelected() {
     if (row < 0) {
         for (QLabel* field : {label_, confidence_, source_, time_}) field->clear();
         analysis_->clear();
-        grid_->setPixmap({});
-        grid_->setText(model_->rowCount() > 0 ? tr("Select a proposal to see its snapshot grid.")
-                                              : tr("No proposals."));
+        showGridText(model_->rowCount() > 0 ? tr("Select a proposal to see its snapshot grid.")
+                                            : tr("No proposals."));
         wantedSkill_ = -1;
         return;
     }
@@ -274,8 +279,7 @@ void LabelingPanel::requestGrid(int skillId) {
         showGridImage();
         return;
     }
-    grid_->setPixmap({});
-    grid_->setText(tr("Rendering the snapshot grid of skill %1…").arg(skillId));
+    showGridText(tr("Rendering the snapshot grid of skill %1…").arg(skillId));
     if (gridWork_.isRunning()) return;  // finishGrid starts the wanted one
     std::shared_ptr<const KitchenReplay> replay;
     try {
@@ -305,13 +309,11 @@ void LabelingPanel::showGridImage() {
     const QImage& image = grid.image;
     gridSkill_ = wantedSkill_;
     if (image.isNull()) {
-        grid_->setPixmap({});
-        grid_->setText(tr("The snapshot grid of skill %1 could not be rendered: %2")
-                           .arg(gridSkill_)
-                           .arg(grid.error));
+        showGridText(tr("The snapshot grid of skill %1 could not be rendered: %2")
+                         .arg(gridSkill_)
+                         .arg(grid.error));
     } else {
-        grid_->setPixmap(QPixmap::fromImage(image).scaled(
-            grid_->contentsRect().size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+        fitGrid();
         grid_->setToolTip(tr("Skill %1: %2 × %3 cells in execution order; click to enlarge")
                               .arg(gridSkill_)
                               .arg(gridOptions_.rows)
@@ -323,27 +325,46 @@ void LabelingPanel::showGridImage() {
 bool LabelingPanel::eventFilter(QObject* watched, QEvent* event) {
     const bool shown =
         gridSkill_ >= 0 && gridSkill_ == wantedSkill_ && !grids_.value(gridSkill_).image.isNull();
-    if (watched == grid_ && shown && event->type() == QEvent::Resize) {
-        grid_->setPixmap(QPixmap::fromImage(grids_.value(gridSkill_).image)
-                             .scaled(grid_->contentsRect().size(), Qt::KeepAspectRatio,
-                                     Qt::SmoothTransformation));
+    if (watched == gridArea_->viewport() && event->type() == QEvent::Resize) {
+        shown ? fitGrid() : grid_->resize(gridArea_->viewport()->size());
     } else if (watched == grid_ && shown && event->type() == QEvent::MouseButtonRelease) {
         showLargeGrid();
     }
     return QWidget::eventFilter(watched, event);
 }
 
+void LabelingPanel::showGridText(const QString& text) {
+    grid_->setPixmap({});
+    grid_->setText(text);
+    grid_->resize(gridArea_->viewport()->size());
+}
+
+void LabelingPanel::fitGrid() {
+    const QImage& image = grids_.value(gridSkill_).image;
+    if (image.isNull()) return;
+    const int room = gridArea_->viewport()->width();
+    const int width = std::max(room, kMinCellWidth * std::max(1, gridOptions_.cols));
+    const QPixmap pixmap = QPixmap::fromImage(image).scaledToWidth(width, Qt::SmoothTransformation);
+    grid_->setPixmap(pixmap);
+    grid_->resize(pixmap.size());
+}
+
 void LabelingPanel::showLargeGrid() {
     // The dock is short; the cells are worth seeing at the size the model saw them.
+    if (largeGrid_) largeGrid_->close();
     auto* dialog = new QDialog(this);
+    largeGrid_ = dialog;
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setWindowTitle(tr("Snapshot grid of skill %1").arg(gridSkill_));
     auto* image = new QLabel(dialog);
-    const QSize room = screen()->availableSize() * 0.85;
+    const QSize room = screen()->availableSize() * 0.8;
     image->setPixmap(QPixmap::fromImage(grids_.value(gridSkill_).image)
                          .scaled(room, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
     auto* layout = new QVBoxLayout(dialog);
     layout->addWidget(image);
+    layout->addWidget(buttons);
     dialog->show();
 }
 

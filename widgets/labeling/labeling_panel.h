@@ -3,8 +3,10 @@
 // Accept / Reject / Accept all above a confidence, and the progress of a labeling run.
 #pragma once
 
+#include <QDialog>
 #include <QImage>
 #include <QMap>
+#include <QPointer>
 #include <QWidget>
 #include <functional>
 #include <memory>
@@ -16,6 +18,7 @@
 class QDoubleSpinBox;
 class QHBoxLayout;
 class QLabel;
+class QScrollArea;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
@@ -50,6 +53,11 @@ public:
     QPushButton* cancelButton() const { return cancel_; }
     QLabel* progressLabel() const { return progressText_; }
     QLabel* gridLabel() const { return grid_; }
+    QScrollArea* gridArea() const { return gridArea_; }
+    // The enlarged grid (a click on the grid opens it); null while closed.
+    QDialog* largeGrid() const { return largeGrid_; }
+    // The narrowest a grid cell is drawn in the dock; a narrower dock scrolls instead.
+    static constexpr int kMinCellWidth = 160;
 
     // Row of the selected proposal, -1 when none.
     int selectedProposal() const;
@@ -88,6 +96,9 @@ private:
     void finishGrid(const Grid& grid);
     void showGridImage();
     void showLargeGrid();
+    // The shown grid at the width of its area, cells no narrower than kMinCellWidth.
+    void fitGrid();
+    void showGridText(const QString& text);  // in place of the grid
 
     ProposalTableModel* model_;
     QTableView* table_;
@@ -99,6 +110,8 @@ private:
     QProgressBar* progressBar_;
     QPushButton* cancel_;
     QLabel* grid_;
+    QScrollArea* gridArea_;
+    QPointer<QDialog> largeGrid_;
     QLabel* label_;
     QLabel* confidence_;
     QLabel* source_;
