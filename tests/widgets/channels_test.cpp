@@ -55,6 +55,14 @@ bool waitForImport(sb::MainWindow& window, const std::function<void()>& start) {
     return spy.first().first().toBool();
 }
 
+// The window at a size that shows every dock, with `path` imported.
+bool showAndImport(sb::MainWindow& window, const QString& path) {
+    window.resize(1500, 950);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window) &&
+           waitForImport(window, [&] { window.data()->importPath(path); });
+}
+
 // Two demos of x, y, z whose x lines lie apart: demo_a over 4 s, demo_b over 6 s.
 std::shared_ptr<const sb::Dataset> twoDemos() {
     auto dataset = std::make_shared<sb::Dataset>();
@@ -179,10 +187,7 @@ void ChannelsTest::initTestCase() {
 void ChannelsTest::detectedMapIsAFormWhoseEditsImportAgainAndAreSaved() {
     sb::MainWindow window;
     sb::test::quietPrompts(window);
-    window.resize(1500, 950);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(waitForImport(window, [&] { window.data()->importPath(logs_); }));
+    QVERIFY(showAndImport(window, logs_));
 
     // The detected map, shown without being asked for: these are not the demonstrator's columns.
     sb::ChannelsDialog* dialog = window.data()->channels();
@@ -432,10 +437,7 @@ void ChannelsTest::twoDemosTakeTheColoursOfTheirPathsAndTheLegendNamesThem() {
 void ChannelsTest::plotCursorFollowsTheTimelineOfTheDemosReplayed() {
     sb::MainWindow window;
     sb::test::quietPrompts(window);
-    window.resize(1500, 950);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(waitForImport(window, [&] { window.data()->importPath(logs_); }));
+    QVERIFY(showAndImport(window, logs_));
     if (sb::ChannelsDialog* dialog = window.data()->channels()) dialog->close();
     sb::DemonstrationsPanel* panel = window.data()->panel();
     sb::ChannelPlot* plot = panel->plot();
