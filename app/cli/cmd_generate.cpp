@@ -106,7 +106,7 @@ int generateCommand(const ParsedArgs& args) {
         for (const Fact& f : skillEffect(scene, d.skill, d.object)) ok = ok && after.holds(f);
         achieved += ok;
     }
-    writeDemoDataset(out, demos, seed);
+    writeDemoDataset(out, scene, demos, seed);
     std::cout << "wrote " << demos.size() << " demonstrations (" << skills.size() << " skills x "
               << perSkill << ") to " << out.string() << "\n"
               << "ground truth: " << (out / "labels.json").string() << "\n"

@@ -1,9 +1,12 @@
 // `skillbench-cli simulate`: executes trajectories in the kitchen and prints what happened.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "core/data/ground_truth.h"
+#include "core/sim/demonstrator.h"
 #include "core/sim/execution.h"
 #include "core/sim/trajectory.h"
 
@@ -12,36 +15,91 @@ namespace {
 
 CommandSpec simulateSpec() {
     CommandSpec spec{
-        "simulate", "[--scene FILE] --trajectory CSV [--trajectory CSV ...]", "", {}, "", 0, 0};
+        "simulate", "[--scene FILE] --trajectory CSV [--trajectory CSV ...] [--label L ...]",
+        "",         {},
+        "",         0,
+        0};
     spec.description =
-        "Executes the trajectories one after the other from the scene's initial state\n"
-        "(columns t,x,y,z,qx,qy,qz,qw,gripper in the robot base frame; gripper 1 open, 0 closed)\n"
-        "and prints each trace, then the final symbolic state. Stops at the first failure\n"
-        "(collision, fall) and exits with 1.";
-    spec.options.push_back({"scene", "FILE", "scene file (default: the built-in kitchen)"});
+        "Executes the trajectories one after the other and prints each trace, then the final\n"
+        "symbolic state (columns t,x,y,z,qx,qy,qz,qw,gripper in the robot base frame; gripper 1\n"
+        "open, 0 closed). The run starts from the initial state of --scene, else of the first\n"
+        "trajectory's own scene (demo_000.scene.json beside demo_000.csv, as `generate` and\n"
+        "`author` write them), else of the built-in kitchen. A trajectory with a label (--label,\n"
+        "else its entry in labels.json beside it) must also have the label's effect. Stops at the\n"
+        "first failure (collision, fall, effect missing) and exits with 1.";
+    spec.options.push_back({"scene", "FILE",
+                            "scene file (default: the trajectory's own, else the "
+                            "built-in kitchen)"});
     spec.options.push_back({"trajectory", "CSV", "a trajectory to execute (repeatable)", true});
+    spec.options.push_back(
+        {"label", "L", "the skill a trajectory performs, one per --trajectory", true});
     spec.options.push_back({"world", "", "also print every object's status and position"});
     return spec;
+}
+
+std::filesystem::path scenePath(const ParsedArgs& args, const std::string& firstTrajectory) {
+    if (args.has("scene")) return args.required("scene");
+    const std::filesystem::path own = demoScenePath(firstTrajectory);
+    if (std::filesystem::exists(own)) return own;
+    return defaultScenePath();
+}
+
+// The labels, one per trajectory: --label, or the trajectory's entry in labels.json beside it.
+std::vector<std::optional<std::string>> labelsOf(const ParsedArgs& args,
+                                                 const std::vector<std::string>& files) {
+    const std::vector<std::string> given = args.values("label");
+    if (!given.empty() && given.size() != files.size()) {
+        throw UsageError("give one --label per --trajectory (" + std::to_string(files.size()) +
+                         " trajectories, " + std::to_string(given.size()) + " labels)");
+    }
+    std::vector<std::optional<std::string>> labels(files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        if (!given.empty()) {
+            labels[i] = given[i];
+            continue;
+        }
+        const std::filesystem::path truth =
+            std::filesystem::path(files[i]).parent_path() / "labels.json";
+        if (!std::filesystem::exists(truth)) continue;
+        const GroundTruth gt = loadGroundTruth(truth);
+        const auto it = gt.skillOf.find(std::filesystem::path(files[i]).stem().string());
+        if (it != gt.skillOf.end()) labels[i] = it->second;
+    }
+    return labels;
+}
+
+SkillSpec skillOf(const KitchenScene& scene, const std::string& label) {
+    const std::optional<SkillSpec> skill = parseSkillLabel(scene, label);
+    if (skill) return *skill;
+    std::string known;
+    for (const SkillSpec& s : kitchenSkills(scene))
+        known += (known.empty() ? "" : ", ") + skillLabel(scene, s);
+    throw UsageError("label '" + label + "' is no skill of " + scene.source.string() +
+                     " (known: " + known + ")");
 }
 
 int simulateCommand(const ParsedArgs& args) {
     const std::vector<std::string> files = args.values("trajectory");
     if (files.empty()) throw UsageError("missing required option --trajectory");
-    const KitchenScene scene =
-        args.has("scene") ? loadScene(args.required("scene")) : loadDefaultScene();
+    const std::vector<std::optional<std::string>> labels = labelsOf(args, files);
+    const std::filesystem::path sceneFile = scenePath(args, files.front());
+    const KitchenScene scene = loadScene(sceneFile);
     std::vector<EeTrajectory> trajectories;
     for (const std::string& f : files) trajectories.push_back(loadTrajectoryCsv(f));
+    std::cout << "scene: " << sceneFile.string() << "\n";
 
     CollisionWorld world(scene);
     WorldState state = initialState(scene);
     bool ok = true;
     for (std::size_t i = 0; i < trajectories.size(); ++i) {
-        std::cout << "== " << files[i] << " (" << trajectories[i].size() << " samples)\n";
+        std::cout << "== " << files[i] << " (" << trajectories[i].size() << " samples"
+                  << (labels[i] ? ", labeled " + *labels[i] : std::string()) << ")\n";
         if (!ok) {
             std::cout << "skipped: an earlier trajectory failed\n";
             continue;
         }
-        const ExecutionTrace trace = execute(scene, world, state, trajectories[i]);
+        ExecutionTrace trace = execute(scene, world, state, trajectories[i]);
+        if (labels[i]) requireEffect(scene, skillOf(scene, *labels[i]), trace);
         std::cout << traceText(scene, trace);
         state = trace.after;
         ok = trace.success;

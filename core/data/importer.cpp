@@ -74,8 +74,9 @@ std::vector<fs::path> demoFilesIn(const fs::path& folder) {
         if (name.empty() || name[0] == '.') continue;
         if (ext != ".csv" && ext != ".tsv" && ext != ".json" && ext != ".hdf5" && ext != ".h5")
             continue;
-        // The ground-truth file the kitchen demonstrator writes beside its demos is not a demo.
-        if (name == "labels.json") continue;
+        // The ground truth and the scenes the kitchen demonstrator writes beside its demos are
+        // not demos.
+        if (name == "labels.json" || name.ends_with(".scene.json")) continue;
         if (entry.is_directory(ec)) continue;  // a dangling link stays in and is reported
         files.push_back(entry.path());
     }

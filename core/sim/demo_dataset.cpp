@@ -9,11 +9,18 @@
 #include "core/util/atomic_file.h"
 #include "core/sim/demonstrator.h"
 #include "core/sim/scene.h"
+#include "core/sim/world_state.h"
 #include "core/util/rng.h"
 
 namespace sb {
 
+std::filesystem::path demoScenePath(const std::filesystem::path& trajectory) {
+    std::filesystem::path p = trajectory;
+    return p.replace_extension(".scene.json");
+}
+
 std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
+                                          const KitchenScene& scene,
                                           const std::vector<GeneratedDemo>& demos,
                                           std::uint64_t seed) {
     std::error_code ec;
@@ -39,7 +46,9 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
         const GeneratedDemo& demo = demos[order[n]];
         ids[order[n]] = name;
         labels[name] = demo.label;
-        writeFileAtomically(dir / (std::string(name) + ".csv"), trajectoryCsv(demo.trajectory),
+        const std::filesystem::path csv = dir / (std::string(name) + ".csv");
+        writeFileAtomically(csv, trajectoryCsv(demo.trajectory), options);
+        writeFileAtomically(demoScenePath(csv), sceneJsonText(sceneAt(scene, demo.start)),
                             options);
     }
     writeFileAtomically(dir / "labels.json", labels.dump(2) + "\n", options);
@@ -48,7 +57,7 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
 
 void writeKitchenDataset(const std::filesystem::path& dir, int perSkill, std::uint64_t seed) {
     const KitchenScene scene = loadDefaultScene();
-    writeDemoDataset(dir, generateDemos(scene, kitchenSkills(scene), perSkill, seed), seed);
+    writeDemoDataset(dir, scene, generateDemos(scene, kitchenSkills(scene), perSkill, seed), seed);
 }
 
 }  // namespace sb

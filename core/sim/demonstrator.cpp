@@ -49,7 +49,6 @@ double potRim(const KitchenScene& scene, const Region& pot) {
     return f.pose.position.z() + 0.5 * f.shape.height();
 }
 
-
 // Objects of the scene that a demo of this skill may handle.
 std::vector<int> candidates(const KitchenScene& scene, const SkillSpec& skill) {
     std::vector<int> out;
@@ -150,14 +149,6 @@ void addNoise(EeTrajectory& traj, double sigma, Rng& rng) {
 
 }  // namespace
 
-void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
-    s.held = object;
-    s.heldOffset = canonicalHeldOffset(scene, object);
-    s.objects[object].status = ObjectStatus::Held;
-    s.objects[object].pose =
-        Pose::fromIsometry(scene.robot.home.isometry() * s.heldOffset.isometry());
-}
-
 double releaseBottom(const KitchenScene& scene, const Region& r) {
     return r.container ? potRim(scene, r) + kPotClearance : r.support + kReleaseHeight;
 }
@@ -235,11 +226,30 @@ std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill,
     return {};
 }
 
-Pose canonicalHeldOffset(const KitchenScene& scene, int object) {
-    const Eigen::Isometry3d home = scene.robot.home.isometry();
-    Eigen::Isometry3d obj = Eigen::Isometry3d::Identity();
-    obj.translation() = home.translation() - scene.objects[object].grasp;
-    return Pose::fromIsometry(home.inverse() * obj);
+std::vector<std::string> missingEffect(const KitchenScene& scene, const SkillSpec& skill,
+                                       const WorldState& before, const WorldState& after) {
+    const int object = skill.action == SkillAction::Pick ? after.held : before.held;
+    if (object < 0) {
+        return {skill.action == SkillAction::Pick ? "holding(an object)"
+                                                  : "holding(an object) at the start"};
+    }
+    const SymbolicState state = symbolicState(scene, after);
+    std::vector<std::string> missing;
+    for (const Fact& f : skillEffect(scene, skill, object)) {
+        if (!state.holds(f)) missing.push_back(factText(scene, f));
+    }
+    return missing;
+}
+
+void requireEffect(const KitchenScene& scene, const SkillSpec& skill, ExecutionTrace& trace) {
+    if (!trace.success) return;
+    const std::vector<std::string> missing = missingEffect(scene, skill, trace.before, trace.after);
+    if (missing.empty()) return;
+    std::string list;
+    for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+    trace.success = false;
+    trace.failure = "the end: " + skillLabel(scene, skill) + " did not happen: " + list +
+                    (missing.size() == 1 ? " does not hold" : " do not hold");
 }
 
 GeneratedDemo generateDemo(const KitchenScene& scene, const SkillSpec& skill, std::uint64_t seed,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/execution.h"
 #include "core/sim/scene.h"
 #include "core/sim/trajectory.h"
 #include "core/sim/world_state.h"
@@ -61,12 +62,18 @@ std::vector<GeneratedDemo> generateDemos(const KitchenScene& scene,
                                          const std::vector<SkillSpec>& skills, int perSkill,
                                          std::uint64_t seed, const DemoOptions& options = {});
 
-// Writes dir/demo_000.csv ... (demos in an order shuffled by the seed, so names reveal nothing)
-// and dir/labels.json (file stem -> skill label, for evaluation only). Creates dir. Returns the
-// file stem given to each demo, in the order of `demos`. Throws std::runtime_error on disk errors.
+// Writes dir/demo_000.csv ... (demos in an order shuffled by the seed, so names reveal nothing),
+// each with its scene beside it (demo_000.scene.json: `scene` with the objects where that demo's
+// world had them), and dir/labels.json (file stem -> skill label, for evaluation only). Creates
+// dir. Returns the file stem given to each demo, in the order of `demos`. Throws
+// std::runtime_error on disk errors.
 std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
+                                          const KitchenScene& scene,
                                           const std::vector<GeneratedDemo>& demos,
                                           std::uint64_t seed);
+
+// Where a demonstration's scene is kept: demo_000.csv -> demo_000.scene.json.
+std::filesystem::path demoScenePath(const std::filesystem::path& trajectory);
 
 // The built-in dataset a new user starts from: perSkill demos of each skill of the default
 // kitchen, written by writeDemoDataset. Throws InputError (bad scene) or std::runtime_error.
@@ -76,18 +83,22 @@ void writeKitchenDataset(const std::filesystem::path& dir, int perSkill, std::ui
 // (in the pot for the container) and hand-empty; pour -> poured and still holding.
 std::vector<Fact> skillEffect(const KitchenScene& scene, const SkillSpec& skill, int object);
 
+// What keeps a run from `before` to `after` from having the skill's effect, one line per fact
+// that does not hold ("holding(salt)"); empty when it had it. The object is the one held after a
+// pick, the one held before a place or a pour.
+std::vector<std::string> missingEffect(const KitchenScene& scene, const SkillSpec& skill,
+                                       const WorldState& before, const WorldState& after);
+
+// Fails a successful trace whose run lacks the skill's effect ("after the last sample: pick(left
+// cupboard) did not happen: holding(salt) does not hold"), so it does not read as a success.
+void requireEffect(const KitchenScene& scene, const SkillSpec& skill, ExecutionTrace& trace);
+
 // Where the demonstrator lets go: z of a held object's bottom when a place at (or a pour into)
 // region r releases (or tips) it, just above the support or above the pot's rim. Planners aim
 // their place and pour targets the same way.
 double releaseBottom(const KitchenScene& scene, const Region& r);
 // The middle of the demonstrator's pour tilts (degrees about the gripper's approach axis).
 constexpr double kPourDegreesMean = 107.5;
-
-// The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
-Pose canonicalHeldOffset(const KitchenScene& scene, int object);
-
-// `s` with `object` held at the canonical offset, the gripper at home.
-void holdAtHome(const KitchenScene& scene, WorldState& s, int object);
 
 // The world a replay of this trajectory (base frame, as the demonstrator writes it) starts from.
 // A trajectory that starts with the gripper open starts from the initial world. One that starts

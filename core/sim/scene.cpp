@@ -5,11 +5,11 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/util/diagnostic.h"
-#include "core/util/text_file.h"
 #include "core/sim/json_fields.h"
 #include "core/sim/scene_validate.h"
+#include "core/util/diagnostic.h"
 #include "core/util/resources.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 
@@ -191,12 +191,14 @@ SceneObject readObject(const JsonFields& f, const KitchenScene& scene) {
 }
 
 // A placement names a region and a slot or an [x, y] inside it (z = the region's support), or
-// gives a full [x, y, z] with no region.
+// gives a full [x, y, z] with no region, or says the object starts held.
 Placement readPlacement(const JsonFields& f, const KitchenScene& scene) {
     Placement p;
     const std::string name = f.text("object");
     p.object = scene.findObject(name);
     if (p.object < 0) f.fail("object", "unknown object '" + name + "'");
+    p.held = f.flagOr("held", false);
+    if (p.held) return p;
     p.pose.orientation = yawRotation(f.numberOr("yaw", 0.0));
     if (!f.has("region")) {
         p.pose.position = f.vec3("position");
@@ -246,6 +248,12 @@ KitchenScene parseScene(std::string_view text, const std::filesystem::path& file
         Placement p = readPlacement(f, scene);
         if (placed[p.object].object >= 0) {
             f.fail("object", "'" + scene.objects[p.object].name + "' is placed twice");
+        }
+        for (const Placement& other : placed) {
+            if (p.held && other.held) {
+                f.fail("held", "'" + scene.objects[other.object].name +
+                                   "' is held already; the gripper holds one object");
+            }
         }
         placed[p.object] = p;
     });

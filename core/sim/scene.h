@@ -85,7 +85,8 @@ struct SceneObject {
 struct Placement {
     int object = -1;
     int region = -1;  // -1 when placed by explicit position outside any region
-    Pose pose;        // world pose of the object frame
+    Pose pose;        // world pose of the object frame; unused when held
+    bool held = false;  // starts in the gripper at home (the scene of a place or pour demo)
 };
 
 // Everything but `base` and `workspace` is in the world (kitchen) frame; trajectories are in the
@@ -133,6 +134,9 @@ const std::vector<std::string>& knownProperties();
 // properties, overlapping objects, objects on no support, regions outside the workspace.
 KitchenScene loadScene(const std::filesystem::path& file);
 KitchenScene parseScene(std::string_view text, const std::filesystem::path& file);
+
+// The scene as a scene file (the inverse of parseScene; `source` is not written).
+std::string sceneJsonText(const KitchenScene& scene);
 
 // The built-in kitchen (resources/scenes/kitchen.json).
 std::filesystem::path defaultScenePath();

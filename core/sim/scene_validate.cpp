@@ -116,6 +116,7 @@ void checkPlacements(const KitchenScene& scene) {
     for (const Placement& p : scene.initial) {
         const std::string field = "placement (object '" + scene.objects[p.object].name + "')";
         const Eigen::Vector3d at = p.pose.position;
+        if (p.held) continue;  // in the gripper at home: takes no space in the kitchen
         if (!onlyYaw(p.pose.orientation)) fail(scene, field, "objects must stand upright");
         if (pot >= 0 && p.region == pot) continue;  // inside the pot: takes no space
         const std::optional<double> support = supportBelow(scene, at.head<2>(), at.z());

@@ -16,8 +16,24 @@ WorldState initialState(const KitchenScene& scene) {
         ObjectState& o = s.objects[p.object];
         o.pose = p.pose;
         o.status = (pot >= 0 && p.region == pot) ? ObjectStatus::InPot : ObjectStatus::Placed;
+        if (p.held) holdAtHome(scene, s, p.object);
     }
     return s;
+}
+
+Pose canonicalHeldOffset(const KitchenScene& scene, int object) {
+    const Eigen::Isometry3d home = scene.robot.home.isometry();
+    Eigen::Isometry3d obj = Eigen::Isometry3d::Identity();
+    obj.translation() = home.translation() - scene.objects[object].grasp;
+    return Pose::fromIsometry(home.inverse() * obj);
+}
+
+void holdAtHome(const KitchenScene& scene, WorldState& s, int object) {
+    s.held = object;
+    s.heldOffset = canonicalHeldOffset(scene, object);
+    s.objects[object].status = ObjectStatus::Held;
+    s.objects[object].pose =
+        Pose::fromIsometry(scene.robot.home.isometry() * s.heldOffset.isometry());
 }
 
 bool SymbolicState::holds(const Fact& f) const {

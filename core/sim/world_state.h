@@ -32,8 +32,18 @@ struct WorldState {
     bool handEmpty() const { return held < 0; }
 };
 
-// The scene's initial placement, hand empty.
+// The scene's initial placement; hand empty unless a placement is held.
 WorldState initialState(const KitchenScene& scene);
+
+// The canonical held pose: grasp point at the tool point, upright, gripper at home orientation.
+Pose canonicalHeldOffset(const KitchenScene& scene, int object);
+// `s` with `object` held at the canonical offset, the gripper at home.
+void holdAtHome(const KitchenScene& scene, WorldState& s, int object);
+
+// The scene whose initial state is `state`: absent objects left out, a held object held at
+// home (`state` must hold it at the canonical offset, as demos start), each placed object at its
+// position (in the region it stands in), pot contents in the pot. What poured is not kept.
+KitchenScene sceneAt(const KitchenScene& scene, const WorldState& state);
 
 enum class Predicate : std::uint8_t { At, Holding, In, Poured, Blocked, HandEmpty };
 

@@ -111,6 +111,36 @@ TEST(CliSimulate, ChainsPickAndPlaceIntoThePot) {
     EXPECT_TRUE(contains(r.out, "hand-empty\n")) << r.out;
 }
 
+TEST(CliSimulate, ReplaysADemoInItsOwnSceneAndChecksItsLabel) {
+    TempDir dir;
+    const fs::path out = dir / "k";
+    ASSERT_EQ(runCli({"generate", "--per-skill", "1", "--seed", "1", "--skills",
+                      "pick(right of stove),pour(pot)", "--out", out.string()})
+                  .exitCode,
+              0);
+    const auto labels = nlohmann::json::parse(readFile(out / "labels.json"));
+    for (const auto& [id, label] : labels.items()) {
+        const std::string csv = (out / (id + ".csv")).string();
+        const CliResult r = runCli({"simulate", "--trajectory", csv});
+        EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+        EXPECT_TRUE(contains(r.out, "scene: " + (out / (id + ".scene.json")).string() + "\n"))
+            << r.out;
+        EXPECT_TRUE(contains(r.out, "labeled " + label.get<std::string>())) << r.out;
+        EXPECT_TRUE(contains(r.out, "result: success")) << r.out;
+        // Labeled as something else, the same run is a failure that says what is missing.
+        const std::string other = label == "pour(pot)" ? "place(pot)" : "pour(pot)";
+        const CliResult wrong = runCli({"simulate", "--trajectory", csv, "--label", other});
+        EXPECT_EQ(wrong.exitCode, 1) << wrong.out;
+        EXPECT_TRUE(contains(wrong.out, "result: FAILED at the end: " + other + " did not happen"))
+            << wrong.out;
+    }
+    const CliResult bad = runCli({"simulate", "--trajectory", (out / "demo_000.csv").string(),
+                                  "--label", "stir(pot)"});
+    EXPECT_EQ(bad.exitCode, 2) << bad.out;
+    EXPECT_TRUE(contains(bad.err, "label 'stir(pot)' is no skill")) << bad.err;
+    EXPECT_TRUE(contains(bad.err, "known: pick(left cupboard)")) << bad.err;
+}
+
 TEST(CliSimulate, CollisionFailsAndSkipsTheRest) {
     TempDir dir;
     // Straight from home into the pot.

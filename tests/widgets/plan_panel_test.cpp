@@ -49,7 +49,7 @@ std::shared_ptr<const sb::VqCnmp> trainKitchenSkills(const sb::KitchenScene& sce
     const std::vector<sb::GeneratedDemo> demos =
         sb::generateDemos(scene, skills, kPerSkill, 5, demo);
     sb::test::TempDir dir;
-    const std::vector<std::string> stems = sb::writeDemoDataset(dir.path() / "demos", demos, 5);
+    const std::vector<std::string> stems = sb::writeDemoDataset(dir.path() / "demos", scene, demos, 5);
     const sb::Dataset data = sb::importDataset(dir.path() / "demos").dataset;
     sb::TrainConfig train;
     train.iterations = 6000;

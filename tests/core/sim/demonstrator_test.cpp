@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/data/ground_truth.h"
+#include "core/data/importer.h"
 #include "core/util/text_file.h"
 #include "core/sim/execution.h"
 #include "sim_test_util.h"
@@ -133,7 +135,7 @@ TEST_F(DemonstratorTest, NoiseIsOptionalAndSeeded) {
 TEST_F(DemonstratorTest, WritesShuffledFilesAndLabels) {
     const fs::path dir = tempDir("write");
     const auto demos = generateDemos(scene, skills, 2, 21);
-    const auto ids = writeDemoDataset(dir, demos, 21);
+    const auto ids = writeDemoDataset(dir, scene, demos, 21);
     ASSERT_EQ(ids.size(), 20U);
     const nlohmann::json labels = nlohmann::json::parse(readWholeFile(dir / "labels.json"));
     EXPECT_EQ(labels.size(), 20U);
@@ -153,13 +155,65 @@ TEST_F(DemonstratorTest, WritesShuffledFilesAndLabels) {
     EXPECT_TRUE(fs::exists(dir / "demo_019.csv"));
     // Same seed, same files.
     const fs::path again = tempDir("again");
-    writeDemoDataset(again, generateDemos(scene, skills, 2, 21), 21);
+    writeDemoDataset(again, scene, generateDemos(scene, skills, 2, 21), 21);
     for (const auto& id : ids) {
         EXPECT_EQ(readWholeFile(dir / (id + ".csv")), readWholeFile(again / (id + ".csv")));
     }
     EXPECT_EQ(readWholeFile(dir / "labels.json"), readWholeFile(again / "labels.json"));
     fs::remove_all(dir);
     fs::remove_all(again);
+}
+
+// A demo replays from the scene written beside it to the effect its label names, as `simulate`
+// replays it: ten skills, five seeds.
+TEST_F(DemonstratorTest, EveryDemoReplaysToItsEffectFromItsOwnScene) {
+    const fs::path dir = tempDir("sidecar");
+    int checked = 0;
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+        const fs::path out = dir / std::to_string(seed);
+        writeDemoDataset(out, scene, generateDemos(scene, skills, 1, seed), seed);
+        const GroundTruth truth = loadGroundTruth(out / "labels.json");
+        for (const auto& [id, label] : truth.skillOf) {
+            const fs::path csv = out / (id + ".csv");
+            ASSERT_TRUE(fs::exists(demoScenePath(csv))) << csv;
+            const KitchenScene own = loadScene(demoScenePath(csv));
+            ExecutionTrace t = execute(own, initialState(own), loadTrajectoryCsv(csv));
+            requireEffect(own, *parseSkillLabel(own, label), t);
+            EXPECT_TRUE(t.success) << label << " seed " << seed << ": " << t.failure;
+            ++checked;
+        }
+        // The scenes beside the demos are not demos themselves.
+        EXPECT_EQ(importDataset(out).dataset.demos.size(), skills.size());
+    }
+    EXPECT_EQ(checked, 50);
+    fs::remove_all(dir);
+}
+
+TEST_F(DemonstratorTest, ATraceWithoutTheLabeledEffectIsNoSuccess) {
+    // A pick run where its object does not stand: the gripper closes on nothing, the run itself
+    // has no failure, the label's effect is missing.
+    const GeneratedDemo pick = generateDemo(scene, skills[3], 1);
+    WorldState empty = pick.start;
+    empty.objects[pick.object].status = ObjectStatus::Absent;
+    ExecutionTrace t = execute(scene, empty, pick.trajectory);
+    ASSERT_TRUE(t.success) << t.failure;
+    requireEffect(scene, pick.skill, t);
+    EXPECT_FALSE(t.success);
+    EXPECT_NE(t.failure.find("pick(right of stove) did not happen: holding(an object) does not "
+                             "hold"),
+              std::string::npos)
+        << t.failure;
+    // From its own world it has the effect.
+    t = execute(scene, pick.start, pick.trajectory);
+    requireEffect(scene, pick.skill, t);
+    EXPECT_TRUE(t.success) << t.failure;
+    // A place labeled as a pour lacks poured(...).
+    const GeneratedDemo place = generateDemo(scene, skills[9], 1);
+    t = execute(scene, place.start, place.trajectory);
+    requireEffect(scene, skills[8], t);
+    EXPECT_NE(t.failure.find("holding(" + scene.objects[place.object].name + ")"),
+              std::string::npos)
+        << t.failure;
 }
 
 // The effect a skill must have on the world it ran in.

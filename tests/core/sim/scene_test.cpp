@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/util/diagnostic.h"
+#include "core/sim/world_state.h"
 #include "sim_test_util.h"
 
 namespace sb {
@@ -217,6 +218,66 @@ TEST(Scene, ObjectTooWideForTheGripperIsAnError) {
     const Diagnostic d = errorFor(doc);
     EXPECT_EQ(d.field, "objects[0]");
     EXPECT_NE(d.message.find("too wide"), std::string::npos) << d.message;
+}
+
+TEST(Scene, WrittenSceneReadsBackTheSame) {
+    const KitchenScene& scene = test::kitchen();
+    const std::string text = sceneJsonText(scene);
+    const KitchenScene back = parseScene(text, "written.json");
+    EXPECT_EQ(sceneJsonText(back), text);
+    ASSERT_EQ(back.fixtures.size(), scene.fixtures.size());
+    ASSERT_EQ(back.regions.size(), scene.regions.size());
+    ASSERT_EQ(back.initial.size(), scene.initial.size());
+    for (std::size_t i = 0; i < scene.initial.size(); ++i) {
+        EXPECT_EQ(back.initial[i].region, scene.initial[i].region);
+        EXPECT_LT((back.initial[i].pose.position - scene.initial[i].pose.position).norm(), 1e-12);
+    }
+    for (std::size_t i = 0; i < scene.regions.size(); ++i) {
+        EXPECT_EQ(back.regions[i].slotPositions, scene.regions[i].slotPositions);
+        EXPECT_EQ(back.regions[i].demoSize, scene.regions[i].demoSize);
+        EXPECT_EQ(back.regions[i].container, scene.regions[i].container);
+    }
+    EXPECT_EQ(back.fixtures[0].color, scene.fixtures[0].color);
+    EXPECT_EQ(back.objects.back().properties, scene.objects.back().properties);
+}
+
+TEST(Scene, AHeldPlacementStartsInTheGripperAtHome) {
+    json doc = test::kitchenJson();
+    doc["placement"][0] = {{"object", "salt"}, {"held", true}};
+    const KitchenScene scene = test::parseEdited(doc);
+    const int salt = scene.findObject("salt");
+    const WorldState s = initialState(scene);
+    EXPECT_EQ(s.held, salt);
+    EXPECT_EQ(s.objects[salt].status, ObjectStatus::Held);
+    const Eigen::Vector3d grasp = s.objects[salt].pose.position + scene.objects[salt].grasp;
+    EXPECT_LT((grasp - scene.robot.home.position).norm(), 1e-9);
+    EXPECT_TRUE(symbolicState(scene, s).holds({Predicate::Holding, salt, -1}));
+    // And it is written back as held.
+    EXPECT_EQ(initialState(parseScene(sceneJsonText(scene), "w.json")).held, salt);
+
+    doc["placement"][1] = {{"object", "tomato"}, {"held", true}};
+    const Diagnostic d = errorFor(doc);
+    EXPECT_EQ(d.field, "placement[1].held");
+    EXPECT_NE(d.message.find("'salt' is held already"), std::string::npos) << d.message;
+}
+
+TEST(Scene, SceneAtAWorldKeepsWhereObjectsStoodAndLeavesOutAbsentOnes) {
+    const KitchenScene& kitchen = test::kitchen();
+    WorldState s = initialState(kitchen);
+    const int salt = kitchen.findObject("salt"), tomato = kitchen.findObject("tomato");
+    s.objects[tomato].status = ObjectStatus::Absent;
+    holdAtHome(kitchen, s, salt);
+    const int lemon = kitchen.findObject("lemon");
+    s.objects[lemon].pose.position.x() += 0.01;
+    const KitchenScene at = parseScene(sceneJsonText(sceneAt(kitchen, s)), "at.json");
+    EXPECT_EQ(at.objects.size(), kitchen.objects.size() - 1);
+    EXPECT_LT(at.findObject("tomato"), 0);
+    const WorldState back = initialState(at);
+    EXPECT_EQ(back.held, at.findObject("salt"));
+    EXPECT_LT((back.objects[at.findObject("lemon")].pose.position - s.objects[lemon].pose.position)
+                  .norm(),
+              1e-12);
+    EXPECT_EQ(at.initial[at.findObject("lemon")].region, kitchen.findRegion("left of stove"));
 }
 
 TEST(Scene, MissingFileIsAnInputError) {
