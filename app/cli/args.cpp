@@ -120,6 +120,33 @@ double ParsedArgs::positiveValue(const std::string& name, double fallback) const
     return d;
 }
 
+std::uint64_t ParsedArgs::seedValue(const std::string& name, std::uint64_t fallback) const {
+    auto v = value(name);
+    if (!v) return fallback;
+    std::uint64_t seed = 0;
+    const char* end = v->data() + v->size();
+    auto [ptr, ec] = std::from_chars(v->data(), end, seed);
+    if (v->empty() || ec != std::errc() || ptr != end) {
+        throw UsageError("--" + name + " expects a non-negative integer, got '" + *v + "'");
+    }
+    return seed;
+}
+
+double ParsedArgs::noiseValue(const std::string& name) const {
+    const std::string text = valueOr(name, "0");
+    std::size_t used = 0;
+    double sigma = -1.0;
+    try {
+        sigma = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !(sigma >= 0.0) || sigma > 0.1) {
+        throw UsageError("--" + name + " expects metres in [0, 0.1], got '" + text + "'");
+    }
+    return sigma;
+}
+
 ParsedArgs parseArgs(const CommandSpec& spec, const std::vector<std::string>& args) {
     ParsedArgs parsed;
     bool optionsEnded = false;

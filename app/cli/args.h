@@ -2,6 +2,7 @@
 // into exit codes.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -56,6 +57,10 @@ public:
     int intValue(const std::string& name, int fallback, int min, int max) const;
     // Throws UsageError when the value is not a number greater than 0.
     double positiveValue(const std::string& name, double fallback) const;
+    // A random seed: a non-negative integer (throws UsageError otherwise).
+    std::uint64_t seedValue(const std::string& name, std::uint64_t fallback) const;
+    // Gaussian noise in metres, from 0 to 0.1 (throws UsageError otherwise).
+    double noiseValue(const std::string& name) const;
     const std::vector<std::string>& positionals() const { return positionals_; }
 
 private:

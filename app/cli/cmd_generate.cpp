@@ -36,36 +36,6 @@ CommandSpec generateSpec() {
     return spec;
 }
 
-std::uint64_t seedFrom(const ParsedArgs& args) {
-    const std::string text = args.required("seed");
-    std::size_t used = 0;
-    std::uint64_t seed = 0;
-    try {
-        seed = std::stoull(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || text.empty() || text[0] == '-') {
-        throw UsageError("--seed expects a non-negative integer, got '" + text + "'");
-    }
-    return seed;
-}
-
-double noiseFrom(const ParsedArgs& args) {
-    const std::string text = args.valueOr("noise", "0");
-    std::size_t used = 0;
-    double sigma = -1.0;
-    try {
-        sigma = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !(sigma >= 0.0) || sigma > 0.1) {
-        throw UsageError("--noise expects metres in [0, 0.1], got '" + text + "'");
-    }
-    return sigma;
-}
-
 std::vector<SkillSpec> skillsFrom(const ParsedArgs& args, const KitchenScene& scene) {
     const std::vector<std::string> labels = args.list("skills");
     if (labels.empty()) return kitchenSkills(scene);
@@ -87,10 +57,11 @@ std::vector<SkillSpec> skillsFrom(const ParsedArgs& args, const KitchenScene& sc
 int generateCommand(const ParsedArgs& args) {
     if (!args.has("per-skill")) throw UsageError("missing required option --per-skill");
     const int perSkill = args.intValue("per-skill", 0, 1, 100000);
-    const std::uint64_t seed = seedFrom(args);
+    args.required("seed");
+    const std::uint64_t seed = args.seedValue("seed", 0);
     const std::filesystem::path out = args.required("out");
     DemoOptions options;
-    options.noise = noiseFrom(args);
+    options.noise = args.noiseValue("noise");
     options.samples = args.intValue("samples", 200, 2, 100000);
     const KitchenScene scene =
         args.has("scene") ? loadScene(args.required("scene")) : loadDefaultScene();

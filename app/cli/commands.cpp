@@ -11,6 +11,7 @@ int runEncode(const std::vector<std::string>& args);
 int runDecode(const std::vector<std::string>& args);
 int runGenerate(const std::vector<std::string>& args);
 int runSimulate(const std::vector<std::string>& args);
+int runAuthor(const std::vector<std::string>& args);
 int runDiscover(const std::vector<std::string>& args);
 int runRobot(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
@@ -29,6 +30,7 @@ const std::vector<Command>& commands() {
         {"decode", "print the trajectory of one skill code as CSV", runDecode},
         {"generate", "write scripted kitchen demonstrations and their labels", runGenerate},
         {"simulate", "execute trajectories in the kitchen and print the trace", runSimulate},
+        {"author", "turn keyframes into a demonstration and its variations", runAuthor},
         {"discover", "find the skills in unlabeled demonstrations, retrain on them", runDiscover},
         {"robot", "print a URDF robot's links, joints, mesh errors, FK and IK", runRobot},
         {"replay", "solve IK for a skill's decoded mean and print the joints", runReplay},

@@ -78,9 +78,17 @@ private:
 std::string unreachableReason(const KinematicChain& chain, const Candidate& c,
                               const Eigen::VectorXd& previous) {
     if (!c.ik.success) {
+        std::string limits;
+        for (Eigen::Index j = 0; j < c.ik.q.size(); ++j) {
+            const bool low = c.ik.q[j] <= chain.lower()[j] + 1e-6;
+            if (!low && c.ik.q[j] < chain.upper()[j] - 1e-6) continue;
+            limits += (limits.empty() ? "; at its limit: " : ", ") +
+                      chain.jointNames()[static_cast<std::size_t>(j)] + " " +
+                      numberText("%.2f rad", low ? chain.lower()[j] : chain.upper()[j]);
+        }
         return "out of reach (the nearest pose is " +
                numberText("%.1f cm", 100.0 * c.ik.positionError) + " and " +
-               numberText("%.2f rad", c.ik.orientationError) + " off)";
+               numberText("%.2f rad", c.ik.orientationError) + " off" + limits + ")";
     }
     if (c.hit) return c.hit->link + " would be inside the " + c.hit->fixture;
     if (c.ik.q.size() == 0) return "the chain has no joints";

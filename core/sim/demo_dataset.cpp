@@ -1,16 +1,17 @@
 // Writing generated demonstrations as a dataset folder: shuffled demo_NNN.csv plus labels.json.
 #include <cstdio>
-#include "core/util/diagnostic.h"
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 #include <system_error>
+#include "core/util/diagnostic.h"
 
-#include "core/util/atomic_file.h"
 #include "core/sim/demonstrator.h"
 #include "core/sim/scene.h"
 #include "core/sim/world_state.h"
+#include "core/util/atomic_file.h"
 #include "core/util/rng.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 
@@ -48,11 +49,41 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
         labels[name] = demo.label;
         const std::filesystem::path csv = dir / (std::string(name) + ".csv");
         writeFileAtomically(csv, trajectoryCsv(demo.trajectory), options);
-        writeFileAtomically(demoScenePath(csv), sceneJsonText(sceneAt(scene, demo.start)),
-                            options);
+        writeFileAtomically(demoScenePath(csv), sceneJsonText(sceneAt(scene, demo.start)), options);
     }
     writeFileAtomically(dir / "labels.json", labels.dump(2) + "\n", options);
     return ids;
+}
+
+std::vector<std::string> addDemosToDataset(const std::filesystem::path& dir,
+                                           const std::vector<SceneDemo>& demos,
+                                           const std::string& label) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error("cannot create " + dir.string() + ": " + ec.message());
+    nlohmann::json labels = nlohmann::json::object();
+    const std::filesystem::path labelsFile = dir / "labels.json";
+    if (!label.empty() && std::filesystem::exists(labelsFile)) {
+        labels = parseJson(readWholeFile(labelsFile), labelsFile);
+        if (!labels.is_object()) failAt(labelsFile, 0, 0, "expected an object of demo: label");
+    }
+    AtomicWriteOptions options;
+    options.keepBackup = false;
+    std::vector<std::string> names;
+    std::size_t n = 0;
+    for (const SceneDemo& demo : demos) {
+        char name[32];
+        do {
+            std::snprintf(name, sizeof name, "demo_%03zu", n++);
+        } while (std::filesystem::exists(dir / (std::string(name) + ".csv")));
+        const std::filesystem::path csv = dir / (std::string(name) + ".csv");
+        writeFileAtomically(demoScenePath(csv), sceneJsonText(demo.scene), options);
+        writeFileAtomically(csv, trajectoryCsv(demo.trajectory), options);
+        if (!label.empty()) labels[name] = label;
+        names.push_back(name);
+    }
+    if (!label.empty()) writeFileAtomically(labelsFile, labels.dump(2) + "\n", options);
+    return names;
 }
 
 void writeKitchenDataset(const std::filesystem::path& dir, int perSkill, std::uint64_t seed) {

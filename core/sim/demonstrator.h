@@ -72,6 +72,20 @@ std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
                                           const std::vector<GeneratedDemo>& demos,
                                           std::uint64_t seed);
 
+// A demonstration with the scene it was made in (the objects where it found them).
+struct SceneDemo {
+    KitchenScene scene;
+    EeTrajectory trajectory;
+};
+
+// Adds the demos to the dataset folder `dir` (created if missing) under the next free names
+// (demo_NNN.csv and demo_NNN.scene.json), and, with a label, records it for them in
+// dir/labels.json. Returns the new names. Throws std::runtime_error on disk errors, InputError
+// for a labels.json there that cannot be read.
+std::vector<std::string> addDemosToDataset(const std::filesystem::path& dir,
+                                           const std::vector<SceneDemo>& demos,
+                                           const std::string& label);
+
 // Where a demonstration's scene is kept: demo_000.csv -> demo_000.scene.json.
 std::filesystem::path demoScenePath(const std::filesystem::path& trajectory);
 

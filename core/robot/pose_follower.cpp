@@ -1,0 +1,45 @@
+// Following an authored tool pose with the arm.
+#include "core/robot/pose_follower.h"
+
+#include "core/util/number_text.h"
+
+namespace sb {
+
+PoseFollower::PoseFollower(const KinematicChain& chain, const KitchenScene& scene)
+    : chain_(chain), scene_(scene), arm_(chain, scene) {
+    home_ = sceneHomePosture(chain, scene, arm_);
+    joints_ = home_;
+}
+
+void PoseFollower::reset() { joints_ = home_; }
+
+FollowResult PoseFollower::moveTo(const Eigen::Isometry3d& tcp, const CollisionWorld* world) {
+    FollowResult out;
+    out.joints = joints_;
+    const Eigen::Isometry3d target = scene_.baseToWorld().inverse() * tcp;
+    ArmPathOptions options;
+    options.freeStart = false;
+    const TrajectoryIk ik = solveTrajectoryIk(chain_, {target}, joints_, options, &arm_);
+    if (!ik.unreachable.empty()) {
+        out.reason = ik.reasons.front();
+        const double distance = target.translation().norm();
+        if (distance > scene_.robot.reach) {
+            out.reason += "; the target is " + numberText("%.2f m", distance) +
+                          " from the robot base, the scene's reach is " +
+                          numberText("%.2f m", scene_.robot.reach);
+        }
+        return out;
+    }
+    if (world != nullptr) {
+        if (const auto hit = world->gripperHit(tcp)) {
+            out.reason = "the gripper would be inside the " + hit->name;
+            return out;
+        }
+    }
+    joints_ = ik.joints.front();
+    out.joints = joints_;
+    out.ok = true;
+    return out;
+}
+
+}  // namespace sb

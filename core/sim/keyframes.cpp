@@ -1,0 +1,216 @@
+// Keyframes files, the motion through the keys and its run in the kitchen simulator.
+#include "core/sim/keyframes.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/sim/demonstrator.h"
+#include "core/sim/motion.h"
+#include "core/util/diagnostic.h"
+#include "core/util/json_fields.h"
+#include "core/util/text_file.h"
+
+namespace sb {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kMaxDuration = 600.0;  // s; longer is a typo, not a demonstration
+
+Eigen::Quaterniond orientationOf(const JsonFields& f, const KitchenScene& scene) {
+    const Eigen::Quaterniond home = scene.robot.home.orientation;
+    if (f.has("orientation") && f.has("rpy")) f.fail("rpy", "give orientation or rpy, not both");
+    if (f.has("orientation")) {
+        const std::vector<double> q = f.numbers("orientation", 4);
+        const Eigen::Quaterniond o(q[3], q[0], q[1], q[2]);
+        if (o.norm() < 1e-9) f.fail("orientation", "must not be zero");
+        return o.normalized();
+    }
+    if (!f.has("rpy")) return home;
+    // Roll, pitch, yaw in degrees about the gripper's own x, y and z axes at home.
+    const std::vector<double> a = f.numbers("rpy", 3);
+    const double k = M_PI / 180.0;
+    return (home * Eigen::AngleAxisd(a[0] * k, Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(a[1] * k, Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(a[2] * k, Eigen::Vector3d::UnitZ()))
+        .normalized();
+}
+
+double gripperOf(const JsonFields& f, double previous) {
+    if (!f.has("gripper")) return previous;
+    const json& g = f.at("gripper");
+    if (g.is_string()) {
+        if (g == "open") return 1.0;
+        if (g == "closed") return 0.0;
+        f.fail("gripper", "expected \"open\", \"closed\" or a number from 0 (closed) to 1 (open)");
+    }
+    const double v = f.number("gripper");
+    if (v < 0.0 || v > 1.0) f.fail("gripper", "must be from 0 (closed) to 1 (open)");
+    return v;
+}
+
+Keyframe readKey(const JsonFields& f, const KitchenScene& scene, const Keyframe* previous) {
+    Keyframe k;
+    k.time = f.number("time");
+    if (!previous && k.time != 0.0) f.fail("time", "the first key is at 0 s");
+    if (previous && !(k.time > previous->time)) {
+        f.fail("time",
+               "must be later than the key before (" + std::to_string(previous->time) + " s)");
+    }
+    if (k.time > kMaxDuration) f.fail("time", "longer than 600 s");
+    if (f.has("object") && f.has("region")) f.fail("region", "give object or region, not both");
+    if (f.has("object")) k.object = f.text("object");
+    if (f.has("region")) k.region = f.text("region");
+    const bool relative = !k.object.empty() || !k.region.empty();
+    if (f.at("position").is_string()) {
+        if (f.text("position") != "home" || relative) {
+            f.fail("position", "expected [x, y, z] or \"home\" (with no object or region)");
+        }
+        k.position = scene.robot.home.position;
+    } else {
+        k.position = f.vec3("position");
+    }
+    k.orientation = orientationOf(f, scene);
+    // The first key's gripper is open unless the scene starts with something held.
+    const bool holding = initialState(scene).held >= 0;
+    k.gripper = gripperOf(f, previous ? previous->gripper : (holding ? 0.0 : 1.0));
+    return k;
+}
+
+std::string names(const auto& items) {
+    std::string out;
+    for (const auto& i : items) out += (out.empty() ? "" : ", ") + i.name;
+    return out.empty() ? "none" : out;
+}
+
+json keyJson(const Keyframe& k) {
+    const Eigen::Quaterniond& q = k.orientation;
+    json j = {{"time", k.time},
+              {"position", {k.position.x(), k.position.y(), k.position.z()}},
+              {"orientation", {q.x(), q.y(), q.z(), q.w()}},
+              {"gripper", k.gripper}};
+    if (!k.object.empty()) j["object"] = k.object;
+    if (!k.region.empty()) j["region"] = k.region;
+    return j;
+}
+
+}  // namespace
+
+AuthoredDemo parseKeyframes(std::string_view text, const std::filesystem::path& file,
+                            const KitchenScene& scene) {
+    const json doc = parseJson(text, file);
+    const JsonFields root(doc, "", file);
+    if (!doc.is_object()) root.fail("", "expected a JSON object");
+    if (root.text("format") != "skillbench-keyframes") {
+        root.fail("format", "expected \"skillbench-keyframes\"");
+    }
+    if (root.number("version") != 1) root.fail("version", "unsupported version (this reads 1)");
+    AuthoredDemo demo;
+    if (root.has("label")) demo.label = root.text("label");
+    if (root.has("rate")) {
+        demo.rate = root.positive("rate");
+        if (demo.rate > 1000.0) root.fail("rate", "at most 1000 samples per second");
+    }
+    root.forEach("keys", [&](const JsonFields& f) {
+        demo.keys.push_back(readKey(f, scene, demo.keys.empty() ? nullptr : &demo.keys.back()));
+    });
+    if (demo.keys.size() < 2) root.fail("keys", "needs two keys or more");
+    checkKeyframes(demo, scene, file);
+    return demo;
+}
+
+AuthoredDemo loadKeyframes(const std::filesystem::path& file, const KitchenScene& scene) {
+    return parseKeyframes(readWholeFile(file), file, scene);
+}
+
+std::string keyframesJsonText(const AuthoredDemo& demo) {
+    json keys = json::array();
+    for (const Keyframe& k : demo.keys) keys.push_back(keyJson(k));
+    std::string out = "{\n  \"format\": \"skillbench-keyframes\",\n  \"version\": 1,\n";
+    if (!demo.label.empty()) out += "  \"label\": " + json(demo.label).dump() + ",\n";
+    out += "  \"rate\": " + json(demo.rate).dump() + ",\n  \"keys\": [\n";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        out += "    " + keys[i].dump() + (i + 1 < keys.size() ? ",\n" : "\n");
+    }
+    return out + "  ]\n}\n";
+}
+
+void checkKeyframes(const AuthoredDemo& demo, const KitchenScene& scene,
+                    const std::filesystem::path& file) {
+    const WorldState start = initialState(scene);
+    for (std::size_t i = 0; i < demo.keys.size(); ++i) {
+        const Keyframe& k = demo.keys[i];
+        const std::string key = "keys[" + std::to_string(i) + "]";
+        if (!k.object.empty()) {
+            const int o = scene.findObject(k.object);
+            if (o < 0) {
+                failAt(file, 0, 0,
+                       "unknown object '" + k.object + "' (the scene has: " + names(scene.objects) +
+                           ")",
+                       key + ".object");
+            }
+            if (start.objects[o].status == ObjectStatus::Held) {
+                failAt(file, 0, 0,
+                       "'" + k.object +
+                           "' is held at the start; a key can follow only an object standing "
+                           "in the kitchen",
+                       key + ".object");
+            }
+        }
+        if (!k.region.empty() && scene.findRegion(k.region) < 0) {
+            failAt(
+                file, 0, 0,
+                "unknown region '" + k.region + "' (the scene has: " + names(scene.regions) + ")",
+                key + ".region");
+        }
+    }
+    if (!demo.label.empty() && !parseSkillLabel(scene, demo.label)) {
+        std::string known;
+        for (const SkillSpec& s : kitchenSkills(scene)) {
+            known += (known.empty() ? "" : ", ") + skillLabel(scene, s);
+        }
+        failAt(file, 0, 0, "'" + demo.label + "' is no skill of this scene (known: " + known + ")",
+               "label");
+    }
+}
+
+Eigen::Isometry3d keyPose(const KitchenScene& scene, const WorldState& start, const Keyframe& key) {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    if (!key.object.empty()) {
+        origin = start.objects[scene.findObject(key.object)].pose.position;
+    } else if (!key.region.empty()) {
+        const Region& r = scene.regions[scene.findRegion(key.region)];
+        origin = Eigen::Vector3d(r.center.x(), r.center.y(), r.support);
+    }
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = key.orientation.toRotationMatrix();
+    pose.translation() = origin + key.position;
+    return pose;
+}
+
+EeTrajectory authoredTrajectory(const KitchenScene& scene, const WorldState& start,
+                                const AuthoredDemo& demo) {
+    std::vector<MotionKey> keys;
+    const Eigen::Isometry3d worldToBase = scene.baseToWorld().inverse();
+    for (std::size_t i = 0; i < demo.keys.size(); ++i) {
+        const Keyframe& k = demo.keys[i];
+        const Eigen::Isometry3d pose = worldToBase * keyPose(scene, start, k);
+        keys.push_back({pose.translation(), Eigen::Quaterniond(pose.linear()).normalized(),
+                        k.gripper, i == 0 ? 0.0 : k.time - demo.keys[i - 1].time});
+    }
+    const double duration = demo.keys.back().time;
+    const int samples = static_cast<int>(std::lround(duration * demo.rate)) + 1;
+    return sampleMotion(keys, std::max(samples, 2), demo.rate);
+}
+
+AuthoredRun runAuthored(const KitchenScene& scene, CollisionWorld& world,
+                        const AuthoredDemo& demo) {
+    AuthoredRun run;
+    const WorldState start = initialState(scene);
+    run.trajectory = authoredTrajectory(scene, start, demo);
+    run.trace = execute(scene, world, start, run.trajectory);
+    if (!demo.label.empty()) requireEffect(scene, *parseSkillLabel(scene, demo.label), run.trace);
+    return run;
+}
+
+}  // namespace sb

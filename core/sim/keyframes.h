@@ -1,0 +1,68 @@
+// Authored demonstrations: keyframes (pose, gripper, time) in a scene, their file, the motion
+// through them and its run in the simulator.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/sim/execution.h"
+#include "core/sim/scene.h"
+#include "core/sim/trajectory.h"
+#include "core/sim/world_state.h"
+
+namespace sb {
+
+// Where the tool point goes at `time`. The position is in the world frame, or, with `object`,
+// an offset in world axes from that object's frame (its bottom centre) where it stands at the
+// start, so the key moves with the object; with `region`, from the region's centre at its
+// support height. The orientation is the gripper's in the world frame.
+struct Keyframe {
+    double time = 0.0;  // s from the start
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+    double gripper = 1.0;  // 1 open ... 0 closed
+    std::string object;
+    std::string region;
+
+    bool operator==(const Keyframe&) const = default;
+};
+
+struct AuthoredDemo {
+    std::vector<Keyframe> keys;
+    std::string label;   // the skill it shows, e.g. "pick(left cupboard)"; may be empty
+    double rate = 20.0;  // samples per second of the motion
+};
+
+// Reads a keyframes file (docs/formats.md): JSON errors with line and column, fields by path
+// ("keys[2].time"). Names of objects and regions are checked by checkKeyframes.
+AuthoredDemo parseKeyframes(std::string_view text, const std::filesystem::path& file,
+                            const KitchenScene& scene);
+AuthoredDemo loadKeyframes(const std::filesystem::path& file, const KitchenScene& scene);
+std::string keyframesJsonText(const AuthoredDemo& demo);
+
+// Throws InputError naming the file and key when a key's object or region is not in the scene
+// (listing those that are) or follows an object that is held at the start, or when the label
+// is no skill of the scene.
+void checkKeyframes(const AuthoredDemo& demo, const KitchenScene& scene,
+                    const std::filesystem::path& file);
+
+// A key's tool pose in the world frame in the world `start`.
+Eigen::Isometry3d keyPose(const KitchenScene& scene, const WorldState& start, const Keyframe& key);
+// The motion through the keys in `start`, minimum jerk between keys (as the demonstrator
+// moves), sampled at the demo's rate, in the robot base frame. Needs two keys or more.
+EeTrajectory authoredTrajectory(const KitchenScene& scene, const WorldState& start,
+                                const AuthoredDemo& demo);
+
+// The demo run in the simulator from the scene's initial state; with a label, a run without
+// the label's effect fails (requireEffect).
+struct AuthoredRun {
+    EeTrajectory trajectory;
+    ExecutionTrace trace;
+};
+AuthoredRun runAuthored(const KitchenScene& scene, CollisionWorld& world, const AuthoredDemo& demo);
+
+}  // namespace sb
