@@ -76,7 +76,7 @@ private:
 };
 
 std::string unreachableReason(const KinematicChain& chain, const Candidate& c,
-                              const Eigen::VectorXd& previous) {
+                              const Eigen::VectorXd& previous, const Eigen::Isometry3d& target) {
     if (!c.ik.success) {
         std::string limits;
         for (Eigen::Index j = 0; j < c.ik.q.size(); ++j) {
@@ -88,7 +88,9 @@ std::string unreachableReason(const KinematicChain& chain, const Candidate& c,
         }
         return "out of reach (the nearest pose is " +
                numberText("%.1f cm", 100.0 * c.ik.positionError) + " and " +
-               numberText("%.2f rad", c.ik.orientationError) + " off" + limits + ")";
+               numberText("%.2f rad", c.ik.orientationError) + " off" + limits +
+               "; the target is " + numberText("%.2f m", target.translation().norm()) +
+               " from the base)";
     }
     if (c.hit) return c.hit->link + " would be inside the " + c.hit->fixture;
     if (c.ik.q.size() == 0) return "the chain has no joints";
@@ -118,7 +120,7 @@ TrajectoryIk followFrom(const KinematicChain& chain, const std::vector<Eigen::Is
             last = c.ik.q;
         } else {
             out.unreachable.push_back(static_cast<int>(i));
-            out.reasons.push_back(unreachableReason(chain, c, last));
+            out.reasons.push_back(unreachableReason(chain, c, last, targets[i]));
             if (c.ik.success && c.hit) ++out.collisions;
         }
         out.joints.push_back(last);

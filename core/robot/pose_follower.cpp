@@ -1,8 +1,6 @@
 // Following an authored tool pose with the arm.
 #include "core/robot/pose_follower.h"
 
-#include "core/util/number_text.h"
-
 namespace sb {
 
 PoseFollower::PoseFollower(const KinematicChain& chain, const KitchenScene& scene)
@@ -22,12 +20,6 @@ FollowResult PoseFollower::moveTo(const Eigen::Isometry3d& tcp, const CollisionW
     const TrajectoryIk ik = solveTrajectoryIk(chain_, {target}, joints_, options, &arm_);
     if (!ik.unreachable.empty()) {
         out.reason = ik.reasons.front();
-        const double distance = target.translation().norm();
-        if (distance > scene_.robot.reach) {
-            out.reason += "; the target is " + numberText("%.2f m", distance) +
-                          " from the robot base, the scene's reach is " +
-                          numberText("%.2f m", scene_.robot.reach);
-        }
         return out;
     }
     if (world != nullptr) {
