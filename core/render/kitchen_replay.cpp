@@ -100,16 +100,25 @@ std::string KitchenReplay::unreachableReason(std::size_t sample) const {
 }
 
 JointValues KitchenReplay::jointValues(const Eigen::VectorXd& q, double gripper) const {
+    return armJointValues(*robot_, *chain_, q, scene_.gripper, gripper);
+}
+
+JointValues armJointValues(const RobotModel& robot, const KinematicChain& chain,
+                           const Eigen::VectorXd& q, const GripperSpec& spec, double gripper) {
     JointValues values;
-    const std::vector<std::string>& names = chain_->jointNames();
+    const std::vector<std::string>& names = chain.jointNames();
     for (std::size_t k = 0; k < names.size(); ++k) values[names[k]] = q[static_cast<int>(k)];
     // Fingers are the free prismatic joints off the arm's chain, opened as the marker's are.
-    const double gap = drawnFingerGap(scene_.gripper, gripper);
-    for (const Joint& j : robot_->joints) {
+    const double gap = drawnFingerGap(spec, gripper);
+    for (const Joint& j : robot.joints) {
         if (j.type != JointType::Prismatic || j.mimic || values.count(j.name) != 0) continue;
         values[j.name] = std::clamp(0.5 * gap, j.limits.lower, j.limits.upper);
     }
     return values;
+}
+
+std::shared_ptr<const RobotModel> replayRobot(std::shared_ptr<const RobotModel> robot) {
+    return robot ? robot : bundledRobot().robot;
 }
 
 double KitchenReplay::duration() const {

@@ -25,6 +25,12 @@ struct ReplayPaths {
     std::vector<double> sigma;
 };
 
+// The arm's joints at q plus the fingers opened as the gripper marker's are at `gripper`.
+JointValues armJointValues(const RobotModel& robot, const KinematicChain& chain,
+                           const Eigen::VectorXd& q, const GripperSpec& spec, double gripper);
+// The robot a replay draws: `robot`, or the bundled UR10 when null (null when it did not load).
+std::shared_ptr<const RobotModel> replayRobot(std::shared_ptr<const RobotModel> robot);
+
 class KitchenReplay {
 public:
     // Runs `played` from `start` once, keeping the world after each sample, and solves IK for
