@@ -11,12 +11,13 @@ PoseFollower::PoseFollower(const KinematicChain& chain, const KitchenScene& scen
 
 void PoseFollower::reset() { joints_ = home_; }
 
-FollowResult PoseFollower::moveTo(const Eigen::Isometry3d& tcp, const CollisionWorld* world) {
+FollowResult PoseFollower::moveTo(const Eigen::Isometry3d& tcp, const CollisionWorld* world,
+                                  bool jump) {
     FollowResult out;
     out.joints = joints_;
     const Eigen::Isometry3d target = scene_.baseToWorld().inverse() * tcp;
     ArmPathOptions options;
-    options.freeStart = false;
+    options.freeStart = jump;
     const TrajectoryIk ik = solveTrajectoryIk(chain_, {target}, joints_, options, &arm_);
     if (!ik.unreachable.empty()) {
         out.reason = ik.reasons.front();

@@ -25,8 +25,10 @@ public:
     // Moves the tool point to `tcp` (world frame) from the current joints the way a replay moves
     // from one sample to the next (IK, no joint jumps more than ArmPathOptions::maxJointStep, no
     // link inside a fixture) and, with `world`, with the gripper clear of its fixtures and
-    // standing objects. On failure the arm stays where it was.
-    FollowResult moveTo(const Eigen::Isometry3d& tcp, const CollisionWorld* world = nullptr);
+    // standing objects. On failure the arm stays where it was. With `jump`, the arm may move
+    // to any configuration first (a pose set from a key or an undo, not a drag).
+    FollowResult moveTo(const Eigen::Isometry3d& tcp, const CollisionWorld* world = nullptr,
+                        bool jump = false);
 
     const Eigen::VectorXd& joints() const { return joints_; }
     // Back to the scene's home posture.

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "core/sim/collision.h"
 #include "core/sim/scene.h"
 #include "core/sim/world_state.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 namespace {
@@ -159,6 +161,43 @@ KitchenScene sceneAt(const KitchenScene& scene, const WorldState& state) {
         out.initial.push_back(p);
     }
     return out;
+}
+
+KitchenScene placeObject(const KitchenScene& scene, int object, int region) {
+    KitchenScene out = scene;
+    Placement& p = out.initial[static_cast<std::size_t>(object)];
+    if (region < 0) {
+        for (Placement& other : out.initial) other.held = false;
+        p.held = true;
+        p.region = -1;
+        return out;
+    }
+    CollisionWorld world(out);
+    for (const Placement& other : out.initial) {
+        if (other.object != object && !other.held) world.setObject(other.object, &other.pose);
+    }
+    const Region& r = scene.regions[static_cast<std::size_t>(region)];
+    p.held = false;
+    p.region = region;
+    p.pose.orientation = Eigen::Quaterniond::Identity();
+    // Spots on a 1 cm grid over the region, nearest the middle of the demo area first.
+    std::vector<Eigen::Vector2d> spots;
+    for (double x = -0.5 * r.size.x(); x <= 0.5 * r.size.x(); x += 0.01) {
+        for (double y = -0.5 * r.size.y(); y <= 0.5 * r.size.y(); y += 0.01) {
+            spots.push_back(r.center + Eigen::Vector2d(x, y));
+        }
+    }
+    std::stable_sort(spots.begin(), spots.end(), [&](const auto& a, const auto& b) {
+        return (a - r.demoCenter).squaredNorm() < (b - r.demoCenter).squaredNorm();
+    });
+    spots.insert(spots.begin(), r.demoCenter);
+    const int pot = scene.potRegion();
+    for (const Eigen::Vector2d& xy : spots) {
+        p.pose.position = Eigen::Vector3d(xy.x(), xy.y(), r.support);
+        if (region == pot || !world.objectHit(object, p.pose.isometry())) return out;
+    }
+    throw Error("no free spot for " + scene.objects[static_cast<std::size_t>(object)].name +
+                " in " + r.name);
 }
 
 }  // namespace sb

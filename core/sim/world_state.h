@@ -45,6 +45,11 @@ void holdAtHome(const KitchenScene& scene, WorldState& s, int object);
 // position (in the region it stands in), pot contents in the pot. What poured is not kept.
 KitchenScene sceneAt(const KitchenScene& scene, const WorldState& state);
 
+// The scene with `object` moved to a free spot in `region` (the middle of its demo area if
+// free, else the free spot nearest it), or held at home when region is -1. Throws sb::Error
+// naming the object and region when no spot is free.
+KitchenScene placeObject(const KitchenScene& scene, int object, int region);
+
 enum class Predicate : std::uint8_t { At, Holding, In, Poured, Blocked, HandEmpty };
 
 // One true fact. object and region are indices (-1 where the predicate has none).

@@ -1,6 +1,7 @@
 // Qt3D drawing of scene descriptions: one entity per drawable, moved in place between frames.
 #include "widgets/robot_view/robot_view.h"
 
+#include <QMouseEvent>
 #include <QVBoxLayout>
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
@@ -225,11 +226,11 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent) {
 
     Qt3DRender::QCamera* cam = window_->camera();
     cam->lens()->setPerspectiveProjection(45.0F, 4.0F / 3.0F, 0.02F, 50.0F);
-    auto* controller = new Qt3DExtras::QOrbitCameraController(root_);
-    controller->setCamera(cam);
-    controller->setLinearSpeed(2.0F);
-    controller->setLookSpeed(180.0F);
-    controller->setZoomInLimit(0.1F);
+    controller_ = new Qt3DExtras::QOrbitCameraController(root_);
+    controller_->setCamera(cam);
+    controller_->setLinearSpeed(2.0F);
+    controller_->setLookSpeed(180.0F);
+    controller_->setZoomInLimit(0.1F);
     window_->setRootEntity(root_);
     setCamera(Camera{});
     window_->installEventFilter(this);
@@ -376,8 +377,48 @@ void RobotView::captureFrame(std::function<void(const QImage&)> done) {
             });
 }
 
+QWindow* RobotView::surface() const { return window_; }
+
+Ray RobotView::rayAt(const QPointF& point) const {
+    const QSize size = window_->size();
+    const double w = std::max(1, size.width()), h = std::max(1, size.height());
+    const Eigen::Vector2d ndc(2.0 * point.x() / w - 1.0, 1.0 - 2.0 * point.y() / h);
+    return cameraRay(camera(), w / h, ndc);
+}
+
+// A press on a handle drags it; the camera controller is off until the release, so the same
+// press and moves do not also pan the view.
+bool RobotView::dragEvent(QEvent* event) {
+    const auto* mouse = static_cast<QMouseEvent*>(event);
+    switch (event->type()) {
+        case QEvent::MouseButtonPress:
+            if (mouse->button() != Qt::LeftButton || !dragger_.press) return false;
+            if (!dragger_.press(rayAt(mouse->position()))) return false;
+            dragging_ = true;
+            controller_->setEnabled(false);
+            return true;
+        case QEvent::MouseMove:
+            if (!dragging_) return false;
+            if (dragger_.move) dragger_.move(rayAt(mouse->position()));
+            return true;
+        case QEvent::MouseButtonRelease:
+            if (!dragging_ || mouse->button() != Qt::LeftButton) return false;
+            dragging_ = false;
+            controller_->setEnabled(true);
+            if (dragger_.release) dragger_.release();
+            return true;
+        default:
+            return false;
+    }
+}
+
 bool RobotView::eventFilter(QObject* watched, QEvent* event) {
-    if (watched != window_ || event->type() != QEvent::KeyPress) return false;
+    if (watched != window_) return false;
+    if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseMove ||
+        event->type() == QEvent::MouseButtonRelease) {
+        return dragEvent(event);
+    }
+    if (event->type() != QEvent::KeyPress) return false;
     auto* key = static_cast<QKeyEvent*>(event);
     if (key->modifiers() != Qt::NoModifier) return false;
     switch (key->key()) {

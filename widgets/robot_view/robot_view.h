@@ -2,11 +2,14 @@
 #pragma once
 
 #include <QKeyEvent>
+#include <QPointF>
 #include <QWidget>
+#include <QWindow>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "core/render/authoring_view.h"
 #include "widgets/robot_view/robot_view_interface.h"
 
 namespace Qt3DCore {
@@ -14,6 +17,7 @@ class QEntity;
 class QTransform;
 }  // namespace Qt3DCore
 namespace Qt3DExtras {
+class QOrbitCameraController;
 class Qt3DWindow;
 }  // namespace Qt3DExtras
 namespace Qt3DRender {
@@ -40,6 +44,20 @@ public:
     // How many drawables, polylines and tubes are on screen (for tests and the status bar).
     int drawnItems() const;
 
+    // While set, a left press whose ray `press` accepts (a handle under the pointer) drags that
+    // instead of moving the camera: `move` gets the ray of every later position, `release`
+    // follows. Rays are in the world frame (core/render/authoring_view.h).
+    struct Dragger {
+        std::function<bool(const Ray&)> press;
+        std::function<void(const Ray&)> move;
+        std::function<void()> release;
+    };
+    void setDragger(Dragger dragger) { dragger_ = std::move(dragger); }
+    // The Qt3D window inside (tests send it mouse events).
+    QWindow* surface() const;
+    // The ray through a point of the 3D window (its own coordinates, in pixels).
+    Ray rayAt(const QPointF& point) const;
+
 signals:
     // Space, Left, Right, Home or End pressed while the 3D window has the keyboard (its own
     // camera keys are the others): the timeline's keys, for whoever plays the view.
@@ -57,7 +75,12 @@ private:
                     const std::vector<double>& radii, const Rgba& color, bool tube);
     Qt3DRender::QMaterial* makeMaterial(const Rgba& color, bool lit, Qt3DCore::QEntity* owner);
 
+    bool dragEvent(QEvent* event);
+
     Qt3DExtras::Qt3DWindow* window_;
+    Qt3DExtras::QOrbitCameraController* controller_;
+    Dragger dragger_;
+    bool dragging_ = false;
     Qt3DCore::QEntity* root_;   // z-up world, turned into Qt3D's y-up frame
     Qt3DCore::QEntity* world_;  // what the description holds lives under here
     Qt3DRender::QRenderCapture* capture_;

@@ -75,6 +75,16 @@ void RobotViewPanel::showKitchen(const KitchenScene& scene, const WorldState& st
     frameOnce(shown_);
 }
 
+void RobotViewPanel::showDescription(SceneDescription description) {
+    if (replay_) {
+        timeline_->pause();
+        timeline_->setMarks({}, {});
+        replay_.reset();
+    }
+    display(std::move(description));
+    frameOnce(shown_);
+}
+
 void RobotViewPanel::setReplay(std::shared_ptr<const KitchenReplay> replay) {
     timeline_->pause();
     replay_ = std::move(replay);

@@ -30,6 +30,8 @@ public:
     // The kitchen at rest with the robot in its home posture (at zero joints when it has no
     // chain to move), nothing to play.
     void showKitchen(const KitchenScene& scene, const WorldState& state);
+    // A still picture instead of a replay (the authoring view): nothing to play.
+    void showDescription(SceneDescription description);
     // Replaces what is shown by this replay, from its start. The camera is framed on the kitchen
     // the first time only, so a user's camera survives switching skills.
     void setReplay(std::shared_ptr<const KitchenReplay> replay);

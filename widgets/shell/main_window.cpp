@@ -18,6 +18,8 @@
 #include "widgets/labeling/labeling_panel.h"
 #include "widgets/planning/plan_panel.h"
 #include "widgets/planning/planning_controller.h"
+#include "widgets/authoring/author_panel.h"
+#include "widgets/authoring/authoring_controller.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/shell/app_settings.h"
 #include "widgets/shell/busy_indicator.h"
@@ -69,6 +71,7 @@ void MainWindow::createControllers() {
     labeling_ = new LabelingController(host, *skills_, *robotView_, undoStack_, this);
     training_ = new TrainingController(host, *skills_, *labeling_, this);
     planning_ = new PlanningController(host, *skills_, *robotView_, undoStack_, this);
+    authoring_ = new AuthoringController(host, *robotView_, *data_, undoStack_, this);
     session_->setFeatures({data_, training_, labeling_, planning_});
 
     connect(startView, &StartView::openFolderRequested, data_,
@@ -94,6 +97,7 @@ void MainWindow::createControllers() {
             skills_->showSelectedDemos();       // with the new robot
         }
         planning_->setRobot(robotView_->robot());
+        authoring_->setRobot(robotView_->robot());
     });
 }
 
@@ -123,6 +127,8 @@ void MainWindow::createDocks() {
                                        Qt::BottomDockWidgetArea));
     tabifyDockWidget(training,
                      addDock(planning_->panel(), tr("Plan"), "planDock", Qt::BottomDockWidgetArea));
+    tabifyDockWidget(training, addDock(authoring_->panel(), tr("Author"), "authorDock",
+                                       Qt::BottomDockWidgetArea));
     training->raise();
 }
 
@@ -236,7 +242,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (!session_->confirmDiscardChanges()) {
+    if (!authoring_->confirmDiscard() || !session_->confirmDiscardChanges()) {
         event->ignore();
         return;
     }

@@ -8,6 +8,7 @@ class QUndoStack;
 
 namespace sb {
 
+class AuthoringController;
 class BusyIndicator;
 class WindowLayout;
 class DataController;
@@ -34,6 +35,7 @@ public:
     TrainingController* training() const { return training_; }
     LabelingController* labeling() const { return labeling_; }
     PlanningController* planning() const { return planning_; }
+    AuthoringController* authoring() const { return authoring_; }
     LogView* logView() const { return log_; }
     // Edit > Undo / Redo act on this stack; label, proposal and plan edits are its commands.
     QUndoStack* undoStack() const { return undoStack_; }
@@ -64,6 +66,7 @@ private:
     LabelingController* labeling_ = nullptr;
     TrainingController* training_ = nullptr;
     PlanningController* planning_ = nullptr;
+    AuthoringController* authoring_ = nullptr;
     BusyIndicator* busy_ = nullptr;
     WindowLayout* layout_ = nullptr;
     QList<QAction*> blockedWhileImporting_;

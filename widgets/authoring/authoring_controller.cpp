@@ -1,0 +1,531 @@
+// Authoring demonstrations: state, edits, the live arm, Preview, Save and variations.
+#include "widgets/authoring/authoring_controller.h"
+
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QStringList>
+#include <QTableView>
+#include <QUndoStack>
+#include <cmath>
+
+#include "core/render/kitchen_replay.h"
+#include "core/render/robot_visuals.h"
+#include "core/sim/demonstrator.h"
+#include "core/util/diagnostic.h"
+#include "widgets/authoring/author_command.h"
+#include "widgets/authoring/author_panel.h"
+#include "widgets/authoring/key_table_model.h"
+#include "widgets/data/data_controller.h"
+#include "widgets/robot_view/robot_view.h"
+#include "widgets/robot_view/robot_view_controller.h"
+#include "widgets/robot_view/robot_view_panel.h"
+#include "widgets/robot_view/timeline.h"
+#include "widgets/shell/project_host.h"
+#include "widgets/shell/qt_text.h"
+
+namespace sb {
+namespace {
+
+constexpr double kStep = 0.01, kFineStep = 0.001;  // m
+constexpr double kTurn = 5.0, kFineTurn = 1.0;     // degrees
+constexpr double kKeyGap = 2.0;                    // s between a new key and the last
+constexpr double kRelativeRadius = 0.15;           // m: keys this near an object follow it
+
+// The standing object whose grasp point is nearest `p`, if within kRelativeRadius.
+int nearObject(const KitchenScene& scene, const WorldState& start, const Eigen::Vector3d& p) {
+    int best = -1;
+    double nearest = kRelativeRadius;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (start.objects[i].status != ObjectStatus::Placed) continue;
+        const double d = (start.objects[i].pose.position + scene.objects[i].grasp - p).norm();
+        if (d < nearest) {
+            nearest = d;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+QString poseText(const Eigen::Isometry3d& t, double gripper) {
+    const Eigen::Vector3d p = t.translation();
+    return AuthoringController::tr("x %1  y %2  z %3 m · gripper %4")
+        .arg(p.x(), 0, 'f', 3)
+        .arg(p.y(), 0, 'f', 3)
+        .arg(p.z(), 0, 'f', 3)
+        .arg(gripper < 0.5 ? AuthoringController::tr("closed") : AuthoringController::tr("open"));
+}
+
+}  // namespace
+
+AuthoringController::AuthoringController(ProjectHost& host, RobotViewController& view,
+                                         DataController& data, QUndoStack* undo, QWidget* parent)
+    : QObject(parent),
+      host_(host),
+      view_(view),
+      data_(data),
+      undo_(undo),
+      panel_(new AuthorPanel(parent)) {
+    connect(panel_, &AuthorPanel::moveRequested, this, &AuthoringController::moveTarget);
+    connect(panel_, &AuthorPanel::turnRequested, this, &AuthoringController::turnTarget);
+    connect(panel_, &AuthorPanel::gripperToggled, this, &AuthoringController::toggleGripper);
+    connect(panel_, &AuthorPanel::addKeyRequested, this, &AuthoringController::addKey);
+    connect(panel_, &AuthorPanel::deleteKeyRequested, this, &AuthoringController::deleteKey);
+    connect(panel_, &AuthorPanel::moveKeyRequested, this, &AuthoringController::moveKey);
+    connect(panel_, &AuthorPanel::placeRequested, this, &AuthoringController::place);
+    connect(panel_, &AuthorPanel::labelChanged, this, &AuthoringController::setLabel);
+    connect(panel_, &AuthorPanel::newRequested, this, &AuthoringController::startOver);
+    connect(panel_, &AuthorPanel::previewRequested, this, &AuthoringController::preview);
+    connect(panel_, &AuthorPanel::saveRequested, this, &AuthoringController::save);
+    connect(panel_, &AuthorPanel::variationsRequested, this, &AuthoringController::makeVariations);
+    connect(panel_, &AuthorPanel::cancelRequested, this, [this] { work_.requestStop(); });
+    panel_->keys()->setEditors([this](int row, double t) { editTime(row, t); },
+                               [this](int row, double g) { editGripper(row, g); });
+    connect(panel_->keyTable()->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& index) { selectKey(index.row()); });
+    fillChoices(view_.scene());
+    panel_->showResult(tr("Click the target box, then move the gripper with the keys or drag its "
+                          "handles in the 3D view; Enter adds a key."),
+                       true);
+}
+
+AuthoringController::~AuthoringController() = default;
+
+void AuthoringController::setRobot(std::shared_ptr<const RobotModel> robot) {
+    robot_ = replayRobot(std::move(robot));
+    if (started_) reset(state_.scene);
+}
+
+void AuthoringController::ensureStarted() {
+    if (started_) return;
+    if (!robot_) robot_ = replayRobot(view_.robot());
+    KitchenScene scene = view_.scene();
+    reset(scene);
+    started_ = true;
+    RobotView* view = view_.show()->view();
+    view->setDragger({[this](const Ray& r) { return pressHandle(r); },
+                      [this](const Ray& r) { dragHandle(r); }, [this] { releaseHandle(); }});
+}
+
+// The follower and the collision world for this kitchen, the target at home.
+void AuthoringController::reset(const KitchenScene& scene) {
+    follower_.reset();
+    chain_.reset();
+    fixtures_ = std::make_unique<KitchenScene>(scene);
+    if (robot_) {
+        try {
+            chain_ =
+                std::make_unique<KinematicChain>(*robot_, robot_->root, defaultTipLink(*robot_));
+            if (chain_->dof() > 0) follower_ = std::make_unique<PoseFollower>(*chain_, *fixtures_);
+        } catch (const Error& e) {
+            host_.log(LogView::Level::Warning,
+                      tr("Authoring draws the gripper only: %1").arg(QString::fromUtf8(e.what())));
+        }
+    }
+    AuthorState fresh;
+    fresh.scene = scene;
+    fresh.target = scene.robot.home.isometry();
+    fresh.gripper = initialState(scene).held >= 0 ? 0.0 : 1.0;
+    fresh.label = state_.label;
+    fillChoices(scene);
+    panel_->setLabel(toQString(fresh.label));
+    savedKeys_.clear();
+    apply(fresh);
+}
+
+void AuthoringController::fillChoices(const KitchenScene& scene) {
+    QStringList objects, regions, skills;
+    for (const SceneObject& o : scene.objects) objects << toQString(o.name);
+    for (const Region& r : scene.regions) regions << toQString(r.name);
+    for (const SkillSpec& s : kitchenSkills(scene)) skills << toQString(skillLabel(scene, s));
+    panel_->setChoices(objects, regions, skills);
+}
+
+void AuthoringController::startOver() {
+    if (!confirmDiscard()) return;
+    started_ = false;
+    state_ = AuthorState();
+    ensureStarted();
+    undo_->clear();  // its commands point at states of the old demonstration
+    panel_->showResult(tr("A new demonstration in %1.").arg(toQString(state_.scene.name)), true);
+}
+
+bool AuthoringController::confirmDiscard() {
+    if (state_.keys.empty() || state_.keys == savedKeys_) return true;
+    if (discardPrompt_) return discardPrompt_();
+    const auto answer = QMessageBox::question(
+        panel_, tr("Unsaved demonstration"),
+        tr("The demonstration being authored (%n key(s)) is not saved. Discard it?", nullptr,
+           static_cast<int>(state_.keys.size())),
+        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    return answer == QMessageBox::Discard;
+}
+
+void AuthoringController::apply(const AuthorState& state) {
+    state_ = state;
+    // The objects as placed, for the gripper's collisions (a held one hangs from it).
+    world_.reset();
+    worldScene_ = std::make_unique<KitchenScene>(state_.scene);
+    world_ = std::make_unique<CollisionWorld>(*worldScene_);
+    const WorldState start = initialState(*worldScene_);
+    for (std::size_t i = 0; i < worldScene_->objects.size(); ++i) {
+        if (start.objects[i].status == ObjectStatus::Placed)
+            world_->setObject(static_cast<int>(i), &start.objects[i].pose);
+    }
+    follow(true);
+    refreshPanel();
+    draw();
+}
+
+void AuthoringController::edit(AuthorState after, const QString& text, int merge) {
+    undo_->push(new AuthorCommand([this](const AuthorState& s) { apply(s); }, state_,
+                                  std::move(after), text, merge));
+}
+
+void AuthoringController::follow(bool jump) {
+    if (!follower_) {
+        follow_ = {true, {}, {}};
+        why_.clear();
+        return;
+    }
+    follow_ = follower_->moveTo(state_.target, world_.get(), jump);
+    why_ = toQString(follow_.reason);
+}
+
+void AuthoringController::draw() {
+    const WorldState start = initialState(state_.scene);
+    SceneDescription d = describeKitchen(state_.scene, start);
+    if (follower_ && robot_) {
+        std::vector<LinkVisual> links = robotLinkVisuals(
+            *robot_,
+            armJointValues(*robot_, *chain_, follow_.joints, state_.scene.gripper, state_.gripper),
+            state_.scene.baseToWorld());
+        if (!follow_.ok) paintBlocked(links);
+        addRobotLinks(d, links);
+    }
+    if (!follower_ || !follow_.ok) addGripper(d, state_.scene, state_.target, state_.gripper);
+    addHandles(d, state_.target, handle_);
+    std::vector<Eigen::Vector3d> keys;
+    for (const Keyframe& k : state_.keys)
+        keys.push_back(keyPose(state_.scene, start, k).translation());
+    addKeyMarks(d, keys, state_.selected);
+    view_.show()->showDescription(std::move(d));
+}
+
+void AuthoringController::refreshPanel() {
+    panel_->keys()->setKeys(state_.keys);
+    if (state_.selected >= 0) {
+        const QSignalBlocker block(panel_->keyTable()->selectionModel());
+        panel_->keyTable()->selectRow(state_.selected);
+    }
+    panel_->showTarget(poseText(state_.target, state_.gripper), follow_.ok, why_);
+    panel_->setLabel(toQString(state_.label));
+}
+
+void AuthoringController::moveTarget(int axis, int sign, bool fine) {
+    ensureStarted();
+    AuthorState after = state_;
+    after.target.translation()[axis] += sign * (fine ? kFineStep : kStep);
+    edit(std::move(after), tr("Move the gripper"), AuthorCommand::kMoveTarget);
+}
+
+void AuthoringController::turnTarget(int axis, int sign, bool fine) {
+    ensureStarted();
+    AuthorState after = state_;
+    const double angle = sign * (fine ? kFineTurn : kTurn) * M_PI / 180.0;
+    after.target.linear() =
+        after.target.linear() * Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)).matrix();
+    edit(std::move(after), tr("Turn the gripper"), AuthorCommand::kMoveTarget);
+}
+
+void AuthoringController::toggleGripper() {
+    ensureStarted();
+    AuthorState after = state_;
+    after.gripper = state_.gripper < 0.5 ? 1.0 : 0.0;
+    edit(std::move(after), after.gripper < 0.5 ? tr("Close the gripper") : tr("Open the gripper"));
+}
+
+void AuthoringController::addKey() {
+    ensureStarted();
+    if (!follow_.ok) {
+        panel_->showResult(tr("No key added: the arm cannot reach the target (%1).").arg(why_),
+                           false);
+        return;
+    }
+    AuthorState after = state_;
+    Keyframe key;
+    key.orientation = Eigen::Quaterniond(state_.target.linear()).normalized();
+    key.gripper = state_.gripper;
+    const WorldState start = initialState(state_.scene);
+    const Eigen::Vector3d p = state_.target.translation();
+    const int near = nearObject(state_.scene, start, p);
+    key.position = p;
+    if (near >= 0) {
+        key.object = state_.scene.objects[static_cast<std::size_t>(near)].name;
+        key.position = p - start.objects[static_cast<std::size_t>(near)].pose.position;
+    }
+    // After the chosen key (halfway to the next), else at the end.
+    const int at = state_.selected >= 0 ? state_.selected + 1 : static_cast<int>(after.keys.size());
+    const std::size_t i = static_cast<std::size_t>(at);
+    if (after.keys.empty()) {
+        key.time = 0.0;
+    } else if (i >= after.keys.size()) {
+        key.time = after.keys.back().time + kKeyGap;
+    } else {
+        key.time = 0.5 * (after.keys[i - 1].time + after.keys[i].time);
+    }
+    after.keys.insert(after.keys.begin() + at, key);
+    after.selected = at;
+    edit(std::move(after), tr("Add key %1").arg(at + 1));
+    panel_->showResult(
+        tr("Key %1 at %2 s%3.")
+            .arg(at + 1)
+            .arg(key.time, 0, 'f', 2)
+            .arg(key.object.empty() ? QString()
+                                    : tr(", relative to %1").arg(toQString(key.object))),
+        true);
+}
+
+void AuthoringController::deleteKey() {
+    if (state_.keys.empty()) return;
+    AuthorState after = state_;
+    const int row =
+        state_.selected >= 0 ? state_.selected : static_cast<int>(after.keys.size()) - 1;
+    after.keys.erase(after.keys.begin() + row);
+    // The first key stays at 0 s.
+    if (row == 0 && !after.keys.empty()) {
+        const double shift = after.keys.front().time;
+        for (Keyframe& k : after.keys) k.time -= shift;
+    }
+    after.selected = std::min(row, static_cast<int>(after.keys.size()) - 1);
+    edit(std::move(after), tr("Delete key %1").arg(row + 1));
+}
+
+void AuthoringController::moveKey(int by) {
+    const int row = state_.selected, other = row + by;
+    if (row < 0 || other < 0 || other >= static_cast<int>(state_.keys.size())) return;
+    AuthorState after = state_;
+    Keyframe& a = after.keys[static_cast<std::size_t>(row)];
+    Keyframe& b = after.keys[static_cast<std::size_t>(other)];
+    std::swap(a, b);
+    std::swap(a.time, b.time);  // the times stay in order: only what the keys hold moves
+    after.selected = other;
+    edit(std::move(after), tr("Move key %1").arg(row + 1));
+}
+
+void AuthoringController::selectKey(int row) {
+    if (row == state_.selected) return;
+    state_.selected = row;
+    draw();
+}
+
+void AuthoringController::editTime(int row, double time) {
+    const std::size_t i = static_cast<std::size_t>(row);
+    const double before = state_.keys[i - 1].time;
+    const double next = i + 1 < state_.keys.size() ? state_.keys[i + 1].time : 1e9;
+    if (!(time > before && time < next && time <= 600.0)) {
+        panel_->showResult(tr("Key %1 must come after key %2 (%3 s) and before the next.")
+                               .arg(row + 1)
+                               .arg(row)
+                               .arg(before, 0, 'f', 2),
+                           false);
+        return;
+    }
+    AuthorState after = state_;
+    after.keys[i].time = time;
+    edit(std::move(after), tr("Set the time of key %1").arg(row + 1));
+}
+
+void AuthoringController::editGripper(int row, double gripper) {
+    AuthorState after = state_;
+    after.keys[static_cast<std::size_t>(row)].gripper = gripper;
+    edit(std::move(after), tr("Set the gripper of key %1").arg(row + 1));
+}
+
+void AuthoringController::setLabel(const QString& label) {
+    ensureStarted();
+    if (label.toStdString() == state_.label) return;
+    AuthorState after = state_;
+    after.label = label.toStdString();
+    edit(std::move(after), tr("Label the demonstration"));
+}
+
+void AuthoringController::place(int object, int region) {
+    ensureStarted();
+    if (object < 0) return;
+    AuthorState after = state_;
+    try {
+        after.scene = placeObject(state_.scene, object, region);
+    } catch (const Error& e) {
+        panel_->showResult(QString::fromUtf8(e.what()), false);
+        return;
+    }
+    const QString name = toQString(state_.scene.objects[static_cast<std::size_t>(object)].name);
+    edit(std::move(after),
+         region < 0
+             ? tr("Hold %1").arg(name)
+             : tr("Place %1 in %2")
+                   .arg(name,
+                        toQString(state_.scene.regions[static_cast<std::size_t>(region)].name)));
+}
+
+bool AuthoringController::pressHandle(const Ray& ray) {
+    if (!started_) return false;
+    handle_ = handleAt(ray, state_.target);
+    if (handle_ == Handle::None) return false;
+    dragFrom_ = ray;
+    dragBefore_ = state_;
+    draw();
+    return true;
+}
+
+void AuthoringController::dragHandle(const Ray& ray) {
+    if (handle_ == Handle::None) return;
+    state_.target = draggedTarget(handle_, dragBefore_.target, dragFrom_, ray);
+    follow(false);
+    panel_->showTarget(poseText(state_.target, state_.gripper), follow_.ok, why_);
+    draw();
+}
+
+void AuthoringController::releaseHandle() {
+    if (handle_ == Handle::None) return;
+    handle_ = Handle::None;
+    AuthorState after = state_;
+    state_ = dragBefore_;
+    edit(std::move(after), tr("Drag the gripper"));
+    panel_->pad()->setFocus();  // the keys go on from where the drag left the target
+}
+
+std::optional<AuthoredRun> AuthoringController::run(const QString& what) {
+    ensureStarted();
+    if (state_.keys.size() < 2) {
+        panel_->showResult(tr("%1 needs two keys or more.").arg(what), false);
+        return std::nullopt;
+    }
+    AuthoredDemo demo{state_.keys, state_.label, 20.0};
+    CollisionWorld world(state_.scene);
+    return runAuthored(state_.scene, world, demo);
+}
+
+void AuthoringController::preview() {
+    const std::optional<AuthoredRun> r = run(tr("Preview"));
+    if (!r) return;
+    auto replay = std::make_shared<KitchenReplay>(state_.scene, initialState(state_.scene),
+                                                  r->trajectory, ReplayPaths{}, robot_);
+    RobotViewPanel* panel = view_.show();
+    panel->setReplay(replay);
+    std::vector<double> times;
+    QStringList labels;
+    const double duration = std::max(replay->duration(), 1e-9);
+    QStringList events;
+    for (const ExecutionEvent& e : r->trace.events) {
+        times.push_back(e.time / duration);
+        labels << QString::fromLatin1(eventKindName(e.kind));
+        events << tr("%1 at %2 s").arg(toQString(e.text)).arg(e.time, 0, 'f', 2);
+    }
+    panel->timeline()->setMarks(std::move(times), labels);
+    panel->timeline()->play();
+    const QString list = events.isEmpty() ? tr("no events") : events.join(QStringLiteral("; "));
+    if (r->trace.success) {
+        panel_->showResult(tr("Preview: it works (%1).").arg(list), true);
+    } else {
+        panel_->showResult(
+            tr("Preview: it fails at %1 (%2).").arg(toQString(r->trace.failure), list), false);
+    }
+}
+
+std::filesystem::path AuthoringController::folder() {
+    if (!folder_.empty()) return folder_;
+    const std::filesystem::path data = host_.project().datasetSource;
+    std::error_code ec;
+    if (!data.empty() && std::filesystem::is_directory(data, ec)) return data;
+    const QString dir =
+        QFileDialog::getExistingDirectory(panel_, tr("Save demonstrations in"),
+                                          data.empty() ? QString() : toQString(data.parent_path()));
+    return dir.isEmpty() ? std::filesystem::path() : std::filesystem::path(dir.toStdString());
+}
+
+void AuthoringController::addToData(const std::vector<SceneDemo>& demos, const QString& what) {
+    const std::filesystem::path dir = folder();
+    if (dir.empty()) return;
+    std::vector<std::string> names;
+    try {
+        names = addDemosToDataset(dir, demos, state_.label);
+    } catch (const std::exception& e) {
+        panel_->showResult(tr("%1 not saved: %2").arg(what, QString::fromUtf8(e.what())), false);
+        return;
+    }
+    QStringList list;
+    for (const std::string& n : names) list << toQString(n);
+    host_.log(LogView::Level::Info,
+              tr("%1: %2 added to %3").arg(what, list.join(QStringLiteral(", ")), toQString(dir)));
+    // The data shown follows at once; the project keeps its discovery.
+    if (host_.project().datasetSource == dir) {
+        data_.beginImport(dir, host_.project().importOptions, true);
+    } else {
+        data_.importPath(toQString(dir));
+    }
+    emit saved(toQString(dir), list);
+}
+
+void AuthoringController::save() {
+    const std::optional<AuthoredRun> r = run(tr("Saving"));
+    if (!r) return;
+    if (!r->trace.success) {
+        panel_->showResult(
+            tr("Not saved: the demonstration fails at %1.").arg(toQString(r->trace.failure)),
+            false);
+        return;
+    }
+    addToData({{state_.scene, r->trajectory}}, tr("Demonstration"));
+    savedKeys_ = state_.keys;
+    panel_->showResult(tr("Saved as a demonstration."), true);
+}
+
+void AuthoringController::makeVariations(int count) {
+    const std::optional<AuthoredRun> r = run(tr("Variations"));
+    if (!r) return;
+    AuthoredDemo demo{state_.keys, state_.label, 20.0};
+    VariationOptions options;
+    options.count = count;
+    options.seed = static_cast<std::uint64_t>(undo_->index()) + 1;
+    const KitchenScene scene = state_.scene;
+    panel_->setRunning(true, tr("Making %n variation(s) …", nullptr, count));
+    work_.start([this, scene = state_.scene, demo, trace = r->trace, options](
+                    std::stop_token stop, BackgroundWork::Post post) {
+        VariationReport report;
+        std::string error;
+        try {
+            report = sb::makeVariations(
+                scene, demo, trace, options,
+                [this, &post, count = options.count](int tries, int kept) {
+                    post([this, tries, kept, count] {
+                        panel_->setRunning(true, tr("Variations: %1 of %2 kept after %3 tries …")
+                                                     .arg(kept)
+                                                     .arg(count)
+                                                     .arg(tries));
+                    });
+                },
+                stop);
+        } catch (const std::exception& e) {
+            error = e.what();
+        }
+        post.last([this, report = std::move(report), error] { finishVariations(report, error); });
+    });
+}
+
+void AuthoringController::finishVariations(const VariationReport& report,
+                                           const std::string& error) {
+    panel_->setRunning(false);
+    if (!error.empty()) {
+        panel_->showResult(tr("No variations: %1").arg(toQString(error)), false);
+        return;
+    }
+    const QString summary = toQString(report.summary());
+    if (!report.kept.empty()) addToData(report.kept, tr("Variations"));
+    panel_->showResult(report.kept.empty() ? tr("No variation kept: %1.").arg(summary)
+                                           : tr("Variations: %1.").arg(summary),
+                       !report.kept.empty());
+    emit variationsFinished(summary);
+}
+
+}  // namespace sb
