@@ -2,6 +2,23 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>sb::AuthoringController</name>
+    <message numerus="yes">
+        <source>The demonstration being authored (%n key(s)) is not saved. Discard it?</source>
+        <translation>
+            <numerusform>The demonstration being authored (%n key) is not saved. Discard it?</numerusform>
+            <numerusform>The demonstration being authored (%n keys) is not saved. Discard it?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Making %n variation(s) …</source>
+        <translation>
+            <numerusform>Making %n variation …</numerusform>
+            <numerusform>Making %n variations …</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>sb::DataController</name>
     <message numerus="yes">
         <source>Imported %n demonstration(s)</source>

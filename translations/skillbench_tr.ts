@@ -25,6 +25,324 @@
     </message>
 </context>
 <context>
+    <name>sb::AuthorPanel</name>
+    <message>
+        <source>Kitchen</source>
+        <translation>Mutfak</translation>
+    </message>
+    <message>
+        <source>&amp;Place</source>
+        <translation>&amp;Yerleştir</translation>
+    </message>
+    <message>
+        <source>Put the object at a free spot in the region (or in the gripper)</source>
+        <translation>Nesneyi bölgede boş bir yere (ya da tutucuya) koy</translation>
+    </message>
+    <message>
+        <source>in</source>
+        <translation>yeri:</translation>
+    </message>
+    <message>
+        <source>Object:</source>
+        <translation>Nesne:</translation>
+    </message>
+    <message>
+        <source>The skill the demonstration shows; Preview then checks its effect</source>
+        <translation>Gösterimin gösterdiği beceri; Önizle onun etkisini denetler</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>Ye&amp;ni</translation>
+    </message>
+    <message>
+        <source>Start a new demonstration</source>
+        <translation>Yeni bir gösterime başla</translation>
+    </message>
+    <message>
+        <source>Label:</source>
+        <translation>Etiket:</translation>
+    </message>
+    <message>
+        <source>Gripper target</source>
+        <translation>Tutucu hedefi</translation>
+    </message>
+    <message>
+        <source>Click here, then move the gripper with the keys</source>
+        <translation>Buraya tıklayın, sonra tutucuyu tuşlarla hareket ettirin</translation>
+    </message>
+    <message>
+        <source>Arrows: x, y · Page Up/Down: z · R/F, T/G, Y/H: roll, pitch, yaw · Space: open or close · Enter: add key · Delete: delete key. Steps of 1 cm or 5°, with Shift 1 mm or 1°. Or drag the handles on the gripper in the 3D view.</source>
+        <translation>Oklar: x, y · Page Up/Down: z · R/F, T/G, Y/H: yuvarlanma, yunuslama, sapma · Boşluk: aç veya kapat · Enter: anahtar kare ekle · Delete: anahtar kareyi sil. Adımlar 1 cm veya 5°, Shift ile 1 mm veya 1°. Ya da 3B görünümde tutucunun tutamaçlarını sürükleyin.</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Anahtar kareler</translation>
+    </message>
+    <message>
+        <source>&amp;Add key</source>
+        <translation>Anahtar kare &amp;ekle</translation>
+    </message>
+    <message>
+        <source>A key at the target (Enter)</source>
+        <translation>Hedefte bir anahtar kare (Enter)</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>&amp;Sil</translation>
+    </message>
+    <message>
+        <source>Delete the chosen key</source>
+        <translation>Seçili anahtar kareyi sil</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Yukarı</translation>
+    </message>
+    <message>
+        <source>Swap the chosen key with the one before</source>
+        <translation>Seçili anahtar kareyi öncekiyle değiştir</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Aşağı</translation>
+    </message>
+    <message>
+        <source>Swap the chosen key with the next</source>
+        <translation>Seçili anahtar kareyi sonrakiyle değiştir</translation>
+    </message>
+    <message>
+        <source>Pre&amp;view</source>
+        <translation>Ön&amp;izle</translation>
+    </message>
+    <message>
+        <source>Play the motion in the kitchen simulator, its events on the timeline</source>
+        <translation>Hareketi mutfak benzetiminde oynat, olayları zaman çizelgesinde</translation>
+    </message>
+    <message>
+        <source>&amp;Save as demonstration</source>
+        <translation>Gösterim olarak &amp;kaydet</translation>
+    </message>
+    <message>
+        <source>Add it and its kitchen to the data folder</source>
+        <translation>Onu ve mutfağını veri klasörüne ekle</translation>
+    </message>
+    <message>
+        <source>&amp;Make variations</source>
+        <translation>&amp;Varyasyon üret</translation>
+    </message>
+    <message>
+        <source>Move the objects the keys follow, run each in the simulator and add those that still have the effect</source>
+        <translation>Anahtar karelerin izlediği nesneleri taşı, her birini benzetimde çalıştır ve etkisini hâlâ gösterenleri ekle</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>İptal</translation>
+    </message>
+    <message>
+        <source>Stop making variations</source>
+        <translation>Varyasyon üretmeyi durdur</translation>
+    </message>
+    <message>
+        <source>the gripper</source>
+        <translation>tutucu</translation>
+    </message>
+    <message>
+        <source>(no label)</source>
+        <translation>(etiket yok)</translation>
+    </message>
+    <message>
+        <source>The arm follows the target.</source>
+        <translation>Kol hedefi izliyor.</translation>
+    </message>
+    <message>
+        <source>The arm cannot follow: %1. It stays at the last pose it reached.</source>
+        <translation>Kol izleyemiyor: %1. Ulaştığı son duruşta kalıyor.</translation>
+    </message>
+</context>
+<context>
+    <name>sb::AuthoringController</name>
+    <message>
+        <source>x %1  y %2  z %3 m · gripper %4</source>
+        <translation>x %1  y %2  z %3 m · tutucu %4</translation>
+    </message>
+    <message>
+        <source>closed</source>
+        <translation>kapalı</translation>
+    </message>
+    <message>
+        <source>open</source>
+        <translation>açık</translation>
+    </message>
+    <message>
+        <source>Click the target box, then move the gripper with the keys or drag its handles in the 3D view; Enter adds a key.</source>
+        <translation>Hedef kutusuna tıklayın, sonra tutucuyu tuşlarla hareket ettirin ya da 3B görünümde tutamaçlarını sürükleyin; Enter bir anahtar kare ekler.</translation>
+    </message>
+    <message>
+        <source>Authoring draws the gripper only: %1</source>
+        <translation>Gösterim hazırlama yalnızca tutucuyu çizer: %1</translation>
+    </message>
+    <message>
+        <source>A new demonstration in %1.</source>
+        <translation>%1 içinde yeni bir gösterim.</translation>
+    </message>
+    <message>
+        <source>Unsaved demonstration</source>
+        <translation>Kaydedilmemiş gösterim</translation>
+    </message>
+    <message numerus="yes">
+        <source>The demonstration being authored (%n key(s)) is not saved. Discard it?</source>
+        <translation>
+            <numerusform>Hazırlanan gösterim (%n anahtar kare) kaydedilmedi. Atılsın mı?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Move the gripper</source>
+        <translation>Tutucuyu taşı</translation>
+    </message>
+    <message>
+        <source>Turn the gripper</source>
+        <translation>Tutucuyu döndür</translation>
+    </message>
+    <message>
+        <source>Close the gripper</source>
+        <translation>Tutucuyu kapat</translation>
+    </message>
+    <message>
+        <source>Open the gripper</source>
+        <translation>Tutucuyu aç</translation>
+    </message>
+    <message>
+        <source>No key added: the arm cannot reach the target (%1).</source>
+        <translation>Anahtar kare eklenmedi: kol hedefe ulaşamıyor (%1).</translation>
+    </message>
+    <message>
+        <source>Add key %1</source>
+        <translation>%1. anahtar kareyi ekle</translation>
+    </message>
+    <message>
+        <source>Key %1 at %2 s%3.</source>
+        <translation>%1. anahtar kare %2 s'de%3.</translation>
+    </message>
+    <message>
+        <source>, relative to %1</source>
+        <translation>, %1 nesnesine göre</translation>
+    </message>
+    <message>
+        <source>Delete key %1</source>
+        <translation>%1. anahtar kareyi sil</translation>
+    </message>
+    <message>
+        <source>Move key %1</source>
+        <translation>%1. anahtar kareyi taşı</translation>
+    </message>
+    <message>
+        <source>Key %1 must come after key %2 (%3 s) and before the next.</source>
+        <translation>%1. anahtar kare %2. anahtar kareden (%3 s) sonra ve bir sonrakinden önce gelmeli.</translation>
+    </message>
+    <message>
+        <source>Set the time of key %1</source>
+        <translation>%1. anahtar karenin zamanını ayarla</translation>
+    </message>
+    <message>
+        <source>Set the gripper of key %1</source>
+        <translation>%1. anahtar karenin tutucusunu ayarla</translation>
+    </message>
+    <message>
+        <source>Label the demonstration</source>
+        <translation>Gösterimi etiketle</translation>
+    </message>
+    <message>
+        <source>Hold %1</source>
+        <translation>%1 nesnesini tut</translation>
+    </message>
+    <message>
+        <source>Place %1 in %2</source>
+        <translation>%1 nesnesini %2 bölgesine yerleştir</translation>
+    </message>
+    <message>
+        <source>Drag the gripper</source>
+        <translation>Tutucuyu sürükle</translation>
+    </message>
+    <message>
+        <source>%1 needs two keys or more.</source>
+        <translation>%1 için iki veya daha çok anahtar kare gerekir.</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Önizleme</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%2 s'de %1</translation>
+    </message>
+    <message>
+        <source>no events</source>
+        <translation>olay yok</translation>
+    </message>
+    <message>
+        <source>Preview: it works (%1).</source>
+        <translation>Önizleme: çalışıyor (%1).</translation>
+    </message>
+    <message>
+        <source>Preview: it fails at %1 (%2).</source>
+        <translation>Önizleme: %1 noktasında başarısız (%2).</translation>
+    </message>
+    <message>
+        <source>Save demonstrations in</source>
+        <translation>Gösterimleri şuraya kaydet</translation>
+    </message>
+    <message>
+        <source>%1 not saved: %2</source>
+        <translation>%1 kaydedilmedi: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 added to %3</source>
+        <translation>%1: %2, %3 klasörüne eklendi</translation>
+    </message>
+    <message>
+        <source>Saving</source>
+        <translation>Kaydetme</translation>
+    </message>
+    <message>
+        <source>Not saved: the demonstration fails at %1.</source>
+        <translation>Kaydedilmedi: gösterim %1 noktasında başarısız.</translation>
+    </message>
+    <message>
+        <source>Demonstration</source>
+        <translation>Gösterim</translation>
+    </message>
+    <message>
+        <source>Saved as a demonstration.</source>
+        <translation>Gösterim olarak kaydedildi.</translation>
+    </message>
+    <message>
+        <source>Variations</source>
+        <translation>Varyasyonlar</translation>
+    </message>
+    <message numerus="yes">
+        <source>Making %n variation(s) …</source>
+        <translation>
+            <numerusform>%n varyasyon üretiliyor …</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Variations: %1 of %2 kept after %3 tries …</source>
+        <translation>Varyasyonlar: %3 denemeden sonra %2 içinden %1 tutuldu …</translation>
+    </message>
+    <message>
+        <source>No variations: %1</source>
+        <translation>Varyasyon yok: %1</translation>
+    </message>
+    <message>
+        <source>No variation kept: %1.</source>
+        <translation>Hiçbir varyasyon tutulmadı: %1.</translation>
+    </message>
+    <message>
+        <source>Variations: %1.</source>
+        <translation>Varyasyonlar: %1.</translation>
+    </message>
+</context>
+<context>
     <name>sb::BusyIndicator</name>
     <message>
         <source>Cancel</source>
@@ -308,6 +626,37 @@ kaynak: %2</translation>
     <message>
         <source>%1 of %2</source>
         <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>sb::KeyTableModel</name>
+    <message>
+        <source>closed</source>
+        <translation>kapalı</translation>
+    </message>
+    <message>
+        <source>open</source>
+        <translation>açık</translation>
+    </message>
+    <message>
+        <source>kitchen</source>
+        <translation>mutfak</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zaman (s)</translation>
+    </message>
+    <message>
+        <source>Gripper</source>
+        <translation>Tutucu</translation>
+    </message>
+    <message>
+        <source>Position (m)</source>
+        <translation>Konum (m)</translation>
+    </message>
+    <message>
+        <source>Relative to</source>
+        <translation>Göre</translation>
     </message>
 </context>
 <context>
@@ -697,6 +1046,10 @@ kaynak: %2</translation>
     <message>
         <source>&amp;Keyboard shortcuts</source>
         <translation>&amp;Klavye kısayolları</translation>
+    </message>
+    <message>
+        <source>Author</source>
+        <translation>Hazırla</translation>
     </message>
 </context>
 <context>

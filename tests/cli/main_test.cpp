@@ -64,8 +64,8 @@ std::vector<std::string> listedCommands() {
 TEST(CliMain, EveryCommandHasHelp) {
     const std::vector<std::string> listed = listedCommands();
     const std::vector<std::string> expected = {
-        "import",   "info", "train",       "encode", "decode", "generate", "simulate", "discover",
-        "robot",    "replay", "render-grid", "label", "plan",   "run",      "eval"};
+        "import",   "info",  "train",  "encode",      "decode", "generate", "simulate", "author",
+        "discover", "robot", "replay", "render-grid", "label",  "plan",     "run",      "eval"};
     ASSERT_EQ(listed, expected);
     std::vector<std::string> all = listed;
     all.insert(all.end(), {"eval tasks", "eval low-level"});
@@ -77,9 +77,8 @@ TEST(CliMain, EveryCommandHasHelp) {
         asked.push_back("--help");
         const CliResult r = runCli(asked);
         EXPECT_EQ(r.exitCode, 0) << command;
-        EXPECT_TRUE(contains(r.out, "usage: skillbench-cli " + command))
-            << command << ":\n"
-            << r.out;
+        EXPECT_TRUE(contains(r.out, "usage: skillbench-cli " + command)) << command << ":\n"
+                                                                         << r.out;
         EXPECT_TRUE(contains(r.out, "--help")) << command << ":\n" << r.out;
         EXPECT_EQ(r.err, "") << command;
         if (args.size() == 1) {

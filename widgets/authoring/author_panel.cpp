@@ -13,6 +13,7 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "widgets/authoring/key_table_model.h"
 
@@ -32,8 +33,7 @@ AuthorPanel::AuthorPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QHBoxLayout(this);
     auto* left = new QVBoxLayout;
     left->addWidget(createSetup());
-    left->addWidget(createTarget());
-    left->addStretch(1);
+    left->addWidget(createTarget(), 1);
     layout->addLayout(left, 2);
     layout->addWidget(createKeys(), 3);
 }
@@ -95,6 +95,11 @@ QWidget* AuthorPanel::createTarget() {
     status_->setObjectName(QStringLiteral("authorStatus"));
     status_->setWordWrap(true);
     v->addWidget(status_);
+    result_ = new QLabel(box);
+    result_->setObjectName(QStringLiteral("authorResult"));
+    result_->setWordWrap(true);
+    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    v->addWidget(result_);
     return box;
 }
 
@@ -108,6 +113,8 @@ QWidget* AuthorPanel::createKeys() {
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->verticalHeader()->hide();
+    for (int c = 0; c < KeyTableModel::RelativeTo; ++c)
+        table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setMinimumHeight(5 * table_->verticalHeader()->defaultSectionSize());
     v->addWidget(table_, 1);
@@ -120,11 +127,6 @@ QWidget* AuthorPanel::createKeys() {
     row->addSpacing(12);
     row->addWidget(createActions(), 1);
     v->addLayout(row);
-    result_ = new QLabel(box);
-    result_->setObjectName(QStringLiteral("authorResult"));
-    result_->setWordWrap(true);
-    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    v->addWidget(result_);
     connect(add, &QPushButton::clicked, this, &AuthorPanel::addKeyRequested);
     connect(remove, &QPushButton::clicked, this, &AuthorPanel::deleteKeyRequested);
     connect(up, &QPushButton::clicked, this, [this] { emit moveKeyRequested(-1); });
@@ -165,12 +167,16 @@ QWidget* AuthorPanel::createActions() {
 
 void AuthorPanel::setChoices(const QStringList& objects, const QStringList& regions,
                              const QStringList& skills) {
+    // The same kitchen again keeps what the user chose.
+    const QString object = object_->currentText(), region = region_->currentText();
     object_->clear();
     object_->addItems(objects);
+    object_->setCurrentIndex(std::max(0, object_->findText(object)));
     region_->clear();
     region_->addItem(tr("the gripper"));
     region_->addItems(regions);
-    region_->setCurrentIndex(regions.isEmpty() ? 0 : 1);
+    const int kept = region_->findText(region);
+    region_->setCurrentIndex(kept >= 0 ? kept : (regions.isEmpty() ? 0 : 1));
     const QSignalBlocker block(label_);
     label_->clear();
     label_->addItem(tr("(no label)"));

@@ -409,8 +409,9 @@ std::optional<AuthoredRun> AuthoringController::run(const QString& what) {
 void AuthoringController::preview() {
     const std::optional<AuthoredRun> r = run(tr("Preview"));
     if (!r) return;
-    auto replay = std::make_shared<KitchenReplay>(state_.scene, initialState(state_.scene),
-                                                  r->trajectory, ReplayPaths{}, robot_);
+    auto replay =
+        std::make_shared<KitchenReplay>(state_.scene, initialState(state_.scene), r->trajectory,
+                                        ReplayPaths{{r->trajectory}, {}, {}}, robot_);
     RobotViewPanel* panel = view_.show();
     panel->setReplay(replay);
     std::vector<double> times;

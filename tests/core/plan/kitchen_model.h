@@ -22,7 +22,7 @@ inline const VqCnmp& kitchenPlanningModel() {
         demo.rate = 10.0;
         const std::vector<GeneratedDemo> demos = generateDemos(scene, skills, 4, 5, demo);
         TempDir dir;
-        const std::vector<std::string> ids = writeDemoDataset(dir.path(), demos, 5);
+        const std::vector<std::string> ids = writeDemoDataset(dir.path(), scene, demos, 5);
         const Dataset data = importDataset(dir.path()).dataset;
         ModelConfig config;
         config.codes = static_cast<int>(skills.size());
