@@ -8,6 +8,7 @@
 #include "app/cli/robot_options.h"
 #include "core/robot/arm_path.h"
 #include "core/robot/robot_model.h"
+#include "core/sim/demonstrator.h"
 #include "core/sim/keyframes.h"
 #include "core/sim/variations.h"
 #include "core/util/number_text.h"
@@ -54,8 +55,7 @@ CommandSpec authorSpec() {
 
 std::filesystem::path scenePath(const ParsedArgs& args, const std::filesystem::path& keyframes) {
     if (args.has("scene")) return args.required("scene");
-    std::filesystem::path own = keyframes;
-    own.replace_extension(".scene.json");
+    const std::filesystem::path own = demoScenePath(keyframes);  // pick.json -> pick.scene.json
     return std::filesystem::exists(own) ? own : defaultScenePath();
 }
 

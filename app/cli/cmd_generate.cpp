@@ -43,11 +43,7 @@ std::vector<SkillSpec> skillsFrom(const ParsedArgs& args, const KitchenScene& sc
     for (const std::string& label : labels) {
         const auto skill = parseSkillLabel(scene, label);
         if (!skill) {
-            std::string known;
-            for (const SkillSpec& s : kitchenSkills(scene)) {
-                known += (known.empty() ? "" : ", ") + skillLabel(scene, s);
-            }
-            throw UsageError("unknown skill '" + label + "' (known: " + known + ")");
+            throw UsageError("unknown skill '" + label + "' (known: " + skillList(scene) + ")");
         }
         skills.push_back(*skill);
     }

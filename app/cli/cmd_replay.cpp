@@ -31,7 +31,8 @@ CommandSpec replaySpec() {
     spec.description =
         "Decodes the skill's mean trajectory (as `decode` does), solves IK for every sample the\n"
         "way the GUI's replay does (from the scene's home posture, each sample from the last,\n"
-        "with the robot standing at the scene's base), and prints CSV: t,<chain joints>,reachable.\n"
+        "with the robot standing at the scene's base), and prints CSV: t,<chain "
+        "joints>,reachable.\n"
         "A sample is reachable when IK meets it, no joint moves more than 0.5 rad from the last\n"
         "sample and no arm link is inside a fixture of the scene; an unreachable row (0) shows\n"
         "the joints of the last reachable one. Then `unreachable: N of M samples (C in\n"
@@ -77,8 +78,8 @@ void printTable(const KinematicChain& chain, const EeTrajectory& played, const T
         std::cout << (k == 0 ? ": " : ",") << ik.unreachable[k];
     std::cout << '\n';
     if (!ik.unreachable.empty())
-        std::cout << "first unreachable sample " << ik.unreachable.front() << ": " << ik.reasons.front()
-                  << '\n';
+        std::cout << "first unreachable sample " << ik.unreachable.front() << ": "
+                  << ik.reasons.front() << '\n';
 }
 
 int replayCommand(const ParsedArgs& args) {

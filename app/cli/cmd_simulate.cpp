@@ -71,11 +71,8 @@ std::vector<std::optional<std::string>> labelsOf(const ParsedArgs& args,
 SkillSpec skillOf(const KitchenScene& scene, const std::string& label) {
     const std::optional<SkillSpec> skill = parseSkillLabel(scene, label);
     if (skill) return *skill;
-    std::string known;
-    for (const SkillSpec& s : kitchenSkills(scene))
-        known += (known.empty() ? "" : ", ") + skillLabel(scene, s);
     throw UsageError("label '" + label + "' is no skill of " + scene.source.string() +
-                     " (known: " + known + ")");
+                     " (known: " + skillList(scene) + ")");
 }
 
 int simulateCommand(const ParsedArgs& args) {

@@ -33,12 +33,6 @@ std::uint64_t hashText(const std::string& s) {  // FNV-1a, fixed across platform
     return h;
 }
 
-double normal(Rng& rng) {  // Box-Muller, ours so the sequence is the same everywhere
-    const double u1 = 1.0 - rng.uniform();
-    const double u2 = rng.uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 Eigen::Vector2d sampleArea(const Region& r, Rng& rng) {
     return {r.demoCenter.x() + rng.uniform(-0.5, 0.5) * r.demoSize.x(),
             r.demoCenter.y() + rng.uniform(-0.5, 0.5) * r.demoSize.y()};
@@ -143,7 +137,7 @@ std::vector<MotionKey> pourMotion(const KitchenScene& scene, const SceneObject& 
 void addNoise(EeTrajectory& traj, double sigma, Rng& rng) {
     if (sigma <= 0.0) return;
     for (EeSample& s : traj.samples) {
-        for (int a = 0; a < 3; ++a) s.position[a] += sigma * normal(rng);
+        for (int a = 0; a < 3; ++a) s.position[a] += sigma * rng.normal();
     }
 }
 
@@ -207,6 +201,13 @@ std::vector<SkillSpec> kitchenSkills(const KitchenScene& scene) {
         out.push_back({SkillAction::Pour, pot});
         out.push_back({SkillAction::Place, pot});
     }
+    return out;
+}
+
+std::string skillList(const KitchenScene& scene) {
+    std::string out;
+    for (const SkillSpec& s : kitchenSkills(scene))
+        out += (out.empty() ? "" : ", ") + skillLabel(scene, s);
     return out;
 }
 

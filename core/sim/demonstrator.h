@@ -31,6 +31,8 @@ std::string skillLabel(const KitchenScene& scene, const SkillSpec& skill);
 // The inverse of skillLabel; nullopt for unknown actions or regions, or pick/pour where the
 // scene cannot do them (pick from the pot, pour anywhere but the pot).
 std::optional<SkillSpec> parseSkillLabel(const KitchenScene& scene, const std::string& label);
+// The labels of kitchenSkills, comma-separated: what an error about an unknown skill lists.
+std::string skillList(const KitchenScene& scene);
 // Pick from and place at every non-container region, then pour into and place into the pot:
 // the paper's ten skills for the default kitchen.
 std::vector<SkillSpec> kitchenSkills(const KitchenScene& scene);

@@ -165,11 +165,8 @@ void checkKeyframes(const AuthoredDemo& demo, const KitchenScene& scene,
         }
     }
     if (!demo.label.empty() && !parseSkillLabel(scene, demo.label)) {
-        std::string known;
-        for (const SkillSpec& s : kitchenSkills(scene)) {
-            known += (known.empty() ? "" : ", ") + skillLabel(scene, s);
-        }
-        failAt(file, 0, 0, "'" + demo.label + "' is no skill of this scene (known: " + known + ")",
+        failAt(file, 0, 0,
+               "'" + demo.label + "' is no skill of this scene (known: " + skillList(scene) + ")",
                "label");
     }
 }

@@ -13,12 +13,6 @@ namespace {
 
 constexpr int kPlacementTries = 30;  // samples for a free spot before a try gives up
 
-double normal(Rng& rng) {  // Box-Muller
-    const double u1 = 1.0 - rng.uniform();
-    const double u2 = rng.uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-}
-
 // The objects keys are relative to, in scene order.
 std::vector<int> movedObjects(const KitchenScene& scene, const AuthoredDemo& demo) {
     std::vector<int> out;
@@ -122,7 +116,7 @@ VariationReport makeVariations(const KitchenScene& scene, const AuthoredDemo& de
             const WorldState start = initialState(variation.scene);
             variation.trajectory = authoredTrajectory(variation.scene, start, demo);
             for (EeSample& s : variation.trajectory.samples) {
-                for (int a = 0; a < 3; ++a) s.position[a] += options.noise * normal(rng);
+                for (int a = 0; a < 3; ++a) s.position[a] += options.noise * rng.normal();
             }
             ExecutionTrace run = execute(variation.scene, world, start, variation.trajectory);
             if (!demo.label.empty()) {

@@ -1,6 +1,7 @@
 // Seeded random numbers whose sequence does not depend on the standard library's distributions.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -28,6 +29,13 @@ public:
     }
 
     int belowInt(int n) { return static_cast<int>(below(static_cast<std::uint64_t>(n))); }
+
+    // Standard normal, by Box-Muller (one draw of two uniforms per number).
+    double normal() {
+        const double u1 = 1.0 - uniform();
+        const double u2 = uniform();
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    }
 
 private:
     std::mt19937_64 engine_;

@@ -6,6 +6,7 @@
 #include <QStringList>
 #include <QTableView>
 #include <QUndoStack>
+#include <algorithm>
 #include <cmath>
 
 #include "core/render/kitchen_replay.h"
@@ -369,7 +370,12 @@ void AuthoringController::place(int object, int region) {
 }
 
 bool AuthoringController::pressHandle(const Ray& ray) {
-    if (!started_) return false;
+    // Only while the view shows the handles, not another dock's replay.
+    if (!started_ || !view_.panel()) return false;
+    const std::vector<Drawable>& shown = view_.panel()->shownScene().drawables;
+    if (std::none_of(shown.begin(), shown.end(),
+                     [](const Drawable& d) { return d.id == "handle/move-x"; }))
+        return false;
     handle_ = handleAt(ray, state_.target);
     if (handle_ == Handle::None) return false;
     dragFrom_ = ray;
@@ -488,7 +494,7 @@ void AuthoringController::makeVariations(int count) {
     AuthoredDemo demo{state_.keys, state_.label, 20.0};
     VariationOptions options;
     options.count = count;
-    options.seed = static_cast<std::uint64_t>(undo_->index()) + 1;
+    options.seed = ++variationRuns_;  // each run tries new spots
     const KitchenScene scene = state_.scene;
     panel_->setRunning(true, tr("Making %n variation(s) …", nullptr, count));
     work_.start([this, scene = state_.scene, demo, trace = r->trace, options](

@@ -111,6 +111,7 @@ private:
     std::vector<Keyframe> savedKeys_;
     std::filesystem::path folder_;
     std::function<bool()> discardPrompt_;
+    std::uint64_t variationRuns_ = 0;
     BackgroundWork work_{this};  // last: stopped first when the controller goes
 };
 
