@@ -6,6 +6,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/robot_options.h"
+#include "core/data/ground_truth.h"
 #include "core/robot/arm_path.h"
 #include "core/robot/robot_model.h"
 #include "core/sim/demonstrator.h"
@@ -18,8 +19,8 @@ namespace {
 
 CommandSpec authorSpec() {
     CommandSpec spec{"author",
-                     "--keyframes FILE.json [--scene F] [--variations N] [--seed S] "
-                     "[--noise SIGMA] [--label L] --out DIR",
+                     "(--keyframes FILE.json | --from-demo CSV) [--scene F] [--variations N] "
+                     "[--seed S] [--noise SIGMA] [--label L] --out DIR",
                      "",
                      {},
                      "",
@@ -33,8 +34,12 @@ CommandSpec authorSpec() {
         "relative to inside their regions, adds the noise, runs each and keeps those with the\n"
         "authored effect. Adds them all to the dataset folder DIR (demo_NNN.csv and its scene\n"
         "demo_NNN.scene.json; the label in labels.json). Exits with 1 when the authored demo\n"
-        "fails, or when variations were asked for and none was kept.";
+        "fails, or when variations were asked for and none was kept.\n"
+        "--from-demo takes the keys from a recorded demonstration instead (where the tool rests\n"
+        "and the gripper changes; keys near the object it grasps follow it), in its own scene\n"
+        "(demo_000.scene.json) and with its label from labels.json beside it, if there are.";
     spec.options.push_back({"keyframes", "FILE", "the keyframes file"});
+    spec.options.push_back({"from-demo", "CSV", "a demonstration to take the keys from"});
     spec.options.push_back({"scene", "FILE",
                             "the scene the keys are set in (default: FILE's stem + .scene.json "
                             "beside it, else the built-in kitchen)"});
@@ -90,8 +95,22 @@ void checkOnTheRobot(const ParsedArgs& args, const KitchenScene& scene, const Au
                              " of " + std::to_string(trajectory.size()) + " samples unreachable)");
 }
 
+AuthoredDemo authoredFrom(const ParsedArgs& args, const std::filesystem::path& file,
+                          const KitchenScene& scene) {
+    AuthoredDemo demo = args.has("from-demo")
+                            ? keysFromDemonstration(scene, loadTrajectoryCsv(file),
+                                                    groundTruthBeside(file).value_or(""))
+                            : loadKeyframes(file, scene);
+    if (args.has("label")) demo.label = args.required("label");
+    checkKeyframes(demo, scene, file);
+    return demo;
+}
+
 int authorCommand(const ParsedArgs& args) {
-    const std::filesystem::path file = args.required("keyframes");
+    if (args.has("keyframes") == args.has("from-demo"))
+        throw UsageError("give --keyframes FILE or --from-demo CSV");
+    const std::filesystem::path file =
+        args.required(args.has("keyframes") ? "keyframes" : "from-demo");
     const std::filesystem::path out = args.required("out");
     VariationOptions options;
     options.count = args.intValue("variations", 0, 0, 100000);
@@ -100,11 +119,7 @@ int authorCommand(const ParsedArgs& args) {
     options.noise = args.noiseValue("noise");
     const std::filesystem::path sceneFile = scenePath(args, file);
     const KitchenScene scene = loadScene(sceneFile);
-    AuthoredDemo demo = loadKeyframes(file, scene);
-    if (args.has("label")) {
-        demo.label = args.required("label");
-        checkKeyframes(demo, scene, file);
-    }
+    const AuthoredDemo demo = authoredFrom(args, file, scene);
     std::cout << "scene: " << sceneFile.string() << "\n"
               << "keys: " << demo.keys.size() << ", " << numberText("%.2f", demo.keys.back().time)
               << " s" << (demo.label.empty() ? std::string() : ", labeled " + demo.label) << "\n";

@@ -58,12 +58,7 @@ std::vector<std::optional<std::string>> labelsOf(const ParsedArgs& args,
             labels[i] = given[i];
             continue;
         }
-        const std::filesystem::path truth =
-            std::filesystem::path(files[i]).parent_path() / "labels.json";
-        if (!std::filesystem::exists(truth)) continue;
-        const GroundTruth gt = loadGroundTruth(truth);
-        const auto it = gt.skillOf.find(std::filesystem::path(files[i]).stem().string());
-        if (it != gt.skillOf.end()) labels[i] = it->second;
+        labels[i] = groundTruthBeside(files[i]);
     }
     return labels;
 }

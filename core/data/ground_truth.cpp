@@ -29,4 +29,14 @@ GroundTruth loadGroundTruth(const std::filesystem::path& file) {
     return truth;
 }
 
+std::optional<std::string> groundTruthBeside(const std::filesystem::path& demo) {
+    const std::filesystem::path truth = demo.parent_path() / "labels.json";
+    std::error_code ec;
+    if (!std::filesystem::exists(truth, ec)) return std::nullopt;
+    const GroundTruth gt = loadGroundTruth(truth);
+    const auto it = gt.skillOf.find(demo.stem().string());
+    if (it == gt.skillOf.end()) return std::nullopt;
+    return it->second;
+}
+
 }  // namespace sb

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace sb {
@@ -15,5 +16,9 @@ struct GroundTruth {
 // Reads a JSON object {"demo_000": "pick(left cupboard)", ...}. Throws InputError naming the
 // file and the offending field on anything else.
 GroundTruth loadGroundTruth(const std::filesystem::path& file);
+
+// The skill labels.json beside a demo file gives it (by its stem), if there is such a file and
+// entry. Throws InputError for a labels.json that cannot be read.
+std::optional<std::string> groundTruthBeside(const std::filesystem::path& demo);
 
 }  // namespace sb

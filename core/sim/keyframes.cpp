@@ -1,6 +1,7 @@
 // Keyframes files, the motion through the keys and its run in the kitchen simulator.
 #include "core/sim/keyframes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -198,6 +199,87 @@ EeTrajectory authoredTrajectory(const KitchenScene& scene, const WorldState& sta
     const double duration = demo.keys.back().time;
     const int samples = static_cast<int>(std::lround(duration * demo.rate)) + 1;
     return sampleMotion(keys, std::max(samples, 2), demo.rate);
+}
+
+namespace {
+
+constexpr double kRestSpeed = 0.01;     // m/s (plus 0.1 m per unit of gripper per second)
+constexpr double kFollowRadius = 0.15;  // m from the grasped object's grasp point
+constexpr double kStill = 1e-6;         // m/s: below this the tool stands still
+
+// How fast the tool (and the gripper) moves around each sample, by central differences.
+std::vector<double> speeds(const EeTrajectory& t) {
+    const std::vector<EeSample>& s = t.samples;
+    std::vector<double> v(s.size(), 0.0);
+    for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+        const double dt = std::max(s[i + 1].t - s[i - 1].t, 1e-9);
+        const double turn = s[i + 1].orientation.angularDistance(s[i - 1].orientation);
+        v[i] = ((s[i + 1].position - s[i - 1].position).norm() + 0.1 * turn +
+                0.1 * std::abs(s[i + 1].gripper - s[i - 1].gripper)) /
+               dt;
+    }
+    return v;
+}
+
+// The samples where the motion rests: each local minimum of the speed below kRestSpeed, and the
+// first and last samples. A standstill gives its two ends, the samples just outside it (the
+// differences smear a segment's end over one sample either side), so a pause keeps its length.
+std::vector<std::size_t> restSamples(const EeTrajectory& t) {
+    std::vector<double> v = speeds(t);
+    for (double& x : v) x = x < kStill ? 0.0 : x;
+    std::vector<std::size_t> out = {0};
+    const auto add = [&out](std::size_t i) {
+        if (i > out.back()) out.push_back(i);
+    };
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+        if (v[i] == 0.0) {
+            const std::size_t first = i;
+            while (i + 1 < v.size() && v[i + 1] == 0.0) ++i;
+            add(first - 1);
+            add(std::min(i + 1, v.size() - 1));
+            continue;
+        }
+        if (v[i] < kRestSpeed && v[i] <= v[i - 1] && v[i] <= v[i + 1]) add(i);
+    }
+    add(v.size() - 1);
+    return out;
+}
+
+}  // namespace
+
+AuthoredDemo keysFromDemonstration(const KitchenScene& scene, const EeTrajectory& trajectory,
+                                   const std::string& label) {
+    if (trajectory.size() < 2) throw Error("a demonstration needs two samples or more");
+    const WorldState start = initialState(scene);
+    const ExecutionTrace trace = execute(scene, start, trajectory);
+    int grasped = -1;
+    for (const ExecutionEvent& e : trace.events) {
+        if (e.kind == EventKind::Grasp && grasped < 0) grasped = e.object;
+    }
+    AuthoredDemo demo;
+    demo.label = label;
+    const Eigen::Isometry3d baseToWorld = scene.baseToWorld();
+    const double t0 = trajectory.samples.front().t;
+    const std::vector<std::size_t> rests = restSamples(trajectory);
+    demo.rate = (trajectory.size() - 1) / std::max(trajectory.samples.back().t - t0, 1e-9);
+    for (const std::size_t i : rests) {
+        const EeSample& s = trajectory.samples[i];
+        Keyframe k;
+        k.time = s.t - t0;
+        k.position = baseToWorld * s.position;
+        k.orientation = (Eigen::Quaterniond(baseToWorld.linear()) * s.orientation).normalized();
+        k.gripper = s.gripper;
+        if (grasped >= 0) {
+            const ObjectState& o = start.objects[static_cast<std::size_t>(grasped)];
+            const Eigen::Vector3d grasp = o.pose.position + scene.objects[grasped].grasp;
+            if ((k.position - grasp).norm() < kFollowRadius) {
+                k.object = scene.objects[static_cast<std::size_t>(grasped)].name;
+                k.position -= o.pose.position;
+            }
+        }
+        demo.keys.push_back(k);
+    }
+    return demo;
 }
 
 AuthoredRun runAuthored(const KitchenScene& scene, CollisionWorld& world,

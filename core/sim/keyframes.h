@@ -57,6 +57,15 @@ Eigen::Isometry3d keyPose(const KitchenScene& scene, const WorldState& start, co
 EeTrajectory authoredTrajectory(const KitchenScene& scene, const WorldState& start,
                                 const AuthoredDemo& demo);
 
+// Keys that make nearly the same motion as a recorded demonstration (base frame, as the
+// demonstrator writes it): its first and last samples and every sample where the tool comes to
+// rest (a pause, a turn of direction, the end of a minimum-jerk segment, the gripper about to
+// change); times as recorded from 0. Run in `scene` from its initial state, the keys within
+// 15 cm of the grasp point of the object it grasps follow that object, so variations move them
+// with it. Throws sb::Error for a trajectory of fewer than two samples.
+AuthoredDemo keysFromDemonstration(const KitchenScene& scene, const EeTrajectory& trajectory,
+                                   const std::string& label = {});
+
 // The demo run in the simulator from the scene's initial state; with a label, a run without
 // the label's effect fails (requireEffect).
 struct AuthoredRun {

@@ -63,14 +63,17 @@ bool placeObjects(const KitchenScene& scene, const std::vector<int>& moved, Rng&
 // What keeps the run from the authored effect, or "" when it has it.
 std::string effectMiss(const KitchenScene& scene, const ExecutionTrace& authored,
                        const ExecutionTrace& run) {
-    if (!run.success) return run.failure.substr(run.failure.find(':') + 1);
+    if (!run.success) {  // "t=4.00 step 80: gripper collides with potato": the what, not when
+        const std::size_t colon = run.failure.find(": ");
+        return colon == std::string::npos ? run.failure : run.failure.substr(colon + 2);
+    }
     const auto keep = [](const Fact& f) { return f.predicate != Predicate::Blocked; };
     const SymbolicState after = symbolicState(scene, run.after);
     for (const Fact& f : authored.diff.added) {
-        if (keep(f) && !after.holds(f)) return " " + factText(scene, f) + " did not happen";
+        if (keep(f) && !after.holds(f)) return factText(scene, f) + " did not happen";
     }
     for (const Fact& f : authored.diff.removed) {
-        if (keep(f) && after.holds(f)) return " " + factText(scene, f) + " still holds";
+        if (keep(f) && after.holds(f)) return factText(scene, f) + " still holds";
     }
     return "";
 }
@@ -123,7 +126,6 @@ VariationReport makeVariations(const KitchenScene& scene, const AuthoredDemo& de
                 requireEffect(variation.scene, *parseSkillLabel(scene, demo.label), run);
             }
             why = effectMiss(variation.scene, authored, run);
-            if (!why.empty() && why.front() == ' ') why.erase(0, 1);
         }
         if (why.empty()) {
             report.kept.push_back(std::move(variation));

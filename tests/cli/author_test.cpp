@@ -19,8 +19,8 @@ std::string pickSalt() {
 TEST(CliAuthor, WritesTheDemoAndVariationsThatSimulateReplaysToTheirEffect) {
     TempDir dir;
     const fs::path out = dir / "authored";
-    const CliResult r = runCli({"author", "--keyframes", pickSalt(), "--variations", "4",
-                                "--noise", "0.0005", "--seed", "3", "--out", out.string()});
+    const CliResult r = runCli({"author", "--keyframes", pickSalt(), "--variations", "4", "--noise",
+                                "0.0005", "--seed", "3", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_TRUE(contains(r.out, "grasp: grasp salt from left cupboard")) << r.out;
     EXPECT_TRUE(contains(r.out, "variations: kept 4 of ")) << r.out;
@@ -44,16 +44,40 @@ TEST(CliAuthor, WritesTheDemoAndVariationsThatSimulateReplaysToTheirEffect) {
     EXPECT_EQ(nlohmann::json::parse(readFile(out / "labels.json")).size(), 6U);
 }
 
+TEST(CliAuthor, VariationsOfARecordedDemonstration) {
+    TempDir dir;
+    ASSERT_EQ(runCli({"generate", "--per-skill", "1", "--seed", "2", "--skills",
+                      "pick(right cupboard)", "--out", (dir / "k").string()})
+                  .exitCode,
+              0);
+    const fs::path out = dir / "varied";
+    const CliResult r = runCli({"author", "--from-demo", (dir / "k" / "demo_000.csv").string(),
+                                "--variations", "5", "--out", out.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "labeled pick(right cupboard)")) << r.out;
+    EXPECT_TRUE(contains(r.out, "variations: kept 5 of")) << r.out;
+    for (int i = 0; i < 6; ++i) {
+        const std::string csv = (out / ("demo_00" + std::to_string(i) + ".csv")).string();
+        const CliResult sim = runCli({"simulate", "--trajectory", csv});
+        EXPECT_EQ(sim.exitCode, 0) << csv << "\n" << sim.out;
+    }
+    const CliResult both = runCli(
+        {"author", "--from-demo", "a.csv", "--keyframes", pickSalt(), "--out", out.string()});
+    EXPECT_EQ(both.exitCode, 2);
+    EXPECT_TRUE(contains(both.err, "give --keyframes FILE or --from-demo CSV")) << both.err;
+}
+
 TEST(CliAuthor, AFailingDemoExitsWithTheReasonAndWritesNothing) {
     TempDir dir;
     std::string text = readFile(pickSalt());
     text.replace(text.find("\"closed\""), 8, "\"open\"");
     writeFile(dir / "open.json", text);
-    CliResult r = runCli({"author", "--keyframes", (dir / "open.json").string(), "--out",
-                          (dir / "out").string()});
+    CliResult r = runCli(
+        {"author", "--keyframes", (dir / "open.json").string(), "--out", (dir / "out").string()});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(contains(r.err, "the authored demonstration fails at the end: "
-                                "pick(left cupboard) did not happen"))
+    EXPECT_TRUE(contains(r.err,
+                         "the authored demonstration fails at the end: "
+                         "pick(left cupboard) did not happen"))
         << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
 
@@ -61,8 +85,8 @@ TEST(CliAuthor, AFailingDemoExitsWithTheReasonAndWritesNothing) {
     const std::string last = "{\"time\": 10, \"position\": \"home\"}";
     text.replace(text.find(last), last.size(), "{\"time\": 10, \"position\": [0.3, 0, 2.6]}");
     writeFile(dir / "far.json", text);
-    r = runCli({"author", "--keyframes", (dir / "far.json").string(), "--out",
-                (dir / "out").string()});
+    r = runCli(
+        {"author", "--keyframes", (dir / "far.json").string(), "--out", (dir / "out").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, "the robot cannot follow between keys[5] and keys[6]")) << r.err;
     EXPECT_TRUE(contains(r.err, "out of reach")) << r.err;
@@ -74,14 +98,14 @@ TEST(CliAuthor, BadKeyframesNameTheFieldAndUsageErrors) {
     std::string text = readFile(pickSalt());
     text.replace(text.find("\"salt\""), 6, "\"salz\"");
     writeFile(dir / "salz.json", text);
-    CliResult r = runCli({"author", "--keyframes", (dir / "salz.json").string(), "--out",
-                          (dir / "out").string()});
+    CliResult r = runCli(
+        {"author", "--keyframes", (dir / "salz.json").string(), "--out", (dir / "out").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, "unknown object 'salz' (the scene has: tomato")) << r.err;
     EXPECT_TRUE(contains(r.err, "keys[1].object")) << r.err;
     writeFile(dir / "broken.json", "{\"format\": \"skillbench-keyframes\",\n  \"keys\": [}\n");
-    r = runCli({"author", "--keyframes", (dir / "broken.json").string(), "--out",
-                (dir / "out").string()});
+    r = runCli(
+        {"author", "--keyframes", (dir / "broken.json").string(), "--out", (dir / "out").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, "broken.json:2:")) << r.err;
     r = runCli({"author", "--keyframes", pickSalt(), "--out", (dir / "out").string(), "--label",
@@ -98,8 +122,8 @@ TEST(CliAuthor, BadKeyframesNameTheFieldAndUsageErrors) {
 
 TEST(CliAuthor, VariationsThatKeepNothingSayWhy) {
     TempDir dir;
-    const CliResult r = runCli({"author", "--keyframes", pickSalt(), "--variations", "3",
-                                "--tries", "6", "--noise", "0.05", "--out", (dir / "o").string()});
+    const CliResult r = runCli({"author", "--keyframes", pickSalt(), "--variations", "3", "--tries",
+                                "6", "--noise", "0.05", "--out", (dir / "o").string()});
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_TRUE(contains(r.err, "no variation was kept: kept 0 of 6 tries; rejected: ")) << r.err;
     // The authored demo itself is kept.

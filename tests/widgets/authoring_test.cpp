@@ -94,8 +94,9 @@ void AuthoringTest::moveTargetTo(const Eigen::Vector3d& world) {
                             {Qt::Key_Left, Qt::Key_Right},
                             {Qt::Key_PageUp, Qt::Key_PageDown}};
     for (int axis = 0; axis < 3; ++axis) {
-        for (const auto& [step, modifiers] : {std::pair{0.01, Qt::KeyboardModifiers()},
-                                              std::pair{0.001, Qt::KeyboardModifiers(Qt::ShiftModifier)}}) {
+        for (const auto& [step, modifiers] :
+             {std::pair{0.01, Qt::KeyboardModifiers()},
+              std::pair{0.001, Qt::KeyboardModifiers(Qt::ShiftModifier)}}) {
             const double d = world[axis] - target()[axis];
             const int n = static_cast<int>(std::floor(std::abs(d) / step + 1e-6));
             press(keys[axis][d > 0 ? 0 : 1], n, modifiers);
@@ -153,8 +154,11 @@ void AuthoringTest::authorAPickByKeyboardPreviewSaveAndUndo() {
     QVERIFY(panel()->result()->text().contains("grasp tomato"));
     sb::RobotViewPanel* view = window_->robotView()->panel();
     QVERIFY(view->replay());
-    QCOMPARE(view->timeline()->marks().size(), std::size_t{1});
-    QVERIFY(std::abs(view->timeline()->marks()[0] - 5.0 / 8.0) < 0.05);  // closes at 5 s of 8
+    // A mark per key at 0, 2, 4, 6 and 8 s, and the grasp as the gripper closes (5 s of 8).
+    const std::vector<double>& marks = view->timeline()->marks();
+    QCOMPARE(marks.size(), std::size_t{6});
+    QVERIFY(std::abs(marks[3] - 5.0 / 8.0) < 0.05);
+    QCOMPARE(marks[4], 6.0 / 8.0);
     shoot(QStringLiteral("author_3_preview"));
 
     // Undo takes the label and then the last key back, redo brings them again.

@@ -420,14 +420,23 @@ void AuthoringController::preview() {
                                         ReplayPaths{{r->trajectory}, {}, {}}, robot_);
     RobotViewPanel* panel = view_.show();
     panel->setReplay(replay);
-    std::vector<double> times;
-    QStringList labels;
+    // The keys (numbered as in the list) and the run's events, in time order.
     const double duration = std::max(replay->duration(), 1e-9);
+    std::vector<std::pair<double, QString>> marks;
+    for (std::size_t i = 0; i < state_.keys.size(); ++i)
+        marks.emplace_back(state_.keys[i].time / duration, QString::number(i + 1));
     QStringList events;
     for (const ExecutionEvent& e : r->trace.events) {
-        times.push_back(e.time / duration);
-        labels << QString::fromLatin1(eventKindName(e.kind));
+        marks.emplace_back(e.time / duration, QString::fromLatin1(eventKindName(e.kind)));
         events << tr("%1 at %2 s").arg(toQString(e.text)).arg(e.time, 0, 'f', 2);
+    }
+    std::stable_sort(marks.begin(), marks.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<double> times;
+    QStringList labels;
+    for (const auto& [t, label] : marks) {
+        times.push_back(t);
+        labels << label;
     }
     panel->timeline()->setMarks(std::move(times), labels);
     panel->timeline()->play();

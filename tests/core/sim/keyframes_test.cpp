@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/sim/demonstrator.h"
 #include "core/util/diagnostic.h"
 #include "core/util/text_file.h"
 #include "sim_test_util.h"
@@ -143,6 +144,42 @@ TEST(Keyframes, RelativeKeysFollowTheirObjectAndTheMotionRunsToItsEffect) {
     const AuthoredRun failed = runAuthored(scene, world, open);
     EXPECT_FALSE(failed.trace.success);
     EXPECT_NE(failed.trace.failure.find("pick(left cupboard) did not happen"), std::string::npos);
+}
+
+// A recorded demo turned into keys moves nearly as recorded and still has its effect, over the
+// ten skills of the demonstrator; a pick's keys near its object follow that object.
+TEST(Keyframes, KeysFromADemonstrationReplayItToItsEffect) {
+    const KitchenScene& kitchen = test::kitchen();
+    int picks = 0;
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+        for (const GeneratedDemo& d : generateDemos(kitchen, kitchenSkills(kitchen), 1, seed)) {
+            const KitchenScene own = sceneAt(kitchen, d.start);
+            const AuthoredDemo keys = keysFromDemonstration(own, d.trajectory, d.label);
+            EXPECT_GE(keys.keys.size(), 5U) << d.label;
+            EXPECT_LE(keys.keys.size(), 12U) << d.label;
+            CollisionWorld world(own);
+            const AuthoredRun run = runAuthored(own, world, keys);
+            EXPECT_TRUE(run.trace.success)
+                << d.label << " seed " << seed << ": " << run.trace.failure;
+            ASSERT_EQ(run.trajectory.size(), d.trajectory.size()) << d.label;
+            double worst = 0.0;
+            for (std::size_t i = 0; i < d.trajectory.size(); ++i) {
+                worst = std::max(
+                    worst,
+                    (run.trajectory.samples[i].position - d.trajectory.samples[i].position).norm());
+            }
+            EXPECT_LT(worst, 0.005) << d.label << " seed " << seed;
+            if (d.skill.action != SkillAction::Pick) continue;
+            ++picks;
+            const std::string& object = kitchen.objects[static_cast<std::size_t>(d.object)].name;
+            const auto follows =
+                std::count_if(keys.keys.begin(), keys.keys.end(),
+                              [&](const Keyframe& k) { return k.object == object; });
+            EXPECT_GE(follows, 2) << d.label;
+        }
+    }
+    EXPECT_EQ(picks, 12);
+    EXPECT_THROW(keysFromDemonstration(kitchen, EeTrajectory{}), Error);
 }
 
 }  // namespace
