@@ -17,6 +17,13 @@
             <numerusform>Making %n variations …</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n key(s) from %1; Preview plays them, Make variations varies them.</source>
+        <translation>
+            <numerusform>%n key from %1; Preview plays it, Make variations varies it.</numerusform>
+            <numerusform>%n keys from %1; Preview plays them, Make variations varies them.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>sb::DataController</name>

@@ -158,6 +158,14 @@
         <source>The arm cannot follow: %1. It stays at the last pose it reached.</source>
         <translation>Kol izleyemiyor: %1. Ulaştığı son duruşta kalıyor.</translation>
     </message>
+    <message>
+        <source>From &amp;demo</source>
+        <translation>Gösterim&amp;den</translation>
+    </message>
+    <message>
+        <source>Keys from the demonstration selected in the Demonstrations dock, in its own kitchen, to edit it or make variations of it</source>
+        <translation>Gösterimler panelinde seçili gösterimin anahtar kareleri, kendi mutfağında: onu düzenlemek ya da varyasyonlarını üretmek için</translation>
+    </message>
 </context>
 <context>
     <name>sb::AuthoringController</name>
@@ -221,7 +229,7 @@
     </message>
     <message>
         <source>Key %1 at %2 s%3.</source>
-        <translation>%1. anahtar kare %2 s'de%3.</translation>
+        <translation>%1. anahtar kare %2 s&apos;de%3.</translation>
     </message>
     <message>
         <source>, relative to %1</source>
@@ -273,7 +281,7 @@
     </message>
     <message>
         <source>%1 at %2 s</source>
-        <translation>%2 s'de %1</translation>
+        <translation>%2 s&apos;de %1</translation>
     </message>
     <message>
         <source>no events</source>
@@ -340,6 +348,28 @@
     <message>
         <source>Variations: %1.</source>
         <translation>Varyasyonlar: %1.</translation>
+    </message>
+    <message>
+        <source>New demonstration</source>
+        <translation>Yeni gösterim</translation>
+    </message>
+    <message>
+        <source>Select a demonstration in the Demonstrations dock first.</source>
+        <translation>Önce Gösterimler panelinde bir gösterim seçin.</translation>
+    </message>
+    <message>
+        <source>No keys from %1: %2</source>
+        <translation>%1 gösteriminden anahtar kare yok: %2</translation>
+    </message>
+    <message>
+        <source>Keys from %1</source>
+        <translation>%1 gösteriminden anahtar kareler</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n key(s) from %1; Preview plays them, Make variations varies them.</source>
+        <translation>
+            <numerusform>%1 gösteriminden %n anahtar kare; Önizle onları oynatır, Varyasyon üret onları çeşitlendirir.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

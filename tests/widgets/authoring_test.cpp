@@ -42,6 +42,7 @@ private slots:
     void anUnreachableTargetTurnsTheArmRedAndKeepsItsLastPose();
     void draggingAHandleMovesTheTargetAlongItsAxis();
     void variationsAreAddedToTheData();
+    void keysFromAKitchenDemoPreviewAndUndo();
     void cleanupTestCase() { window_.reset(); }
 
 private:
@@ -261,6 +262,26 @@ void AuthoringTest::variationsAreAddedToTheData() {
     QVERIFY(imported.wait(kImportTimeoutMs));
     QCOMPARE(demos(), 44);
     shoot(QStringLiteral("author_7_variations"));
+}
+
+void AuthoringTest::keysFromAKitchenDemoPreviewAndUndo() {
+    window_->data()->panel()->selectDemos({0});
+    auto* from = panel()->findChild<QPushButton*>(QStringLiteral("authorFromDemo"));
+    QVERIFY(from);
+    const std::size_t before = authoring()->state().keys.size();
+    QTest::mouseClick(from, Qt::LeftButton);
+    const std::vector<sb::Keyframe>& keys = authoring()->state().keys;
+    QVERIFY2(keys.size() >= 5, qPrintable(panel()->result()->text()));
+    // Its label from labels.json beside it, its kitchen from demo_000.scene.json.
+    QVERIFY(!authoring()->state().label.empty());
+    QCOMPARE(panel()->label(), QString::fromStdString(authoring()->state().label));
+    QTest::mouseClick(panel()->previewButton(), Qt::LeftButton);
+    QVERIFY2(panel()->result()->text().startsWith("Preview: it works"),
+             qPrintable(panel()->result()->text()));
+    shoot(QStringLiteral("author_8_from_demo"));
+    QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Keys from demo_000"));
+    window_->undoStack()->undo();
+    QCOMPARE(authoring()->state().keys.size(), before);
 }
 
 }  // namespace

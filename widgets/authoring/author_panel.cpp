@@ -57,14 +57,21 @@ QWidget* AuthorPanel::createSetup() {
     label_->setObjectName(QStringLiteral("authorLabel"));
     label_->setToolTip(tr("The skill the demonstration shows; Preview then checks its effect"));
     auto* fresh = button(tr("&New"), "authorNew", tr("Start a new demonstration"), box);
+    auto* fromDemo =
+        button(tr("From &demo"), "authorFromDemo",
+               tr("Keys from the demonstration selected in the Demonstrations dock, in its own "
+                  "kitchen, to edit it or make variations of it"),
+               box);
     auto* labelRow = new QHBoxLayout;
     labelRow->addWidget(label_, 1);
     labelRow->addWidget(fresh);
+    labelRow->addWidget(fromDemo);
     form->addRow(tr("Label:"), labelRow);
     connect(place_, &QPushButton::clicked, this,
             [this] { emit placeRequested(object_->currentIndex(), region_->currentIndex() - 1); });
     connect(label_, &QComboBox::currentIndexChanged, this, [this] { emit labelChanged(label()); });
     connect(fresh, &QPushButton::clicked, this, &AuthorPanel::newRequested);
+    connect(fromDemo, &QPushButton::clicked, this, &AuthorPanel::fromDemoRequested);
     return box;
 }
 

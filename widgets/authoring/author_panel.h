@@ -57,6 +57,7 @@ signals:
     void placeRequested(int object, int region);  // region -1: in the gripper
     void labelChanged(const QString& label);
     void newRequested();
+    void fromDemoRequested();
     void previewRequested();
     void saveRequested();
     void variationsRequested(int count);

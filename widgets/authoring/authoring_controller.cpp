@@ -9,14 +9,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/data/demonstration.h"
+#include "core/data/ground_truth.h"
 #include "core/render/kitchen_replay.h"
 #include "core/render/robot_visuals.h"
 #include "core/sim/demonstrator.h"
+#include "core/sim/trajectory.h"
 #include "core/util/diagnostic.h"
 #include "widgets/authoring/author_command.h"
 #include "widgets/authoring/author_panel.h"
 #include "widgets/authoring/key_table_model.h"
 #include "widgets/data/data_controller.h"
+#include "widgets/data/demonstrations_panel.h"
 #include "widgets/robot_view/robot_view.h"
 #include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/robot_view/robot_view_panel.h"
@@ -47,6 +51,19 @@ int nearObject(const KitchenScene& scene, const WorldState& start, const Eigen::
     return best;
 }
 
+// Whether the arm may keep its follower: the same robot base and fixtures.
+bool sameFixtures(const KitchenScene& a, const KitchenScene& b) {
+    if (a.fixtures.size() != b.fixtures.size() ||
+        !a.robot.base.position.isApprox(b.robot.base.position))
+        return false;
+    for (std::size_t i = 0; i < a.fixtures.size(); ++i) {
+        const Fixture &f = a.fixtures[i], &g = b.fixtures[i];
+        if (f.name != g.name || f.pose.position != g.pose.position || f.shape.size != g.shape.size)
+            return false;
+    }
+    return true;
+}
+
 QString poseText(const Eigen::Isometry3d& t, double gripper) {
     const Eigen::Vector3d p = t.translation();
     return AuthoringController::tr("x %1  y %2  z %3 m · gripper %4")
@@ -75,6 +92,8 @@ AuthoringController::AuthoringController(ProjectHost& host, RobotViewController&
     connect(panel_, &AuthorPanel::placeRequested, this, &AuthoringController::place);
     connect(panel_, &AuthorPanel::labelChanged, this, &AuthoringController::setLabel);
     connect(panel_, &AuthorPanel::newRequested, this, &AuthoringController::startOver);
+    connect(panel_, &AuthorPanel::fromDemoRequested, this,
+            &AuthoringController::startFromSelectedDemo);
     connect(panel_, &AuthorPanel::previewRequested, this, &AuthoringController::preview);
     connect(panel_, &AuthorPanel::saveRequested, this, &AuthoringController::save);
     connect(panel_, &AuthorPanel::variationsRequested, this, &AuthoringController::makeVariations);
@@ -93,22 +112,29 @@ AuthoringController::~AuthoringController() = default;
 
 void AuthoringController::setRobot(std::shared_ptr<const RobotModel> robot) {
     robot_ = replayRobot(std::move(robot));
-    if (started_) reset(state_.scene);
+    if (!started_) return;
+    reset(state_.scene);
+    apply(state_);
 }
 
 void AuthoringController::ensureStarted() {
-    if (started_) return;
+    if (!started_) begin(freshState(), {});
+}
+
+AuthorState AuthoringController::freshState() const {
+    AuthorState fresh;
+    fresh.scene = view_.scene();
+    fresh.target = fresh.scene.robot.home.isometry();
+    fresh.gripper = initialState(fresh.scene).held >= 0 ? 0.0 : 1.0;
+    return fresh;
+}
+
+void AuthoringController::reset(const KitchenScene& scene) {
     if (!robot_) robot_ = replayRobot(view_.robot());
-    KitchenScene scene = view_.scene();
-    reset(scene);
-    started_ = true;
     RobotView* view = view_.show()->view();
     view->setDragger({[this](const Ray& r) { return pressHandle(r); },
                       [this](const Ray& r) { dragHandle(r); }, [this] { releaseHandle(); }});
-}
-
-// The follower and the collision world for this kitchen, the target at home.
-void AuthoringController::reset(const KitchenScene& scene) {
+    // The follower for this kitchen's fixtures, the lists for its objects and regions.
     follower_.reset();
     chain_.reset();
     fixtures_ = std::make_unique<KitchenScene>(scene);
@@ -122,15 +148,18 @@ void AuthoringController::reset(const KitchenScene& scene) {
                       tr("Authoring draws the gripper only: %1").arg(QString::fromUtf8(e.what())));
         }
     }
-    AuthorState fresh;
-    fresh.scene = scene;
-    fresh.target = scene.robot.home.isometry();
-    fresh.gripper = initialState(scene).held >= 0 ? 0.0 : 1.0;
-    fresh.label = state_.label;
     fillChoices(scene);
-    panel_->setLabel(toQString(fresh.label));
+}
+
+// A demonstration to author from here on; after the first, an undoable edit like any other.
+void AuthoringController::begin(AuthorState state, const QString& text) {
     savedKeys_.clear();
-    apply(fresh);
+    if (!started_) {
+        started_ = true;
+        apply(state);
+    } else {
+        edit(std::move(state), text);
+    }
 }
 
 void AuthoringController::fillChoices(const KitchenScene& scene) {
@@ -143,11 +172,45 @@ void AuthoringController::fillChoices(const KitchenScene& scene) {
 
 void AuthoringController::startOver() {
     if (!confirmDiscard()) return;
-    started_ = false;
-    state_ = AuthorState();
-    ensureStarted();
-    undo_->clear();  // its commands point at states of the old demonstration
+    begin(freshState(), tr("New demonstration"));
     panel_->showResult(tr("A new demonstration in %1.").arg(toQString(state_.scene.name)), true);
+}
+
+void AuthoringController::startFromSelectedDemo() {
+    const Dataset* data = host_.dataset();
+    const std::vector<int> selected = data_.panel()->selectedDemos();
+    if (!data || selected.empty()) {
+        panel_->showResult(tr("Select a demonstration in the Demonstrations dock first."), false);
+        return;
+    }
+    if (!confirmDiscard()) return;
+    const Demonstration& demo = data->demos[static_cast<std::size_t>(selected.front())];
+    AuthorState state;
+    try {
+        const std::filesystem::path own = demoScenePath(demo.source);
+        state.scene = std::filesystem::exists(own) ? loadScene(own) : view_.scene();
+        const EeTrajectory recorded =
+            trajectoryFromMatrix(demo.time * (demo.duration > 0 ? demo.duration : 1.0), demo.values,
+                                 data->channels, &data->poseMap);
+        std::string label = groundTruthBeside(demo.source).value_or("");
+        if (!parseSkillLabel(state.scene, label)) label.clear();
+        const AuthoredDemo keys = keysFromDemonstration(state.scene, recorded, label);
+        state.keys = keys.keys;
+        state.label = keys.label;
+    } catch (const Error& e) {
+        panel_->showResult(
+            tr("No keys from %1: %2").arg(toQString(demo.id), QString::fromUtf8(e.what())), false);
+        return;
+    }
+    const WorldState start = initialState(state.scene);
+    state.target = keyPose(state.scene, start, state.keys.front());
+    state.gripper = state.keys.front().gripper;
+    begin(std::move(state), tr("Keys from %1").arg(toQString(demo.id)));
+    savedKeys_ = state_.keys;  // nothing new to lose yet
+    panel_->showResult(tr("%n key(s) from %1; Preview plays them, Make variations varies them.",
+                          nullptr, static_cast<int>(state_.keys.size()))
+                           .arg(toQString(demo.id)),
+                       true);
 }
 
 bool AuthoringController::confirmDiscard() {
@@ -162,6 +225,7 @@ bool AuthoringController::confirmDiscard() {
 }
 
 void AuthoringController::apply(const AuthorState& state) {
+    if (!fixtures_ || !sameFixtures(*fixtures_, state.scene)) reset(state.scene);
     state_ = state;
     // The objects as placed, for the gripper's collisions (a held one hangs from it).
     world_.reset();

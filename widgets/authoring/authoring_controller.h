@@ -44,6 +44,9 @@ public:
     // A new demonstration in the built-in kitchen with the robot the view draws (asks first
     // when the one being authored is not saved).
     void startOver();
+    // The keys of the demonstration selected in the Demonstrations dock (keysFromDemonstration),
+    // in its own kitchen (its .scene.json) when it has one, labeled as labels.json beside it says.
+    void startFromSelectedDemo();
     // False when the user keeps an unsaved authored demonstration (closing the window).
     bool confirmDiscard();
     void setRobot(std::shared_ptr<const RobotModel> robot);
@@ -71,6 +74,8 @@ signals:
 private:
     void ensureStarted();
     void reset(const KitchenScene& scene);
+    void begin(AuthorState state, const QString& text);
+    AuthorState freshState() const;
     void fillChoices(const KitchenScene& scene);
     void apply(const AuthorState& state);  // undo and redo land here
     void edit(AuthorState after, const QString& text, int merge = -1);
