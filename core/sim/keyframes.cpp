@@ -207,41 +207,62 @@ constexpr double kRestSpeed = 0.01;     // m/s (plus 0.1 m per unit of gripper p
 constexpr double kFollowRadius = 0.15;  // m from the grasped object's grasp point
 constexpr double kStill = 1e-6;         // m/s: below this the tool stands still
 
-// How fast the tool (and the gripper) moves around each sample, by central differences.
-std::vector<double> speeds(const EeTrajectory& t) {
+// How fast the tool (and the gripper) moves around each sample, by central differences of the
+// positions averaged over 2 * `half` + 1 samples.
+std::vector<double> speeds(const EeTrajectory& t, std::size_t half) {
     const std::vector<EeSample>& s = t.samples;
+    std::vector<Eigen::Vector3d> p(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const std::size_t a = i < half ? 0 : i - half, b = std::min(i + half, s.size() - 1);
+        p[i] = Eigen::Vector3d::Zero();
+        for (std::size_t k = a; k <= b; ++k) p[i] += s[k].position;
+        p[i] /= static_cast<double>(b - a + 1);
+    }
     std::vector<double> v(s.size(), 0.0);
     for (std::size_t i = 1; i + 1 < s.size(); ++i) {
         const double dt = std::max(s[i + 1].t - s[i - 1].t, 1e-9);
         const double turn = s[i + 1].orientation.angularDistance(s[i - 1].orientation);
-        v[i] = ((s[i + 1].position - s[i - 1].position).norm() + 0.1 * turn +
+        v[i] = ((p[i + 1] - p[i - 1]).norm() + 0.1 * turn +
                 0.1 * std::abs(s[i + 1].gripper - s[i - 1].gripper)) /
                dt;
+        if (v[i] < kStill) v[i] = 0.0;
     }
     return v;
 }
 
-// The samples where the motion rests: each local minimum of the speed below kRestSpeed, and the
-// first and last samples. A standstill gives its two ends, the samples just outside it (the
-// differences smear a segment's end over one sample either side), so a pause keeps its length.
+// The samples where the motion rests, and the first and last samples. A rest is a local minimum
+// of the speed below kRestSpeed, found on positions averaged over five samples (so a tremor of
+// a millimetre is no motion) and then put on the slowest raw sample near it. A standstill gives
+// its two ends, the samples just outside it (the differences smear a segment's end over one
+// sample either side), so a pause keeps its length.
 std::vector<std::size_t> restSamples(const EeTrajectory& t) {
-    std::vector<double> v = speeds(t);
-    for (double& x : v) x = x < kStill ? 0.0 : x;
+    const std::vector<double> raw = speeds(t, 0), v = speeds(t, 2);
+    const std::size_t n = raw.size();
     std::vector<std::size_t> out = {0};
     const auto add = [&out](std::size_t i) {
         if (i > out.back()) out.push_back(i);
     };
-    for (std::size_t i = 1; i + 1 < v.size(); ++i) {
-        if (v[i] == 0.0) {
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        if (raw[i] == 0.0) {
             const std::size_t first = i;
-            while (i + 1 < v.size() && v[i + 1] == 0.0) ++i;
+            while (i + 1 < n && raw[i + 1] == 0.0) ++i;
             add(first - 1);
-            add(std::min(i + 1, v.size() - 1));
+            add(std::min(i + 1, n - 1));
             continue;
         }
-        if (v[i] < kRestSpeed && v[i] <= v[i - 1] && v[i] <= v[i + 1]) add(i);
+        // A rest of the raw motion (a clean recording) or of the averaged one (a tremor).
+        if (raw[i] < kRestSpeed && raw[i] <= raw[i - 1] && raw[i] <= raw[i + 1]) {
+            add(i);
+            continue;
+        }
+        if (v[i] >= kRestSpeed || v[i] > v[i - 1] || v[i] > v[i + 1]) continue;
+        std::size_t slowest = i;
+        for (std::size_t k = std::max<std::size_t>(i, 3) - 2; k <= std::min(i + 2, n - 2); ++k) {
+            if (raw[k] < raw[slowest]) slowest = k;
+        }
+        add(slowest);
     }
-    add(v.size() - 1);
+    add(n - 1);
     return out;
 }
 
