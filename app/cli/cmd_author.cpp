@@ -60,8 +60,7 @@ CommandSpec authorSpec() {
 
 std::filesystem::path scenePath(const ParsedArgs& args, const std::filesystem::path& keyframes) {
     if (args.has("scene")) return args.required("scene");
-    const std::filesystem::path own = demoScenePath(keyframes);  // pick.json -> pick.scene.json
-    return std::filesystem::exists(own) ? own : defaultScenePath();
+    return demoSceneOrDefault(keyframes);  // pick.json -> pick.scene.json
 }
 
 // "keys[3] (t=4.50 s)" or "between keys[2] and keys[3], at t=3.80 s" for the sample at time t.

@@ -39,9 +39,7 @@ CommandSpec simulateSpec() {
 
 std::filesystem::path scenePath(const ParsedArgs& args, const std::string& firstTrajectory) {
     if (args.has("scene")) return args.required("scene");
-    const std::filesystem::path own = demoScenePath(firstTrajectory);
-    if (std::filesystem::exists(own)) return own;
-    return defaultScenePath();
+    return demoSceneOrDefault(firstTrajectory);
 }
 
 // The labels, one per trajectory: --label, or the trajectory's entry in labels.json beside it.

@@ -20,6 +20,12 @@ std::filesystem::path demoScenePath(const std::filesystem::path& trajectory) {
     return p.replace_extension(".scene.json");
 }
 
+std::filesystem::path demoSceneOrDefault(const std::filesystem::path& trajectory) {
+    const std::filesystem::path own = demoScenePath(trajectory);
+    std::error_code ec;
+    return std::filesystem::exists(own, ec) ? own : defaultScenePath();
+}
+
 std::vector<std::string> writeDemoDataset(const std::filesystem::path& dir,
                                           const KitchenScene& scene,
                                           const std::vector<GeneratedDemo>& demos,

@@ -90,6 +90,9 @@ std::vector<std::string> addDemosToDataset(const std::filesystem::path& dir,
 
 // Where a demonstration's scene is kept: demo_000.csv -> demo_000.scene.json.
 std::filesystem::path demoScenePath(const std::filesystem::path& trajectory);
+// The scene a demonstration (or a keyframes file) runs in: its own when it has one, else the
+// built-in kitchen.
+std::filesystem::path demoSceneOrDefault(const std::filesystem::path& trajectory);
 
 // The built-in dataset a new user starts from: perSkill demos of each skill of the default
 // kitchen, written by writeDemoDataset. Throws InputError (bad scene) or std::runtime_error.

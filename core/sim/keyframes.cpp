@@ -268,6 +268,24 @@ std::vector<std::size_t> restSamples(const EeTrajectory& t) {
 
 }  // namespace
 
+void followNearObject(const KitchenScene& scene, const WorldState& start, Keyframe& key, int only) {
+    int best = -1;
+    double nearest = kFollowRadius;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectState& o = start.objects[i];
+        if (o.status != ObjectStatus::Placed || (only >= 0 && static_cast<int>(i) != only))
+            continue;
+        const double d = (o.pose.position + scene.objects[i].grasp - key.position).norm();
+        if (d < nearest) {
+            nearest = d;
+            best = static_cast<int>(i);
+        }
+    }
+    if (best < 0) return;
+    key.object = scene.objects[static_cast<std::size_t>(best)].name;
+    key.position -= start.objects[static_cast<std::size_t>(best)].pose.position;
+}
+
 AuthoredDemo keysFromDemonstration(const KitchenScene& scene, const EeTrajectory& trajectory,
                                    const std::string& label) {
     if (trajectory.size() < 2) throw Error("a demonstration needs two samples or more");
@@ -290,14 +308,8 @@ AuthoredDemo keysFromDemonstration(const KitchenScene& scene, const EeTrajectory
         k.position = baseToWorld * s.position;
         k.orientation = (Eigen::Quaterniond(baseToWorld.linear()) * s.orientation).normalized();
         k.gripper = s.gripper;
-        if (grasped >= 0) {
-            const ObjectState& o = start.objects[static_cast<std::size_t>(grasped)];
-            const Eigen::Vector3d grasp = o.pose.position + scene.objects[grasped].grasp;
-            if ((k.position - grasp).norm() < kFollowRadius) {
-                k.object = scene.objects[static_cast<std::size_t>(grasped)].name;
-                k.position -= o.pose.position;
-            }
-        }
+        // Only the object it grasps: the others stay where they are in a variation.
+        if (grasped >= 0) followNearObject(scene, start, k, grasped);
         demo.keys.push_back(k);
     }
     return demo;

@@ -50,6 +50,11 @@ std::string keyframesJsonText(const AuthoredDemo& demo);
 void checkKeyframes(const AuthoredDemo& demo, const KitchenScene& scene,
                     const std::filesystem::path& file);
 
+// A key within 15 cm of the grasp point of an object standing in `start` (only object `only`,
+// when given) follows the nearest such object: its absolute position becomes relative to it.
+void followNearObject(const KitchenScene& scene, const WorldState& start, Keyframe& key,
+                      int only = -1);
+
 // A key's tool pose in the world frame in the world `start`.
 Eigen::Isometry3d keyPose(const KitchenScene& scene, const WorldState& start, const Keyframe& key);
 // The motion through the keys in `start`, minimum jerk between keys (as the demonstrator

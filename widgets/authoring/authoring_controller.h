@@ -79,6 +79,7 @@ private:
     void fillChoices(const KitchenScene& scene);
     void apply(const AuthorState& state);  // undo and redo land here
     void edit(AuthorState after, const QString& text, int merge = -1);
+    void placeObjectsInWorld();
     void follow(bool jump);
     void draw();
     void refreshPanel();
