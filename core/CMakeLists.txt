@@ -22,6 +22,7 @@ target_compile_definitions(skillbench_util PUBLIC
     EIGEN_DONT_PARALLELIZE
     SKILLBENCH_SOURCE_RESOURCE_DIR="${SKILLBENCH_RESOURCE_DIR}"
     SKILLBENCH_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/skillbench")
+target_compile_definitions(skillbench_util PRIVATE SKILLBENCH_VERSION="${PROJECT_VERSION}")
 
 # data: robomimic HDF5 through libhdf5 (Debian's serial build, found by pkg-config: CMake's
 # FindHDF5 wants the C language, which this project does not enable).

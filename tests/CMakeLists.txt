@@ -53,6 +53,8 @@ if(NOT SKILLBENCH_SANITIZE)
     endif()
 endif()
 
+add_subdirectory(fuzz)
+
 if(SKILLBENCH_BUILD_GUI)
     add_subdirectory(widgets)
 endif()

@@ -2470,6 +2470,10 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
             <numerusform>Kayıtlı keşif: %2 çalıştırmada K = %1 ile %n beceri bulundu; sonuçlar %3 içinde.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Run K = %1, seed %2 failed and takes no part in the selection: %3</source>
+        <translation>K = %1, tohum %2 çalışması başarısız oldu ve seçime katılmıyor: %3</translation>
+    </message>
 </context>
 <context>
     <name>sb::TrainingProgress</name>

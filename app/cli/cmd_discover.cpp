@@ -114,10 +114,13 @@ public:
         ++newRuns_;
         const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
         const double left = elapsed / double(newRuns_) * double(total_ - finished_);
-        std::cout << "run " << finished_ << '/' << total_ << " K=" << r.size << " seed=" << r.seed
-                  << ": loss=" << numberText("%.4g", r.loss.total) << " codes=" << r.codesUsed
-                  << " (" << numberText("%.1f", r.seconds) << " s), about "
-                  << numberText("%.0f", left) << " s left" << std::endl;
+        std::cout << "run " << finished_ << '/' << total_ << " K=" << r.size << " seed=" << r.seed;
+        if (r.failed())
+            std::cout << ": FAILED: " << r.failure;
+        else
+            std::cout << ": loss=" << numberText("%.4g", r.loss.total) << " codes=" << r.codesUsed
+                      << " (" << numberText("%.1f", r.seconds) << " s)";
+        std::cout << ", about " << numberText("%.0f", left) << " s left" << std::endl;
     }
 
 private:
@@ -179,7 +182,7 @@ int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& word
     DiscoveryCallbacks callbacks;
     callbacks.log = [](const std::string& line) { std::cout << line << std::endl; };
     callbacks.foldStarting = [&](size_t done, size_t all) { printer.starting(done, all); };
-    callbacks.fold.finished = [&](int, const RunResult& r, const VqCnmp&) { printer.finished(r); };
+    callbacks.fold.finished = [&](int, const RunResult& r, const VqCnmp*) { printer.finished(r); };
     const DiscoveryReport report =
         runDiscovery(data, settings, files.dir, args.has("resume"), truth ? &*truth : nullptr,
                      callbacks, stop.get_token());

@@ -10,11 +10,10 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
-#include <type_traits>
 
-#include "core/util/diagnostic.h"
 #include "core/model/checkpoint.h"
 #include "core/util/atomic_file.h"
+#include "core/util/diagnostic.h"
 
 namespace sb {
 
@@ -25,9 +24,8 @@ std::filesystem::path DiscoveryFiles::run(int size, std::uint64_t seed) const {
 std::vector<DiscoveredSkill> discoveredSkills(const VqCnmp& model, const Dataset& dataset,
                                               const std::vector<int>& assignment) {
     if (assignment.size() != dataset.demos.size())
-        throw Error("discovered skills: " + std::to_string(assignment.size()) +
-                                    " codes for " + std::to_string(dataset.demos.size()) +
-                                    " demonstrations");
+        throw Error("discovered skills: " + std::to_string(assignment.size()) + " codes for " +
+                    std::to_string(dataset.demos.size()) + " demonstrations");
     std::vector<DiscoveredSkill> skills;
     std::map<int, size_t> skillOfCode;
     for (size_t d = 0; d < assignment.size(); ++d) {
@@ -61,56 +59,20 @@ std::vector<int> truthLabels(const GroundTruth& truth, const Dataset& dataset) {
     return labels;
 }
 
-template <typename T>
-std::string joined(const std::vector<T>& items) {
+std::string joined(const std::vector<std::string>& items) {
     std::string out;
-    for (const T& item : items) {
-        if (!out.empty()) out += ',';
-        if constexpr (std::is_same_v<T, std::string>)
-            out += item;
-        else
-            out += std::to_string(item);
-    }
+    for (const std::string& item : items) out += (out.empty() ? "" : ",") + item;
     return out;
 }
 
 // A folder's runs can only be reused by a fold that would train them the same way.
 void checkResumable(const DiscoveryReport& old, const DiscoveryReport& now,
                     const std::filesystem::path& file) {
-    auto same = [&](const std::string& field, const std::string& was, const std::string& is) {
-        if (was != is)
-            failAt(file, 0, 0,
-                   "cannot resume: the folder's discovery has " + was + ", this one " + is +
-                       " (use the same data and settings, or a new folder)",
-                   field);
-    };
-    if (old.demoIds != now.demoIds) {
-        size_t d = 0;
-        while (d < old.demoIds.size() && d < now.demoIds.size() && old.demoIds[d] == now.demoIds[d])
-            ++d;
-        auto describe = [d](const std::vector<std::string>& ids) {
-            return std::to_string(ids.size()) + " demonstrations" +
-                   (d < ids.size() ? " ('" + ids[d] + "' at position " + std::to_string(d) + ")"
-                                   : "");
-        };
-        same("demoIds", describe(old.demoIds), describe(now.demoIds));
-    }
-    same("channels", joined(old.channels), joined(now.channels));
-    const FoldSettings &a = old.settings, &b = now.settings;
-    same("settings.sizes", joined(a.sizes), joined(b.sizes));
-    same("settings.seeds", std::to_string(a.seeds), std::to_string(b.seeds));
-    same("settings.firstSeed", std::to_string(a.firstSeed), std::to_string(b.firstSeed));
-    same("settings.iterations", std::to_string(a.train.iterations),
-         std::to_string(b.train.iterations));
-    same("settings.batch", std::to_string(a.train.batch), std::to_string(b.train.batch));
-    same("settings.learningRate", std::to_string(a.train.learningRate),
-         std::to_string(b.train.learningRate));
-    same("settings.latent", std::to_string(a.model.latent), std::to_string(b.model.latent));
-    same("settings.encoderHidden", joined(a.model.encoderHidden), joined(b.model.encoderHidden));
-    same("settings.decoderHidden", joined(a.model.decoderHidden), joined(b.model.decoderHidden));
-    same("settings.beta", std::to_string(a.model.beta), std::to_string(b.model.beta));
-    same("settings.timeFeatures", std::to_string(a.model.timeFeatures),
-         std::to_string(b.model.timeFeatures));
+    if (const std::optional<JsonDifference> d = foldDifference(old, now))
+        failAt(file, 0, 0,
+               "cannot resume: the folder's discovery has " + d->path + " = " + d->was +
+                   ", this one " + d->now + " (use the same data and settings, or a new folder)",
+               d->path);
 }
 
 std::vector<SizeMetrics> metricsOf(const std::vector<RunResult>& runs,
@@ -121,7 +83,7 @@ std::vector<SizeMetrics> metricsOf(const std::vector<RunResult>& runs,
         SizeMetrics m;
         m.size = e.size;
         for (const RunResult& r : runs) {
-            if (r.size != e.size) continue;
+            if (r.size != e.size || r.failed()) continue;
             const ClusteringScore score = scoreClustering(r.assignment, truth);
             ++m.runs;
             m.perfect += score.perfect ? 1 : 0;
@@ -166,7 +128,8 @@ std::optional<DiscoveryReport> resumeInto(DiscoveryReport& report, const Discove
     DiscoveryReport previous = loadReport(files.report());
     checkResumable(previous, report, files.report());
     for (const RunResult& r : previous.runs) {
-        if (std::filesystem::exists(files.run(r.size, r.seed)))
+        // A failed run would fail again the same way: it is kept, and has no model.
+        if (r.failed() || std::filesystem::exists(files.run(r.size, r.seed)))
             report.runs.push_back(r);
         else
             say(callbacks, "run K=" + std::to_string(r.size) + " seed=" + std::to_string(r.seed) +
@@ -186,8 +149,8 @@ void foldInto(DiscoveryReport& report, const Dataset& dataset, const DiscoveryFi
     };
     std::mutex reportMutex;
     FoldCallbacks fold = callbacks.fold;
-    fold.finished = [&](int run, const RunResult& r, const VqCnmp& model) {
-        saveModel(model, files.run(r.size, r.seed));
+    fold.finished = [&](int run, const RunResult& r, const VqCnmp* model) {
+        if (model) saveModel(*model, files.run(r.size, r.seed));
         {
             const std::lock_guard lock(reportMutex);
             auto at = report.runs.begin();
@@ -226,6 +189,29 @@ bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::u
 
 }  // namespace
 
+std::optional<JsonDifference> foldDifference(const DiscoveryReport& old,
+                                             const DiscoveryReport& now) {
+    if (old.demoIds != now.demoIds) {
+        size_t d = 0;
+        while (d < old.demoIds.size() && d < now.demoIds.size() && old.demoIds[d] == now.demoIds[d])
+            ++d;
+        auto describe = [d](const std::vector<std::string>& ids) {
+            return std::to_string(ids.size()) + " demonstrations" +
+                   (d < ids.size() ? " ('" + ids[d] + "' at position " + std::to_string(d) + ")"
+                                   : "");
+        };
+        return JsonDifference{"demoIds", describe(old.demoIds), describe(now.demoIds)};
+    }
+    if (old.channels != now.channels)
+        return JsonDifference{"channels", joined(old.channels), joined(now.channels)};
+    auto settings = [](const DiscoveryReport& r) {
+        DiscoveryReport only;
+        only.settings = r.settings;
+        return reportToJson(only).at("settings");
+    };
+    return trainingConfigDifference(settings(old), settings(now), "settings");
+}
+
 int retrainIterations(int discoveryIterations) {
     return int(std::min<long long>(3LL * discoveryIterations, INT_MAX));
 }
@@ -241,8 +227,7 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
     const DiscoveryFiles files{dir};
     std::error_code ec;
     std::filesystem::create_directories(dir / "runs", ec);
-    if (ec)
-        throw Error("cannot create " + (dir / "runs").string() + ": " + ec.message());
+    if (ec) throw Error("cannot create " + (dir / "runs").string() + ": " + ec.message());
 
     DiscoveryReport report;
     for (const Demonstration& demo : dataset.demos) report.demoIds.push_back(demo.id);
@@ -260,6 +245,9 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
         return report;
     }
 
+    if (std::all_of(report.runs.begin(), report.runs.end(),
+                    [](const RunResult& r) { return r.failed(); }))
+        throw Error("every run of the fold failed, the first with: " + report.runs.front().failure);
     report.count = estimateSkillCount(report.runs);
     report.selection = selectRun(report.runs, report.count.size, SelectionRule::Consensus);
     report.lowestLoss = selectRun(report.runs, report.count.size, SelectionRule::LowestLoss);

@@ -74,6 +74,12 @@ struct DiscoveryCallbacks {
     std::function<void(const std::string&)> log;                // calling thread
 };
 
+// The first difference that keeps `now` from resuming `old`'s fold: the demonstrations, the
+// channels or any training setting (path "settings.training.train.batch"); nothing when it
+// can. The CLI's --resume and the GUI's Resume both ask this.
+std::optional<JsonDifference> foldDifference(const DiscoveryReport& old,
+                                             const DiscoveryReport& now);
+
 // The self-supervised retraining's iteration budget: three times a discovery run's. Its decoder
 // learns each skill's variations, not only its mean (see docs/planning.md).
 int retrainIterations(int discoveryIterations);

@@ -1,4 +1,4 @@
-// The discovery report as JSON (report.json, version 1) and the paper-shaped metrics table.
+// The discovery report as JSON (report.json, version 2) and the paper-shaped metrics table.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include "core/util/diagnostic.h"
 #include "core/util/json_fields.h"
 #include "core/util/number_text.h"
+#include "core/util/resources.h"
 #include "core/util/text_file.h"
 
 namespace sb {
@@ -18,7 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kReportVersion = 1;
+constexpr int kReportVersion = 2;
 
 using Fields = JsonFields;
 
@@ -47,26 +48,11 @@ json settingsJson(const FoldSettings& s) {
     return {{"sizes", s.sizes},
             {"seeds", s.seeds},
             {"firstSeed", s.firstSeed},
-            {"iterations", s.train.iterations},
-            {"batch", s.train.batch},
-            {"learningRate", s.train.learningRate},
-            {"maxObservations", s.train.maxObservations},
-            {"maxTargets", s.train.maxTargets},
-            {"warmup", s.train.warmup},
-            {"latent", s.model.latent},
-            {"encoderHidden", s.model.encoderHidden},
-            {"decoderHidden", s.model.decoderHidden},
-            {"beta", s.model.beta},
-            {"sigmaMin", s.model.sigmaMin},
-            {"sigmaFloorRel", s.model.sigmaFloorRel},
-            {"timeFeatures", s.model.timeFeatures}};
+            {"training", trainingConfigJson(s.model, s.train)}};
 }
 
-FoldSettings settingsFrom(const Fields& f) {
-    FoldSettings s;
-    s.sizes = f.ints("sizes", 1);
-    s.seeds = f.count("seeds");
-    s.firstSeed = std::uint64_t(f.integer("firstSeed", 0, std::numeric_limits<long long>::max()));
+// Version 1 reports stored 13 of the training settings, flat; the rest read as defaults.
+void readFlatSettings(const Fields& f, FoldSettings& s) {
     s.train.iterations = f.count("iterations");
     s.train.batch = f.count("batch");
     s.train.learningRate = f.number("learningRate");
@@ -81,6 +67,17 @@ FoldSettings settingsFrom(const Fields& f) {
     s.model.sigmaFloorRel = f.number("sigmaFloorRel");
     // Reports written before the decoder could see time features have none.
     s.model.timeFeatures = f.has("timeFeatures") ? f.count("timeFeatures") : 0;
+}
+
+FoldSettings settingsFrom(const Fields& f, long long version) {
+    FoldSettings s;
+    s.sizes = f.ints("sizes", 1);
+    s.seeds = f.count("seeds");
+    s.firstSeed = std::uint64_t(f.integer("firstSeed", 0, std::numeric_limits<long long>::max()));
+    if (version == 1)
+        readFlatSettings(f, s);
+    else
+        readTrainingConfig(f.at("training"), f.file(), f.where("training"), s.model, s.train);
     return s;
 }
 
@@ -91,16 +88,18 @@ json runJson(const RunResult& r, const std::vector<std::string>& demoIds) {
     json curve = json::array();
     for (const LossPoint& p : r.curve)
         curve.push_back({p.iteration, number(p.total), number(p.vq)});
-    return {{"size", r.size},
-            {"seed", r.seed},
-            {"loss", lossJson(r.loss)},
-            {"commitment", number(r.commitment)},
-            {"iterations", r.iterations},
-            {"seconds", r.seconds},
-            {"codesUsed", r.codesUsed},
-            {"usage", r.usage},
-            {"assignment", assignment},
-            {"curve", curve}};
+    json out = {{"size", r.size},
+                {"seed", r.seed},
+                {"loss", lossJson(r.loss)},
+                {"commitment", number(r.commitment)},
+                {"iterations", r.iterations},
+                {"seconds", r.seconds},
+                {"codesUsed", r.codesUsed},
+                {"usage", r.usage},
+                {"assignment", assignment},
+                {"curve", curve}};
+    if (r.failed()) out["failure"] = r.failure;
+    return out;
 }
 
 // "curve": [[iteration, total, vq], ...], a loss that was not finite as null.
@@ -135,12 +134,17 @@ RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
     if (int(r.usage.size()) != r.size)
         f.fail("usage", "has " + std::to_string(r.usage.size()) +
                             " entries for K=" + std::to_string(r.size));
+    if (f.has("curve")) r.curve = curveFrom(f);  // older reports have none
+    if (f.has("failure")) {                      // a failed run assigns nothing
+        r.failure = f.text("failure");
+        if (r.failure.empty()) f.fail("failure", "is empty: a failed run says why");
+        return r;
+    }
     const Fields assignment = f.child("assignment");
     for (const std::string& id : demoIds)
         r.assignment.push_back(int(assignment.integer(id, 0, r.size - 1)));
     if (f.at("assignment").size() != demoIds.size())
         f.fail("assignment", "names demonstrations that are not in demoIds");
-    if (f.has("curve")) r.curve = curveFrom(f);  // older reports have none
     return r;
 }
 
@@ -226,6 +230,7 @@ SizeMetrics metricsFrom(const Fields& f) {
 
 nlohmann::json reportToJson(const DiscoveryReport& report) {
     json j = {{"version", kReportVersion},
+              {"software", softwareVersion()},
               {"demoIds", report.demoIds},
               {"channels", report.channels},
               {"settings", settingsJson(report.settings)},
@@ -251,13 +256,14 @@ nlohmann::json reportToJson(const DiscoveryReport& report) {
 DiscoveryReport reportFromJson(const nlohmann::json& doc, const std::filesystem::path& file) {
     const Fields f(doc, "", file);
     const long long version = f.integer("version", 0, std::numeric_limits<int>::max());
-    if (version != kReportVersion)
-        f.fail("version", "version " + std::to_string(version) + " is not supported (expected " +
+    if (version < 1 || version > kReportVersion)
+        f.fail("version", "version " + std::to_string(version) +
+                              " is not supported (this build reads 1 to " +
                               std::to_string(kReportVersion) + ")");
     DiscoveryReport r;
     r.demoIds = f.texts("demoIds");
     r.channels = f.texts("channels");
-    r.settings = settingsFrom(f.child("settings"));
+    r.settings = settingsFrom(f.child("settings"), version);
     f.forEach("runs", [&](const Fields& run) { r.runs.push_back(runFrom(run, r.demoIds)); });
     r.retrained = f.flag("retrained");
     if (f.has("selection")) {

@@ -66,6 +66,20 @@ RunResult resultOf(const RunKey& key, const TrainResult& trained) {
     return r;
 }
 
+RunResult failedRun(const RunKey& key, const TrainingDiverged& e, std::vector<LossPoint> curve) {
+    const double nan = std::nan("");
+    RunResult r;
+    r.size = key.size;
+    r.seed = key.seed;
+    r.loss = {nan, nan, nan};
+    r.commitment = nan;
+    r.usage.assign(size_t(key.size), 0);
+    r.iterations = e.iteration();
+    r.curve = std::move(curve);
+    r.failure = e.what();
+    return r;
+}
+
 std::function<void(const TrainProgress&)> progressOf(const FoldCallbacks& callbacks, int run) {
     if (!callbacks.progress) return {};
     return [&callbacks, run](const TrainProgress& p) { callbacks.progress(run, p); };
@@ -116,12 +130,20 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
             const size_t i = pending[n];
             try {
                 std::vector<LossPoint> curve;
-                const TrainResult trained = trainRun(dataset, settings, keys[i], curve,
-                                                     progressOf(callbacks, int(i)), halt);
-                if (trained.cancelled) return;
-                results[i] = resultOf(keys[i], trained);
-                results[i]->curve = std::move(curve);
-                if (callbacks.finished) callbacks.finished(int(i), *results[i], trained.model);
+                std::optional<TrainResult> trained;
+                try {
+                    trained = trainRun(dataset, settings, keys[i], curve,
+                                       progressOf(callbacks, int(i)), halt);
+                } catch (const TrainingDiverged& e) {
+                    results[i] = failedRun(keys[i], e, std::move(curve));
+                }
+                if (trained && trained->cancelled) return;
+                if (trained) {
+                    results[i] = resultOf(keys[i], *trained);
+                    results[i]->curve = std::move(curve);
+                }
+                if (callbacks.finished)
+                    callbacks.finished(int(i), *results[i], trained ? &trained->model : nullptr);
             } catch (...) {
                 const std::lock_guard lock(errorMutex);
                 if (!error) error = std::current_exception();

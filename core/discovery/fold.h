@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <stop_token>
+#include <string>
 #include <vector>
 
 #include "core/data/demonstration.h"
@@ -30,7 +31,8 @@ struct LossPoint {
     bool operator==(const LossPoint&) const = default;
 };
 
-// One finished run.
+// One finished run, or one that failed (diverged): then `failure` says why, the losses are NaN,
+// the assignment is empty, and selection, the skill count and the metrics leave it out.
 struct RunResult {
     int size = 0;
     std::uint64_t seed = 0;
@@ -42,6 +44,8 @@ struct RunResult {
     int iterations = 0;
     double seconds = 0.0;
     std::vector<LossPoint> curve;  // the loss every progress interval, for the loss charts
+    std::string failure;           // empty for a run that finished
+    bool failed() const { return !failure.empty(); }
 };
 
 // The runs of a fold in a fixed order: size-major, then seed.
@@ -56,15 +60,17 @@ std::vector<RunKey> foldRuns(const FoldSettings& settings);
 // runs may be concurrent: the callee synchronizes). `run` indexes foldRuns(settings).
 struct FoldCallbacks {
     std::function<void(int run, const TrainProgress&)> progress;
-    // A run finished (not called for cancelled runs). The model is the run's trained model.
-    std::function<void(int run, const RunResult&, const VqCnmp& model)> finished;
+    // A run finished or failed (not called for cancelled runs). The model is the run's trained
+    // model; null when the run failed (RunResult::failure says why).
+    std::function<void(int run, const RunResult&, const VqCnmp* model)> finished;
 };
 
 // Trains every run of foldRuns(settings) except those already in `done` (matched by size and
 // seed; used to resume; done runs that are not part of the fold are dropped). Returns done + the
 // new runs, in foldRuns order. A stop request ends the running trainings within one iteration
-// each; finished runs are kept, cancelled ones dropped. Throws sb::Error for unusable
-// settings (before any run starts); an exception in a run stops the others and is rethrown here.
+// each; finished runs are kept, cancelled ones dropped. A run that diverges is kept as failed and
+// the others go on. Throws sb::Error for unusable settings (before any run starts); any other
+// exception in a run stops the others and is rethrown here.
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
                                const std::vector<RunResult>& done, const FoldCallbacks& callbacks,
                                std::stop_token stop = {});

@@ -18,10 +18,11 @@ constexpr double kStableAgreement = 0.9;
 // The paper's rule reads the count off the VQ losses; "stops dropping much" made concrete.
 constexpr double kVqTolerance = 0.10;
 
+// The runs of `size` that finished: a failed (diverged) run has nothing to compare or select.
 std::vector<int> runsOfSize(const std::vector<RunResult>& runs, int size) {
     std::vector<int> out;
     for (size_t i = 0; i < runs.size(); ++i)
-        if (runs[i].size == size) out.push_back(int(i));
+        if (runs[i].size == size && !runs[i].failed()) out.push_back(int(i));
     return out;
 }
 
@@ -182,9 +183,10 @@ std::string countReason(const SkillCountEstimate& est, bool stable, double minVq
 SkillCountEstimate estimateSkillCount(const std::vector<RunResult>& runs) {
     SkillCountEstimate est;
     std::set<int> sizes;
-    for (const RunResult& r : runs) sizes.insert(r.size);
+    for (const RunResult& r : runs)
+        if (!r.failed()) sizes.insert(r.size);
     if (sizes.empty()) {
-        est.reason = "no runs to estimate the skill count from";
+        est.reason = "no finished runs to estimate the skill count from";
         return est;
     }
     for (int size : sizes) est.evidence.push_back(evidenceOf(runs, size));

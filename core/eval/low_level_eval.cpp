@@ -61,8 +61,8 @@ StepOutcome runStep(const Context& c, const TrialSkills& skills, const WorldStat
     }
     const Eigen::Vector3d target = c.scene.baseToWorld().inverse() * step.tcp;
     // Each trial step starts from the home posture, as the trial's demonstration does.
-    const StepResult r = checkedStep(c.scene, c.world, {c.chain, &c.arm, c.home}, *skills.model, it->second,
-                                     {step.skill, step.object}, target, start, c.step);
+    const StepResult r = checkedStep(c.scene, c.world, {c.chain, &c.arm, c.home}, *skills.model,
+                                     it->second, {step.skill, step.object}, target, start, c.step);
     out.residual = r.latent.residual;
     if (!r.success) out.failure = label + ": " + r.reason;
     out.after = r.trace.after;
@@ -164,12 +164,13 @@ std::optional<LabeledModel> trainUnsupervised(const LowLevelEvalSettings& settin
     fold.model.timeFeatures = settings.unsupervisedTimeFeatures;
     std::vector<std::optional<VqCnmp>> models(foldRuns(fold).size());
     FoldCallbacks callbacks;
-    callbacks.finished = [&](int run, const RunResult&, const VqCnmp& model) {
-        models[std::size_t(run)] = model;  // each worker writes only its own run's slot
+    callbacks.finished = [&](int run, const RunResult&, const VqCnmp* model) {
+        if (model) models[std::size_t(run)] = *model;  // each worker writes only its own slot
     };
     const std::vector<RunResult> runs = runFold(dataset, fold, {}, callbacks, stop);
     if (stop.stop_requested()) return std::nullopt;
     const Selection chosen = selectRun(runs, fold.sizes[0], SelectionRule::Consensus);
+    if (chosen.run < 0) throw Error("unsupervised discovery: " + chosen.reason);
     VqCnmp& model = *models[std::size_t(chosen.run)];
     std::vector<DiscoveredSkill> skills =
         discoveredSkills(model, dataset, runs[std::size_t(chosen.run)].assignment);
@@ -295,7 +296,7 @@ LowLevelEvalReport runLowLevelEval(const LowLevelEvalSettings& settings, const L
     const KinematicChain chain(robot, robot.root, defaultTipLink(robot));
     CollisionWorld world(scene);
     const ArmCollision arm(chain, scene);
-    const Context context{scene, world, chain, arm, sceneHomePosture(chain, scene, arm),
+    const Context context{scene,        world, chain, arm, sceneHomePosture(chain, scene, arm),
                           settings.step};
     const std::function<void(const std::string&)> say = [&](const std::string& line) {
         if (log) log(line);

@@ -140,6 +140,7 @@ void writePayload(const VqCnmp& model, Writer& w) {
     w.f64(r.finalLoss.nll);
     w.f64(r.finalLoss.vq);
     w.f64(r.finalLoss.total);
+    w.text(r.config);
     w.u64(model.parameters().size());
     for (float p : model.parameters()) w.f32(p);
 }
@@ -183,6 +184,19 @@ VqCnmp readPayload(Reader& r, std::uint32_t version) {
     rec.finalLoss.nll = r.f64("final nll");
     rec.finalLoss.vq = r.f64("final vq");
     rec.finalLoss.total = r.f64("final loss");
+    if (version >= 4) {
+        rec.config = r.text("training config");
+        if (!rec.config.empty()) {
+            try {
+                ModelConfig model;
+                TrainConfig train;
+                readTrainingConfig(nlohmann::json::parse(rec.config), "model file",
+                                   "training config", model, train);
+            } catch (const std::exception& e) {
+                r.fail(std::string("training config: ") + e.what());
+            }
+        }
+    }
     const std::uint64_t n = r.u64("parameter count");
     if (n != std::uint64_t(makeNetLayout(c, int(d)).size)) r.fail("parameter count mismatch");
     std::vector<float> params(n);

@@ -13,7 +13,7 @@
 namespace sb {
 
 // 1: no time features (reads as 0); 2: no pose map (reads as empty); 3: the pose map as JSON.
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 // A model file that cannot be used; the message names the file and what is wrong with it.
 class CheckpointError : public Error {

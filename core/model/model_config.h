@@ -1,8 +1,13 @@
 // Settings of a VQ-CNMP model (its shape and loss) and of one training run.
 #pragma once
 
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/util/json_fields.h"
 
 namespace sb {
 
@@ -95,6 +100,20 @@ struct TrainConfig {
 // encodings, so it learns how each skill varies with where its object is, and time features,
 // so its means follow the sharp turns of an approach. Discovery keeps the paper's model.
 void usePlanningModel(ModelConfig& model, TrainConfig& train);
+
+// Every setting of a training run, named as in the structs above, with the format and the
+// version of the software that trained it: {"format": "skillbench-training", "version": 1,
+// "software": "0.1.0", "model": {...}, "train": {...}}. Models and discovery reports store it.
+nlohmann::json trainingConfigJson(const ModelConfig& model, const TrainConfig& train);
+// Reads it back into model and train. A setting the JSON lacks (a file from an older version)
+// keeps the value already there; a mistyped one throws InputError naming `file` and the field.
+void readTrainingConfig(const nlohmann::json& json, const std::filesystem::path& file,
+                        const std::string& field, ModelConfig& model, TrainConfig& train);
+// The first setting in which two stored configurations differ (path "train.batch"), or nothing
+// when they train the same way. The software version is not compared.
+std::optional<JsonDifference> trainingConfigDifference(const nlohmann::json& was,
+                                                       const nlohmann::json& now,
+                                                       const std::string& path);
 
 // Empty when usable; otherwise a sentence naming the offending field.
 std::string validateModelConfig(const ModelConfig& config);

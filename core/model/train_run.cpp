@@ -95,6 +95,7 @@ TrainResult train(const Dataset& dataset, const ModelConfig& model, const TrainC
     record.learningRate = config.learningRate;
     record.forced = !config.assignment.empty();
     record.finalLoss = last;
+    record.config = trainingConfigJson(model, config).dump();
     TrainResult result{trainer.model(record), {}, cancelled, plateaued};
     if (!cancelled) {
         for (const Demonstration& demo : dataset.demos)

@@ -1,6 +1,7 @@
 // One VQ-CNMP training run: sampling, optimization, codebook upkeep, reporting.
 #include "core/model/trainer.h"
 #include "core/util/diagnostic.h"
+#include "core/util/number_text.h"
 
 #include <algorithm>
 #include <limits>
@@ -31,7 +32,6 @@ constexpr std::uint64_t kSamplingStream = 0x9e3779b97f4a7c15ULL;
 Trainer::Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, std::uint64_t seed)
     : modelConfig_(std::move(model)),
       config_(std::move(train)),
-      seed_(seed),
       data_(checkedData(dataset, modelConfig_, config_)),
       rng_(seed ^ kSamplingStream),
       net_(makeNetLayout(modelConfig_, int(data_.channels.size())), modelConfig_.beta,
@@ -115,7 +115,9 @@ void Trainer::sampleBatch() {
 LossTerms Trainer::step() {
     sampleBatch();
     const LossTerms loss = net_.lossAndGradient(params_.data(), batch_, grad_.data());
-    clipGradient();
+    const float norm = grad_.norm();  // not finite when any element is not
+    checkFinite(loss, norm);
+    clipGradient(norm);
     adam_.step(params_.data(), grad_.data());
     ++iteration_;
     for (int i = 0; i < batch_.demos; ++i) {
@@ -144,9 +146,23 @@ LossTerms Trainer::step() {
     return loss;
 }
 
-void Trainer::clipGradient() {
+void Trainer::checkFinite(const LossTerms& loss, float gradientNorm) const {
+    const bool lossOk =
+        std::isfinite(loss.total) && std::isfinite(loss.nll) && std::isfinite(loss.vq);
+    if (lossOk && std::isfinite(gradientNorm)) return;
+    const std::string what =
+        lossOk ? "the gradient's norm is not finite (loss " + numberText("%.4g", loss.total) + ")"
+               : "the loss is " + numberText("%g", loss.total) + " (nll " +
+                     numberText("%g", loss.nll) + ", vq " + numberText("%g", loss.vq) + ")";
+    throw TrainingDiverged("training diverged at iteration " + std::to_string(iteration_ + 1) +
+                               " of " + std::to_string(config_.iterations) + ": " + what +
+                               "; lower the learning rate (now " +
+                               numberText("%g", config_.learningRate) + ")",
+                           iteration_ + 1);
+}
+
+void Trainer::clipGradient(float norm) {
     if (config_.clipFactor <= 0 && config_.clipNorm <= 0) return;
-    const float norm = grad_.norm();
     float limit = std::numeric_limits<float>::infinity();
     if (config_.clipNorm > 0) limit = float(config_.clipNorm);
     if (config_.clipFactor > 0 && normAverage_ > 0)

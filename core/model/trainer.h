@@ -16,6 +16,7 @@
 #include "core/model/training_data.h"
 #include "core/model/vq_cnmp.h"
 #include "core/model/vq_cnmp_net.h"
+#include "core/util/diagnostic.h"
 #include "core/util/rng.h"
 
 namespace sb {
@@ -38,13 +39,27 @@ struct TrainResult {
     bool plateaued = false;
 };
 
+// A loss or gradient that is no longer finite: the run cannot continue and its parameters are
+// useless, so nothing of it may be saved or selected. The message names the iteration, the
+// term and the learning rate.
+class TrainingDiverged : public Error {
+public:
+    TrainingDiverged(const std::string& message, int iteration)
+        : Error(message), iteration_(iteration) {}
+    int iteration() const { return iteration_; }
+
+private:
+    int iteration_;
+};
+
 // One training run, stepped by the caller. No global state: runs in different threads do not
 // interact. Throws sb::Error for unusable data or settings.
 class Trainer {
 public:
     Trainer(const Dataset& dataset, ModelConfig model, TrainConfig train, std::uint64_t seed);
 
-    // One iteration: sample a batch, loss and gradient, clip, Adam, codebook upkeep.
+    // One iteration: sample a batch, loss and gradient, clip, Adam, codebook upkeep. Throws
+    // TrainingDiverged (before touching the parameters) when the loss or gradient is not finite.
     LossTerms step();
     int iteration() const { return iteration_; }
     bool inWarmup() const;
@@ -59,7 +74,8 @@ public:
 private:
     void sampleBatch();
     void pick(int demo, int count, int column, bool targets);
-    void clipGradient();
+    void checkFinite(const LossTerms& loss, float gradientNorm) const;
+    void clipGradient(float norm);
     void initCodebook();
     void restartDeadCodes();
     int fitStart() const;  // the iteration the decoder-fit assignment starts at
@@ -70,7 +86,6 @@ private:
 
     ModelConfig modelConfig_;
     TrainConfig config_;
-    std::uint64_t seed_;
     TrainingData data_;
     Rng rng_;
     VqCnmpNet<float> net_;
@@ -91,9 +106,9 @@ private:
     float normAverage_ = 0.0f;  // running mean of (clipped) gradient norms
 };
 
-// Runs the whole budget (or until a plateau or stop). progress is called every
-// config.progressInterval iterations and at the end, on the calling thread. stop is checked
-// every iteration, so a request ends the run within one iteration (well under 50 ms).
+// Runs the whole budget (or until a plateau or stop); TrainingDiverged passes through. progress is
+// called every config.progressInterval iterations and at the end, on the calling thread. stop is
+// checked every iteration, so a request ends the run within one iteration (well under 50 ms).
 TrainResult train(const Dataset& dataset, const ModelConfig& model, const TrainConfig& config,
                   std::uint64_t seed, const TrainProgressFn& progress = {},
                   std::stop_token stop = {});

@@ -24,6 +24,9 @@ struct TrainingRecord {
     double learningRate = 0.0;
     bool forced = false;  // trained with a forced assignment
     LossTerms finalLoss;  // mean over the last progress interval
+    // Every setting of the run (trainingConfigJson, as JSON text); empty in model files written
+    // before version 4.
+    std::string config;
 };
 
 struct Encoding {

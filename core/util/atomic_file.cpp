@@ -4,10 +4,12 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -93,6 +95,25 @@ void backUp(const fs::path& file) {
     writeFileAtomically(fs::path(file.string() + ".bak"), previous, noBackup);
 }
 
+// A writer killed mid-save (SIGKILL, power loss) leaves its temp file behind. The next save into
+// the folder removes every temp file whose writer no longer runs (its pid is in the name), and
+// leaves those of live writers, this process's included, alone.
+void removeStaleTemps(const fs::path& file) {
+    const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        const size_t at = name.rfind(".tmp-");
+        if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+        char* rest = nullptr;
+        const long pid = std::strtol(name.c_str() + at + 5, &rest, 10);
+        if (pid <= 0 || *rest != '-' || pid == long(::getpid())) continue;
+        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to ask
+        std::error_code ignored;
+        fs::remove(it->path(), ignored);
+    }
+}
+
 // After the rename the new data is in place; this only makes the rename itself durable, so a
 // folder that cannot be synced (some network file systems) is not reported as a failed save.
 void syncFolder(const fs::path& file) {
@@ -119,6 +140,7 @@ void writeFileAtomically(const fs::path& file, std::string_view data,
     if (exists && options.keepBackup) backUp(file);
     temp.renameOverTarget();
     syncFolder(file);
+    removeStaleTemps(file);
 }
 
 }  // namespace sb

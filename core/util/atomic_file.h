@@ -14,8 +14,9 @@ struct AtomicWriteOptions {
     std::function<void()> afterPartialWrite;
 };
 
-// Writes data to a temp file next to `file`, fsyncs it, then renames it over `file`.
-// On any failure the temp file is removed, `file` is untouched, and std::runtime_error says why.
+// Writes data to a temp file next to `file` (".NAME.tmp-PID-N"), fsyncs it, then renames it over
+// `file`; then removes the temp files that writers killed mid-save left in that folder.
+// On any failure the temp file is removed, `file` is untouched, and sb::Error says why.
 void writeFileAtomically(const std::filesystem::path& file, std::string_view data,
                          const AtomicWriteOptions& options = {});
 

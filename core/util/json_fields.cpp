@@ -1,8 +1,10 @@
 // Typed JSON field access with errors that name the file and the field.
 #include "core/util/json_fields.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <set>
 
 #include "core/util/diagnostic.h"
 #include "core/util/text_file.h"
@@ -137,6 +139,33 @@ Eigen::Vector3d JsonFields::positiveVec3(const std::string& key) const {
     const Eigen::Vector3d v = vec3(key);
     if (v.minCoeff() <= 0.0) fail(key, "every extent must be greater than 0");
     return v;
+}
+
+std::optional<JsonDifference> jsonDifference(const json& was, const json& now,
+                                             const std::string& path,
+                                             const std::vector<std::string>& ignored) {
+    if (was.is_object() && now.is_object()) {
+        std::set<std::string> keys;
+        for (const auto& [key, value] : was.items()) keys.insert(key);
+        for (const auto& [key, value] : now.items()) keys.insert(key);
+        for (const std::string& key : keys) {
+            if (std::find(ignored.begin(), ignored.end(), key) != ignored.end()) continue;
+            const std::string at = path.empty() ? key : path + "." + key;
+            if (!was.contains(key)) return JsonDifference{at, "not set", now[key].dump()};
+            if (!now.contains(key)) return JsonDifference{at, was[key].dump(), "not set"};
+            if (auto d = jsonDifference(was[key], now[key], at, ignored)) return d;
+        }
+        return std::nullopt;
+    }
+    if (was.is_array() && now.is_array() && was.size() == now.size()) {
+        for (size_t i = 0; i < was.size(); ++i)
+            if (auto d =
+                    jsonDifference(was[i], now[i], path + "[" + std::to_string(i) + "]", ignored))
+                return d;
+        return std::nullopt;
+    }
+    if (was == now) return std::nullopt;
+    return JsonDifference{path, was.dump(), now.dump()};
 }
 
 }  // namespace sb

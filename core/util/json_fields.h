@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,5 +54,16 @@ private:
     std::string path_;
     std::filesystem::path file_;
 };
+
+// Where two JSON values differ: the path ("train.batch", "sizes[2]") and both values as JSON
+// text ("not set" where one lacks the key).
+struct JsonDifference {
+    std::string path, was, now;
+};
+// The first difference (keys in order), or nothing when they are equal; keys in `ignored` are
+// skipped at any depth. Numbers compare by value (8 equals 8.0).
+std::optional<JsonDifference> jsonDifference(const nlohmann::json& was, const nlohmann::json& now,
+                                             const std::string& path,
+                                             const std::vector<std::string>& ignored = {});
 
 }  // namespace sb

@@ -16,4 +16,6 @@ std::filesystem::path resourcePath(std::string_view relative) {
     return fs::path(SKILLBENCH_SOURCE_RESOURCE_DIR) / rel;
 }
 
+const char* softwareVersion() { return SKILLBENCH_VERSION; }
+
 }  // namespace sb

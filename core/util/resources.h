@@ -11,4 +11,7 @@ namespace sb {
 // Returns the first existing candidate, or the source-tree path when none exists.
 std::filesystem::path resourcePath(std::string_view relative);
 
+// The version of this build ("0.1.0"), as models and reports record it.
+const char* softwareVersion();
+
 }  // namespace sb

@@ -94,13 +94,13 @@ TEST(DiscoverCli, ResumingAFinishedFolderRedoesNothing) {
     const CliResult bad = runCli(other);
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_TRUE(contains(bad.err, "report.json")) << bad.err;
-    EXPECT_TRUE(contains(bad.err, "settings.sizes")) << bad.err;
+    EXPECT_TRUE(contains(bad.err, "settings.sizes[1]")) << bad.err;
     // So cannot other decoder time features.
     std::vector<std::string> timed = args;
     timed.insert(timed.end(), {"--time-features", "8"});
     const CliResult badTimed = runCli(timed);
     EXPECT_EQ(badTimed.exitCode, 1);
-    EXPECT_TRUE(contains(badTimed.err, "settings.timeFeatures")) << badTimed.err;
+    EXPECT_TRUE(contains(badTimed.err, "settings.training.model.timeFeatures")) << badTimed.err;
 }
 
 TEST(DiscoverCli, BadInputIsAClearError) {

@@ -21,21 +21,6 @@ std::vector<std::string> demoIds(const Dataset& dataset) {
     return ids;
 }
 
-// The settings as the report stores them. The worker count does not change any result, so a
-// fold continued with more or fewer jobs is still the same fold.
-nlohmann::json comparableSettings(const FoldSettings& settings) {
-    DiscoveryReport report;
-    report.settings = settings;
-    nlohmann::json json = reportToJson(report).value("settings", nlohmann::json::object());
-    json.erase("jobs");
-    return json;
-}
-
-bool sameFold(const DiscoveryReport& report, const Dataset& dataset, const FoldSettings& settings) {
-    return report.demoIds == demoIds(dataset) && report.channels == dataset.channels &&
-           comparableSettings(report.settings) == comparableSettings(settings);
-}
-
 // A report that cannot be read is not resumed, and not overwritten either.
 // Whether the report is of this fold (its finished runs counted); `why` says why not.
 bool resumable(const fs::path& report, const Dataset& dataset, const FoldSettings& settings,
@@ -43,8 +28,14 @@ bool resumable(const fs::path& report, const Dataset& dataset, const FoldSetting
     try {
         const DiscoveryReport old = loadReport(report);
         finishedRuns = static_cast<int>(old.runs.size());
-        if (sameFold(old, dataset, settings)) return true;
-        why = report.parent_path().string() + " holds a discovery of other data or settings";
+        DiscoveryReport now;
+        now.demoIds = demoIds(dataset);
+        now.channels = dataset.channels;
+        now.settings = settings;
+        const std::optional<JsonDifference> d = foldDifference(old, now);
+        if (!d) return true;
+        why = report.parent_path().string() + " holds a discovery of other data or settings (" +
+              d->path + ": " + d->was + " there, " + d->now + " now)";
     } catch (const std::exception& e) {
         why = report.parent_path().string() + " holds a report that cannot be read (" + e.what() +
               ")";
@@ -114,7 +105,7 @@ void DiscoveryTask::start(DiscoveryRequest request) {
             if (!due(lastReport[size_t(run)], p)) return;
             post([this, run, p] { emit runProgress(run, p); });
         };
-        callbacks.fold.finished = [&](int run, const RunResult& result, const VqCnmp&) {
+        callbacks.fold.finished = [&](int run, const RunResult& result, const VqCnmp*) {
             post([this, run, result] { emit runFinished(run, result); });
         };
         callbacks.retrainProgress = [&](const TrainProgress& p) {

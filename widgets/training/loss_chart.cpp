@@ -98,6 +98,7 @@ void LossChart::style(QLineSeries* series, RunState state, int slot) const {
     const bool strong = state == RunState::Running || state == RunState::Selected;
     QPen pen(state == RunState::Running    ? slotColor(slot)
              : state == RunState::Selected ? QColor(20, 20, 20)
+             : state == RunState::Failed   ? QColor(200, 40, 40, 160)  // diverged: its curve ends
                                            : QColor(150, 150, 150, 110));
     pen.setWidthF(strong ? 2.0 : 1.0);
     pen.setCosmetic(true);

@@ -16,7 +16,7 @@ class LossChart : public QWidget {
 
 public:
     enum class Kind { Total, Vq };
-    enum class RunState { Waiting, Running, Finished, Selected };
+    enum class RunState { Waiting, Running, Finished, Selected, Failed };
 
     explicit LossChart(QWidget* parent = nullptr);
 

@@ -377,6 +377,15 @@ void TrainingPanel::onRunProgress(int run, const TrainProgress& progress) {
 
 void TrainingPanel::onRunFinished(int run, const RunResult& result) {
     progress_->runFinished(run);
+    if (result.failed()) {
+        chart_->setRunState(run, LossChart::RunState::Failed);
+        emit logMessage(LogView::Level::Warning,
+                        tr("Run K = %1, seed %2 failed and takes no part in the selection: %3")
+                            .arg(result.size)
+                            .arg(result.seed)
+                            .arg(toQString(result.failure)));
+        return;
+    }
     chart_->setRunState(run, LossChart::RunState::Finished);
     emit logMessage(LogView::Level::Info,
                     tr("Run K = %1, seed %2: total loss %3, %4 of %1 codes used (%5 s).")

@@ -10,6 +10,7 @@
 
 #include "core/model/checkpoint.h"
 #include "core/util/diagnostic.h"
+#include "core/util/resources.h"
 #include "tests/core/discovery/tiny_fold.h"
 #include "tests/support/temp_dir.h"
 
@@ -133,7 +134,7 @@ TEST(Discovery, ResumesAnInterruptedFoldWithoutRedoingRuns) {
     const FoldSettings settings = test::tinyFold({2, 3}, 2);
     std::stop_source stop;
     DiscoveryCallbacks first;
-    first.fold.finished = [&](int, const RunResult&, const VqCnmp&) { stop.request_stop(); };
+    first.fold.finished = [&](int, const RunResult&, const VqCnmp*) { stop.request_stop(); };
     const DiscoveryReport partial =
         runDiscovery(data, settings, dir.path(), false, nullptr, first, stop.get_token());
     ASSERT_EQ(partial.runs.size(), 1u);
@@ -147,7 +148,7 @@ TEST(Discovery, ResumesAnInterruptedFoldWithoutRedoingRuns) {
     std::vector<size_t> starting;  // finished, total
     DiscoveryCallbacks second;
     second.foldStarting = [&](size_t finished, size_t total) { starting = {finished, total}; };
-    second.fold.finished = [&](int run, const RunResult&, const VqCnmp&) {
+    second.fold.finished = [&](int run, const RunResult&, const VqCnmp*) {
         trained.push_back(run);
     };
     const DiscoveryReport resumed = runDiscovery(data, settings, dir.path(), true, nullptr, second);
@@ -161,7 +162,7 @@ TEST(Discovery, ResumesAnInterruptedFoldWithoutRedoingRuns) {
     const auto skillsTime = std::filesystem::last_write_time(files.skills());
     std::vector<std::string> log;
     DiscoveryCallbacks third;
-    third.fold.finished = [&](int, const RunResult&, const VqCnmp&) { ADD_FAILURE(); };
+    third.fold.finished = [&](int, const RunResult&, const VqCnmp*) { ADD_FAILURE(); };
     third.retrainProgress = [&](const TrainProgress&) { ADD_FAILURE(); };
     third.log = [&](const std::string& line) { log.push_back(line); };
     const DiscoveryReport again = runDiscovery(data, settings, dir.path(), true, nullptr, third);
@@ -183,8 +184,8 @@ TEST(Discovery, ResumingWithOtherSettingsNamesReportAndField) {
         FAIL() << "resumed with other sizes";
     } catch (const InputError& e) {
         EXPECT_EQ(e.diagnostic().file, dir / "report.json");
-        EXPECT_EQ(e.diagnostic().field, "settings.sizes");
-        EXPECT_NE(e.diagnostic().message.find("2,3"), std::string::npos) << e.what();
+        EXPECT_EQ(e.diagnostic().field, "settings.sizes[1]");
+        EXPECT_NE(e.diagnostic().message.find("= 3, this one 4"), std::string::npos) << e.what();
     }
     Dataset fewer = data;
     fewer.demos.pop_back();
@@ -200,8 +201,42 @@ TEST(Discovery, ResumingWithOtherSettingsNamesReportAndField) {
         runDiscovery(data, timed, dir.path(), true, nullptr, {});
         FAIL() << "resumed with other time features";
     } catch (const InputError& e) {
-        EXPECT_EQ(e.diagnostic().field, "settings.timeFeatures");
+        EXPECT_EQ(e.diagnostic().field, "settings.training.model.timeFeatures");
     }
+    // Every training setting counts, not only the common ones.
+    FoldSettings restarts = test::tinyFold({2, 3}, 2);
+    restarts.train.fitMargin = 0.75;
+    try {
+        runDiscovery(data, restarts, dir.path(), true, nullptr, {});
+        FAIL() << "resumed with another fit margin";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.diagnostic().field, "settings.training.train.fitMargin");
+    }
+}
+
+// When every run diverges there is nothing to select: the discovery says so with the first
+// run's reason, and report.json keeps the failed runs (a resume does not retrain them).
+TEST(Discovery, AFoldWhoseRunsAllDivergedFailsLoudly) {
+    test::TempDir dir;
+    FoldSettings settings = test::tinyFold({2}, 2);
+    settings.train.learningRate = 1e6;
+    try {
+        runDiscovery(test::tinyData(), settings, dir.path(), false, nullptr, {});
+        FAIL() << "a fold of diverged runs selected something";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("every run of the fold failed"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("training diverged"), std::string::npos) << e.what();
+    }
+    const DiscoveryReport report = loadReport(dir / "report.json");
+    ASSERT_EQ(report.runs.size(), 2u);
+    EXPECT_TRUE(report.runs[0].failed());
+    EXPECT_FALSE(std::filesystem::exists(dir / "selected.model"));
+    int trained = 0;
+    DiscoveryCallbacks again;
+    again.fold.finished = [&](int, const RunResult&, const VqCnmp*) { ++trained; };
+    EXPECT_THROW(runDiscovery(test::tinyData(), settings, dir.path(), true, nullptr, again), Error);
+    EXPECT_EQ(trained, 0);
 }
 
 TEST(Discovery, ADemoMissingFromTheTruthFailsBeforeTraining) {
@@ -261,7 +296,8 @@ DiscoveryReport handMadeReport() {
 TEST(DiscoveryReport, JsonRoundTrip) {
     const DiscoveryReport r = handMadeReport();
     const nlohmann::json j = reportToJson(r);
-    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["version"], 2);
+    EXPECT_EQ(j["software"], softwareVersion());
     EXPECT_EQ(j["runs"][0]["assignment"]["c"], 1);
     EXPECT_TRUE(j["runs"][1]["loss"]["total"].is_null());
     const DiscoveryReport back = reportFromJson(nlohmann::json::parse(j.dump()), "report.json");
@@ -273,6 +309,9 @@ TEST(DiscoveryReport, JsonRoundTrip) {
     EXPECT_EQ(back.settings.model.encoderHidden, r.settings.model.encoderHidden);
     EXPECT_EQ(back.settings.model.latent, r.settings.model.latent);
     EXPECT_EQ(back.settings.model.timeFeatures, 8);
+    // Every setting, not a chosen few.
+    EXPECT_EQ(trainingConfigJson(back.settings.model, back.settings.train),
+              trainingConfigJson(r.settings.model, r.settings.train));
     ASSERT_EQ(back.runs.size(), 2u);
     expectSameRun(back.runs[0], r.runs[0]);
     EXPECT_TRUE(std::isnan(back.runs[1].loss.total));
@@ -298,10 +337,32 @@ TEST(DiscoveryReport, JsonRoundTrip) {
     EXPECT_TRUE(back.retrained);
 }
 
-TEST(DiscoveryReport, AReportFromBeforeTimeFeaturesHasNone) {
+// Version 1 stored thirteen training settings side by side; the others read as defaults, and a
+// report from before time features has none.
+TEST(DiscoveryReport, AVersionOneReportReadsItsFlatSettings) {
     nlohmann::json j = reportToJson(handMadeReport());
-    j["settings"].erase("timeFeatures");
-    EXPECT_EQ(reportFromJson(j, "report.json").settings.model.timeFeatures, 0);
+    j["version"] = 1;
+    j["settings"] = {{"sizes", {2}},         {"seeds", 2},           {"firstSeed", 7},
+                     {"iterations", 300},    {"batch", 4},           {"learningRate", 0.002},
+                     {"maxObservations", 5}, {"maxTargets", 6},      {"warmup", 50},
+                     {"latent", 16},         {"encoderHidden", {8}}, {"decoderHidden", {8, 8}},
+                     {"beta", 0.5},          {"sigmaMin", 0.001},    {"sigmaFloorRel", 0.05}};
+    const FoldSettings s = reportFromJson(j, "report.json").settings;
+    EXPECT_EQ(s.train.batch, 4);
+    EXPECT_EQ(s.model.decoderHidden, (std::vector<int>{8, 8}));
+    EXPECT_EQ(s.model.timeFeatures, 0);
+    EXPECT_EQ(s.train.fitMargin, TrainConfig{}.fitMargin);
+}
+
+TEST(DiscoveryReport, AFailedRunKeepsItsReasonAndAssignsNothing) {
+    DiscoveryReport r = handMadeReport();
+    r.runs[1].failure = "training diverged at iteration 12 of 300: the loss is nan";
+    r.runs[1].assignment.clear();
+    const nlohmann::json j = reportToJson(r);
+    const DiscoveryReport back = reportFromJson(nlohmann::json::parse(j.dump()), "report.json");
+    EXPECT_EQ(back.runs[1].failure, r.runs[1].failure);
+    EXPECT_TRUE(back.runs[1].assignment.empty());
+    EXPECT_FALSE(back.runs[0].failed());
 }
 
 TEST(DiscoveryReport, AReportWithoutLossCurvesLoadsAndABrokenCurveIsNamed) {
@@ -341,8 +402,16 @@ TEST(DiscoveryReport, ErrorsNameTheFileAndTheField) {
     j["runs"][0]["assignment"]["a"] = 5;  // K=2 has codes 0 and 1
     EXPECT_THROW(reportFromJson(j, file), InputError);
     j = reportToJson(handMadeReport());
-    j["version"] = 2;
+    j["version"] = 3;
     EXPECT_THROW(reportFromJson(j, file), InputError);
+    j = reportToJson(handMadeReport());
+    j["settings"]["training"]["train"]["batch"] = "eight";
+    try {
+        reportFromJson(j, file);
+        FAIL() << "a batch of 'eight' accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.diagnostic().field, "settings.training.train.batch");
+    }
     j = reportToJson(handMadeReport());
     j["selection"]["rule"] = "best";
     try {

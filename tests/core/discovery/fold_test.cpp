@@ -59,10 +59,11 @@ TEST(RunFold, OneOrTwoWorkersGiveTheSameRuns) {
         const std::lock_guard lock(m);
         ++progress;
     };
-    callbacks.finished = [&](int run, const RunResult& r, const VqCnmp& model) {
+    callbacks.finished = [&](int run, const RunResult& r, const VqCnmp* model) {
         const std::lock_guard lock(m);
         EXPECT_TRUE(finished.insert(run).second) << run;
-        EXPECT_EQ(model.codes(), r.size);
+        ASSERT_NE(model, nullptr);
+        EXPECT_EQ(model->codes(), r.size);
     };
     const std::vector<RunResult> one = runFold(data, s, {}, callbacks);
     EXPECT_EQ(finished.size(), 4u);
@@ -112,7 +113,7 @@ TEST(RunFold, DoneRunsAreNotRedone) {
     outside.size = 7;  // not part of this fold
     std::vector<int> trained;
     FoldCallbacks callbacks;
-    callbacks.finished = [&](int run, const RunResult&, const VqCnmp&) { trained.push_back(run); };
+    callbacks.finished = [&](int run, const RunResult&, const VqCnmp*) { trained.push_back(run); };
     const std::vector<RunResult> runs = runFold(data, s, {outside, done}, callbacks);
     EXPECT_EQ(trained, (std::vector<int>{0, 2}));
     ASSERT_EQ(runs.size(), 3u);
@@ -127,7 +128,7 @@ TEST(RunFold, StopAfterTheFirstRunKeepsIt) {
     const FoldSettings s = test::tinyFold({2}, 3);
     std::stop_source stop;
     FoldCallbacks callbacks;
-    callbacks.finished = [&](int, const RunResult&, const VqCnmp&) { stop.request_stop(); };
+    callbacks.finished = [&](int, const RunResult&, const VqCnmp*) { stop.request_stop(); };
     const std::vector<RunResult> runs = runFold(data, s, {}, callbacks, stop.get_token());
     ASSERT_EQ(runs.size(), 1u);
     EXPECT_EQ(runs[0].seed, 1u);
@@ -149,13 +150,40 @@ TEST(RunFold, AStopRequestEndsRunningTrainings) {
     EXPECT_TRUE(runs.empty());
 }
 
+// A run whose loss turns NaN is kept as failed, with its reason and no model, and the fold goes
+// on with the others instead of stopping.
+TEST(RunFold, DivergedRunsAreKeptAsFailedWithoutAModel) {
+    const Dataset data = test::tinyData();
+    FoldSettings s = test::tinyFold({2}, 3);
+    s.train.learningRate = 1e6;
+    s.jobs = 2;
+    std::mutex m;
+    int models = 0, calls = 0;
+    FoldCallbacks callbacks;
+    callbacks.finished = [&](int, const RunResult& r, const VqCnmp* model) {
+        const std::lock_guard lock(m);
+        ++calls;
+        models += model ? 1 : 0;
+        EXPECT_TRUE(r.failed());
+    };
+    const std::vector<RunResult> runs = runFold(data, s, {}, callbacks);
+    ASSERT_EQ(runs.size(), 3u);
+    EXPECT_EQ(calls, 3);
+    EXPECT_EQ(models, 0);
+    for (const RunResult& r : runs) {
+        EXPECT_NE(r.failure.find("training diverged at iteration"), std::string::npos) << r.failure;
+        EXPECT_TRUE(r.assignment.empty());
+        EXPECT_TRUE(std::isnan(r.loss.total));
+    }
+}
+
 TEST(RunFold, AnErrorInARunStopsTheOthersAndReachesTheCaller) {
     const Dataset data = test::tinyData();
     FoldSettings s = test::tinyFold({2}, 8);
     s.jobs = 2;
     std::atomic<int> calls{0};
     FoldCallbacks callbacks;
-    callbacks.finished = [&](int, const RunResult&, const VqCnmp&) {
+    callbacks.finished = [&](int, const RunResult&, const VqCnmp*) {
         ++calls;
         throw std::runtime_error("disk full");
     };

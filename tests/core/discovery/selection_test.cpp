@@ -34,6 +34,26 @@ TEST(SelectRun, LowestLossOnlyLooksAtTheLoss) {
     EXPECT_STREQ(selectionRuleName(s.rule), "lowest-loss");
 }
 
+// A run that diverged has no partition and no loss: neither rule selects it, and the skill count
+// is read from the runs that finished.
+TEST(SelectRun, AFailedRunIsNeverSelectedNorCounted) {
+    RunResult failed = run(3, 3, -9.0, {});
+    failed.failure = "training diverged at iteration 4 of 300: the loss is nan";
+    failed.usage.assign(3, 0);
+    const std::vector<RunResult> runs = {
+        run(3, 1, -2.0, {0, 0, 1, 1, 2, 2}),
+        failed,
+        run(3, 2, -2.5, {0, 0, 1, 1, 2, 2}),
+    };
+    for (SelectionRule rule : {SelectionRule::LowestLoss, SelectionRule::Consensus})
+        EXPECT_EQ(selectRun(runs, 3, rule).run, 2) << selectionRuleName(rule);
+    const SkillCountEstimate est = estimateSkillCount(runs);
+    ASSERT_EQ(est.evidence.size(), 1u);
+    EXPECT_EQ(est.evidence[0].runs, 2);
+    EXPECT_EQ(est.skills, 3);
+    EXPECT_EQ(estimateSkillCount({failed}).evidence.size(), 0u);
+}
+
 TEST(SelectRun, ConsensusPicksTheMajorityPartitionAndBreaksTiesByLoss) {
     const std::vector<RunResult> runs = {
         run(3, 1, -2.0, {0, 0, 1, 1, 2, 2}),

@@ -7,6 +7,7 @@
 
 #include "core/model/checkpoint.h"
 #include "core/model/trainer.h"
+#include "core/util/resources.h"
 #include "shapes.h"
 
 namespace sb {
@@ -77,6 +78,33 @@ TEST_F(Checkpoint, SaveLoadReproducesOutputsBitExactly) {
     EXPECT_FALSE(fs::exists(dir_ / "m.sbmodel.bak"));
 }
 
+// The file says how its model was trained, every setting and the software's version, so a
+// model can be told apart from one trained otherwise without its report.
+TEST_F(Checkpoint, AModelKeepsEveryTrainingSetting) {
+    const VqCnmp loaded = deserializeModel(bytes(), "m");
+    ASSERT_FALSE(loaded.record().config.empty());
+    EXPECT_EQ(loaded.record().config, model().record().config);
+    const nlohmann::json stored = nlohmann::json::parse(loaded.record().config);
+    EXPECT_EQ(stored["software"], softwareVersion());
+    ModelConfig m;
+    TrainConfig t;
+    readTrainingConfig(stored, "m", "config", m, t);
+    EXPECT_EQ(t.iterations, 150);
+    EXPECT_EQ(t.warmup, 50);
+    EXPECT_EQ(m.codes, 3);
+    TrainConfig expected;
+    expected.iterations = 150;
+    expected.warmup = 50;
+    EXPECT_FALSE(
+        trainingConfigDifference(stored, trainingConfigJson(test::smallModel(3), expected), ""));
+    expected.fitRestarts = 7;
+    const auto d =
+        trainingConfigDifference(stored, trainingConfigJson(test::smallModel(3), expected), "");
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->path, "train.fitRestarts");
+    EXPECT_EQ(d->now, "7");
+}
+
 TEST_F(Checkpoint, FlippedByteIsReportedAsCorrupt) {
     std::string data = bytes();
     data[data.size() / 2] = char(data[data.size() / 2] ^ 0x10);
@@ -114,8 +142,9 @@ TEST_F(Checkpoint, TimeFeaturesRoundTripAndVersionOneFilesStillLoad) {
     EXPECT_EQ(deserializeModel(serializeModel(withFeatures), "f").config().timeFeatures, 5);
 
     // A version 1 file is this one without the timeFeatures field (after latent, both layer
-    // lists, codes and three doubles) and without the pose map (an empty text after the
-    // channels, the standardization and the sigma floor), under a version 1 header.
+    // lists, codes and three doubles), without the pose map (an empty text after the
+    // channels, the standardization and the sigma floor) and without the training settings (a
+    // text after the training record), under a version 1 header.
     const std::string now = bytes();
     const ModelConfig& c = model().config();
     const size_t at = 4 + 4 + 4 * c.encoderHidden.size() + 4 + 4 * c.decoderHidden.size() + 4 + 24;
@@ -123,6 +152,11 @@ TEST_F(Checkpoint, TimeFeaturesRoundTripAndVersionOneFilesStillLoad) {
     size_t poseMapAt = at + 4 + 4 + 3 * 8 * model().channels().size();
     for (const std::string& name : model().channels()) poseMapAt += 4 + name.size();
     ASSERT_EQ(payload.substr(poseMapAt, 4), std::string(4, '\0'));  // an empty pose map
+    const size_t configAt = poseMapAt + 4 + 8 + 4 + 8 + 4 + 8 + 1 + 3 * 8;
+    std::uint32_t configSize = 0;
+    std::memcpy(&configSize, payload.data() + configAt, 4);
+    EXPECT_NE(payload.substr(configAt + 4, configSize).find("\"learningRate\""), std::string::npos);
+    payload.erase(configAt, 4 + configSize);
     payload.erase(poseMapAt, 4);
     payload.erase(at, 4);
     auto put = [](std::string& out, size_t pos, std::uint64_t v, int n) {

@@ -4,12 +4,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <set>
 #include <thread>
 
-#include "core/util/diagnostic.h"
 #include "core/model/trainer.h"
+#include "core/util/diagnostic.h"
 #include "shapes.h"
 
 namespace sb {
@@ -91,6 +92,29 @@ TEST(Trainer, PlateauStopEndsEarly) {
     const TrainResult r = train(data, test::smallModel(3), config, 1);
     EXPECT_TRUE(r.plateaued);
     EXPECT_LE(r.model.record().iterations, 500);
+}
+
+// A learning rate far too large makes the loss NaN within a few steps. The run must end there,
+// saying so, instead of finishing with NaN weights that look like a model.
+TEST(Trainer, ADivergingRunEndsWithTheIterationAndTheLearningRate) {
+    const Dataset data = test::threeShapes(2, 20);
+    TrainConfig config = shortRun(300);
+    config.learningRate = 1e6;
+    std::vector<TrainProgress> reports;
+    try {
+        train(data, test::smallModel(3), config, 1,
+              [&](const TrainProgress& p) { reports.push_back(p); });
+        FAIL() << "a diverged run finished";
+    } catch (const TrainingDiverged& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("training diverged at iteration " + std::to_string(e.iteration())),
+                  std::string::npos)
+            << what;
+        EXPECT_NE(what.find("lower the learning rate (now 1e+06)"), std::string::npos) << what;
+        EXPECT_GT(e.iteration(), 0);
+        EXPECT_LE(e.iteration(), 300);
+        for (const TrainProgress& p : reports) EXPECT_TRUE(std::isfinite(p.loss.total));
+    }
 }
 
 TEST(Trainer, BadInputIsAReadableError) {

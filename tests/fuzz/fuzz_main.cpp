@@ -1,0 +1,21 @@
+// The libFuzzer entry point of one target (SKILLBENCH_FUZZ_TARGET, set by tests/fuzz/CMakeLists).
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+#include "tests/fuzz/fuzz_targets.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    static const sb::fuzz::Target* target = sb::fuzz::findTarget(SKILLBENCH_FUZZ_TARGET);
+    if (!target) std::abort();
+    try {
+        sb::fuzz::feed(*target, {reinterpret_cast<const char*>(data), size});
+    } catch (const std::exception& e) {
+        // Not an sb::Error: the reader let a library's own exception through.
+        std::fprintf(stderr, "uncaught %s\n", e.what());
+        std::abort();
+    }
+    return 0;
+}
