@@ -1528,12 +1528,6 @@ kaynak: %2</translation>
         <translation>Projeyi kaydet</translation>
     </message>
     <message>
-        <source>The project could not be saved:
-%1</source>
-        <translation>Proje kaydedilemedi:
-%1</translation>
-    </message>
-    <message>
         <source>Saved project %1.</source>
         <translation>Proje kaydedildi: %1.</translation>
     </message>
@@ -1636,6 +1630,24 @@ kaynak: %2</translation>
     <message>
         <source>&amp;Replace Data</source>
         <translation>Veriyi &amp;değiştir</translation>
+    </message>
+    <message>
+        <source>Not saved: the changes are only in this window</source>
+        <translation>Kaydedilmedi: değişiklikler yalnızca bu pencerede</translation>
+    </message>
+    <message>
+        <source>The project could not be saved:
+%1
+
+Your changes are kept in this window. Save them somewhere else?</source>
+        <translation>Proje kaydedilemedi:
+%1
+
+Değişiklikleriniz bu pencerede duruyor. Başka bir yere kaydedilsin mi?</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>&amp;Farklı kaydet…</translation>
     </message>
 </context>
 <context>

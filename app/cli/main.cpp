@@ -1,4 +1,5 @@
 // skillbench-cli: finds the subcommand and hands it the rest of the command line.
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ void printUsage(std::ostream& out) {
 
 int main(int argc, char** argv) {
     using namespace sb::cli;
+    // Past a file size limit a write then fails (EFBIG) and the save says so, keeping the old
+    // file; by default the signal would end the program with nothing said.
+    std::signal(SIGXFSZ, SIG_IGN);
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
         printUsage(std::cerr);

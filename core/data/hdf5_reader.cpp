@@ -33,6 +33,21 @@ private:
     herr_t (*close_)(hid_t);
 };
 
+// A damaged file can claim any shape. Its values must fit in the bytes the file stores for the
+// dataset (gzip expands data about 1000 times at most), so a false claim is refused before
+// memory is allocated for it.
+void checkStoredSize(hid_t set, hsize_t rows, hsize_t width, std::size_t itemBytes,
+                     const fs::path& path, const std::string& where) {
+    const long double claimed = (long double)rows * (long double)width * (long double)itemBytes;
+    const long double stored = (long double)H5Dget_storage_size(set);
+    if (claimed <= 1100.0L * stored + 1e6L) return;
+    failAt(path, 0, 0,
+           "claims " + std::to_string(rows) + " x " + std::to_string(width) +
+               " values but stores only " + std::to_string((unsigned long long)stored) +
+               " bytes (a damaged file?)",
+           where);
+}
+
 std::vector<std::string> childNames(hid_t group) {
     std::vector<std::string> names;
     H5Literate(
@@ -83,7 +98,10 @@ std::vector<std::string> maskNames(hid_t file, const std::string& filter, const 
     hsize_t n = 0;
     H5Sget_simple_extent_dims(space.get(), &n, nullptr);
     std::vector<std::string> names;
-    if (H5Tis_variable_str(type.get()) > 0) {
+    const bool variable = H5Tis_variable_str(type.get()) > 0;
+    checkStoredSize(set.get(), n, 1, variable ? sizeof(char*) : H5Tget_size(type.get()), path,
+                    where);
+    if (variable) {
         std::vector<char*> text(n);
         const Handle memType(H5Tcopy(H5T_C_S1), H5Tclose);
         H5Tset_size(memType.get(), H5T_VARIABLE);
@@ -130,6 +148,7 @@ std::vector<Observation> readObservations(hid_t file, const std::string& obsPath
         hsize_t dims[2] = {0, 1};
         H5Sget_simple_extent_dims(space.get(), dims, nullptr);
         Observation o{key, dims[0], rank == 2 ? dims[1] : 1, {}};
+        checkStoredSize(set.get(), o.rows, o.width, sizeof(double), path, where);
         o.values.resize(o.rows * o.width);
         if (H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, o.values.data()) <
             0)

@@ -96,12 +96,21 @@ std::string validateModelConfig(const ModelConfig& c) {
                           positive("sigmaMin", c.sigmaMin)}) {
         if (!e.empty()) return e;
     }
+    // Far past what trains on a CPU, and small enough that no parameter count overflows (a
+    // damaged model file can claim any size).
+    constexpr int kMaxWidth = 1 << 16, kMaxLayers = 64;
+    if (c.latent > kMaxWidth)
+        return "latent must be at most 65536 (got " + std::to_string(c.latent) + ")";
+    if (c.codes > kMaxWidth)
+        return "codes must be at most 65536 (got " + std::to_string(c.codes) + ")";
     if (c.encoderHidden.empty()) return "encoderHidden needs at least one layer";
     if (c.decoderHidden.empty()) return "decoderHidden needs at least one layer";
+    if (c.encoderHidden.size() > kMaxLayers || c.decoderHidden.size() > kMaxLayers)
+        return "encoderHidden and decoderHidden have at most 64 layers each";
     for (int h : c.encoderHidden)
-        if (h <= 0) return "encoderHidden sizes must be positive";
+        if (h <= 0 || h > kMaxWidth) return "encoderHidden sizes must be in 1..65536";
     for (int h : c.decoderHidden)
-        if (h <= 0) return "decoderHidden sizes must be positive";
+        if (h <= 0 || h > kMaxWidth) return "decoderHidden sizes must be in 1..65536";
     if (c.beta < 0) return "beta must not be negative";
     if (c.sigmaFloorRel < 0) return "sigmaFloorRel must not be negative";
     if (c.timeFeatures < 0 || c.timeFeatures > 64) return "timeFeatures must be in 0..64";

@@ -3,12 +3,14 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 
@@ -49,14 +51,10 @@ std::string decodingToCsv(const VqCnmp& model, const Decoding& d) {
 
 std::vector<int> loadAssignment(const std::filesystem::path& file, const Dataset& dataset,
                                 int codes, std::vector<std::string>& warnings) {
-    std::ifstream in(file);
+    std::ifstream in(file, std::ios::binary);
     if (!in) failAt(file, 0, 0, "cannot open the assignment file");
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        failAt(file, 0, 0, std::string("not valid JSON: ") + e.what());
-    }
+    const nlohmann::json json =
+        parseJson(std::string(std::istreambuf_iterator<char>(in), {}), file);
     if (!json.is_object()) failAt(file, 1, 1, "expected an object {\"demo id\": code, ...}");
     std::set<std::string> names;
     for (const auto& [id, value] : json.items()) {

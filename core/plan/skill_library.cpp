@@ -4,9 +4,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/util/diagnostic.h"
 #include "core/discovery/discovery.h"
 #include "core/model/checkpoint.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 
@@ -62,12 +63,7 @@ std::vector<SkillLabel> readLabelsFile(const std::filesystem::path& file, bool a
     if (!in) failAt(file, 0, 0, "cannot read the labels file");
     std::stringstream text;
     text << in.rdbuf();
-    nlohmann::json doc;
-    try {
-        doc = nlohmann::json::parse(text.str());
-    } catch (const nlohmann::json::parse_error& e) {
-        failAt(file, 0, 0, std::string("not JSON: ") + e.what());
-    }
+    const nlohmann::json doc = parseJson(text.str(), file);
     if (doc.is_array()) return labelsFromJson(doc, file);
     if (!doc.is_object() || !doc.contains("human")) {
         failAt(file, 0, 0, "expected a labels array or a labels export with a \"human\" field");

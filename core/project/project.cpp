@@ -8,8 +8,9 @@
 #include <iterator>
 #include <limits>
 
-#include "core/util/diagnostic.h"
 #include "core/util/atomic_file.h"
+#include "core/util/diagnostic.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {
@@ -136,28 +137,6 @@ void checkFormatAndVersion(const json& doc, const fs::path& file) {
     if (version < 1) failAt(file, 0, 0, "invalid version " + std::to_string(version), "version");
 }
 
-// nlohmann reports a byte offset; users need line and column.
-[[noreturn]] void failParse(const fs::path& file, const std::string& text,
-                            const json::parse_error& e) {
-    const size_t end = std::min(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    int line = 1;
-    int column = 1;
-    for (size_t i = 0; i < end; ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    std::string message = e.what();
-    // Keep only the reason: "[json.exception.parse_error.101] parse error at ...: REASON".
-    if (const size_t colon = message.find(": "); colon != std::string::npos) {
-        message = message.substr(colon + 2);
-    }
-    failAt(file, line, column, "invalid JSON: " + message);
-}
-
 const json* optionsObject(const json& doc) {
     const auto dataset = doc.find("dataset");
     if (dataset == doc.end() || !dataset->is_object()) return nullptr;
@@ -234,13 +213,7 @@ Project loadProject(const fs::path& file) {
     if (!in) failAt(file, 0, 0, std::string("cannot open: ") + std::strerror(errno));
     const std::string text((std::istreambuf_iterator<char>(in)), {});
     if (in.bad()) failAt(file, 0, 0, std::string("cannot read: ") + std::strerror(errno));
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        failParse(file, text, e);
-    }
-    return projectFromJson(j, file);
+    return projectFromJson(parseJson(text, file), file);
 }
 
 void saveProject(const Project& project, const fs::path& file) {

@@ -13,8 +13,8 @@
 #include <memory>
 #include <mutex>
 
-#include "core/vlm/vlm_error.h"
 #include "core/util/number_text.h"
+#include "core/vlm/vlm_error.h"
 
 namespace sb {
 namespace {
@@ -24,8 +24,20 @@ void initCurlOnce() {
     std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
 }
 
+// The answer as it arrives, up to a limit; returning less than given makes libcurl stop.
+struct BodySink {
+    std::string& body;
+    std::size_t limit;
+    bool overflow = false;
+};
+
 size_t appendBody(char* data, size_t size, size_t count, void* user) {
-    static_cast<std::string*>(user)->append(data, size * count);
+    auto& sink = *static_cast<BodySink*>(user);
+    if (sink.body.size() + size * count > sink.limit) {
+        sink.overflow = true;
+        return 0;
+    }
+    sink.body.append(data, size * count);
     return size * count;
 }
 
@@ -97,7 +109,8 @@ HttpResponse httpPost(const HttpRequest& request, std::stop_token stop) {
     curl_easy_setopt(h, CURLOPT_ACCEPT_ENCODING, "");
     curl_easy_setopt(h, CURLOPT_ERRORBUFFER, error);
     curl_easy_setopt(h, CURLOPT_WRITEFUNCTION, appendBody);
-    curl_easy_setopt(h, CURLOPT_WRITEDATA, &response.body);
+    BodySink sink{response.body, request.maxResponseBytes};
+    curl_easy_setopt(h, CURLOPT_WRITEDATA, &sink);
     curl_easy_setopt(h, CURLOPT_HEADERFUNCTION, storeHeader);
     curl_easy_setopt(h, CURLOPT_HEADERDATA, &response.headers);
     curl_easy_setopt(h, CURLOPT_NOPROGRESS, 0L);
@@ -108,15 +121,25 @@ HttpResponse httpPost(const HttpRequest& request, std::stop_token stop) {
     if (code == CURLE_ABORTED_BY_CALLBACK) {
         throw VlmError(VlmErrorKind::Cancelled, "request to " + host + " cancelled");
     }
-    if (code == CURLE_OPERATION_TIMEDOUT) {
-        throw VlmError(VlmErrorKind::Timeout, host + " did not answer within " +
-                                                  numberText("%g", request.timeoutSeconds) +
-                                                  " s (timeout)");
-    }
-    if (code != CURLE_OK) {
-        const std::string detail = error[0] ? error : curl_easy_strerror(code);
+    const std::string seconds = numberText("%g", request.timeoutSeconds) + " s";
+    const std::string bytes = std::to_string(response.body.size()) + " bytes";
+    if (code == CURLE_OPERATION_TIMEDOUT && response.body.empty())
+        throw VlmError(VlmErrorKind::Timeout,
+                       host + " did not answer within " + seconds + " (timeout)");
+    if (code == CURLE_OPERATION_TIMEDOUT)
+        throw VlmError(VlmErrorKind::Timeout, host + " did not finish its answer within " +
+                                                  seconds + " (timeout; " + bytes + " came)");
+    if (sink.overflow)
+        throw VlmError(VlmErrorKind::BadAnswer,
+                       host + " sent more than " + std::to_string(request.maxResponseBytes >> 20) +
+                           " MB: stopped reading (an answer is a few kilobytes)");
+    const std::string detail = error[0] ? error : curl_easy_strerror(code);
+    if (code == CURLE_PARTIAL_FILE || code == CURLE_RECV_ERROR)
+        throw VlmError(VlmErrorKind::Network,
+                       host + " closed the connection in the middle of its answer (" + bytes +
+                           " came: " + detail + ")");
+    if (code != CURLE_OK)
         throw VlmError(VlmErrorKind::Network, "cannot reach " + host + ": " + detail);
-    }
     curl_easy_getinfo(h, CURLINFO_RESPONSE_CODE, &response.status);
     return response;
 }

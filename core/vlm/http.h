@@ -2,6 +2,7 @@
 // retry policy for 429 and 5xx answers that honours Retry-After.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <optional>
@@ -17,6 +18,9 @@ struct HttpRequest {
     std::vector<std::pair<std::string, std::string>> headers;
     std::string body;
     double timeoutSeconds = 60.0;  // the whole exchange, connect to last byte
+    // A longer answer is refused as it arrives instead of being buffered: model answers are
+    // kilobytes, and a server that streams garbage must not fill the memory.
+    std::size_t maxResponseBytes = std::size_t(4) << 20;
 };
 
 struct HttpResponse {
@@ -26,7 +30,9 @@ struct HttpResponse {
 };
 
 // POSTs the request. A status >= 400 is returned, not thrown; failures to get any answer throw
-// VlmError (Timeout, Cancelled, Network) naming the host. The stop token is polled by libcurl's
+// VlmError naming the host: Timeout (also for an answer still trickling in at the deadline),
+// Cancelled, Network (no connection, or one closed in the middle of the answer), BadAnswer (an
+// answer over maxResponseBytes). The stop token is polled by libcurl's
 // progress callback, so a stop ends the transfer within about a second even when the server
 // sends nothing.
 HttpResponse httpPost(const HttpRequest& request, std::stop_token stop);

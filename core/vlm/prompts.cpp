@@ -6,8 +6,8 @@
 #include <cctype>
 
 #include "core/util/diagnostic.h"
-#include "core/util/text_file.h"
 #include "core/util/resources.h"
+#include "core/util/text_file.h"
 
 namespace sb {
 namespace {
@@ -42,8 +42,7 @@ PromptTemplate loadPromptTemplate(const std::filesystem::path& file,
     forEachField(text, [&](const std::string& name, size_t offset) {
         if (std::find(fields.begin(), fields.end(), name) == fields.end()) {
             std::string known;
-            for (const std::string& p : fields)
-                known += (known.empty() ? "{" : ", {") + p + "}";
+            for (const std::string& p : fields) known += (known.empty() ? "{" : ", {") + p + "}";
             const TextPosition at = positionAt(text, offset);
             failAt(file, at.line, at.column,
                    "unknown field {" + name + "}; this prompt knows " +

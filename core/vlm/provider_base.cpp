@@ -2,8 +2,10 @@
 #include "core/vlm/provider_base.h"
 #include "core/util/diagnostic.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 namespace sb {
@@ -18,7 +20,7 @@ ProviderKind providerFromName(const std::string& name) {
     if (name == "openai") return ProviderKind::OpenAi;
     if (name == "gemini") return ProviderKind::Gemini;
     throw Error("unknown VLM provider '" + name +
-                                "'; expected 'openai' (any OpenAI-compatible server) or 'gemini'");
+                "'; expected 'openai' (any OpenAI-compatible server) or 'gemini'");
 }
 
 std::string defaultBaseUrl(ProviderKind kind) {
@@ -71,7 +73,22 @@ std::string redactedRequestDump(const HttpRequest& request) {
     return out + " | " + body;
 }
 
+// The title of an HTML page (a proxy's "502 Bad Gateway"), or nothing when it is not one.
+std::optional<std::string> htmlTitle(const std::string& body) {
+    std::string lower = body.substr(0, 4096);
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (lower.find("<html") == std::string::npos &&
+        lower.find("<!doctype html") == std::string::npos)
+        return std::nullopt;
+    const size_t open = lower.find("<title>"), close = lower.find("</title>");
+    if (open == std::string::npos || close == std::string::npos || close < open)
+        return "an HTML page";
+    return "an HTML page: " + body.substr(open + 7, close - open - 7);
+}
+
 std::string serverMessage(const std::string& body) {
+    if (const std::optional<std::string> title = htmlTitle(body)) return *title;
     const json parsed = json::parse(body, nullptr, false);
     if (parsed.is_object() && parsed.contains("error")) {
         const json& error = parsed["error"];

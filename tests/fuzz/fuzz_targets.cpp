@@ -18,6 +18,7 @@
 #include "core/plan/goal.h"
 #include "core/plan/llm_planner.h"
 #include "core/plan/plan_file.h"
+#include "core/plan/skill_library.h"
 #include "core/project/label_schema.h"
 #include "core/project/labels.h"
 #include "core/project/project.h"
@@ -101,16 +102,8 @@ void checkpoint(std::string_view in) {
     deserializeModel(bytes, "fuzz.model");
 }
 
-// The labels as the project stores them and as the export writes them.
-void labels(std::string_view in) {
-    const nlohmann::json j = parseJson(in, "labels.json");
-    if (j.is_array()) {
-        labelsFromJson(j, "labels.json");
-    } else if (j.is_object()) {
-        if (j.contains("human")) labelsFromJson(j["human"], "labels.json");
-        if (j.contains("proposals")) proposalsFromJson(j["proposals"], "labels.json");
-    }
-}
+// A labels file as `run --labels` reads it: the project's array, or an export with proposals.
+void labels(std::string_view in) { readLabelsFile(asFile(in, "labels.json"), true); }
 
 void plan(std::string_view in) {
     const nlohmann::json j = parseJson(in, "plan.json");

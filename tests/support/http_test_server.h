@@ -9,8 +9,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -34,6 +36,10 @@ struct Reply {
     std::vector<std::pair<std::string, std::string>> headers;
     std::string body;
     bool hang = false;  // send nothing and keep the connection open until the server stops
+    int dripMs = 0;     // > 0: send the answer one byte at a time, this many ms apart
+    // Close the connection after this many bytes of the answer (head included); the head still
+    // announces the whole body.
+    std::size_t closeAfter = std::string::npos;
 };
 
 inline Reply jsonReply(int status, std::string body) {
@@ -164,10 +170,14 @@ private:
         for (const auto& [name, value] : reply.headers) out += name + ": " + value + "\r\n";
         out += "Content-Length: " + std::to_string(reply.body.size()) + "\r\n";
         out += "Connection: close\r\n\r\n" + reply.body;
-        for (size_t sent = 0; sent < out.size();) {
-            const ssize_t n = ::send(client, out.data() + sent, out.size() - sent, MSG_NOSIGNAL);
+        const size_t end = std::min(out.size(), reply.closeAfter);
+        for (size_t sent = 0; sent < end && !stop_;) {
+            const size_t chunk = reply.dripMs > 0 ? 1 : end - sent;
+            const ssize_t n = ::send(client, out.data() + sent, chunk, MSG_NOSIGNAL);
             if (n <= 0) return;
             sent += static_cast<size_t>(n);
+            if (reply.dripMs > 0)
+                std::this_thread::sleep_for(std::chrono::milliseconds(reply.dripMs));
         }
     }
 

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/project/project.h"
 #include "core/render/kitchen_replay.h"
 #include "core/render/offscreen_renderer.h"
 #include "tests/widgets/quiet_prompts.h"
@@ -137,6 +138,7 @@ private slots:
     void badFileIsListedWithPlace();
     void nothingUsableFailsWithProblem();
     void projectSavesAndLoads();
+    void aFailedSaveKeepsTheChangesAndOffersSaveAs();
     void unsavedChangesAreAsked();
     void openingDataAsksWhereItGoes();
     void layoutIsRestoredAndReset();
@@ -338,6 +340,42 @@ void MainWindowTest::projectSavesAndLoads() {
     QVERIFY(!window_->session()->openProject(temp_.filePath("corrupt.sbproj")));
     QVERIFY(window_->data()->problems()->isVisible());
     QCOMPARE(window_->session()->projectFile(), QFileInfo(file).absoluteFilePath());
+}
+
+// The project's folder vanished (a USB stick pulled): the save fails with the path and the
+// cause, the window keeps the changes and says so, and Save As puts them somewhere else.
+void MainWindowTest::aFailedSaveKeepsTheChangesAndOffersSaveAs() {
+    QVERIFY(importAndWait(*window_, good_));
+    QDir(temp_.path()).mkdir("stick");
+    const QString file = temp_.filePath("stick/kitchen.sbproj");
+    QVERIFY(window_->session()->saveProjectTo(file));
+    window_->session()->changeProject([](sb::Project& p) { p.labels.push_back({{"skill", 0}}); });
+    QVERIFY(window_->session()->isModified());
+    QVERIFY(QDir(temp_.filePath("stick")).removeRecursively());
+
+    QStringList errors;
+    bool wantSaveAs = false;
+    window_->session()->setSaveFailedPrompt([&](const QString& error) {
+        errors << error;
+        return wantSaveAs;
+    });
+    QVERIFY(!window_->session()->save());
+    QCOMPARE(errors.size(), 1);
+    QVERIFY2(errors[0].contains(file) && errors[0].contains("No such file or directory"),
+             qPrintable(errors[0]));
+    QVERIFY(window_->session()->isModified());
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(window_->statusBar()->currentMessage().contains("Not saved"));
+
+    wantSaveAs = true;
+    const QString elsewhere = temp_.filePath("kitchen-rescued.sbproj");
+    window_->session()->setSaveAsChooser([&](const QString&) { return elsewhere; });
+    QVERIFY(window_->session()->save());
+    QCOMPARE(errors.size(), 2);
+    QVERIFY(!window_->session()->isModified());
+    QCOMPARE(window_->session()->projectFile(), elsewhere);
+    QCOMPARE(sb::loadProject(elsewhere.toStdString()).labels.size(), size_t(1));
+    window_->session()->setSaveAsChooser({});
 }
 
 void MainWindowTest::unsavedChangesAreAsked() {

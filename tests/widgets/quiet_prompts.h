@@ -11,6 +11,7 @@ namespace sb::test {
 inline void quietPrompts(sb::MainWindow& window) {
     window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
     window.authoring()->setDiscardPrompt([] { return true; });
+    window.session()->setSaveFailedPrompt([](const QString&) { return false; });
     window.session()->setOpenDataPrompt(
         [](const QString&) { return sb::ProjectHost::DataTarget::ReplaceData; });
 }

@@ -157,10 +157,12 @@ bool ProjectSession::saveProjectTo(const QString& file) {
     try {
         saveProject(project_, toPath(file));
     } catch (const std::exception& e) {
+        // The window keeps every change; the file on disk is the version saved before.
         log(LogView::Level::Error, toQString(std::string(e.what())));
-        QMessageBox::warning(window_, tr("Save project"),
-                             tr("The project could not be saved:\n%1").arg(e.what()));
-        return false;
+        showStatus(tr("Not saved: the changes are only in this window"));
+        const QString error = toQString(std::string(e.what()));
+        return (saveFailedPrompt_ ? saveFailedPrompt_(error) : askSaveAsAfterFailure(error)) &&
+               saveAs();
     }
     file_ = QFileInfo(file).absoluteFilePath();
     setModified(false);
@@ -172,9 +174,22 @@ bool ProjectSession::saveProjectTo(const QString& file) {
 
 bool ProjectSession::save() { return file_.isEmpty() ? saveAs() : saveProjectTo(file_); }
 
+bool ProjectSession::askSaveAsAfterFailure(const QString& error) {
+    QMessageBox box(QMessageBox::Warning, tr("Save project"),
+                    tr("The project could not be saved:\n%1\n\nYour changes are kept in this "
+                       "window. Save them somewhere else?")
+                        .arg(error),
+                    QMessageBox::Cancel, window_);
+    QPushButton* saveAs = box.addButton(tr("Save &As…"), QMessageBox::AcceptRole);
+    box.setDefaultButton(saveAs);
+    box.exec();
+    return box.clickedButton() == saveAs;
+}
+
 bool ProjectSession::saveAs() {
-    QString file =
-        QFileDialog::getSaveFileName(window_, tr("Save project as"), file_, projectFileFilter());
+    QString file = saveAsChooser_ ? saveAsChooser_(file_)
+                                  : QFileDialog::getSaveFileName(window_, tr("Save project as"),
+                                                                 file_, projectFileFilter());
     if (file.isEmpty()) return false;
     if (QFileInfo(file).suffix().isEmpty())
         file += QLatin1Char('.') + QLatin1String(kProjectSuffix);

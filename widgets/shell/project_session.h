@@ -77,6 +77,13 @@ public:
     void setUnsavedChangesPrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
     // Tests answer the open-data question without a modal box.
     void setOpenDataPrompt(DataPrompt prompt) { dataPrompt_ = std::move(prompt); }
+    // Asked when a save failed (the argument is the error): true means Save As.
+    using SaveFailedPrompt = std::function<bool(const QString& error)>;
+    void setSaveFailedPrompt(SaveFailedPrompt prompt) { saveFailedPrompt_ = std::move(prompt); }
+    // Tests choose the Save As file (from the current one) without a file dialog.
+    void setSaveAsChooser(std::function<QString(const QString&)> choose) {
+        saveAsChooser_ = std::move(choose);
+    }
     // File > New from built-in kitchen, New project, Open project, Save, Save as.
     QList<QAction*> createFileActions();
     // File > Recent, filled into `menu`.
@@ -93,6 +100,7 @@ signals:
 private:
     void dataImported(const std::filesystem::path& source, bool forProject);
     DataTarget askDataTarget(const QString& source);
+    bool askSaveAsAfterFailure(const QString& error);
     // The project replaced: running work stopped, proposals and plans restored, data closed.
     void replaceProject(Project project, const QString& file);
     void setModified(bool modified);
@@ -105,6 +113,8 @@ private:
     bool modified_ = false;
     SavePrompt savePrompt_;
     DataPrompt dataPrompt_;
+    SaveFailedPrompt saveFailedPrompt_;
+    std::function<QString(const QString&)> saveAsChooser_;
     RecentMenu* recent_ = nullptr;
 };
 

@@ -9,7 +9,7 @@
 #include "core/discovery/discovery.h"
 #include "core/model/checkpoint.h"
 #include "tests/core/discovery/tiny_fold.h"
-#include "tests/support/kill_loop.h"
+#include "tests/support/child_process.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {

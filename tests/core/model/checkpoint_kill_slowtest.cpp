@@ -9,7 +9,7 @@
 #include "core/model/checkpoint.h"
 #include "core/model/trainer.h"
 #include "shapes.h"
-#include "tests/support/kill_loop.h"
+#include "tests/support/child_process.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "core/project/project.h"
-#include "tests/support/kill_loop.h"
+#include "tests/support/child_process.h"
 #include "tests/support/temp_dir.h"
 
 namespace sb {
@@ -56,8 +56,9 @@ TEST(ProjectKill, ASaveKilledAnywhereLeavesTheOldOrTheNewProject) {
             << "version " << v << " after the child finished " << k.lastSaved;
         (v == k.lastSaved ? old : fresh) += 1;
         midSave += test::tempFilesIn(dir.path()).empty() ? 0 : 1;
-        if (fs::exists(file.string() + ".bak"))
+        if (fs::exists(file.string() + ".bak")) {
             EXPECT_LE(versionIn(loadProject(file.string() + ".bak")), v);
+        }
         next = k.lastSaved + 2;
         saveProject(versionOf(next, dir.path()), file);
         EXPECT_EQ(test::tempFilesIn(dir.path()), std::vector<fs::path>{}) << "after kill " << next;

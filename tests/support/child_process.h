@@ -1,6 +1,8 @@
-// Killing a writer at random moments: a child process saves versions 0, 1, 2, ... of a file in a
-// loop and is sent SIGKILL after a random delay; the parent then learns which versions it
-// finished, so a test can check the file is exactly the last finished one or the next.
+// Tests that need a process of their own: running a function in a child (with its own limits or
+// user) and getting its answer back, and killing a writer at random moments: a child saves
+// versions 0, 1, 2, ... of a file in a loop and is sent SIGKILL after a random delay; the parent
+// then learns which versions it finished, so a test can check the file is exactly the last
+// finished one or the next.
 #pragma once
 
 #include <fcntl.h>
@@ -20,6 +22,37 @@
 #include <vector>
 
 namespace sb::test {
+
+// Runs fn in a forked child and returns the text it returned; what the child changes (resource
+// limits, its user, signal handlers) stays in the child.
+inline std::string inChild(const std::function<std::string()>& fn) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        ::close(fds[0]);
+        std::string answer;
+        try {
+            answer = fn();
+        } catch (const std::exception& e) {
+            answer = std::string("uncaught: ") + e.what();
+        }
+        const bool sent = ::write(fds[1], answer.data(), answer.size()) == ssize_t(answer.size());
+        ::_exit(sent ? 0 : 4);
+    }
+    ::close(fds[1]);
+    std::string answer;
+    char buffer[4096];
+    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;)
+        answer.append(buffer, size_t(n));
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw std::runtime_error("the child died (status " + std::to_string(status) + ")");
+    return answer;
+}
 
 // What one kill left: the last version the child finished saving (first - 1 when none).
 struct Killed {
