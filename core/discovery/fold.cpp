@@ -99,6 +99,27 @@ TrainResult trainRun(const Dataset& dataset, const FoldSettings& settings, const
     return train(dataset, model, settings.train, key.seed, progress, halt.get_token());
 }
 
+// Trains run `index` into `result` (a diverged run as failed) and reports it; false when the
+// run was stopped, which leaves `result` empty.
+bool trainOne(const Dataset& dataset, const FoldSettings& settings, const RunKey& key, int index,
+              const FoldCallbacks& callbacks, const std::stop_source& halt,
+              std::optional<RunResult>& result) {
+    std::vector<LossPoint> curve;
+    std::optional<TrainResult> trained;
+    try {
+        trained = trainRun(dataset, settings, key, curve, progressOf(callbacks, index), halt);
+    } catch (const TrainingDiverged& e) {
+        result = failedRun(key, e, std::move(curve));
+    }
+    if (trained && trained->cancelled) return false;
+    if (trained) {
+        result = resultOf(key, *trained);
+        result->curve = std::move(curve);
+    }
+    if (callbacks.finished) callbacks.finished(index, *result, trained ? &trained->model : nullptr);
+    return true;
+}
+
 }  // namespace
 
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
@@ -129,21 +150,8 @@ std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& setti
             if (n >= pending.size()) return;
             const size_t i = pending[n];
             try {
-                std::vector<LossPoint> curve;
-                std::optional<TrainResult> trained;
-                try {
-                    trained = trainRun(dataset, settings, keys[i], curve,
-                                       progressOf(callbacks, int(i)), halt);
-                } catch (const TrainingDiverged& e) {
-                    results[i] = failedRun(keys[i], e, std::move(curve));
-                }
-                if (trained && trained->cancelled) return;
-                if (trained) {
-                    results[i] = resultOf(keys[i], *trained);
-                    results[i]->curve = std::move(curve);
-                }
-                if (callbacks.finished)
-                    callbacks.finished(int(i), *results[i], trained ? &trained->model : nullptr);
+                if (!trainOne(dataset, settings, keys[i], int(i), callbacks, halt, results[i]))
+                    return;  // stopped
             } catch (...) {
                 const std::lock_guard lock(errorMutex);
                 if (!error) error = std::current_exception();

@@ -145,6 +145,33 @@ void writePayload(const VqCnmp& model, Writer& w) {
     for (float p : model.parameters()) w.f32(p);
 }
 
+TrainingRecord readRecord(Reader& r, std::uint32_t version) {
+    TrainingRecord rec;
+    rec.seed = r.u64("seed");
+    rec.iterations = r.i32("iterations");
+    rec.seconds = r.f64("seconds");
+    rec.batch = r.i32("batch");
+    rec.learningRate = r.f64("learning rate");
+    rec.forced = r.u8("forced") != 0;
+    rec.finalLoss.nll = r.f64("final nll");
+    rec.finalLoss.vq = r.f64("final vq");
+    rec.finalLoss.total = r.f64("final loss");
+    if (version >= 4) {
+        rec.config = r.text("training config");
+        if (!rec.config.empty()) {
+            try {
+                ModelConfig model;
+                TrainConfig train;
+                readTrainingConfig(nlohmann::json::parse(rec.config), "model file",
+                                   "training config", model, train);
+            } catch (const std::exception& e) {
+                r.fail(std::string("training config: ") + e.what());
+            }
+        }
+    }
+    return rec;
+}
+
 VqCnmp readPayload(Reader& r, std::uint32_t version) {
     ModelConfig c;
     c.latent = r.i32("latent");
@@ -174,29 +201,7 @@ VqCnmp readPayload(Reader& r, std::uint32_t version) {
             }
         }
     }
-    TrainingRecord rec;
-    rec.seed = r.u64("seed");
-    rec.iterations = r.i32("iterations");
-    rec.seconds = r.f64("seconds");
-    rec.batch = r.i32("batch");
-    rec.learningRate = r.f64("learning rate");
-    rec.forced = r.u8("forced") != 0;
-    rec.finalLoss.nll = r.f64("final nll");
-    rec.finalLoss.vq = r.f64("final vq");
-    rec.finalLoss.total = r.f64("final loss");
-    if (version >= 4) {
-        rec.config = r.text("training config");
-        if (!rec.config.empty()) {
-            try {
-                ModelConfig model;
-                TrainConfig train;
-                readTrainingConfig(nlohmann::json::parse(rec.config), "model file",
-                                   "training config", model, train);
-            } catch (const std::exception& e) {
-                r.fail(std::string("training config: ") + e.what());
-            }
-        }
-    }
+    const TrainingRecord rec = readRecord(r, version);
     const std::uint64_t n = r.u64("parameter count");
     if (n != std::uint64_t(makeNetLayout(c, int(d)).size)) r.fail("parameter count mismatch");
     std::vector<float> params(n);

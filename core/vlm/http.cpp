@@ -67,6 +67,32 @@ int checkStop(void* user, curl_off_t, curl_off_t, curl_off_t, curl_off_t) {
     return static_cast<std::stop_token*>(user)->stop_requested() ? 1 : 0;
 }
 
+// Turns a transfer that went wrong into a VlmError that says how.
+void checkTransfer(CURLcode code, const HttpRequest& request, const std::string& host,
+                   const BodySink& sink, const char* error) {
+    if (code == CURLE_OK) return;
+    if (code == CURLE_ABORTED_BY_CALLBACK)
+        throw VlmError(VlmErrorKind::Cancelled, "request to " + host + " cancelled");
+    const std::string seconds = numberText("%g", request.timeoutSeconds) + " s";
+    const std::string bytes = std::to_string(sink.body.size()) + " bytes";
+    if (code == CURLE_OPERATION_TIMEDOUT && sink.body.empty())
+        throw VlmError(VlmErrorKind::Timeout,
+                       host + " did not answer within " + seconds + " (timeout)");
+    if (code == CURLE_OPERATION_TIMEDOUT)
+        throw VlmError(VlmErrorKind::Timeout, host + " did not finish its answer within " +
+                                                  seconds + " (timeout; " + bytes + " came)");
+    if (sink.overflow)
+        throw VlmError(VlmErrorKind::BadAnswer,
+                       host + " sent more than " + std::to_string(request.maxResponseBytes >> 20) +
+                           " MB: stopped reading (an answer is a few kilobytes)");
+    const std::string detail = error[0] ? error : curl_easy_strerror(code);
+    if (code == CURLE_PARTIAL_FILE || code == CURLE_RECV_ERROR)
+        throw VlmError(VlmErrorKind::Network,
+                       host + " closed the connection in the middle of its answer (" + bytes +
+                           " came: " + detail + ")");
+    throw VlmError(VlmErrorKind::Network, "cannot reach " + host + ": " + detail);
+}
+
 }  // namespace
 
 std::string urlHost(const std::string& url) {
@@ -117,29 +143,7 @@ HttpResponse httpPost(const HttpRequest& request, std::stop_token stop) {
     curl_easy_setopt(h, CURLOPT_XFERINFOFUNCTION, checkStop);
     curl_easy_setopt(h, CURLOPT_XFERINFODATA, &stop);
 
-    const CURLcode code = curl_easy_perform(h);
-    if (code == CURLE_ABORTED_BY_CALLBACK) {
-        throw VlmError(VlmErrorKind::Cancelled, "request to " + host + " cancelled");
-    }
-    const std::string seconds = numberText("%g", request.timeoutSeconds) + " s";
-    const std::string bytes = std::to_string(response.body.size()) + " bytes";
-    if (code == CURLE_OPERATION_TIMEDOUT && response.body.empty())
-        throw VlmError(VlmErrorKind::Timeout,
-                       host + " did not answer within " + seconds + " (timeout)");
-    if (code == CURLE_OPERATION_TIMEDOUT)
-        throw VlmError(VlmErrorKind::Timeout, host + " did not finish its answer within " +
-                                                  seconds + " (timeout; " + bytes + " came)");
-    if (sink.overflow)
-        throw VlmError(VlmErrorKind::BadAnswer,
-                       host + " sent more than " + std::to_string(request.maxResponseBytes >> 20) +
-                           " MB: stopped reading (an answer is a few kilobytes)");
-    const std::string detail = error[0] ? error : curl_easy_strerror(code);
-    if (code == CURLE_PARTIAL_FILE || code == CURLE_RECV_ERROR)
-        throw VlmError(VlmErrorKind::Network,
-                       host + " closed the connection in the middle of its answer (" + bytes +
-                           " came: " + detail + ")");
-    if (code != CURLE_OK)
-        throw VlmError(VlmErrorKind::Network, "cannot reach " + host + ": " + detail);
+    checkTransfer(curl_easy_perform(h), request, host, sink, error);
     curl_easy_getinfo(h, CURLINFO_RESPONSE_CODE, &response.status);
     return response;
 }

@@ -23,30 +23,37 @@
 
 namespace sb::test {
 
-// Runs fn in a forked child and returns the text it returned; what the child changes (resource
-// limits, its user, signal handlers) stays in the child.
-inline std::string inChild(const std::function<std::string()>& fn) {
+// Forks with a pipe from the child to the parent. Returns the pid (0 in the child); `fd` is then
+// the child's write end in the child and the parent's read end in the parent.
+inline pid_t forkWithPipe(int& fd) {
     int fds[2];
     if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork failed");
+    ::close(pid == 0 ? fds[0] : fds[1]);
+    fd = pid == 0 ? fds[1] : fds[0];
+    return pid;
+}
+
+// Runs fn in a forked child and returns the text it returned; what the child changes (resource
+// limits, its user, signal handlers) stays in the child.
+inline std::string inChild(const std::function<std::string()>& fn) {
+    int fd = -1;
+    const pid_t pid = forkWithPipe(fd);
     if (pid == 0) {
-        ::close(fds[0]);
         std::string answer;
         try {
             answer = fn();
         } catch (const std::exception& e) {
             answer = std::string("uncaught: ") + e.what();
         }
-        const bool sent = ::write(fds[1], answer.data(), answer.size()) == ssize_t(answer.size());
+        const bool sent = ::write(fd, answer.data(), answer.size()) == ssize_t(answer.size());
         ::_exit(sent ? 0 : 4);
     }
-    ::close(fds[1]);
     std::string answer;
     char buffer[4096];
-    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;)
-        answer.append(buffer, size_t(n));
-    ::close(fds[0]);
+    for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) > 0;) answer.append(buffer, size_t(n));
+    ::close(fd);
     int status = 0;
     ::waitpid(pid, &status, 0);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
@@ -64,30 +71,26 @@ struct Killed {
 // child died of anything but the kill (a save that threw, a sanitizer report).
 inline Killed killWriterAfter(long first, std::chrono::microseconds delay,
                               const std::function<void(long)>& save) {
-    int fds[2];
-    if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
+    int fd = -1;
+    const pid_t pid = forkWithPipe(fd);
     if (pid == 0) {
-        ::close(fds[0]);
         try {
             for (long v = first;; ++v) {
                 save(v);
-                if (::write(fds[1], &v, sizeof v) != sizeof v) ::_exit(4);
+                if (::write(fd, &v, sizeof v) != sizeof v) ::_exit(4);
             }
         } catch (...) {
             ::_exit(3);
         }
     }
-    ::close(fds[1]);
     std::this_thread::sleep_for(delay);
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     Killed killed{first - 1};
     long v = 0;
-    while (::read(fds[0], &v, sizeof v) == sizeof v) killed.lastSaved = v;
-    ::close(fds[0]);
+    while (::read(fd, &v, sizeof v) == sizeof v) killed.lastSaved = v;
+    ::close(fd);
     if (!WIFSIGNALED(status) || WTERMSIG(status) != SIGKILL)
         throw std::runtime_error("the writer died on its own (status " + std::to_string(status) +
                                  ") after saving version " + std::to_string(killed.lastSaved));

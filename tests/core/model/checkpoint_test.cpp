@@ -105,6 +105,21 @@ TEST_F(Checkpoint, AModelKeepsEveryTrainingSetting) {
     EXPECT_EQ(d->now, "7");
 }
 
+// A damaged file can claim any layer size; a claim no CPU could train is refused by name before
+// any size arithmetic could overflow.
+TEST_F(Checkpoint, AbsurdLayerSizesAreRefusedByName) {
+    ModelConfig c = test::smallModel(3);
+    c.encoderHidden = {1 << 20};
+    EXPECT_EQ(validateModelConfig(c), "encoderHidden sizes must be in 1..65536");
+    c = test::smallModel(3);
+    c.latent = 1 << 30;
+    EXPECT_EQ(validateModelConfig(c), "latent must be at most 65536 (got 1073741824)");
+    c = test::smallModel(3);
+    c.decoderHidden.assign(65, 8);
+    EXPECT_NE(validateModelConfig(c).find("at most 64 layers"), std::string::npos);
+    EXPECT_EQ(validateModelConfig(test::smallModel(3)), "");
+}
+
 TEST_F(Checkpoint, FlippedByteIsReportedAsCorrupt) {
     std::string data = bytes();
     data[data.size() / 2] = char(data[data.size() / 2] ^ 0x10);
