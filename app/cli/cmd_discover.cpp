@@ -64,6 +64,7 @@ CommandSpec discoverSpec() {
     spec.options.push_back({"iterations", "N", "iteration budget per run (default 10000)"});
     spec.options.push_back({"jobs", "J", "runs side by side (default: one per core)"});
     spec.options.push_back({"batch", "B", "demonstrations per iteration (default 8)"});
+    spec.options.push_back({"lr", "X", "Adam learning rate (default 0.001)"});
     spec.options.push_back({"latent", "N", "size of the latent and code vectors (default 128)"});
     spec.options.push_back(
         {"hidden", "LIST", "hidden layer sizes of encoder and decoder, e.g. 64,64"});
@@ -82,6 +83,7 @@ FoldSettings settingsFrom(const ParsedArgs& args) {
     s.firstSeed = std::uint64_t(args.intValue("first-seed", int(s.firstSeed), 0, 2147483647));
     s.train.iterations = args.intValue("iterations", s.train.iterations, 1, 2000000000);
     s.train.batch = args.intValue("batch", s.train.batch, 1, 100000);
+    s.train.learningRate = args.positiveValue("lr", s.train.learningRate);
     s.model.latent = args.intValue("latent", s.model.latent, 1, 100000);
     if (args.has("hidden"))
         s.model.encoderHidden = s.model.decoderHidden = args.positiveList("hidden");

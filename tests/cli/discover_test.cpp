@@ -103,6 +103,21 @@ TEST(DiscoverCli, ResumingAFinishedFolderRedoesNothing) {
     EXPECT_TRUE(contains(badTimed.err, "settings.training.model.timeFeatures")) << badTimed.err;
 }
 
+// Runs that diverge are listed as FAILED with their reason; when all of them did, nothing is
+// selected and the command exits 1 instead of writing a model of NaNs.
+TEST(DiscoverCli, ADivergedFoldFailsLoudlyAndSelectsNothing) {
+    TempDir dir;
+    writeDemos(dir);
+    std::vector<std::string> args = tinyDiscover(dir);
+    args.insert(args.end(), {"--lr", "1e6"});
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+    EXPECT_EQ(countLinesStartingWith(r.out, "run "), 4) << r.out;
+    EXPECT_TRUE(contains(r.out, ": FAILED: training diverged at iteration")) << r.out;
+    EXPECT_TRUE(contains(r.err, "every run of the fold failed")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out" / "selected.model"));
+}
+
 TEST(DiscoverCli, BadInputIsAClearError) {
     TempDir dir;
     writeDemos(dir);
