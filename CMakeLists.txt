@@ -34,11 +34,6 @@ option(SKILLBENCH_WERROR "Treat warnings as errors (default ON when CI is set)" 
 if(SKILLBENCH_WERROR)
     add_compile_options(-Werror)
 endif()
-# Not with the sanitizers: GCC 12 then flags Eigen's AVX-512 reductions as uninitialized (a false
-# positive that -Werror turns into a failed build), and the sanitizer build is not about speed.
-if(SKILLBENCH_NATIVE AND NOT SKILLBENCH_SANITIZE)
-    add_compile_options(-march=native)
-endif()
 if(SKILLBENCH_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         message(FATAL_ERROR "SKILLBENCH_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
@@ -46,6 +41,11 @@ if(SKILLBENCH_FUZZ)
     set(SKILLBENCH_SANITIZE ON)
     # Coverage feedback for the fuzzer in every library; only the fuzz targets link its main.
     add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# Not with the sanitizers: GCC 12 then flags Eigen's AVX-512 reductions as uninitialized (a false
+# positive that -Werror turns into a failed build), and the sanitizer build is not about speed.
+if(SKILLBENCH_NATIVE AND NOT SKILLBENCH_SANITIZE)
+    add_compile_options(-march=native)
 endif()
 if(SKILLBENCH_SANITIZE)
     set(SKILLBENCH_BUILD_BENCH OFF)

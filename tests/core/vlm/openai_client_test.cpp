@@ -182,7 +182,8 @@ TEST(OpenAiClient, MalformedEmptyAndRefusedAnswersAreBadAnswers) {
         {R"({"choices": [{"message": {"role": "assistant", "content": ""}}]})", "empty"},
     };
     for (const auto& [reply, expected] : cases) {
-        HttpTestServer server([&](const ReceivedRequest&) { return jsonReply(200, reply); });
+        const std::string body = reply;  // clang 14 cannot capture a structured binding
+        HttpTestServer server([&](const ReceivedRequest&) { return jsonReply(200, body); });
         const VlmError e = errorOf(*makeVlmClient(configFor(server)));
         EXPECT_EQ(e.kind(), VlmErrorKind::BadAnswer) << reply;
         EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
