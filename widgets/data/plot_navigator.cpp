@@ -87,8 +87,9 @@ PlotNavigator::PlotNavigator(QChartView* view, Describe describe, QObject* paren
         QStringLiteral("QLabel { background: rgba(255, 255, 255, 235); color: #202020; "
                        "border: 1px solid #a0a0a0; border-radius: 3px; padding: 2px 5px; }"));
     readout_->hide();
-    view_->viewport()->setMouseTracking(true);
-    view_->viewport()->installEventFilter(this);
+    viewport_ = view_->viewport();
+    viewport_->setMouseTracking(true);
+    viewport_->installEventFilter(this);
     connect(chart_, &QChart::plotAreaChanged, this, [this] {
         updateTicks();
         updateCursorLine();
@@ -198,7 +199,8 @@ QPointF PlotNavigator::positionOf(QPointF value) const {
 }
 
 bool PlotNavigator::eventFilter(QObject* watched, QEvent* event) {
-    if (watched != view_->viewport() || !time_ || !value_)
+    // Compared by address: the viewport's last events come while the view is being destroyed.
+    if (watched != viewport_ || !time_ || !value_)
         return QObject::eventFilter(watched, event);
     switch (event->type()) {
         case QEvent::Wheel:

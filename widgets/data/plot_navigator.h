@@ -80,6 +80,7 @@ private:
     void notifyZoom();
 
     QChartView* view_;
+    QWidget* viewport_ = nullptr;  // view_->viewport(), watched by the event filter
     QChart* chart_;
     Describe describe_;
     QPointer<QValueAxis> time_;
