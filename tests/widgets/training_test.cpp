@@ -45,8 +45,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kImportTimeoutMs = 30000;
-constexpr int kDiscoveryTimeoutMs = 60000;
+// Hang guards, not speed bounds: under the sanitizers a discovery here takes over a minute.
+constexpr int kImportTimeoutMs = 120000;
+constexpr int kDiscoveryTimeoutMs = 300000;
 
 bool importAndWait(sb::MainWindow& window, const QString& path) {
     QSignalSpy spy(window.data(), &sb::DataController::importFinished);
