@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "core/data/ground_truth.h"
@@ -27,6 +26,7 @@
 #include "core/util/diagnostic.h"
 #include "core/util/text_file.h"
 #include "core/vlm/answer.h"
+#include "tests/support/temp_dir.h"
 
 namespace sb::fuzz {
 namespace {
@@ -50,10 +50,8 @@ const fs::path& scratch() {
 }
 
 fs::path asFile(std::string_view input, const std::string& name) {
-    const fs::path file = scratch() / name;
-    std::ofstream(file, std::ios::binary | std::ios::trunc)
-        .write(input.data(), std::streamsize(input.size()));
-    return file;
+    test::writeFile(scratch() / name, std::string(input));
+    return scratch() / name;
 }
 
 const KitchenScene& kitchen() {
