@@ -2,10 +2,20 @@
 // data, optionally only those listed in mask/<filter>. Every observation of one or two
 // dimensions becomes channels named <key>_<i> (robot0_eef_pos_0 ...), which the pose map detects.
 // robomimic stores no time: samples are taken at its 20 Hz control rate.
+// libhdf5 1.10 (Debian 12) crashes on some damaged files (tests/fuzz found a NULL read in
+// H5F__accum_read), so the file is read in a child process that sends the demos back over a
+// pipe: such a file costs an error naming it, never the program and the user's unsaved work.
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <optional>
 
 #include "core/data/readers.h"
 
@@ -212,9 +222,7 @@ Demonstration readDemo(hid_t file, const std::string& demo, const ImportOptions&
     return d;
 }
 
-}  // namespace
-
-FileContents readHdf5File(const fs::path& path, const ImportOptions& options) {
+FileContents readInThisProcess(const fs::path& path, const ImportOptions& options) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become our messages, not stderr noise
     if (H5Fis_hdf5(path.c_str()) <= 0)
         failAt(path, 0, 0, "not an HDF5 file (or it cannot be read)");
@@ -241,6 +249,186 @@ FileContents readHdf5File(const fs::path& path, const ImportOptions& options) {
             contents.demos.push_back(std::move(d));
     }
     return contents;
+}
+
+// The child's answer on the pipe, in this machine's byte order: a kind byte (kContents or
+// kInputError), the contents or the error's diagnostic, then kEnd.
+enum : char { kContents = 'C', kInputError = 'E', kEnd = '.' };
+
+class PipeWriter {
+public:
+    explicit PipeWriter(int fd) : fd_(fd) {}
+    void bytes(const void* data, std::size_t n) {
+        const char* at = static_cast<const char*>(data);
+        while (n > 0) {
+            const ssize_t done = ::write(fd_, at, n);
+            if (done < 0 && errno == EINTR) continue;
+            if (done <= 0) ::_exit(3);  // the parent went away
+            at += done;
+            n -= std::size_t(done);
+        }
+    }
+    void byte(char c) { bytes(&c, 1); }
+    void size(std::uint64_t n) { bytes(&n, sizeof n); }
+    void text(const std::string& s) { size(s.size()), bytes(s.data(), s.size()); }
+    void texts(const std::vector<std::string>& list) {
+        size(list.size());
+        for (const std::string& s : list) text(s);
+    }
+    void diagnostic(const Diagnostic& d) {
+        byte(d.severity == Severity::Error ? 'e' : 'w');
+        const std::int32_t at[2] = {d.line, d.column};
+        bytes(at, sizeof at);
+        text(d.field), text(d.message);
+    }
+
+private:
+    int fd_;
+};
+
+// Reads what PipeWriter wrote; throws Truncated when the child ended before it finished.
+class PipeReader {
+public:
+    struct Truncated {};
+    PipeReader(int fd, const fs::path& path) : fd_(fd), path_(path) {}
+    void bytes(void* data, std::size_t n) {
+        char* at = static_cast<char*>(data);
+        while (n > 0) {
+            const ssize_t done = ::read(fd_, at, n);
+            if (done < 0 && errno == EINTR) continue;
+            if (done <= 0) throw Truncated{};
+            at += done;
+            n -= std::size_t(done);
+        }
+    }
+    char byte() {
+        char c = 0;
+        bytes(&c, 1);
+        return c;
+    }
+    std::uint64_t size(std::uint64_t most) {
+        std::uint64_t n = 0;
+        bytes(&n, sizeof n);
+        if (n > most) throw Truncated{};
+        return n;
+    }
+    std::string text() {
+        std::string s(size(1u << 20), '\0');
+        bytes(s.data(), s.size());
+        return s;
+    }
+    std::vector<std::string> texts() {
+        std::vector<std::string> list(size(1u << 24));
+        for (std::string& s : list) s = text();
+        return list;
+    }
+    Diagnostic diagnostic() {
+        Diagnostic d;
+        d.severity = byte() == 'e' ? Severity::Error : Severity::Warning;
+        d.file = path_;
+        std::int32_t at[2] = {0, 0};
+        bytes(at, sizeof at);
+        d.line = at[0], d.column = at[1];
+        d.field = text(), d.message = text();
+        return d;
+    }
+
+private:
+    int fd_;
+    fs::path path_;
+};
+
+void sendContents(PipeWriter& out, const FileContents& c) {
+    out.byte(kContents);
+    out.texts(c.channels), out.text(c.time), out.texts(c.ignored);
+    out.size(c.problems.size());
+    for (const Diagnostic& d : c.problems) out.diagnostic(d);
+    out.size(c.demos.size());
+    for (const Demonstration& d : c.demos) {
+        out.text(d.id);
+        out.size(std::uint64_t(d.values.rows())), out.size(std::uint64_t(d.values.cols()));
+        out.bytes(d.time.data(), sizeof(double) * std::size_t(d.time.size()));
+        out.bytes(d.values.data(), sizeof(double) * std::size_t(d.values.size()));
+    }
+}
+
+FileContents receiveContents(PipeReader& in, const fs::path& path) {
+    FileContents c;
+    c.channels = in.texts(), c.time = in.text(), c.ignored = in.texts();
+    c.problems.resize(in.size(1u << 24));
+    for (Diagnostic& d : c.problems) d = in.diagnostic();
+    c.demos.resize(in.size(1u << 24));
+    for (Demonstration& d : c.demos) {
+        d.id = in.text();
+        d.source = path;
+        const auto rows = Eigen::Index(in.size(1u << 31));
+        const auto cols = Eigen::Index(in.size(1u << 20));
+        d.time.resize(rows);
+        d.values.resize(rows, cols);
+        in.bytes(d.time.data(), sizeof(double) * std::size_t(rows));
+        in.bytes(d.values.data(), sizeof(double) * std::size_t(rows * cols));
+    }
+    return c;
+}
+
+// The child: reads the file, answers on `fd`, and ends without the parent's atexit handlers.
+[[noreturn]] void readInChild(int fd, const fs::path& path, const ImportOptions& options) {
+    PipeWriter out(fd);
+    try {
+        sendContents(out, readInThisProcess(path, options));
+    } catch (const InputError& e) {
+        out.byte(kInputError);
+        out.diagnostic(e.diagnostic());
+    } catch (...) {
+        ::_exit(4);
+    }
+    out.byte(kEnd);
+    ::_exit(0);
+}
+
+std::string howItEnded(int status) {
+    if (WIFSIGNALED(status))
+        return "signal " + std::to_string(WTERMSIG(status)) + ", " + strsignal(WTERMSIG(status));
+    return "exit code " + std::to_string(WEXITSTATUS(status));
+}
+
+}  // namespace
+
+FileContents readHdf5File(const fs::path& path, const ImportOptions& options) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+        failAt(path, 0, 0, std::string("cannot start the HDF5 reader: ") + std::strerror(errno));
+    const pid_t child = ::fork();
+    if (child == 0) {
+        ::close(fds[0]);
+        readInChild(fds[1], path, options);
+    }
+    ::close(fds[1]);
+    if (child < 0) {
+        ::close(fds[0]);
+        failAt(path, 0, 0, std::string("cannot start the HDF5 reader: ") + std::strerror(errno));
+    }
+    PipeReader in(fds[0], path);
+    std::optional<FileContents> contents;
+    std::optional<Diagnostic> refused;
+    try {
+        const char kind = in.byte();
+        if (kind == kContents) contents = receiveContents(in, path);
+        if (kind == kInputError) refused = in.diagnostic();
+        if (in.byte() != kEnd) throw PipeReader::Truncated{};
+    } catch (const PipeReader::Truncated&) {
+        contents.reset(), refused.reset();
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (refused) throw InputError(*refused);
+    if (!contents || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        failAt(path, 0, 0,
+               "the HDF5 reader stopped before it finished (" + howItEnded(status) +
+                   "): the file is damaged, or libhdf5 cannot read it");
+    return std::move(*contents);
 }
 
 }  // namespace sb

@@ -143,5 +143,27 @@ TEST(Hdf5Import, BadFilesNameTheDatasetPath) {
     }
 }
 
+// libhdf5 1.10 reads from a NULL pointer on this file (found by tests/fuzz): the reader runs in
+// a child process, so the import ends with an error naming the file, and this process lives on.
+TEST(Hdf5Import, AFileThatCrashesLibhdf5CostsAnErrorNotTheProgram) {
+    TempDir dir;
+    const std::filesystem::path file = dir / "damaged.hdf5";
+    std::filesystem::copy_file(std::filesystem::path(SKILLBENCH_TEST_DATA) /
+                                   "fuzz/hdf5/crash-8395188c8f137144bb2aed0a2d37d07afebff65a",
+                               file);
+    for (int again = 0; again < 2; ++again) {
+        try {
+            importDataset(file);
+            FAIL();
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.diagnostic().file, file) << e.what();
+            EXPECT_NE(std::string(e.what()).find("the HDF5 reader stopped before it finished"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_EQ(importDataset(robomimicFile(dir)).dataset.demos.size(), 3u);  // and reads on
+}
+
 }  // namespace
 }  // namespace sb
