@@ -1,7 +1,9 @@
 // .npy reader: magic, version, the Python-literal header dict, then little-endian data.
 #include "core/data/npy_array.h"
 
+#include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -9,7 +11,6 @@
 #include <string_view>
 
 #include "core/util/diagnostic.h"
-#include "core/util/text_file.h"
 
 namespace sb {
 namespace {
@@ -115,6 +116,8 @@ private:
     std::size_t pos_ = 0;
 };
 
+constexpr std::size_t kLongestHeader = 1 << 20;
+
 struct Layout {
     std::size_t headerEnd = 0;  // offset of the first data byte
     std::string_view header;
@@ -140,6 +143,11 @@ Layout readPreamble(std::string_view bytes, const fs::path& file) {
         length |= byte(10) << 16 | byte(11) << 24;
         start = 12;
     }
+    if (length > kLongestHeader) {
+        failAt(file, 0, 0,
+               "the .npy header claims " + std::to_string(length) +
+                   " bytes (numpy writes a few hundred: a damaged file?)");
+    }
     if (bytes.size() - start < length) {
         failAt(file, 0, 0,
                "truncated .npy header: " + std::to_string(length) + " bytes announced, " +
@@ -150,7 +158,7 @@ Layout readPreamble(std::string_view bytes, const fs::path& file) {
 
 struct Dtype {
     std::size_t size = 0;
-    char kind = 'f';  // 'f' float, 'i' signed, 'u' unsigned
+    char kind = 'f';
 };
 
 Dtype parseDtype(const std::string& descr, const fs::path& file) {
@@ -219,33 +227,58 @@ std::string shapeText(const std::vector<std::size_t>& shape) {
     return s + (shape.size() == 1 ? ",)" : ")");
 }
 
-NpyArray readNpyArray(const fs::path& file) {
-    const std::string bytes = readWholeFile(file);
-    const Layout layout = readPreamble(bytes, file);
+NpyFile::NpyFile(const fs::path& file) : file_(file), in_(nullptr, &std::fclose) {
+    errno = 0;
+    in_.reset(std::fopen(file.c_str(), "rb"));
+    if (!in_) failAt(file, 0, 0, std::string("cannot open file: ") + std::strerror(errno));
+    std::error_code ec;
+    const std::size_t fileSize = fs::file_size(file, ec);
+    if (ec) failAt(file, 0, 0, "cannot read file: " + ec.message());
+    std::string head(std::min<std::size_t>(fileSize, 12 + kLongestHeader), '\0');
+    if (std::fread(head.data(), 1, head.size(), in_.get()) != head.size())
+        failAt(file, 0, 0, std::string("cannot read file: ") + std::strerror(errno));
+    const Layout layout = readPreamble(head, file);
     const auto dict = HeaderParser(layout.header, file).parse();
-    NpyArray array;
-    array.dtype = headerKey(dict, "descr", HeaderValue::String, file).text;
-    const Dtype type = parseDtype(array.dtype, file);
+    dtype_ = headerKey(dict, "descr", HeaderValue::String, file).text;
+    const Dtype type = parseDtype(dtype_, file);
     if (headerKey(dict, "fortran_order", HeaderValue::Bool, file).flag) {
         failAt(file, 0, 0,
                "Fortran-order arrays are not supported; save a C-order array "
                "(numpy.ascontiguousarray)",
                "fortran_order");
     }
-    array.shape = headerKey(dict, "shape", HeaderValue::Tuple, file).dims;
-    const std::size_t available = bytes.size() - layout.headerEnd;
-    const std::size_t needed = neededBytes(array.shape, type.size);
+    shape_ = headerKey(dict, "shape", HeaderValue::Tuple, file).dims;
+    const std::size_t available = fileSize - layout.headerEnd;
+    const std::size_t needed = neededBytes(shape_, type.size);
     if (needed != available) {
         const std::string need = needed == kTooMany ? "too many" : std::to_string(needed);
         failAt(file, 0, 0,
                std::string(needed > available ? "truncated data: " : "extra data: ") + "shape " +
-                   shapeText(array.shape) + " of " + array.dtype + " needs " + need +
+                   shapeText(shape_) + " of " + dtype_ + " needs " + need +
                    " bytes, the file has " + std::to_string(available));
     }
-    const std::size_t count = needed / type.size;
-    array.data.resize(count);
-    const char* p = bytes.data() + layout.headerEnd;
-    for (std::size_t i = 0; i < count; ++i) array.data[i] = element(p + i * type.size, type);
+    elements_ = needed / type.size;
+    itemSize_ = type.size;
+    kind_ = type.kind;
+    dataStart_ = layout.headerEnd;
+}
+
+void NpyFile::read(std::size_t first, std::size_t count, double* out) {
+    if (first > elements_ || count > elements_ - first)
+        throw Error("NpyFile::read past the end of " + file_.string());
+    buffer_.resize(count * itemSize_);
+    errno = 0;
+    if (fseeko(in_.get(), off_t(dataStart_ + first * itemSize_), SEEK_SET) != 0 ||
+        std::fread(buffer_.data(), 1, buffer_.size(), in_.get()) != buffer_.size())
+        failAt(file_, 0, 0, std::string("cannot read file: ") + std::strerror(errno));
+    const Dtype type{itemSize_, kind_};
+    for (std::size_t i = 0; i < count; ++i) out[i] = element(buffer_.data() + i * itemSize_, type);
+}
+
+NpyArray readNpyArray(const fs::path& file) {
+    NpyFile in(file);
+    NpyArray array{in.dtype(), in.shape(), std::vector<double>(in.elements())};
+    in.read(0, in.elements(), array.data.data());
     return array;
 }
 

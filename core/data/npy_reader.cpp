@@ -9,15 +9,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void requireFinite(const NpyArray& array, const fs::path& file) {
-    for (std::size_t i = 0; i < array.data.size(); ++i) {
-        if (std::isfinite(array.data[i])) continue;
+// `values` are elements [first, first + count) of an array of `shape`.
+void requireFinite(const double* values, std::size_t count, std::size_t first,
+                   const std::vector<std::size_t>& shape, const fs::path& file) {
+    for (std::size_t i = 0; i < count; ++i) {
+        if (std::isfinite(values[i])) continue;
         // Turn the flat index back into the array's index for the message.
         std::string index;
-        std::size_t rest = i;
-        for (std::size_t k = array.shape.size(); k-- > 0;) {
-            index = std::to_string(rest % array.shape[k]) + (index.empty() ? "" : ", ") + index;
-            rest /= array.shape[k];
+        std::size_t rest = first + i;
+        for (std::size_t k = shape.size(); k-- > 0;) {
+            index = std::to_string(rest % shape[k]) + (index.empty() ? "" : ", ") + index;
+            rest /= shape[k];
         }
         failAt(file, 0, 0, "non-finite value (NaN or infinity) at index [" + index + "]");
     }
@@ -49,7 +51,7 @@ Eigen::MatrixXd loadTime(const fs::path& timeFile, std::size_t demos, std::size_
                    ", " + std::to_string(samples) + ")",
                "shape");
     }
-    requireFinite(array, timeFile);
+    requireFinite(array.data.data(), array.data.size(), 0, s, timeFile);
     for (std::size_t n = 0; n < demos; ++n) {
         for (std::size_t t = 0; t < samples; ++t) {
             time(n, t) = array.data[(shared ? 0 : n * samples) + t];
@@ -61,8 +63,8 @@ Eigen::MatrixXd loadTime(const fs::path& timeFile, std::size_t demos, std::size_
 }  // namespace
 
 FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
-    const NpyArray array = readNpyArray(file);
-    const auto& s = array.shape;
+    NpyFile array(file);
+    const auto& s = array.shape();
     if (s.size() != 2 && s.size() != 3) {
         failAt(file, 0, 0,
                "expected shape (N, T, D) or (T, D) (demos, samples, channels), got " + shapeText(s),
@@ -71,7 +73,6 @@ FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
     const bool single = s.size() == 2;
     const std::size_t demos = single ? 1 : s[0], samples = s[s.size() - 2], width = s.back();
     if (demos == 0 || width == 0) failAt(file, 0, 0, "no demonstrations or no channels", "shape");
-    requireFinite(array, file);
 
     std::vector<std::string> names;
     for (std::size_t d = 0; d < width; ++d) names.push_back("ch" + std::to_string(d));
@@ -89,7 +90,10 @@ FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
     contents.time = timeFile.empty() ? "sample index" : timeFile.filename().string();
     for (int c : pick) contents.channels.push_back(names[c]);
     const std::string stem = file.stem().string();
+    std::vector<double> rows(samples * width);  // one demo's, read from the file in turn
     for (std::size_t n = 0; n < demos; ++n) {
+        array.read(n * rows.size(), rows.size(), rows.data());
+        requireFinite(rows.data(), rows.size(), n * rows.size(), s, file);
         Demonstration demo;
         demo.id = single ? stem : indexedId(stem, n, demos);
         demo.source = file;
@@ -97,7 +101,7 @@ FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
         demo.values.resize(samples, pick.size());
         for (std::size_t t = 0; t < samples; ++t) {
             for (std::size_t k = 0; k < pick.size(); ++k) {
-                demo.values(t, k) = array.data[(n * samples + t) * width + pick[k]];
+                demo.values(t, k) = rows[t * width + pick[k]];
             }
         }
         auto where = [&](int, Diagnostic& d) {
