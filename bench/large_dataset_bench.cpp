@@ -8,82 +8,20 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
-#include <cmath>
-#include <cstdint>
 #include <fstream>
 #include <string>
 
 #include "core/data/importer.h"
-#include "core/util/atomic_file.h"
+#include "tests/support/large_dataset.h"
 #include "tests/support/temp_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kDemos = 5000, kSamples = 1000, kChannels = 8;
-constexpr double kDataBytes = double(kDemos) * kSamples * kChannels * sizeof(double);
-
-// Sample i of demo d: a reach whose target and speed vary with d, orientation turning a little,
-// the gripper closing half-way.
-void sample(int d, int i, float* out) {
-    const double s = double(i) / (kSamples - 1), ease = s * s * (3 - 2 * s);
-    const double turn = 0.3 * std::sin(3.14159 * s) * (d % 3);
-    out[0] = float(0.1 + (0.3 + 0.05 * (d % 7)) * ease);
-    out[1] = float((-0.3 + 0.1 * (d % 5)) * ease);
-    out[2] = float(0.45 - 0.2 * std::sin(3.14159 * s));
-    out[3] = float(std::sin(turn / 2));  // qx
-    out[4] = 0.0f, out[5] = 0.0f;        // qy, qz
-    out[6] = float(std::cos(turn / 2));  // qw
-    out[7] = s < 0.5 ? 1.0f : 0.0f;
-}
-
 const fs::path& dataFolder() {
     static const sb::test::TempDir dir;
     return dir.path();
-}
-
-fs::path csvFolder() {
-    const fs::path folder = dataFolder() / "csv";
-    if (fs::exists(folder)) return folder;
-    fs::create_directories(folder);
-    float v[kChannels];
-    for (int d = 0; d < kDemos; ++d) {
-        std::string text = "t,x,y,z,qx,qy,qz,qw,gripper\n";
-        char line[256];
-        for (int i = 0; i < kSamples; ++i) {
-            sample(d, i, v);
-            std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.0f\n",
-                          0.01 * i, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
-            text += line;
-        }
-        char name[32];
-        std::snprintf(name, sizeof name, "demo_%04d.csv", d);
-        std::ofstream(folder / name, std::ios::binary) << text;
-    }
-    return folder;
-}
-
-fs::path npyFile() {
-    const fs::path file = dataFolder() / "demos.npy";
-    if (fs::exists(file)) return file;
-    std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" +
-                         std::to_string(kDemos) + ", " + std::to_string(kSamples) + ", " +
-                         std::to_string(kChannels) + "), }";
-    header.append(64 - (10 + header.size() + 1) % 64, ' ');
-    header += '\n';
-    std::ofstream out(file, std::ios::binary);
-    const std::uint16_t length = std::uint16_t(header.size());
-    out.write("\x93NUMPY\x01\x00", 8);
-    out.write(reinterpret_cast<const char*>(&length), 2);
-    out << header;
-    float v[kChannels];
-    for (int d = 0; d < kDemos; ++d)
-        for (int i = 0; i < kSamples; ++i) {
-            sample(d, i, v);
-            out.write(reinterpret_cast<const char*>(v), sizeof v);
-        }
-    return file;
 }
 
 // A field of /proc/self/status in kB (VmRSS: now, VmHWM: the peak).
@@ -111,16 +49,17 @@ void measureImport(benchmark::State& state, const fs::path& path, const sb::Impo
         state.ResumeTiming();
         {
             const sb::ImportResult r = sb::importDataset(path, o);
-            if (r.dataset.demos.size() != kDemos) state.SkipWithError("not every demo was read");
+            if (r.dataset.demos.size() != sb::test::kLargeDemos)
+                state.SkipWithError("not every demo was read");
         }
         peakMb = (statusKb("VmHWM") - before) / 1024.0;
     }
     state.counters["peak_mb"] = peakMb;
-    state.counters["peak_over_data"] = peakMb * 1024 * 1024 / kDataBytes;
+    state.counters["peak_over_data"] = peakMb * 1024 * 1024 / sb::test::kLargeDataBytes;
 }
 
 void BM_ImportCsvFolder(benchmark::State& state) {
-    measureImport(state, csvFolder(), {});
+    measureImport(state, sb::test::writeLargeCsvFolder(dataFolder() / "csv"), {});
 }
 BENCHMARK(BM_ImportCsvFolder)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
@@ -130,7 +69,7 @@ void BM_ImportNpy(benchmark::State& state) {
     o.pose.orientationForm = sb::OrientationForm::QuatXyzw;
     o.pose.orientation = {"ch3", "ch4", "ch5", "ch6"};
     o.pose.gripper = "ch7";
-    measureImport(state, npyFile(), o);
+    measureImport(state, sb::test::writeLargeNpy(dataFolder() / "demos.npy"), o);
 }
 BENCHMARK(BM_ImportNpy)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

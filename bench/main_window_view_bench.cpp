@@ -8,10 +8,12 @@
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -19,7 +21,9 @@
 #include <filesystem>
 
 #include "core/sim/demonstrator.h"
+#include "tests/support/large_dataset.h"
 #include "widgets/data/data_controller.h"
+#include "widgets/data/demonstrations_panel.h"
 #include "widgets/shell/app_settings.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
@@ -101,6 +105,63 @@ BENCHMARK(BM_ImportEventLoopGap)
     ->Arg(20)
     ->Arg(100)
     ->Iterations(5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The large dataset (5,000 demos x 1,000 samples x 8 channels, tests/support/large_dataset.h):
+// the longest wait while it imports (gap_ms, import_ms), then while the demo table is scrolled
+// from top to bottom in 50 steps, each selecting a demo so the plot and the 3D view redraw
+// (scroll_gap_ms; 20 ms between steps, as a fast scroll-wheel spin), and from the start of a
+// two-job discovery on all of it to one second after its first progress (discovery_gap_ms).
+void BM_LargeImportAndScrollEventLoopGap(benchmark::State& state) {
+    QTemporaryDir data;
+    const std::filesystem::path folder =
+        sb::test::writeLargeCsvFolder(data.path().toStdString() + "/large");
+    Window w;
+    if (!w.exposed) {
+        state.SkipWithError("the window was not exposed (run under xvfb-run)");
+        return;
+    }
+    QTableView* table = w.window.data()->panel()->table();
+    for (auto _ : state) {
+        GapMeter importing;
+        if (!w.import(QString::fromStdString(folder.string()))) {
+            state.SkipWithError("the import failed");
+            return;
+        }
+        state.counters["gap_ms"] = double(importing.worstMs());
+        state.counters["import_ms"] = double(importing.elapsedMs());
+        GapMeter scrolling;
+        const int rows = table->model()->rowCount();
+        for (int step = 0; step <= 50; ++step) {
+            const int row = std::min(rows - 1, step * rows / 50);
+            table->selectRow(row);
+            table->scrollTo(table->model()->index(row, 0));
+            QTest::qWait(20);
+        }
+        state.counters["scroll_gap_ms"] = double(scrolling.worstMs());
+        state.counters["demos"] = double(rows);
+
+        sb::TrainingPanel* panel = w.window.training()->panel();
+        panel->sizesEdit()->setText("2,3");
+        panel->seedsSpin()->setValue(1);
+        panel->iterationsSpin()->setValue(200000);  // longer than the measurement: it is stopped
+        panel->jobsSpin()->setValue(2);
+        GapMeter discovering;
+        if (!panel->start() ||
+            !QTest::qWaitFor([&] { return panel->overallBar()->value() > 0; }, kTimeoutMs)) {
+            state.SkipWithError("the discovery did not start");
+            return;
+        }
+        QTest::qWait(1000);
+        state.counters["discovery_gap_ms"] = double(discovering.worstMs());
+        panel->stopAndWait();
+        std::filesystem::remove_all(panel->folder());
+        panel->forgetFolder();
+    }
+}
+BENCHMARK(BM_LargeImportAndScrollEventLoopGap)
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

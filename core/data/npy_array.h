@@ -2,8 +2,8 @@
 #pragma once
 
 #include <cstddef>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +17,7 @@ namespace sb {
 class NpyFile {
 public:
     explicit NpyFile(const std::filesystem::path& file);
-    const std::string& dtype() const { return dtype_; }     // as in the header, e.g. "<f8"
+    const std::string& dtype() const { return dtype_; }  // as in the header, e.g. "<f8"
     const std::vector<std::size_t>& shape() const { return shape_; }  // C order
     std::size_t elements() const { return elements_; }
     // Elements [first, first + count) in C order, each converted to double.

@@ -71,10 +71,8 @@ EeTrajectory thinned(const EeTrajectory& path, std::size_t most) {
 
 }  // namespace
 
-std::shared_ptr<const KitchenReplay> demoReplay(const KitchenScene& scene, const Dataset& dataset,
-                                                const std::vector<int>& demos,
-                                                std::size_t maxSamples,
-                                                std::shared_ptr<const RobotModel> robot) {
+ReplayPaths demoPaths(const Dataset& dataset, const std::vector<int>& demos,
+                      std::size_t maxSamples) {
     ReplayPaths paths;
     for (int d : demos) {
         const Demonstration& demo = dataset.demos.at(std::size_t(d));
@@ -82,10 +80,22 @@ std::shared_ptr<const KitchenReplay> demoReplay(const KitchenScene& scene, const
                                                            dataset.channels, &dataset.poseMap),
                                       maxSamples));
     }
+    return paths;
+}
+
+std::shared_ptr<const KitchenReplay> demoReplay(const KitchenScene& scene, ReplayPaths paths,
+                                                std::shared_ptr<const RobotModel> robot) {
     EeTrajectory played = paths.demos.empty() ? EeTrajectory{} : paths.demos.front();
     const WorldState start = replayStart(scene, played);
     return std::make_shared<const KitchenReplay>(scene, start, std::move(played), std::move(paths),
                                                  std::move(robot));
+}
+
+std::shared_ptr<const KitchenReplay> demoReplay(const KitchenScene& scene, const Dataset& dataset,
+                                                const std::vector<int>& demos,
+                                                std::size_t maxSamples,
+                                                std::shared_ptr<const RobotModel> robot) {
+    return demoReplay(scene, demoPaths(dataset, demos, maxSamples), std::move(robot));
 }
 
 EeTrajectory decodedSkillTrajectory(const VqCnmp& model, int code, int samples, double duration) {

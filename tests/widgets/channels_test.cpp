@@ -442,8 +442,16 @@ void ChannelsTest::plotCursorFollowsTheTimelineOfTheDemosReplayed() {
     sb::DemonstrationsPanel* panel = window.data()->panel();
     sb::ChannelPlot* plot = panel->plot();
     panel->selectDemos({0, 1});
+    // The arm's IK runs on a worker thread: the replay of both demos comes a moment later.
+    const auto showsBoth = [&] {
+        const sb::RobotViewPanel* v = window.robotView()->panel();
+        if (!v || !v->replay()) return false;
+        const auto lines = v->replay()->describe(0.0).polylines;
+        return std::any_of(lines.begin(), lines.end(),
+                           [](const auto& l) { return l.id == "demo/1"; });
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(showsBoth(), 20000);
     sb::RobotViewPanel* view = window.robotView()->panel();
-    QVERIFY(view && view->replay());
 
     // The robot plays the first demo; the plot's cursor is at its time.
     const sb::Dataset& dataset = *window.session()->dataset();

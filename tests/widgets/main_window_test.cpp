@@ -1,6 +1,8 @@
 // GUI test of the main window: import, demo list and filter, channel plot, problem list,
 // project save/load and the unsaved-changes question. Runs under xvfb-run (label gui).
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <QChart>
 #include <QComboBox>
 #include <QDir>
@@ -601,11 +603,22 @@ void MainWindowTest::importCanBeCancelled() {
         QVERIFY(window_->statusBar()->grab().save(QString::fromLocal8Bit(dir) + "/importing.png"));
     }
     QTest::mouseClick(cancel, Qt::LeftButton);
-    {
-        std::ofstream writer(pipe.toStdString());  // lets the worker finish the first file
-        writer << "t,x,y,z,gripper\n0,0.1,0.2,0.3,1\n1,0.2,0.3,0.4,0\n";
+    // Lets the worker finish the first file once it opens it; a worker that saw the cancel
+    // before opening it never will (a blocking open would then wait for ever).
+    QElapsedTimer waited;
+    waited.start();
+    int writer = -1;
+    while (writer < 0 && spy.count() == 0) {
+        if (waited.elapsed() > kImportTimeoutMs) QFAIL("the import hangs");
+        writer = ::open(pipe.toLocal8Bit().constData(), O_WRONLY | O_NONBLOCK);
+        if (writer < 0) QTest::qWait(10);
     }
-    QVERIFY(spy.wait(kImportTimeoutMs));
+    if (writer >= 0) {
+        const std::string text = "t,x,y,z,gripper\n0,0.1,0.2,0.3,1\n1,0.2,0.3,0.4,0\n";
+        QCOMPARE(::write(writer, text.data(), text.size()), ssize_t(text.size()));
+        ::close(writer);
+    }
+    QVERIFY(spy.count() > 0 || spy.wait(kImportTimeoutMs));
     QCOMPARE(spy.first().first().toBool(), false);
     QCOMPARE(window_->data()->panel()->model()->rowCount(), 5);  // the good folder still
     QCOMPARE(window_->session()->isModified(), modified);
@@ -650,7 +663,7 @@ void MainWindowTest::newFromBuiltInKitchen() {
     };
     QCOMPARE(paths(), 1);
     window_->data()->panel()->selectDemos({1, 2});
-    QCOMPARE(paths(), 2);
+    QTRY_COMPARE(paths(), 2);  // the arm's IK runs on a worker thread
     const sb::KitchenReplay& replay = *view->replay();
     QVERIFY(replay.hasRobot());
     QVERIFY(replay.unreachableSamples().empty());

@@ -167,6 +167,7 @@ void SkillsController::showSkill(int row) {
 }
 
 void SkillsController::play(std::shared_ptr<const KitchenReplay> replay) {
+    ++replayRequests_;  // a demo replay computed meanwhile no longer shows what was asked for
     RobotViewPanel* view = view_.show();
     connect(view->timeline(), &Timeline::timeChanged, this, &SkillsController::followTimeline,
             Qt::UniqueConnection);
@@ -202,10 +203,32 @@ void SkillsController::showDemos(const std::vector<int>& demos) {
     const Dataset* dataset = host_.dataset();
     if (!dataset || demos.empty()) return;
     try {
-        play(demoReplay(view_.scene(), *dataset, demos, kDemoReplaySamples, view_.robot()));
+        pendingDemos_ = demoPaths(*dataset, demos, kDemoReplaySamples);
     } catch (const Error&) {
-        // No position is mapped: the plot shows the channels, the 3D view stays as it was.
+        return;  // No position is mapped: the plot shows the channels, the 3D view stays as it was.
     }
+    ++replayRequests_;
+    if (!replayWork_.isRunning()) startDemoReplay();
+}
+
+void SkillsController::startDemoReplay() {
+    if (!pendingDemos_) return;
+    const int request = replayRequests_;
+    replayWork_.start([this, request, scene = view_.scene(), robot = view_.robot(),
+                       paths = std::move(*pendingDemos_)](
+                          std::stop_token, const BackgroundWork::Post& post) mutable {
+        std::shared_ptr<const KitchenReplay> replay;
+        try {
+            replay = demoReplay(scene, std::move(paths), std::move(robot));
+        } catch (const Error&) {
+            // Leaves the 3D view as it was, like a demo without a mapped position.
+        }
+        post.last([this, request, replay = std::move(replay)]() mutable {
+            if (replay && request == replayRequests_) play(std::move(replay));
+            startDemoReplay();
+        });
+    });
+    pendingDemos_.reset();
 }
 
 }  // namespace sb

@@ -5,8 +5,12 @@
 
 #include <QObject>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/render/kitchen_replay.h"
+#include "widgets/shell/background_work.h"
 
 class QAction;
 class QUndoStack;
@@ -54,10 +58,13 @@ private:
     void showSkill(int row);
     // A skill's band goes when the user picks other demos; the demos picked are shown in 3D.
     void onDemoSelectionChanged(const std::vector<int>& demos);
-    // The demos as coloured paths in the 3D view, the robot playing the first.
+    // The demos as coloured paths in the 3D view, the robot playing the first. The arm's IK runs
+    // on a worker thread; demos picked while it runs wait for it, and only the newest are shown,
+    // so scrolling through thousands of demos never stalls the window.
     void showDemos(const std::vector<int>& demos);
+    void startDemoReplay();
     // Shows `replay` (of what the plot shows) in the 3D view; the plot's cursor follows its
-    // timeline while it is the one shown.
+    // timeline while it is the one shown. A demo replay still being computed is then dropped.
     void play(std::shared_ptr<const KitchenReplay> replay);
     void followTimeline(double t);
     void onLabelsChanged();
@@ -71,6 +78,9 @@ private:
     std::vector<int> skillDemos_;    // the demos selected for the skill whose band is shown
     bool selectingMembers_ = false;  // showSkill is selecting the skill's demos
     std::weak_ptr<const KitchenReplay> played_;  // the last replay play() showed
+    std::optional<ReplayPaths> pendingDemos_;    // the newest demos asked for, not yet started
+    int replayRequests_ = 0;           // a demo replay is shown only if nothing was asked for since
+    BackgroundWork replayWork_{this};  // last: joined before the members above go
 };
 
 }  // namespace sb
