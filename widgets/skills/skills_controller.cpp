@@ -24,7 +24,7 @@
 namespace sb {
 namespace {
 
-// Samples of a demonstration played in the 3D view: IK runs for each on the GUI thread.
+// Samples of a demonstration played in the 3D view (IK runs for each, on a worker thread).
 constexpr std::size_t kDemoReplaySamples = 300;
 
 }  // namespace
