@@ -22,8 +22,10 @@
 
 #include "core/sim/demonstrator.h"
 #include "tests/support/large_dataset.h"
+#include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/data_controller.h"
 #include "widgets/data/demonstrations_panel.h"
+#include "widgets/robot_view/robot_view_controller.h"
 #include "widgets/shell/app_settings.h"
 #include "widgets/shell/main_window.h"
 #include "widgets/shell/project_session.h"
@@ -59,7 +61,7 @@ private:
 // A window as a user sees it, with its settings in a folder of its own.
 struct Window {
     Window() {
-        window.session()->setUnsavedChangesPrompt([] { return QMessageBox::Discard; });
+        sb::test::quietPrompts(window);
         window.training()->setStopPrompt([] { return true; });
         window.resize(1500, 950);
         window.show();
@@ -108,8 +110,9 @@ BENCHMARK(BM_ImportEventLoopGap)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The large dataset (5,000 demos x 1,000 samples x 8 channels, tests/support/large_dataset.h):
-// the longest wait while it imports (gap_ms, import_ms), then while the demo table is scrolled
+// The large dataset (5,000 demos x 1,000 samples x 8 channels, tests/support/large_dataset.h),
+// imported into a window that already shows 20 demos in its 3D view: the longest wait while it
+// imports (gap_ms, import_ms), then while the demo table is scrolled
 // from top to bottom in 50 steps, each selecting a demo so the plot and the 3D view redraw
 // (scroll_gap_ms; 20 ms between steps, as a fast scroll-wheel spin), and from the start of a
 // two-job discovery on all of it to one second after its first progress (discovery_gap_ms).
@@ -123,6 +126,21 @@ void BM_LargeImportAndScrollEventLoopGap(benchmark::State& state) {
         return;
     }
     QTableView* table = w.window.data()->panel()->table();
+    {
+        // The 3D view opens with the first replay shown: Qt3D and Mesa start once per window,
+        // whatever the data. That start is measured apart (first_view_gap_ms), on 20 demos.
+        QTemporaryDir small;
+        sb::writeKitchenDataset(small.path().toStdString(), 2, 1);
+        GapMeter opening;
+        if (!w.import(small.path()) ||
+            !QTest::qWaitFor([&] { return w.window.robotView()->panel() != nullptr; },
+                             kTimeoutMs)) {
+            state.SkipWithError("the 3D view did not open");
+            return;
+        }
+        QTest::qWait(500);
+        state.counters["first_view_gap_ms"] = double(opening.worstMs());
+    }
     for (auto _ : state) {
         GapMeter importing;
         if (!w.import(QString::fromStdString(folder.string()))) {
