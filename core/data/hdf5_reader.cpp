@@ -408,6 +408,14 @@ FileContents readHdf5File(const fs::path& path, const ImportOptions& options) {
         ::close(fds[0]);
         failAt(path, 0, 0, std::string("cannot start the HDF5 reader: ") + std::strerror(errno));
     }
+    // Closing the pipe ends a child still writing (SIGPIPE); its status says how it ended.
+    const auto reap = [&] {
+        ::close(fds[0]);
+        int status = 0;
+        while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+        }
+        return status;
+    };
     PipeReader in(fds[0], path);
     std::optional<FileContents> contents;
     std::optional<Diagnostic> refused;
@@ -418,11 +426,11 @@ FileContents readHdf5File(const fs::path& path, const ImportOptions& options) {
         if (in.byte() != kEnd) throw PipeReader::Truncated{};
     } catch (const PipeReader::Truncated&) {
         contents.reset(), refused.reset();
+    } catch (...) {
+        reap();
+        throw;
     }
-    ::close(fds[0]);
-    int status = 0;
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
+    const int status = reap();
     if (refused) throw InputError(*refused);
     if (!contents || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         failAt(path, 0, 0,
