@@ -10,6 +10,7 @@ option(SKILLBENCH_BUILD_TESTS "Build the tests" ON)
 option(SKILLBENCH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SKILLBENCH_SANITIZE "Build with AddressSanitizer + UBSan (no benchmarks, no packaging)" OFF)
 option(SKILLBENCH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies the sanitizers)" OFF)
+option(SKILLBENCH_TSAN "Build with ThreadSanitizer: the libraries and the threaded tests only" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -44,7 +45,10 @@ if(SKILLBENCH_FUZZ)
 endif()
 # Not with the sanitizers: GCC 12 then flags Eigen's AVX-512 reductions as uninitialized (a false
 # positive that -Werror turns into a failed build), and the sanitizer build is not about speed.
-if(SKILLBENCH_NATIVE AND NOT SKILLBENCH_SANITIZE)
+if(SKILLBENCH_TSAN AND SKILLBENCH_SANITIZE)
+    message(FATAL_ERROR "ThreadSanitizer and AddressSanitizer need separate builds")
+endif()
+if(SKILLBENCH_NATIVE AND NOT SKILLBENCH_SANITIZE AND NOT SKILLBENCH_TSAN)
     add_compile_options(-march=native)
 endif()
 if(SKILLBENCH_SANITIZE)
@@ -52,6 +56,30 @@ if(SKILLBENCH_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
     add_link_options(-fsanitize=address,undefined)
 endif()
+if(SKILLBENCH_TSAN)
+    set(SKILLBENCH_BUILD_BENCH OFF)
+    add_compile_options(-fsanitize=thread)
+    add_link_options(-fsanitize=thread)
+endif()
+
+# Precompiled headers for the clang builds (the sanitizer and fuzz builds of scripts/test): the
+# standard, Eigen and JSON headers nearly every file includes, and GoogleTest or the Qt widget
+# headers where those are used. A target gets them with sb_precompile(target core|test|qt|qt-test).
+# Not with GCC 12: through a precompiled header, libstdc++'s own false positives
+# (-Warray-bounds, -Wstringop-overflow in std::string) are no longer hidden as system-header ones.
+option(SKILLBENCH_PCH "Precompile the common headers in clang builds (quicker builds)" ON)
+set(sb_pch_core "${CMAKE_CURRENT_SOURCE_DIR}/core/model/eigen_gcc12.h"
+    <algorithm> <cmath> <cstdint> <filesystem> <functional> <map> <memory> <optional>
+    <stdexcept> <string> <string_view> <vector> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>)
+set(sb_pch_test ${sb_pch_core} <gtest/gtest.h>)
+set(sb_pch_qt ${sb_pch_core} <QObject> <QString> <QWidget> <QLabel> <QPushButton> <QComboBox>
+    <QVBoxLayout> <QHBoxLayout>)
+set(sb_pch_qt-test ${sb_pch_qt} <QTest> <QSignalSpy>)
+function(sb_precompile target kind)
+    if(SKILLBENCH_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        target_precompile_headers(${target} PRIVATE ${sb_pch_${kind}})
+    endif()
+endfunction()
 
 # Core dependencies (no Qt).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -68,7 +96,9 @@ if(SKILLBENCH_BUILD_GUI)
     qt_standard_project_setup()
     add_subdirectory(widgets)
 endif()
-add_subdirectory(app)
+if(NOT SKILLBENCH_TSAN)
+    add_subdirectory(app)
+endif()
 if(SKILLBENCH_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
@@ -77,6 +107,6 @@ if(SKILLBENCH_BUILD_BENCH)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
 endif()
-if(NOT SKILLBENCH_SANITIZE)
+if(NOT SKILLBENCH_SANITIZE AND NOT SKILLBENCH_TSAN)
     add_subdirectory(packaging)
 endif()

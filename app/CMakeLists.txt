@@ -2,6 +2,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(cli_sources)
     add_executable(skillbench-cli ${cli_sources})
+    sb_precompile(skillbench-cli core)
     target_link_libraries(skillbench-cli PRIVATE skillbench_core)
     target_compile_definitions(skillbench-cli PRIVATE SKILLBENCH_VERSION="${PROJECT_VERSION}")
     install(TARGETS skillbench-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,7 @@
 function(sb_core_module name)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
     add_library(skillbench_${name} STATIC ${sources})
+    sb_precompile(skillbench_${name} core)
     foreach(dependency ${ARGN})
         if(TARGET skillbench_${dependency})
             target_link_libraries(skillbench_${name} PUBLIC skillbench_${dependency})

@@ -10,9 +10,19 @@ set(SKILLBENCH_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(sb_test_links_data skillbench_data skillbench_sim)  # demos from the kitchen demonstrator
 set(sb_test_links_sim skillbench_sim skillbench_discovery)  # labeler checks use the metrics
 
+# A ThreadSanitizer build (SKILLBENCH_TSAN) builds only the programs whose code runs on several
+# threads: the fold's worker pool, the mesh cache, OSMesa renders, the HTTP client and its
+# loopback servers, and the GUI's background tasks.
+set(sb_threaded_tests test_core_util test_core_robot test_core_discovery test_core_render
+    test_core_vlm test_widgets_training test_widgets_labeling test_widgets_plan_panel
+    test_widgets_proposals)
 function(sb_add_gtest name label links)
+    if(SKILLBENCH_TSAN AND NOT name IN_LIST sb_threaded_tests)
+        return()
+    endif()
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE ${links} GTest::gtest GTest::gtest_main)
+    sb_precompile(${name} test)
     set_target_properties(${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
     target_compile_definitions(${name} PRIVATE SKILLBENCH_TEST_DATA="${SKILLBENCH_TEST_DATA}")
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
@@ -42,7 +52,7 @@ add_executable(foreign-demos tools/foreign_demos.cpp)
 target_link_libraries(foreign-demos PRIVATE skillbench_sim)
 set_target_properties(foreign-demos PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 
-if(NOT SKILLBENCH_SANITIZE)
+if(NOT SKILLBENCH_SANITIZE AND NOT SKILLBENCH_TSAN)
     # CLI tests run the real skillbench-cli binary on files on disk.
     file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
     if(cli_tests)
@@ -53,7 +63,9 @@ if(NOT SKILLBENCH_SANITIZE)
     endif()
 endif()
 
-add_subdirectory(fuzz)
+if(NOT SKILLBENCH_TSAN)
+    add_subdirectory(fuzz)
+endif()
 
 if(SKILLBENCH_BUILD_GUI)
     add_subdirectory(widgets)

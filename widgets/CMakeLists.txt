@@ -5,6 +5,7 @@ find_package(Qt6 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras 3DInput)
 file(GLOB_RECURSE widgets_sources CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(skillbench_widgets STATIC ${widgets_sources})
+sb_precompile(skillbench_widgets qt)
 target_include_directories(skillbench_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(skillbench_widgets PRIVATE SKILLBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(skillbench_widgets PUBLIC

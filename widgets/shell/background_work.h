@@ -9,6 +9,8 @@
 #include <thread>
 #include <utility>
 
+#include "widgets/shell/tsan_handoff.h"
+
 namespace sb {
 
 class BackgroundWork {
@@ -66,14 +68,13 @@ public:
 private:
     template <typename Fn>
     void deliver(int generation, Fn fn, bool last) {
-        QMetaObject::invokeMethod(
-            context_,
-            [this, generation, last, fn = std::move(fn)]() mutable {
-                if (generation != generation_) return;
-                if (last) running_ = false;
-                fn();
-            },
-            Qt::QueuedConnection);
+        QMetaObject::invokeMethod(context_,
+                                  HandedOff([this, generation, last, fn = std::move(fn)]() mutable {
+                                      if (generation != generation_) return;
+                                      if (last) running_ = false;
+                                      fn();
+                                  }),
+                                  Qt::QueuedConnection);
     }
 
     QObject* context_;

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
+#include <thread>
+#include <vector>
 
 #include "core/render/osmesa_context.h"
 #include "tests/support/temp_dir.h"
@@ -127,6 +129,40 @@ TEST_F(OffscreenRendererTest, SameSceneGivesIdenticalBytes) {
     EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
     EXPECT_EQ(cv::norm(a, c, cv::NORM_INF), 0.0);
     EXPECT_GT(cv::norm(a, first.render(SceneDescription{}, camera, options), cv::NORM_INF), 0.0);
+}
+
+// The labeling task renders grids on its worker thread while other renders may run: separate
+// renderers on separate threads, at the same time, draw what one renderer draws alone (the
+// ThreadSanitizer build of scripts/test checks this test for races too).
+TEST_F(OffscreenRendererTest, RenderersOnSeparateThreadsAtOnceGiveTheSameBytes) {
+    SceneDescription scene;
+    scene.drawables.push_back(box("a", Eigen::Vector3d::Zero(), 0.4, {0.2F, 0.7F, 0.3F, 1.0F}));
+    scene.tubes.push_back({"mean",
+                           {Eigen::Vector3d(0, -0.5, 0.3), Eigen::Vector3d(0, 0.5, 0.3)},
+                           {0.02, 0.02},
+                           {0.9F, 0.35F, 0.1F, 1.0F}});
+    Camera camera = lookingAlongX();
+    camera.eye = Eigen::Vector3d(-1.5, -1.0, 1.0);
+    RenderOptions options;
+    options.width = 96;
+    options.height = 72;
+    const cv::Mat alone = OffscreenRenderer().render(scene, camera, options);
+    constexpr int kThreads = 3, kRendersEach = 4;
+    std::vector<std::vector<cv::Mat>> images(kThreads);
+    {
+        std::vector<std::jthread> threads;
+        for (int t = 0; t < kThreads; ++t)
+            threads.emplace_back([&, t] {
+                OffscreenRenderer renderer;
+                for (int i = 0; i < kRendersEach; ++i)
+                    images[size_t(t)].push_back(renderer.render(scene, camera, options));
+            });
+    }
+    for (const std::vector<cv::Mat>& perThread : images) {
+        ASSERT_EQ(perThread.size(), size_t(kRendersEach));
+        for (const cv::Mat& image : perThread)
+            EXPECT_EQ(cv::norm(alone, image, cv::NORM_INF), 0.0);
+    }
 }
 
 TEST_F(OffscreenRendererTest, SupersamplingSmoothsEdgesAndRejectsBadSizes) {
