@@ -42,7 +42,7 @@ target_include_directories(skillbench_robot PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 sb_core_module(project data sim util)
 sb_core_module(model data util)
-sb_core_module(discovery data model util)
+sb_core_module(discovery data model project util)
 
 # render: headless snapshots through OSMesa, opened at run time with dlopen (never linked, so
 # its gl* symbols cannot take the place of the GUI's libGL ones; docs/architecture.md, platform

@@ -15,7 +15,11 @@
 #include "app/cli/dataset_options.h"
 #include "core/data/ground_truth.h"
 #include "core/discovery/discovery.h"
+#include "core/discovery/fold_folder.h"
+#include "core/discovery/slurm.h"
+#include "core/util/atomic_file.h"
 #include "core/util/number_text.h"
+#include "core/util/program.h"
 
 namespace sb::cli {
 namespace {
@@ -28,7 +32,8 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void onInterrupt(int) { interrupted = true; }
 
-// Installs the handler for the lifetime of the object. SA_RESETHAND: a second Ctrl+C kills.
+// Installs the handler for SIGINT (Ctrl+C) and SIGTERM (scancel, or Slurm's warning before the
+// time limit) for the lifetime of the object. SA_RESETHAND: a second signal kills.
 class InterruptGuard {
 public:
     InterruptGuard() {
@@ -37,14 +42,36 @@ public:
         action.sa_handler = onInterrupt;
         action.sa_flags = SA_RESETHAND;
         sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &previous_);
+        sigaction(SIGINT, &action, &previousInt_);
+        sigaction(SIGTERM, &action, &previousTerm_);
     }
-    ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
+    ~InterruptGuard() {
+        sigaction(SIGINT, &previousInt_, nullptr);
+        sigaction(SIGTERM, &previousTerm_, nullptr);
+    }
     InterruptGuard(const InterruptGuard&) = delete;
     InterruptGuard& operator=(const InterruptGuard&) = delete;
 
 private:
-    struct sigaction previous_ {};
+    struct sigaction previousInt_ {};
+    struct sigaction previousTerm_ {};
+};
+
+// Turns the handler's flag into a stop request while it lives; polling keeps the handler trivial.
+class InterruptWatcher {
+public:
+    InterruptWatcher()
+        : thread_([this](std::stop_token done) {
+              while (!done.stop_requested() && !interrupted)
+                  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+              if (interrupted) stop_.request_stop();
+          }) {}
+    std::stop_token token() const { return stop_.get_token(); }
+
+private:
+    InterruptGuard guard_;
+    std::stop_source stop_;
+    std::jthread thread_;  // last: joined first
 };
 
 CommandSpec discoverSpec() {
@@ -72,6 +99,17 @@ CommandSpec discoverSpec() {
         {"time-features", "F", "sin/cos time features the decoder sees (default 0)"});
     spec.options.push_back({"truth", "FILE", "ground-truth labels (JSON demo id -> skill)"});
     spec.options.push_back({"resume", "", "continue the discovery in DIR"});
+    spec.options.push_back({"run-index", "I",
+                            "train run I of the fold DIR/fold.json describes (one cluster task)"});
+    spec.options.push_back({"slurm", "", "run the fold as a Slurm job array (sbatch on PATH)"});
+    spec.options.push_back({"partition", "P", "Slurm partition (default: the cluster's)"});
+    spec.options.push_back({"array-parallelism", "N", "at most N tasks at once (default: no cap)"});
+    spec.options.push_back({"time", "HH:MM:SS", "time limit per task (default: the partition's)"});
+    spec.options.push_back({"mem", "M", "memory per task, e.g. 2G (default: the partition's)"});
+    spec.options.push_back({"sbatch-arg", "ARG", "one more sbatch option, e.g. --sbatch-arg=--qos=high",
+                            true});
+    spec.options.push_back({"retries", "R", "resubmissions of a failed task (default 2)"});
+    spec.options.push_back({"no-wait", "", "submit and return; --resume later merges"});
     spec.options.push_back({"out", "DIR", "the discovery folder (created if missing)"});
     return spec;
 }
@@ -90,15 +128,6 @@ FoldSettings settingsFrom(const ParsedArgs& args) {
     s.model.timeFeatures = args.intValue("time-features", s.model.timeFeatures, 0, 64);
     s.jobs = args.intValue("jobs", 0, 0, 1024);
     return s;
-}
-
-std::string shellWord(const std::string& word) {
-    if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTU"
-                                                "VWXYZ0123456789-_=.,/:+@") == std::string::npos)
-        return word;
-    std::string q = "'";
-    for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
 }
 
 // One line per finished run with an estimate of the time left, from any worker thread.
@@ -160,7 +189,163 @@ void printSummary(const DiscoveryReport& report, const DiscoveryFiles& files) {
               << files.skills().string() << '\n';
 }
 
+// `--run-index I`: one run of the fold DIR/fold.json describes, as one task of a cluster array.
+int runFoldTaskCommand(const ParsedArgs& args) {
+    const std::filesystem::path dir = args.required("out");
+    const int index = args.intValue("run-index", 0, 0, 100000000);
+    const FoldSpec spec = loadFoldSpec(dir);
+    if (loadRunResult(spec, dir, index)) {
+        std::cout << "run " << index << " is already done" << std::endl;
+        return kExitOk;
+    }
+    const ImportResult imported =
+        importAndReport(spec.dataset.source, spec.dataset.options, std::cerr);
+    checkFoldData(spec, imported.dataset, dir);
+    const InterruptWatcher interrupt;
+    const FoldTaskOutcome outcome =
+        runFoldTask(imported.dataset, spec, dir, index, {}, interrupt.token());
+    if (outcome == FoldTaskOutcome::Stopped) {
+        std::cout << "run " << index << " stopped before it finished" << std::endl;
+        return kExitInterrupted;
+    }
+    if (const std::optional<RunResult> r = loadRunResult(spec, dir, index)) {
+        std::cout << "run " << index << " K=" << r->size << " seed=" << r->seed;
+        if (r->failed())
+            std::cout << ": FAILED: " << r->failure;
+        else
+            std::cout << ": loss=" << numberText("%.4g", r->loss.total)
+                      << " codes=" << r->codesUsed;
+        std::cout << ", wrote " << FoldFolder{dir}.result(index).string() << std::endl;
+    }
+    return kExitOk;
+}
+
+SlurmOptions slurmOptionsFrom(const ParsedArgs& args) {
+    SlurmOptions o;
+    o.partition = args.valueOr("partition", "");
+    o.arrayParallelism = args.intValue("array-parallelism", 0, 0, 1000000);
+    o.timeLimit = args.valueOr("time", "");
+    o.memory = args.valueOr("mem", "");
+    o.sbatchArgs = args.values("sbatch-arg");
+    o.retries = args.intValue("retries", o.retries, 0, 100);
+    if (const std::string e = validateSlurmOptions(o); !e.empty()) throw UsageError(e);
+    return o;
+}
+
+// Writes fold.json and discover.sbatch and submits the whole array. When sbatch refuses, the
+// two files go again: the folder is as it was.
+void submitFold(const std::filesystem::path& dir, const FoldSpec& spec, SlurmFold& fold) {
+    const int runs = int(foldRuns(spec.settings).size());
+    writeFoldSpec(spec, dir);
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+    writeFileAtomically(sbatchScriptFile(dir), sbatchScript(fold.options, dir, self, runs));
+    fold.tasks.assign(size_t(runs), {});
+    std::vector<int> all(static_cast<size_t>(runs));
+    for (int i = 0; i < runs; ++i) all[size_t(i)] = i;
+    try {
+        submitTasks(fold, dir, all);
+    } catch (const SlurmError&) {
+        std::error_code ec;
+        std::filesystem::remove(FoldFolder{dir}.spec(), ec);
+        std::filesystem::remove(sbatchScriptFile(dir), ec);
+        throw;
+    }
+}
+
+// The fold's spec and data, either new (and submitted) or, with --resume, the folder's own.
+std::pair<FoldSpec, Dataset> slurmFold(const ParsedArgs& args, const std::filesystem::path& dir,
+                                       SlurmFold& fold) {
+    if (args.has("resume")) {
+        const FoldSpec spec = loadFoldSpec(dir);
+        fold = loadSlurmFold(dir);
+        Dataset data = importAndReport(spec.dataset.source, spec.dataset.options, std::cerr).dataset;
+        checkFoldData(spec, data, dir);
+        if (args.has("data")) {  // then the rest of the command line must be the fold's too
+            const Dataset given =
+                importAndReport(args.required("data"), importOptionsFrom(args), std::cerr).dataset;
+            if (const auto d = foldSpecDifference(spec, foldSpecOf(given, settingsFrom(args))))
+                throw UsageError("cannot resume: " + FoldFolder{dir}.spec().string() + " has " +
+                                 d->path + " = " + d->was + ", this command " + d->now);
+        }
+        return {spec, std::move(data)};
+    }
+    if (std::filesystem::exists(slurmFoldFile(dir)))
+        throw UsageError(dir.string() + " already holds a fold submitted to Slurm: add --resume, "
+                                        "or give a new --out folder");
+    fold.options = slurmOptionsFrom(args);
+    Dataset data =
+        importAndReport(args.required("data"), importOptionsFrom(args), std::cerr).dataset;
+    const FoldSettings settings = settingsFrom(args);
+    if (const std::string e = validateFoldSettings(settings, int(data.demos.size())); !e.empty())
+        throw UsageError(e);
+    const FoldSpec spec = foldSpecOf(data, settings);
+    submitFold(dir, spec, fold);
+    std::cout << "submitted " << fold.tasks.size() << " runs as Slurm job " << fold.jobs().back()
+              << " (logs in " << (dir / "logs").string() << ")" << std::endl;
+    return {spec, std::move(data)};
+}
+
+std::string jobList(const SlurmFold& fold) {
+    std::string out;
+    for (const std::string& j : fold.jobs()) out += ' ' + j;
+    return out;
+}
+
+// `--slurm` and the --resume of a folder it wrote: submit (or pick up), watch, resubmit, merge.
+int slurmDiscoverCommand(const ParsedArgs& args) {
+    const std::filesystem::path dir = args.required("out");
+    std::optional<GroundTruth> truth;
+    if (const auto file = args.value("truth")) truth = loadGroundTruth(*file);
+    SlurmFold fold;
+    const auto [spec, data] = slurmFold(args, dir, fold);
+    const std::string resume = "skillbench-cli discover --resume --out " + shellWord(dir.string());
+    if (args.has("no-wait")) {
+        std::cout << "not waiting: " << resume << " follows the jobs and merges them; scancel"
+                  << jobList(fold) << " cancels them" << std::endl;
+        return kExitOk;
+    }
+    const InterruptWatcher interrupt;
+    std::string last;
+    const SlurmWatch watch = watchSlurmFold(
+        spec, dir, fold,
+        [&last](const SlurmProgress& p) {
+            std::string line = "slurm: " + std::to_string(p.done) + "/" + std::to_string(p.total) +
+                               " done, " + std::to_string(p.running) + " running, " +
+                               std::to_string(p.pending) + " pending";
+            if (p.retrying) line += ", " + std::to_string(p.retrying) + " resubmitted";
+            if (p.failed) line += ", " + std::to_string(p.failed) + " failed";
+            if (p.secondsLeft >= 0) line += ", about " + numberText("%.0f", p.secondsLeft) + " s left";
+            if (line != last) std::cout << line << std::endl;
+            last = line;
+        },
+        interrupt.token());
+    if (interrupt.token().stop_requested()) {
+        std::cout << "stopped watching; the jobs keep running (scancel" << jobList(fold)
+                  << " cancels them); " << resume << " picks them up" << std::endl;
+        return kExitInterrupted;
+    }
+    if (!watch.complete) {
+        std::string what = std::to_string(watch.failed.size()) + " of " +
+                           std::to_string(fold.tasks.size()) + " runs failed on every try:";
+        for (const FailedTask& f : watch.failed)
+            what += "\n  run " + std::to_string(f.index) + " (" + std::to_string(f.attempts) +
+                    " tries), see " + f.log.string();
+        throw Error(what);
+    }
+    DiscoveryCallbacks callbacks;
+    callbacks.log = [](const std::string& line) { std::cout << line << std::endl; };
+    const DiscoveryReport report =
+        mergeFoldTasks(data, dir, truth ? &*truth : nullptr, callbacks, interrupt.token());
+    if (!report.retrained) return kExitInterrupted;
+    printSummary(report, DiscoveryFiles{dir});
+    return kExitOk;
+}
+
 int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& words) {
+    if (args.has("run-index")) return runFoldTaskCommand(args);
+    if (args.has("slurm") ||
+        (args.has("resume") && std::filesystem::exists(slurmFoldFile(args.required("out")))))
+        return slurmDiscoverCommand(args);
     const DiscoveryFiles files{args.required("out")};
     const FoldSettings settings = settingsFrom(args);
     const ImportResult imported =
@@ -171,14 +356,7 @@ int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& word
     std::optional<GroundTruth> truth;
     if (const auto file = args.value("truth")) truth = loadGroundTruth(*file);
 
-    const InterruptGuard guard;
-    std::stop_source stop;
-    // Turns the handler's flag into a stop request; polling keeps the handler trivial.
-    const std::jthread watcher([&stop](std::stop_token done) {
-        while (!done.stop_requested() && !interrupted)
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        if (interrupted) stop.request_stop();
-    });
+    const InterruptWatcher interrupt;
 
     RunPrinter printer;
     DiscoveryCallbacks callbacks;
@@ -187,7 +365,7 @@ int discoverCommand(const ParsedArgs& args, const std::vector<std::string>& word
     callbacks.fold.finished = [&](int, const RunResult& r, const VqCnmp*) { printer.finished(r); };
     const DiscoveryReport report =
         runDiscovery(data, settings, files.dir, args.has("resume"), truth ? &*truth : nullptr,
-                     callbacks, stop.get_token());
+                     callbacks, interrupt.token());
     if (!report.retrained) {  // only a stop request ends the discovery early
         std::string again = "skillbench-cli discover";
         for (const std::string& w : words) again += ' ' + shellWord(w);

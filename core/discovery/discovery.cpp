@@ -11,6 +11,7 @@
 #include <string>
 #include <system_error>
 
+#include "core/discovery/fold_folder.h"
 #include "core/model/checkpoint.h"
 #include "core/util/atomic_file.h"
 #include "core/util/diagnostic.h"
@@ -187,6 +188,43 @@ bool retrainSkills(const DiscoveryReport& report, const Dataset& dataset, std::u
     return true;
 }
 
+// After a complete fold: the skill count, the selection (selected.model), the discovered skills,
+// the metrics and the self-supervised retraining (skills.model), with report.json kept current.
+// `previous`, a resumed folder's old report, spares a retraining that is already done.
+void completeDiscovery(DiscoveryReport& report, const Dataset& dataset, const DiscoveryFiles& files,
+                       const GroundTruth* truth, const std::optional<DiscoveryReport>& previous,
+                       const DiscoveryCallbacks& callbacks, std::stop_token stop) {
+    if (std::all_of(report.runs.begin(), report.runs.end(),
+                    [](const RunResult& r) { return r.failed(); }))
+        throw Error("every run of the fold failed, the first with: " + report.runs.front().failure);
+    report.count = estimateSkillCount(report.runs);
+    report.selection = selectRun(report.runs, report.count.size, SelectionRule::Consensus);
+    report.lowestLoss = selectRun(report.runs, report.count.size, SelectionRule::LowestLoss);
+    const RunResult& chosen = report.runs[size_t(report.selection.run)];
+    const VqCnmp selected = loadModel(files.run(chosen.size, chosen.seed));
+    saveModel(selected, files.selected());
+    report.skills = discoveredSkills(selected, dataset, chosen.assignment);
+    if (truth) {
+        report.metrics =
+            metricsOf(report.runs, report.count.evidence, truthLabels(*truth, dataset));
+        report.truth = truth->source;
+    }
+    if (previous && previous->retrained &&
+        selectedKey(*previous) == RunKey{chosen.size, chosen.seed} &&
+        std::filesystem::exists(files.skills())) {
+        say(callbacks, "skills.model already matches the selected run: not retrained");
+        report.retrained = true;
+    } else {
+        writeReport(report, files.report());  // the selection survives an interrupted retrain
+        if (!retrainSkills(report, dataset, chosen.seed, files, callbacks, stop)) {
+            say(callbacks, "stopped during the self-supervised retraining");
+            return;
+        }
+        report.retrained = true;
+    }
+    writeReport(report, files.report());
+}
+
 }  // namespace
 
 std::optional<JsonDifference> foldDifference(const DiscoveryReport& old,
@@ -223,7 +261,7 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
     if (const std::string e = validateFoldSettings(settings, int(dataset.demos.size())); !e.empty())
         throw Error("discovery settings: " + e);
     // Checked before any training so a bad labels file does not cost a whole fold.
-    const std::vector<int> truthOf = truth ? truthLabels(*truth, dataset) : std::vector<int>{};
+    if (truth) truthLabels(*truth, dataset);
     const DiscoveryFiles files{dir};
     std::error_code ec;
     std::filesystem::create_directories(dir / "runs", ec);
@@ -245,34 +283,34 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
         return report;
     }
 
-    if (std::all_of(report.runs.begin(), report.runs.end(),
-                    [](const RunResult& r) { return r.failed(); }))
-        throw Error("every run of the fold failed, the first with: " + report.runs.front().failure);
-    report.count = estimateSkillCount(report.runs);
-    report.selection = selectRun(report.runs, report.count.size, SelectionRule::Consensus);
-    report.lowestLoss = selectRun(report.runs, report.count.size, SelectionRule::LowestLoss);
-    const RunResult& chosen = report.runs[size_t(report.selection.run)];
-    const VqCnmp selected = loadModel(files.run(chosen.size, chosen.seed));
-    saveModel(selected, files.selected());
-    report.skills = discoveredSkills(selected, dataset, chosen.assignment);
-    if (truth) {
-        report.metrics = metricsOf(report.runs, report.count.evidence, truthOf);
-        report.truth = truth->source;
+    completeDiscovery(report, dataset, files, truth, previous, callbacks, stop);
+    return report;
+}
+
+DiscoveryReport mergeFoldTasks(const Dataset& dataset, const std::filesystem::path& dir,
+                               const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
+                               std::stop_token stop) {
+    const FoldSpec spec = loadFoldSpec(dir);
+    checkFoldData(spec, dataset, dir);
+    const DiscoveryFiles files{dir};
+    DiscoveryReport report;
+    report.demoIds = spec.demoIds;
+    report.channels = spec.channels;
+    report.settings = spec.settings;
+    const size_t total = foldRuns(spec.settings).size();
+    for (size_t i = 0; i < total; ++i) {
+        std::string problem;
+        std::optional<RunResult> r = loadRunResult(spec, dir, int(i), &problem);
+        if (!r)
+            failAt(FoldFolder{dir}.result(int(i)), 0, 0,
+                   problem.empty() ? "run " + std::to_string(i) + " has not finished"
+                                   : "run " + std::to_string(i) + " cannot be merged: " + problem);
+        report.runs.push_back(std::move(*r));
     }
-    if (previous && previous->retrained &&
-        selectedKey(*previous) == RunKey{chosen.size, chosen.seed} &&
-        std::filesystem::exists(files.skills())) {
-        say(callbacks, "skills.model already matches the selected run: not retrained");
-        report.retrained = true;
-    } else {
-        writeReport(report, files.report());  // the selection survives an interrupted retrain
-        if (!retrainSkills(report, dataset, chosen.seed, files, callbacks, stop)) {
-            say(callbacks, "stopped during the self-supervised retraining");
-            return report;
-        }
-        report.retrained = true;
-    }
-    writeReport(report, files.report());
+    const std::optional<DiscoveryReport> previous =
+        std::filesystem::exists(files.report()) ? std::optional(loadReport(files.report()))
+                                                : std::nullopt;
+    completeDiscovery(report, dataset, files, truth, previous, callbacks, stop);
     return report;
 }
 

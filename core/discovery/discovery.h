@@ -14,6 +14,7 @@
 #include "core/discovery/metrics.h"
 #include "core/discovery/selection.h"
 #include "core/model/vq_cnmp.h"
+#include "core/util/json_fields.h"
 
 namespace sb {
 
@@ -95,6 +96,20 @@ DiscoveryReport runDiscovery(const Dataset& dataset, const FoldSettings& setting
                              const std::filesystem::path& dir, bool resume,
                              const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
                              std::stop_token stop = {});
+
+// The same steps and files as runDiscovery after its fold, for a fold whose runs were trained as
+// separate tasks (fold_folder.h) in `dir`. Throws InputError naming the first run that has not
+// finished or whose result cannot be merged, or fold.json when `dataset` is not the fold's.
+DiscoveryReport mergeFoldTasks(const Dataset& dataset, const std::filesystem::path& dir,
+                               const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
+                               std::stop_token stop = {});
+
+// Pieces of report.json that a fold run on a cluster writes in its own files (fold_folder.h):
+// the settings, and one run. The readers throw InputError naming the file and the field.
+nlohmann::json foldSettingsToJson(const FoldSettings& settings);
+FoldSettings foldSettingsFromJson(const JsonFields& fields);
+nlohmann::json runToJson(const RunResult& run, const std::vector<std::string>& demoIds);
+RunResult runFromJson(const JsonFields& fields, const std::vector<std::string>& demoIds);
 
 nlohmann::json reportToJson(const DiscoveryReport& report);
 // report.json leaves out the skills' decoded trajectories (selected.model recomputes them), so

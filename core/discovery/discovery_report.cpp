@@ -44,12 +44,16 @@ json lossJson(const LossTerms& l) {
     return {{"nll", number(l.nll)}, {"vq", number(l.vq)}, {"total", number(l.total)}};
 }
 
-json settingsJson(const FoldSettings& s) {
+}  // namespace
+
+json foldSettingsToJson(const FoldSettings& s) {
     return {{"sizes", s.sizes},
             {"seeds", s.seeds},
             {"firstSeed", s.firstSeed},
             {"training", trainingConfigJson(s.model, s.train)}};
 }
+
+namespace {
 
 // Version 1 reports stored 13 of the training settings, flat; the rest read as defaults.
 void readFlatSettings(const Fields& f, FoldSettings& s) {
@@ -81,7 +85,9 @@ FoldSettings settingsFrom(const Fields& f, long long version) {
     return s;
 }
 
-json runJson(const RunResult& r, const std::vector<std::string>& demoIds) {
+}  // namespace
+
+json runToJson(const RunResult& r, const std::vector<std::string>& demoIds) {
     json assignment = json::object();
     for (size_t d = 0; d < demoIds.size() && d < r.assignment.size(); ++d)
         assignment[demoIds[d]] = r.assignment[d];
@@ -102,6 +108,8 @@ json runJson(const RunResult& r, const std::vector<std::string>& demoIds) {
     return out;
 }
 
+namespace {
+
 // "curve": [[iteration, total, vq], ...], a loss that was not finite as null.
 std::vector<LossPoint> curveFrom(const Fields& f) {
     std::vector<LossPoint> curve;
@@ -120,7 +128,9 @@ std::vector<LossPoint> curveFrom(const Fields& f) {
     return curve;
 }
 
-RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
+}  // namespace
+
+RunResult runFromJson(const JsonFields& f, const std::vector<std::string>& demoIds) {
     RunResult r;
     r.size = int(f.integer("size", 1, std::numeric_limits<int>::max()));
     r.seed = std::uint64_t(f.integer("seed", 0, std::numeric_limits<long long>::max()));
@@ -147,6 +157,8 @@ RunResult runFrom(const Fields& f, const std::vector<std::string>& demoIds) {
         f.fail("assignment", "names demonstrations that are not in demoIds");
     return r;
 }
+
+namespace {
 
 json selectionJson(const Selection& s, const std::vector<RunResult>& runs) {
     json j = {{"rule", selectionRuleName(s.rule)},
@@ -233,9 +245,9 @@ nlohmann::json reportToJson(const DiscoveryReport& report) {
               {"software", softwareVersion()},
               {"demoIds", report.demoIds},
               {"channels", report.channels},
-              {"settings", settingsJson(report.settings)},
+              {"settings", foldSettingsToJson(report.settings)},
               {"runs", arrayOf(report.runs,
-                               [&](const RunResult& r) { return runJson(r, report.demoIds); })},
+                               [&](const RunResult& r) { return runToJson(r, report.demoIds); })},
               {"retrained", report.retrained}};
     // Written once the fold is complete and a run was selected; a partial report has no count.
     if (report.selection.run >= 0) {
@@ -253,6 +265,10 @@ nlohmann::json reportToJson(const DiscoveryReport& report) {
     return j;
 }
 
+FoldSettings foldSettingsFromJson(const JsonFields& fields) {
+    return settingsFrom(fields, kReportVersion);
+}
+
 DiscoveryReport reportFromJson(const nlohmann::json& doc, const std::filesystem::path& file) {
     const Fields f(doc, "", file);
     const long long version = f.integer("version", 0, std::numeric_limits<int>::max());
@@ -264,7 +280,7 @@ DiscoveryReport reportFromJson(const nlohmann::json& doc, const std::filesystem:
     r.demoIds = f.texts("demoIds");
     r.channels = f.texts("channels");
     r.settings = settingsFrom(f.child("settings"), version);
-    f.forEach("runs", [&](const Fields& run) { r.runs.push_back(runFrom(run, r.demoIds)); });
+    f.forEach("runs", [&](const Fields& run) { r.runs.push_back(runFromJson(run, r.demoIds)); });
     r.retrained = f.flag("retrained");
     if (f.has("selection")) {
         r.count = countFrom(f.child("count"));

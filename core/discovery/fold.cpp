@@ -88,7 +88,7 @@ std::function<void(const TrainProgress&)> progressOf(const FoldCallbacks& callba
 // One run of the fold, its loss curve kept in `curve`.
 TrainResult trainRun(const Dataset& dataset, const FoldSettings& settings, const RunKey& key,
                      std::vector<LossPoint>& curve, const TrainProgressFn& report,
-                     const std::stop_source& halt) {
+                     std::stop_token stop) {
     ModelConfig model = settings.model;
     model.codes = key.size;
     const TrainProgressFn progress = [&](const TrainProgress& p) {
@@ -96,7 +96,24 @@ TrainResult trainRun(const Dataset& dataset, const FoldSettings& settings, const
         curve.push_back({p.iteration, p.loss.total, p.warmup ? std::nan("") : p.loss.vq});
         if (report) report(p);
     };
-    return train(dataset, model, settings.train, key.seed, progress, halt.get_token());
+    return train(dataset, model, settings.train, key.seed, progress, stop);
+}
+
+std::optional<TrainedRun> trainKey(const Dataset& dataset, const FoldSettings& settings,
+                                   const RunKey& key, const TrainProgressFn& progress,
+                                   std::stop_token stop) {
+    std::vector<LossPoint> curve;
+    TrainedRun run;
+    try {
+        TrainResult trained = trainRun(dataset, settings, key, curve, progress, stop);
+        if (trained.cancelled) return std::nullopt;
+        run.result = resultOf(key, trained);
+        run.result.curve = std::move(curve);
+        run.model = std::move(trained.model);
+    } catch (const TrainingDiverged& e) {
+        run.result = failedRun(key, e, std::move(curve));
+    }
+    return run;
 }
 
 // Trains run `index` into `result` (a diverged run as failed) and reports it; false when the
@@ -104,23 +121,27 @@ TrainResult trainRun(const Dataset& dataset, const FoldSettings& settings, const
 bool trainOne(const Dataset& dataset, const FoldSettings& settings, const RunKey& key, int index,
               const FoldCallbacks& callbacks, const std::stop_source& halt,
               std::optional<RunResult>& result) {
-    std::vector<LossPoint> curve;
-    std::optional<TrainResult> trained;
-    try {
-        trained = trainRun(dataset, settings, key, curve, progressOf(callbacks, index), halt);
-    } catch (const TrainingDiverged& e) {
-        result = failedRun(key, e, std::move(curve));
-    }
-    if (trained && trained->cancelled) return false;
-    if (trained) {
-        result = resultOf(key, *trained);
-        result->curve = std::move(curve);
-    }
-    if (callbacks.finished) callbacks.finished(index, *result, trained ? &trained->model : nullptr);
+    std::optional<TrainedRun> run =
+        trainKey(dataset, settings, key, progressOf(callbacks, index), halt.get_token());
+    if (!run) return false;
+    result = std::move(run->result);
+    if (callbacks.finished) callbacks.finished(index, *result, run->model ? &*run->model : nullptr);
     return true;
 }
 
 }  // namespace
+
+std::optional<TrainedRun> trainFoldRun(const Dataset& dataset, const FoldSettings& settings,
+                                       int index, const TrainProgressFn& progress,
+                                       std::stop_token stop) {
+    if (const std::string e = validateFoldSettings(settings, int(dataset.demos.size())); !e.empty())
+        throw Error("fold settings: " + e);
+    const std::vector<RunKey> keys = foldRuns(settings);
+    if (index < 0 || size_t(index) >= keys.size())
+        throw Error("run index " + std::to_string(index) + " is not a run of the fold (0 to " +
+                    std::to_string(keys.size() - 1) + ")");
+    return trainKey(dataset, settings, keys[size_t(index)], progress, stop);
+}
 
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
                                const std::vector<RunResult>& done, const FoldCallbacks& callbacks,

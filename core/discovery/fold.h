@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -74,6 +75,17 @@ struct FoldCallbacks {
 std::vector<RunResult> runFold(const Dataset& dataset, const FoldSettings& settings,
                                const std::vector<RunResult>& done, const FoldCallbacks& callbacks,
                                std::stop_token stop = {});
+
+// Run `index` of foldRuns(settings) on its own, trained as runFold trains it: the same result
+// and model, all but the measured seconds. nullopt when stopped; no model for a failed run.
+// Throws sb::Error for unusable settings or an index outside the fold.
+struct TrainedRun {
+    RunResult result;
+    std::optional<VqCnmp> model;
+};
+std::optional<TrainedRun> trainFoldRun(const Dataset& dataset, const FoldSettings& settings,
+                                       int index, const TrainProgressFn& progress = {},
+                                       std::stop_token stop = {});
 
 // The empty string when usable; otherwise a sentence naming the field.
 std::string validateFoldSettings(const FoldSettings& settings, int demos);

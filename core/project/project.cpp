@@ -146,8 +146,8 @@ const json* optionsObject(const json& doc) {
 
 }  // namespace
 
-json projectToJson(const Project& project, const fs::path& baseDir) {
-    const ImportOptions& o = project.importOptions;
+json datasetBlockToJson(const DatasetBlock& block, const fs::path& baseDir) {
+    const ImportOptions& o = block.options;
     json options = {{"channels", o.channels},
                     {"demoColumn", o.demoColumn},
                     {"timeColumn", o.timeColumn},
@@ -155,11 +155,37 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                     {"resample", o.resample},
                     {"hdf5Filter", o.hdf5Filter},
                     {"poseMap", poseMapSpecJson(o.pose)}};
+    return {{"source", storedPath(block.source, baseDir)}, {"options", std::move(options)}};
+}
+
+DatasetBlock datasetBlockFromJson(const json& doc, const fs::path& file) {
+    const fs::path baseDir = fs::absolute(file).parent_path();
+    const FieldReader dataset = FieldReader(file, doc, "").object("dataset", true);
+    const FieldReader options = dataset.object("options", false);
+    DatasetBlock d;
+    d.source = restoredPath(dataset.string("source", true), baseDir);
+    if (d.source.empty()) failAt(file, 0, 0, "must not be empty", "dataset.source");
+    d.options.channels = options.strings("channels");
+    d.options.demoColumn = options.string("demoColumn", false);
+    d.options.timeColumn = options.string("timeColumn", false);
+    d.options.timeFile = restoredPath(options.optionalPath("timeFile"), baseDir);
+    d.options.resample = options.integer("resample", false);
+    d.options.hdf5Filter = options.string("hdf5Filter", false);
+    if (d.options.resample < 0) {
+        failAt(file, 0, 0, "must be 0 (keep) or a sample count", "dataset.options.resample");
+    }
+    // Optional, so version 1 holds it: projects from before pose maps detect theirs.
+    if (const json* dsOptions = optionsObject(doc); dsOptions && dsOptions->contains("poseMap"))
+        d.options.pose =
+            parsePoseMapSpec(dsOptions->at("poseMap"), file, "dataset.options.poseMap");
+    return d;
+}
+
+json projectToJson(const Project& project, const fs::path& baseDir) {
     json j;
     j["format"] = kFormat;
     j["version"] = kProjectVersion;
-    j["dataset"] = {{"source", storedPath(project.datasetSource, baseDir)},
-                    {"options", std::move(options)}};
+    j["dataset"] = datasetBlockToJson({project.datasetSource, project.importOptions}, baseDir);
     j["groundTruth"] = project.groundTruth.empty() ? json(nullptr)
                                                    : json(storedPath(project.groundTruth, baseDir));
     j["discovery"] = project.discoveryDir.empty() ? json(nullptr)
@@ -179,25 +205,11 @@ Project projectFromJson(const json& doc, const fs::path& file) {
     checkFormatAndVersion(doc, file);
     const fs::path baseDir = fs::absolute(file).parent_path();
     const FieldReader top(file, doc, "");
-    const FieldReader dataset = top.object("dataset", true);
-    const FieldReader options = dataset.object("options", false);
+    DatasetBlock dataset = datasetBlockFromJson(doc, file);
 
     Project p;
-    p.datasetSource = restoredPath(dataset.string("source", true), baseDir);
-    if (p.datasetSource.empty()) failAt(file, 0, 0, "must not be empty", "dataset.source");
-    p.importOptions.channels = options.strings("channels");
-    p.importOptions.demoColumn = options.string("demoColumn", false);
-    p.importOptions.timeColumn = options.string("timeColumn", false);
-    p.importOptions.timeFile = restoredPath(options.optionalPath("timeFile"), baseDir);
-    p.importOptions.resample = options.integer("resample", false);
-    p.importOptions.hdf5Filter = options.string("hdf5Filter", false);
-    if (p.importOptions.resample < 0) {
-        failAt(file, 0, 0, "must be 0 (keep) or a sample count", "dataset.options.resample");
-    }
-    // Optional, so version 1 holds it: projects from before pose maps detect theirs.
-    if (const json* dsOptions = optionsObject(doc); dsOptions && dsOptions->contains("poseMap"))
-        p.importOptions.pose =
-            parsePoseMapSpec(dsOptions->at("poseMap"), file, "dataset.options.poseMap");
+    p.datasetSource = std::move(dataset.source);
+    p.importOptions = std::move(dataset.options);
     p.groundTruth = restoredPath(top.optionalPath("groundTruth"), baseDir);
     p.discoveryDir = restoredPath(top.optionalPath("discovery"), baseDir);
     p.models = top.array("models");

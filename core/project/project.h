@@ -33,6 +33,17 @@ struct Project {
     std::vector<LabelProposal> proposals;
 };
 
+// The project file's "dataset" block: where the demonstrations are and how they were read. A
+// fold.json (a discovery fold run on a cluster) holds the same block. Paths are stored relative
+// to baseDir when near it.
+struct DatasetBlock {
+    std::filesystem::path source;
+    ImportOptions options;
+};
+nlohmann::json datasetBlockToJson(const DatasetBlock& block, const std::filesystem::path& baseDir);
+// Reads doc["dataset"]; errors name `file` and the field ("dataset.options.resample").
+DatasetBlock datasetBlockFromJson(const nlohmann::json& doc, const std::filesystem::path& file);
+
 // Throws InputError naming the file (and the field) for unreadable, corrupt or newer files.
 Project loadProject(const std::filesystem::path& file);
 

@@ -1,0 +1,227 @@
+// Slurm job arrays for a fold: sbatch to submit, squeue to watch, result files to tell what is
+// done, and a comma list of the lost tasks to resubmit them.
+#include "core/discovery/slurm.h"
+
+#include <algorithm>
+#include <limits>
+#include <regex>
+#include <set>
+#include <system_error>
+#include <thread>
+
+#include "core/util/atomic_file.h"
+#include "core/util/json_fields.h"
+#include "core/util/program.h"
+#include "core/util/text_file.h"
+
+namespace sb {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// "0-39%4", "3,7,9%4": the indices as Slurm's --array wants them.
+std::string arraySpec(const std::vector<int>& indices, int parallelism) {
+    std::string spec;
+    for (size_t i = 0; i < indices.size();) {
+        size_t j = i;
+        while (j + 1 < indices.size() && indices[j + 1] == indices[j] + 1) ++j;
+        spec += (spec.empty() ? "" : ",") + std::to_string(indices[i]);
+        if (j > i) spec += "-" + std::to_string(indices[j]);
+        i = j + 1;
+    }
+    if (parallelism > 0) spec += "%" + std::to_string(parallelism);
+    return spec;
+}
+
+ProgramRun runSlurm(const std::vector<std::string>& argv) {
+    try {
+        return runProgram(argv);
+    } catch (const Error& e) {
+        throw SlurmError(std::string(e.what()) + ": is Slurm installed here?");
+    }
+}
+
+json optionsJson(const SlurmOptions& o) {
+    return {{"partition", o.partition}, {"arrayParallelism", o.arrayParallelism},
+            {"timeLimit", o.timeLimit}, {"memory", o.memory},
+            {"sbatchArgs", o.sbatchArgs}, {"retries", o.retries}};
+}
+
+}  // namespace
+
+std::string validateSlurmOptions(const SlurmOptions& o) {
+    if (o.arrayParallelism < 0) return "array parallelism must not be negative";
+    if (o.retries < 0) return "retries must not be negative";
+    static const std::regex time(R"((\d+-)?\d+(:\d\d){0,2})");
+    if (!o.timeLimit.empty() && !std::regex_match(o.timeLimit, time))
+        return "time limit '" + o.timeLimit + "' is not a Slurm time (MM, HH:MM:SS, D-HH:MM:SS)";
+    for (const std::string& a : o.sbatchArgs)
+        if (a.empty() || a.front() != '-' || a.find('\n') != std::string::npos)
+            return "sbatch argument '" + a + "' is not one option (like --qos=high)";
+    return {};
+}
+
+fs::path sbatchScriptFile(const fs::path& dir) { return dir / "discover.sbatch"; }
+fs::path slurmFoldFile(const fs::path& dir) { return dir / "slurm.json"; }
+fs::path taskLog(const fs::path& dir, const std::string& job, int index) {
+    return dir / "logs" / (job + "_" + std::to_string(index) + ".out");
+}
+
+std::string sbatchScript(const SlurmOptions& o, const fs::path& dir, const fs::path& cli,
+                         int runs) {
+    const fs::path abs = fs::absolute(dir);
+    std::string s = "#!/bin/bash\n"
+                    "# One skill-discovery run per task: written by skillbench-cli discover --slurm.\n"
+                    "#SBATCH --job-name=skillbench-discover\n"
+                    "#SBATCH --array=" +
+                    (runs == 1 ? std::string("0") : "0-" + std::to_string(runs - 1)) +
+                    (o.arrayParallelism > 0 ? "%" + std::to_string(o.arrayParallelism) : "") +
+                    "\n"
+                    "#SBATCH --ntasks=1\n"
+                    "#SBATCH --cpus-per-task=1\n"
+                    "#SBATCH --output=" +
+                    (abs / "logs" / "%A_%a.out").string() +
+                    "\n"
+                    "#SBATCH --signal=B:TERM@60\n";
+    if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
+    if (!o.timeLimit.empty()) s += "#SBATCH --time=" + o.timeLimit + "\n";
+    if (!o.memory.empty()) s += "#SBATCH --mem=" + o.memory + "\n";
+    for (const std::string& a : o.sbatchArgs) s += "#SBATCH " + a + "\n";
+    s += "exec " + shellWord(fs::absolute(cli).string()) +
+         " discover --run-index \"$SLURM_ARRAY_TASK_ID\" --out " + shellWord(abs.string()) + "\n";
+    return s;
+}
+
+std::vector<std::string> SlurmFold::jobs() const {
+    std::vector<std::string> out;
+    for (const SlurmTask& t : tasks)
+        if (!t.job.empty() && std::find(out.begin(), out.end(), t.job) == out.end())
+            out.push_back(t.job);
+    return out;
+}
+
+void saveSlurmFold(const SlurmFold& fold, const fs::path& dir) {
+    json tasks = json::array();
+    for (const SlurmTask& t : fold.tasks) tasks.push_back({t.job, t.attempts});
+    const json doc = {{"version", 1}, {"options", optionsJson(fold.options)}, {"tasks", tasks}};
+    writeFileAtomically(slurmFoldFile(dir), doc.dump(1) + "\n");
+}
+
+SlurmFold loadSlurmFold(const fs::path& dir) {
+    const fs::path file = slurmFoldFile(dir);
+    const json doc = parseJson(readWholeFile(file), file);
+    const JsonFields f(doc, "", file);
+    if (f.integer("version", 1, 1) != 1) f.fail("version", "is not 1");
+    SlurmFold fold;
+    const JsonFields o = f.child("options");
+    fold.options.partition = o.text("partition");
+    fold.options.arrayParallelism = o.count("arrayParallelism");
+    fold.options.timeLimit = o.text("timeLimit");
+    fold.options.memory = o.text("memory");
+    fold.options.sbatchArgs = o.texts("sbatchArgs");
+    fold.options.retries = o.count("retries");
+    const json& tasks = f.array("tasks");
+    for (size_t i = 0; i < tasks.size(); ++i) {
+        const json& t = tasks[i];
+        if (!t.is_array() || t.size() != 2 || !t[0].is_string() || !t[1].is_number_unsigned())
+            f.fail("tasks", "entry " + std::to_string(i) + " is not [job, attempts]");
+        fold.tasks.push_back({t[0].get<std::string>(), t[1].get<int>()});
+    }
+    return fold;
+}
+
+void submitTasks(SlurmFold& fold, const fs::path& dir, const std::vector<int>& indices) {
+    std::error_code ec;
+    fs::create_directories(dir / "logs", ec);
+    if (ec) throw std::runtime_error("cannot create " + (dir / "logs").string() + ": " + ec.message());
+    const ProgramRun run =
+        runSlurm({"sbatch", "--parsable",
+                  "--array=" + arraySpec(indices, fold.options.arrayParallelism),
+                  sbatchScriptFile(dir).string()});
+    const std::string job = run.out.substr(0, run.out.find_first_of(";\n"));
+    if (!run.ok() || job.empty() || job.find_first_not_of("0123456789") != std::string::npos)
+        throw SlurmError("sbatch refused the submission: " +
+                         (run.message().empty() ? "exit code " + std::to_string(run.exitCode)
+                                                : run.message()));
+    for (int i : indices) {
+        SlurmTask& t = fold.tasks.at(size_t(i));
+        t.job = job;
+        ++t.attempts;
+    }
+    saveSlurmFold(fold, dir);
+}
+
+std::vector<std::pair<int, std::string>> queuedTasks(const std::vector<std::string>& jobs) {
+    std::vector<std::pair<int, std::string>> out;
+    if (jobs.empty()) return out;
+    std::string list;
+    for (const std::string& j : jobs) list += (list.empty() ? "" : ",") + j;
+    const ProgramRun run =
+        runSlurm({"squeue", "--noheader", "--array", "--jobs=" + list, "--format=%i|%T"});
+    // Jobs that all left the queue are "invalid" to squeue: nothing is queued.
+    if (!run.ok()) {
+        if (run.message().find("Invalid job id") != std::string::npos) return out;
+        throw SlurmError("squeue failed: " + run.message());
+    }
+    static const std::regex line(R"((\d+)_(\d+)\|(\w+))");
+    std::smatch m;
+    std::string::const_iterator at = run.out.begin();
+    while (std::regex_search(at, run.out.cend(), m, line)) {
+        out.emplace_back(std::stoi(m[2]), m[3]);
+        at = m.suffix().first;
+    }
+    return out;
+}
+
+SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& fold,
+                          const std::function<void(const SlurmProgress&)>& progress,
+                          std::stop_token stop, std::chrono::milliseconds poll) {
+    const int total = int(fold.tasks.size());
+    std::vector<bool> done(size_t(total), false);
+    const Clock::time_point start = Clock::now();
+    int doneAtStart = -1;
+    for (;;) {
+        SlurmProgress p;
+        p.total = total;
+        for (int i = 0; i < total; ++i)
+            if (!done[size_t(i)]) done[size_t(i)] = loadRunResult(spec, dir, i).has_value();
+        std::set<int> queued;
+        for (const auto& [index, state] : queuedTasks(fold.jobs())) {
+            if (index < 0 || index >= total || done[size_t(index)]) continue;
+            queued.insert(index);
+            (state == "RUNNING" || state == "COMPLETING" ? p.running : p.pending) += 1;
+        }
+        SlurmWatch watch;
+        std::vector<int> lost;
+        for (int i = 0; i < total; ++i) {
+            if (done[size_t(i)]) {
+                ++p.done;
+            } else if (!queued.count(i)) {
+                const SlurmTask& t = fold.tasks[size_t(i)];
+                if (t.attempts <= fold.options.retries)
+                    lost.push_back(i);
+                else
+                    watch.failed.push_back({i, t.attempts, taskLog(dir, t.job, i)});
+            }
+        }
+        p.retrying = int(lost.size());
+        p.failed = int(watch.failed.size());
+        if (doneAtStart < 0) doneAtStart = p.done;
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+        if (p.done > doneAtStart)
+            p.secondsLeft = elapsed / (p.done - doneAtStart) * (total - p.done);
+        if (progress) progress(p);
+        watch.complete = p.done == total;
+        if (watch.complete || (lost.empty() && p.done + p.failed == total)) return watch;
+        if (!lost.empty()) submitTasks(fold, dir, lost);
+        const Clock::time_point next = Clock::now() + poll;
+        while (Clock::now() < next) {
+            if (stop.stop_requested()) return {};
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+    }
+}
+
+}  // namespace sb
