@@ -232,8 +232,8 @@ SlurmOptions slurmOptionsFrom(const ParsedArgs& args) {
     return o;
 }
 
-// Writes fold.json and discover.sbatch and submits the whole array. When sbatch refuses, the
-// two files go again: the folder is as it was.
+// Writes fold.json and discover.sbatch and submits the whole array. When sbatch refuses, what
+// this wrote goes again.
 void submitFold(const std::filesystem::path& dir, const FoldSpec& spec, SlurmFold& fold) {
     const int runs = int(foldRuns(spec.settings).size());
     writeFoldSpec(spec, dir);
@@ -248,6 +248,8 @@ void submitFold(const std::filesystem::path& dir, const FoldSpec& spec, SlurmFol
         std::error_code ec;
         std::filesystem::remove(FoldFolder{dir}.spec(), ec);
         std::filesystem::remove(sbatchScriptFile(dir), ec);
+        std::filesystem::remove(dir / "runs", ec);  // only when empty, as they were made
+        std::filesystem::remove(dir / "logs", ec);
         throw;
     }
 }
