@@ -185,10 +185,13 @@ SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& 
     for (;;) {
         SlurmProgress p;
         p.total = total;
+        // The queue first, then the result files: a task that ends in between is then seen
+        // queued or done, never lost.
+        const std::vector<std::pair<int, std::string>> inQueue = queuedTasks(fold.jobs());
         for (int i = 0; i < total; ++i)
             if (!done[size_t(i)]) done[size_t(i)] = loadRunResult(spec, dir, i).has_value();
         std::set<int> queued;
-        for (const auto& [index, state] : queuedTasks(fold.jobs())) {
+        for (const auto& [index, state] : inQueue) {
             if (index < 0 || index >= total || done[size_t(index)]) continue;
             queued.insert(index);
             (state == "RUNNING" || state == "COMPLETING" ? p.running : p.pending) += 1;
