@@ -38,7 +38,10 @@ fs::path FoldFolder::result(int index) const {
 
 FoldSpec foldSpecOf(const Dataset& dataset, const FoldSettings& settings) {
     FoldSpec spec;
+    // Absolute: the tasks may run in another folder, on another machine of the cluster.
     spec.dataset = {fs::absolute(dataset.source), dataset.options};
+    if (!spec.dataset.options.timeFile.empty())
+        spec.dataset.options.timeFile = fs::absolute(spec.dataset.options.timeFile);
     for (const Demonstration& demo : dataset.demos) spec.demoIds.push_back(demo.id);
     spec.channels = dataset.channels;
     spec.settings = settings;
