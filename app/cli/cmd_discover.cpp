@@ -1,5 +1,6 @@
 // `skillbench-cli discover`: a resumable fold over skill-space sizes and seeds, the skill count,
 // the selected model, the discovered skills and the self-supervised model.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -110,6 +111,7 @@ CommandSpec discoverSpec() {
                             true});
     spec.options.push_back({"retries", "R", "resubmissions of a failed task (default 2)"});
     spec.options.push_back({"no-wait", "", "submit and return; --resume later merges"});
+    spec.options.push_back({"poll", "S", "seconds between looks at the Slurm queue (default 5)"});
     spec.options.push_back({"out", "DIR", "the discovery folder (created if missing)"});
     return spec;
 }
@@ -320,7 +322,8 @@ int slurmDiscoverCommand(const ParsedArgs& args) {
             if (line != last) std::cout << line << std::endl;
             last = line;
         },
-        interrupt.token());
+        interrupt.token(),
+        std::chrono::milliseconds(int(1000.0 * std::min(args.positiveValue("poll", 5.0), 3600.0))));
     if (interrupt.token().stop_requested()) {
         std::cout << "stopped watching; the jobs keep running (scancel" << jobList(fold)
                   << " cancels them); " << resume << " picks them up" << std::endl;

@@ -18,8 +18,8 @@ namespace {
 // Four runs (K = 2, 3 × two seeds) of the two shapes' demos.
 std::vector<std::string> fold(const TempDir& dir, const std::string& out) {
     return {"discover", "--data",   (dir / "data").string(), "--sizes", "2,3", "--seeds", "2",
-            "--iterations", "300",  "--latent", "16", "--hidden", "32", "--out",
-            (dir / out).string()};
+            "--iterations", "300",  "--latent", "16", "--hidden", "32", "--poll", "0.2",
+            "--out", (dir / out).string()};
 }
 
 std::vector<std::string> with(std::vector<std::string> args,
@@ -78,7 +78,8 @@ TEST(SlurmCli, AFoldThroughTheArrayEqualsTheLocalFold) {
     EXPECT_EQ(again.exitCode, 0) << again.err;
     EXPECT_TRUE(contains(again.out, "run 2 is already done")) << again.out;
     writeFile(dir / "slurm" / "runs" / "2.json", "{\"size\": 3, \"se");
-    const CliResult redone = runCli({"discover", "--resume", "--out", (dir / "slurm").string()});
+    const CliResult redone =
+        runCli({"discover", "--resume", "--poll", "0.2", "--out", (dir / "slurm").string()});
     ASSERT_EQ(redone.exitCode, 0) << redone.out << redone.err;
     EXPECT_TRUE(contains(redone.out, "1 resubmitted")) << redone.out;
     EXPECT_EQ(nlohmann::json::parse(readFile(dir / "slurm" / "runs" / "2.json"))["seed"], 1);
@@ -95,7 +96,8 @@ TEST(SlurmCli, ACancelledTaskIsResubmittedAfterNoWaitAndResume) {
     const std::string job = jobOf(dir / "out");
     EXPECT_TRUE(contains(submitted.out, "scancel " + job)) << submitted.out;
     ASSERT_TRUE(runProgram({"scancel", job + "_3"}).ok());
-    const CliResult resumed = runCli({"discover", "--resume", "--out", (dir / "out").string()});
+    const CliResult resumed =
+        runCli({"discover", "--resume", "--poll", "0.2", "--out", (dir / "out").string()});
     ASSERT_EQ(resumed.exitCode, 0) << resumed.out << resumed.err;
     EXPECT_TRUE(contains(resumed.out, "resubmitted")) << resumed.out;
     EXPECT_TRUE(contains(resumed.out, "skill count: ")) << resumed.out;
