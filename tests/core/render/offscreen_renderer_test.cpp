@@ -106,7 +106,8 @@ TEST_F(OffscreenRendererTest, LinesAreDrawnUnlitInTheirColour) {
     EXPECT_LT(mid[2], 40);
 }
 
-TEST_F(OffscreenRendererTest, SameSceneGivesIdenticalBytes) {
+// A box, a see-through box and a tube, seen from above one corner.
+SceneDescription boxesAndATube() {
     SceneDescription scene;
     scene.drawables.push_back(box("a", Eigen::Vector3d::Zero(), 0.4, {0.2F, 0.7F, 0.3F, 1.0F}));
     scene.drawables.push_back(
@@ -115,8 +116,14 @@ TEST_F(OffscreenRendererTest, SameSceneGivesIdenticalBytes) {
                            {Eigen::Vector3d(0, -0.5, 0.3), Eigen::Vector3d(0, 0.5, 0.3)},
                            {0.02, 0.02},
                            {0.9F, 0.35F, 0.1F, 1.0F}});
-    Camera camera = lookingAlongX();
-    camera.eye = Eigen::Vector3d(-1.5, -1.0, 1.0);
+    scene.camera = lookingAlongX();
+    scene.camera.eye = Eigen::Vector3d(-1.5, -1.0, 1.0);
+    return scene;
+}
+
+TEST_F(OffscreenRendererTest, SameSceneGivesIdenticalBytes) {
+    const SceneDescription scene = boxesAndATube();
+    const Camera camera = scene.camera;
     RenderOptions options;
     options.width = 128;
     options.height = 96;
@@ -135,14 +142,8 @@ TEST_F(OffscreenRendererTest, SameSceneGivesIdenticalBytes) {
 // renderers on separate threads, at the same time, draw what one renderer draws alone (the
 // ThreadSanitizer build of scripts/test checks this test for races too).
 TEST_F(OffscreenRendererTest, RenderersOnSeparateThreadsAtOnceGiveTheSameBytes) {
-    SceneDescription scene;
-    scene.drawables.push_back(box("a", Eigen::Vector3d::Zero(), 0.4, {0.2F, 0.7F, 0.3F, 1.0F}));
-    scene.tubes.push_back({"mean",
-                           {Eigen::Vector3d(0, -0.5, 0.3), Eigen::Vector3d(0, 0.5, 0.3)},
-                           {0.02, 0.02},
-                           {0.9F, 0.35F, 0.1F, 1.0F}});
-    Camera camera = lookingAlongX();
-    camera.eye = Eigen::Vector3d(-1.5, -1.0, 1.0);
+    const SceneDescription scene = boxesAndATube();
+    const Camera camera = scene.camera;
     RenderOptions options;
     options.width = 96;
     options.height = 72;
