@@ -43,11 +43,11 @@ if(SKILLBENCH_FUZZ)
     # Coverage feedback for the fuzzer in every library; only the fuzz targets link its main.
     add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
-# Not with the sanitizers: GCC 12 then flags Eigen's AVX-512 reductions as uninitialized (a false
-# positive that -Werror turns into a failed build), and the sanitizer build is not about speed.
 if(SKILLBENCH_TSAN AND SKILLBENCH_SANITIZE)
     message(FATAL_ERROR "ThreadSanitizer and AddressSanitizer need separate builds")
 endif()
+# Not with the sanitizers: GCC 12 then flags Eigen's AVX-512 reductions as uninitialized (a false
+# positive that -Werror turns into a failed build), and the sanitizer build is not about speed.
 if(SKILLBENCH_NATIVE AND NOT SKILLBENCH_SANITIZE AND NOT SKILLBENCH_TSAN)
     add_compile_options(-march=native)
 endif()
