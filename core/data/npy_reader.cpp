@@ -72,7 +72,9 @@ FileContents readNpyFile(const fs::path& file, const ImportOptions& options) {
     }
     const bool single = s.size() == 2;
     const std::size_t demos = single ? 1 : s[0], samples = s[s.size() - 2], width = s.back();
-    if (demos == 0 || width == 0) failAt(file, 0, 0, "no demonstrations or no channels", "shape");
+    if (demos == 0 || samples == 0 || width == 0)
+        failAt(file, 0, 0, "shape " + shapeText(s) + " holds no demonstrations, samples or channels",
+               "shape");
 
     std::vector<std::string> names;
     for (std::size_t d = 0; d < width; ++d) names.push_back("ch" + std::to_string(d));

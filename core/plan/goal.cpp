@@ -153,9 +153,10 @@ private:
         if (w == "not") {
             skipSpace();
             const std::size_t inner = pos_;
+            // Before recursing: a long run of "not"s would otherwise overflow the stack.
+            if (peekWord() == "not") fail(inner, "'not not' is not allowed");
             GoalCondition c = condition();
             if (!c.property.empty()) fail(inner, "'not' cannot go before 'every'");
-            if (c.negated) fail(inner, "'not not' is not allowed");
             c.negated = true;
             return c;
         }

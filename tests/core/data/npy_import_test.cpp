@@ -147,7 +147,12 @@ TEST_F(NpyErrors, Shapes) {
               at(": error: expected shape (N, T, D) or (T, D) (demos, samples, channels), got "
                  "(4,) (field 'shape')"));
     EXPECT_EQ(errorFor(npyBytes("<f8", "(0, 3, 2)", "")),
-              at(": error: no demonstrations or no channels (field 'shape')"));
+              at(": error: shape (0, 3, 2) holds no demonstrations, samples or channels (field "
+                 "'shape')"));
+    // Found by scripts/fuzz: demos of no samples reached the time matrix (UBSan, null + 8).
+    EXPECT_EQ(errorFor(npyBytes("<f8", "(2, 0, 8)", "")),
+              at(": error: shape (2, 0, 8) holds no demonstrations, samples or channels (field "
+                 "'shape')"));
 }
 
 TEST_F(NpyErrors, TruncatedAndExtraData) {

@@ -125,6 +125,11 @@ TEST(Goal, ErrorsNameTheColumnAndWhatWasExpected) {
         "goal:1:16: error: expected 'at', 'in' or 'poured' after 'every pourable', found 'near'");
     EXPECT_EQ(parseError("not every sour in pot"),
               "goal:1:5: error: 'not' cannot go before 'every'");
+    EXPECT_EQ(parseError("not not in(tomato, pot)"), "goal:1:5: error: 'not not' is not allowed");
+    // Found by scripts/fuzz: thousands of "not"s once overflowed the parser's stack.
+    std::string nots;
+    for (int i = 0; i < 100000; ++i) nots += "not ";
+    EXPECT_EQ(parseError(nots + "in(tomato, pot)"), "goal:1:5: error: 'not not' is not allowed");
     EXPECT_EQ(parseError("hand-empty and\nat(x, pot)"),
               "goal:2:4: error: unknown object 'x' (objects: tomato, potato, lemon, pepper, salt, "
               "oil bottle, bean can, milk)");
