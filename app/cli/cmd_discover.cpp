@@ -234,28 +234,6 @@ SlurmOptions slurmOptionsFrom(const ParsedArgs& args) {
     return o;
 }
 
-// Writes fold.json and discover.sbatch and submits the whole array. When sbatch refuses, what
-// this wrote goes again.
-void submitFold(const std::filesystem::path& dir, const FoldSpec& spec, SlurmFold& fold) {
-    const int runs = int(foldRuns(spec.settings).size());
-    writeFoldSpec(spec, dir);
-    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
-    writeFileAtomically(sbatchScriptFile(dir), sbatchScript(fold.options, dir, self, runs));
-    fold.tasks.assign(size_t(runs), {});
-    std::vector<int> all(static_cast<size_t>(runs));
-    for (int i = 0; i < runs; ++i) all[size_t(i)] = i;
-    try {
-        submitTasks(fold, dir, all);
-    } catch (const SlurmError&) {
-        std::error_code ec;
-        std::filesystem::remove(FoldFolder{dir}.spec(), ec);
-        std::filesystem::remove(sbatchScriptFile(dir), ec);
-        std::filesystem::remove(dir / "runs", ec);  // only when empty, as they were made
-        std::filesystem::remove(dir / "logs", ec);
-        throw;
-    }
-}
-
 // The fold's spec and data, either new (and submitted) or, with --resume, the folder's own.
 std::pair<FoldSpec, Dataset> slurmFold(const ParsedArgs& args, const std::filesystem::path& dir,
                                        SlurmFold& fold) {
@@ -276,14 +254,15 @@ std::pair<FoldSpec, Dataset> slurmFold(const ParsedArgs& args, const std::filesy
     if (std::filesystem::exists(slurmFoldFile(dir)))
         throw UsageError(dir.string() + " already holds a fold submitted to Slurm: add --resume, "
                                         "or give a new --out folder");
-    fold.options = slurmOptionsFrom(args);
+    const SlurmOptions options = slurmOptionsFrom(args);
     Dataset data =
         importAndReport(args.required("data"), importOptionsFrom(args), std::cerr).dataset;
     const FoldSettings settings = settingsFrom(args);
     if (const std::string e = validateFoldSettings(settings, int(data.demos.size())); !e.empty())
         throw UsageError(e);
     const FoldSpec spec = foldSpecOf(data, settings);
-    submitFold(dir, spec, fold);
+    fold = submitSlurmFold(spec, options, dir,
+                           std::filesystem::read_symlink("/proc/self/exe"));
     std::cout << "submitted " << fold.tasks.size() << " runs as Slurm job " << fold.jobs().back()
               << " (logs in " << (dir / "logs").string() << ")" << std::endl;
     return {spec, std::move(data)};
@@ -310,39 +289,23 @@ int slurmDiscoverCommand(const ParsedArgs& args) {
     }
     const InterruptWatcher interrupt;
     std::string last;
-    const SlurmWatch watch = watchSlurmFold(
-        spec, dir, fold,
+    DiscoveryCallbacks callbacks;
+    callbacks.log = [](const std::string& line) { std::cout << line << std::endl; };
+    const std::optional<DiscoveryReport> report = finishSlurmFold(
+        data, spec, dir, fold, truth ? &*truth : nullptr, callbacks,
         [&last](const SlurmProgress& p) {
-            std::string line = "slurm: " + std::to_string(p.done) + "/" + std::to_string(p.total) +
-                               " done, " + std::to_string(p.running) + " running, " +
-                               std::to_string(p.pending) + " pending";
-            if (p.retrying) line += ", " + std::to_string(p.retrying) + " resubmitted";
-            if (p.failed) line += ", " + std::to_string(p.failed) + " failed";
-            if (p.secondsLeft >= 0) line += ", about " + numberText("%.0f", p.secondsLeft) + " s left";
+            const std::string line = slurmProgressText(p);
             if (line != last) std::cout << line << std::endl;
             last = line;
         },
         interrupt.token(),
         std::chrono::milliseconds(int(1000.0 * std::min(args.positiveValue("poll", 5.0), 3600.0))));
-    if (interrupt.token().stop_requested()) {
-        std::cout << "stopped watching; the jobs keep running (scancel" << jobList(fold)
+    if (!report) {
+        std::cout << "stopped; the jobs keep running (scancel" << jobList(fold)
                   << " cancels them); " << resume << " picks them up" << std::endl;
         return kExitInterrupted;
     }
-    if (!watch.complete) {
-        std::string what = std::to_string(watch.failed.size()) + " of " +
-                           std::to_string(fold.tasks.size()) + " runs failed on every try:";
-        for (const FailedTask& f : watch.failed)
-            what += "\n  run " + std::to_string(f.index) + " (" + std::to_string(f.attempts) +
-                    " tries), see " + f.log.string();
-        throw Error(what);
-    }
-    DiscoveryCallbacks callbacks;
-    callbacks.log = [](const std::string& line) { std::cout << line << std::endl; };
-    const DiscoveryReport report =
-        mergeFoldTasks(data, dir, truth ? &*truth : nullptr, callbacks, interrupt.token());
-    if (!report.retrained) return kExitInterrupted;
-    printSummary(report, DiscoveryFiles{dir});
+    printSummary(*report, DiscoveryFiles{dir});
     return kExitOk;
 }
 

@@ -36,6 +36,12 @@ fs::path FoldFolder::result(int index) const {
     return dir / "runs" / (std::to_string(index) + ".json");
 }
 
+int FoldFolder::resultsOnDisk(int runs) const {
+    int n = 0;
+    for (int i = 0; i < runs; ++i) n += fs::exists(result(i)) ? 1 : 0;
+    return n;
+}
+
 FoldSpec foldSpecOf(const Dataset& dataset, const FoldSettings& settings) {
     FoldSpec spec;
     // Absolute: the tasks may run in another folder, on another machine of the cluster.

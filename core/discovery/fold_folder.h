@@ -28,6 +28,7 @@ struct FoldFolder {
     std::filesystem::path dir;
     std::filesystem::path spec() const { return dir / "fold.json"; }
     std::filesystem::path result(int index) const;  // runs/I.json
+    int resultsOnDisk(int runs) const;               // how many of runs/0..runs-1.json exist
 };
 
 FoldSpec foldSpecOf(const Dataset& dataset, const FoldSettings& settings);

@@ -3,6 +3,7 @@
 #include "core/discovery/slurm.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <regex>
 #include <set>
@@ -153,6 +154,27 @@ void submitTasks(SlurmFold& fold, const fs::path& dir, const std::vector<int>& i
     saveSlurmFold(fold, dir);
 }
 
+SlurmFold submitSlurmFold(const FoldSpec& spec, const SlurmOptions& options, const fs::path& dir,
+                          const fs::path& cli) {
+    const int runs = int(foldRuns(spec.settings).size());
+    writeFoldSpec(spec, dir);
+    writeFileAtomically(sbatchScriptFile(dir), sbatchScript(options, dir, cli, runs));
+    SlurmFold fold{options, std::vector<SlurmTask>(size_t(runs))};
+    std::vector<int> all(static_cast<size_t>(runs));
+    for (int i = 0; i < runs; ++i) all[size_t(i)] = i;
+    try {
+        submitTasks(fold, dir, all);
+    } catch (const SlurmError&) {
+        std::error_code ec;
+        fs::remove(FoldFolder{dir}.spec(), ec);
+        fs::remove(sbatchScriptFile(dir), ec);
+        fs::remove(dir / "runs", ec);  // only when empty, as they were made
+        fs::remove(dir / "logs", ec);
+        throw;
+    }
+    return fold;
+}
+
 std::vector<std::pair<int, std::string>> queuedTasks(const std::vector<std::string>& jobs) {
     std::vector<std::pair<int, std::string>> out;
     if (jobs.empty()) return out;
@@ -179,7 +201,8 @@ SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& 
                           const std::function<void(const SlurmProgress&)>& progress,
                           std::stop_token stop, std::chrono::milliseconds poll) {
     const int total = int(fold.tasks.size());
-    std::vector<bool> done(size_t(total), false);
+    std::vector<bool> done(size_t(total), false), seen(done);
+    std::vector<int> resubmitted(size_t(total), 0);
     const Clock::time_point start = Clock::now();
     int doneAtStart = -1;
     for (;;) {
@@ -190,6 +213,9 @@ SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& 
         const std::vector<std::pair<int, std::string>> inQueue = queuedTasks(fold.jobs());
         for (int i = 0; i < total; ++i)
             if (!done[size_t(i)]) done[size_t(i)] = loadRunResult(spec, dir, i).has_value();
+        for (int i = 0; i < total; ++i)
+            if (done[size_t(i)] && !seen[size_t(i)]) p.finished.push_back(i);
+        seen = done;
         std::set<int> queued;
         for (const auto& [index, state] : inQueue) {
             if (index < 0 || index >= total || done[size_t(index)]) continue;
@@ -203,7 +229,7 @@ SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& 
                 ++p.done;
             } else if (!queued.count(i)) {
                 const SlurmTask& t = fold.tasks[size_t(i)];
-                if (t.attempts <= fold.options.retries)
+                if (resubmitted[size_t(i)] < fold.options.retries)
                     lost.push_back(i);
                 else
                     watch.failed.push_back({i, t.attempts, taskLog(dir, t.job, i)});
@@ -219,12 +245,43 @@ SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& 
         watch.complete = p.done == total;
         if (watch.complete || (lost.empty() && p.done + p.failed == total)) return watch;
         if (!lost.empty()) submitTasks(fold, dir, lost);
+        for (int i : lost) ++resubmitted[size_t(i)];
         const Clock::time_point next = Clock::now() + poll;
         while (Clock::now() < next) {
             if (stop.stop_requested()) return {};
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         }
     }
+}
+
+std::string slurmProgressText(const SlurmProgress& p) {
+    std::string line = "slurm: " + std::to_string(p.done) + "/" + std::to_string(p.total) +
+                       " done, " + std::to_string(p.running) + " running, " +
+                       std::to_string(p.pending) + " pending";
+    if (p.retrying) line += ", " + std::to_string(p.retrying) + " resubmitted";
+    if (p.failed) line += ", " + std::to_string(p.failed) + " failed";
+    if (p.secondsLeft >= 0) line += ", about " + std::to_string(std::lround(p.secondsLeft)) + " s left";
+    return line;
+}
+
+std::optional<DiscoveryReport> finishSlurmFold(
+    const Dataset& dataset, const FoldSpec& spec, const fs::path& dir, SlurmFold& fold,
+    const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
+    const std::function<void(const SlurmProgress&)>& progress, std::stop_token stop,
+    std::chrono::milliseconds poll) {
+    const SlurmWatch watch = watchSlurmFold(spec, dir, fold, progress, stop, poll);
+    if (stop.stop_requested()) return std::nullopt;
+    if (!watch.complete) {
+        std::string what = std::to_string(watch.failed.size()) + " of " +
+                           std::to_string(fold.tasks.size()) + " runs failed on every try:";
+        for (const FailedTask& f : watch.failed)
+            what += "\n  run " + std::to_string(f.index) + " (" + std::to_string(f.attempts) +
+                    " tries), see " + f.log.string();
+        throw SlurmError(what);
+    }
+    DiscoveryReport report = mergeFoldTasks(dataset, dir, truth, callbacks, stop);
+    if (!report.retrained) return std::nullopt;
+    return report;
 }
 
 }  // namespace sb

@@ -6,10 +6,12 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <vector>
 
+#include "core/discovery/discovery.h"
 #include "core/discovery/fold_folder.h"
 #include "core/util/diagnostic.h"
 
@@ -60,6 +62,11 @@ std::filesystem::path slurmFoldFile(const std::filesystem::path& dir);
 // them in `fold` and DIR/slurm.json. Throws SlurmError quoting sbatch.
 void submitTasks(SlurmFold& fold, const std::filesystem::path& dir, const std::vector<int>& indices);
 
+// Writes DIR/fold.json and DIR/discover.sbatch (its tasks run `cli`) and submits every run as
+// one array. When sbatch refuses (SlurmError), what this wrote is removed again.
+SlurmFold submitSlurmFold(const FoldSpec& spec, const SlurmOptions& options,
+                          const std::filesystem::path& dir, const std::filesystem::path& cli);
+
 // Task index -> Slurm state ("PENDING", "RUNNING", ...) of the given jobs' tasks still in the
 // queue (squeue). Throws SlurmError quoting squeue.
 std::vector<std::pair<int, std::string>> queuedTasks(const std::vector<std::string>& jobs);
@@ -67,7 +74,10 @@ std::vector<std::pair<int, std::string>> queuedTasks(const std::vector<std::stri
 struct SlurmProgress {
     int total = 0, done = 0, running = 0, pending = 0, retrying = 0, failed = 0;
     double secondsLeft = -1.0;  // from the pace of the runs finished while watching; -1 unknown
+    std::vector<int> finished;  // runs whose result appeared since the last look (the first: all)
 };
+// "slurm: 3/40 done, 2 running, 35 pending, about 80 s left"
+std::string slurmProgressText(const SlurmProgress& progress);
 struct FailedTask {
     int index = 0;
     int attempts = 0;
@@ -78,13 +88,22 @@ struct SlurmWatch {
     std::vector<FailedTask> failed;   // tasks that failed 1 + retries times
 };
 
-// Watches until every run has its result, or every run without one failed 1 + retries times, or
-// `stop` (the jobs keep running). A task that is neither done nor in the queue failed or
-// vanished: it is resubmitted (with the others found so, as one comma list) while it has tries
-// left. `progress` is called after every look, every `poll`.
+// Watches until every run has its result, or every run without one is out of tries, or `stop`
+// (the jobs keep running). A task that is neither done nor in the queue failed or vanished: it is
+// resubmitted (with the others found so, as one comma list) up to `retries` times per watch, so
+// a fold picked up again gives its failed tasks that many tries more. `progress` is called after every look, every `poll`.
 SlurmWatch watchSlurmFold(const FoldSpec& spec, const std::filesystem::path& dir, SlurmFold& fold,
                           const std::function<void(const SlurmProgress&)>& progress,
                           std::stop_token stop,
                           std::chrono::milliseconds poll = std::chrono::seconds(5));
+
+// Watches the fold to its end, then merges it as a local fold ends (mergeFoldTasks): the report,
+// or nothing when `stop` came first (the jobs keep running). Throws SlurmError listing each task
+// that failed on every try with its log.
+std::optional<DiscoveryReport> finishSlurmFold(
+    const Dataset& dataset, const FoldSpec& spec, const std::filesystem::path& dir,
+    SlurmFold& fold, const GroundTruth* truth, const DiscoveryCallbacks& callbacks,
+    const std::function<void(const SlurmProgress&)>& progress, std::stop_token stop,
+    std::chrono::milliseconds poll = std::chrono::seconds(5));
 
 }  // namespace sb

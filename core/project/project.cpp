@@ -190,6 +190,8 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                                                    : json(storedPath(project.groundTruth, baseDir));
     j["discovery"] = project.discoveryDir.empty() ? json(nullptr)
                                                   : json(storedPath(project.discoveryDir, baseDir));
+    if (!project.clusterDiscoveryDir.empty())  // optional, so version 1 holds it
+        j["clusterDiscovery"] = storedPath(project.clusterDiscoveryDir, baseDir);
     j["models"] = project.models;
     j["skills"] = project.skills;
     j["labels"] = project.labels;
@@ -212,6 +214,7 @@ Project projectFromJson(const json& doc, const fs::path& file) {
     p.importOptions = std::move(dataset.options);
     p.groundTruth = restoredPath(top.optionalPath("groundTruth"), baseDir);
     p.discoveryDir = restoredPath(top.optionalPath("discovery"), baseDir);
+    p.clusterDiscoveryDir = restoredPath(top.optionalPath("clusterDiscovery"), baseDir);
     p.models = top.array("models");
     p.skills = top.array("skills");
     p.labels = top.array("labels");

@@ -25,6 +25,9 @@ struct Project {
     // The folder of the last finished skill discovery (report.json, selected.model, ...);
     // empty when none. Stored relative to the file like datasetSource.
     std::filesystem::path discoveryDir;
+    // The folder of a discovery submitted to a Slurm cluster and not merged yet (its fold.json,
+    // slurm.json); empty when none. Reopening the project watches it again.
+    std::filesystem::path clusterDiscoveryDir;
     nlohmann::json models = nlohmann::json::array();
     nlohmann::json skills = nlohmann::json::array();
     nlohmann::json labels = nlohmann::json::array();

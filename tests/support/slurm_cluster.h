@@ -94,7 +94,7 @@ private:
                "SchedulerType=sched/backfill\nSelectType=select/cons_tres\n"
                "SelectTypeParameters=CR_Core\nMpiDefault=none\nReturnToService=2\n"
                // Start tasks as soon as a CPU is free: the tests measure our start-up, not this.
-               "SchedulerParameters=sched_min_interval=100000\n"
+               "SchedulerParameters=sched_min_interval=100000,batch_sched_delay=0\n"
                "NodeName=" + host + " NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\n"
                "PartitionName=debug Nodes=" + host + " Default=YES MaxTime=INFINITE State=UP\n";
     }

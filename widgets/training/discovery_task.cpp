@@ -71,6 +71,34 @@ DiscoveryFolder chooseDiscoveryFolder(const fs::path& base, const Dataset& datas
     }
 }
 
+DiscoveryFolder chooseClusterFolder(const fs::path& base, const Dataset& dataset,
+                                    const FoldSettings& settings) {
+    std::vector<std::string> skipped;
+    const FoldSpec now = foldSpecOf(dataset, settings);
+    for (int n = 1;; ++n) {
+        const fs::path dir = n == 1 ? base : fs::path(base.string() + "-" + std::to_string(n));
+        const FoldFolder fold{dir};
+        const bool submitted = fs::exists(slurmFoldFile(dir));
+        if (!submitted && !fs::exists(fold.spec()) && !fs::exists(DiscoveryFiles{dir}.report()))
+            return {dir, false, 0, std::move(skipped)};
+        try {
+            if (!submitted) {
+                skipped.push_back(dir.string() + " holds a discovery trained on this computer");
+                continue;
+            }
+            const std::optional<JsonDifference> d = foldSpecDifference(loadFoldSpec(dir), now);
+            if (!d)
+                return {dir, true, fold.resultsOnDisk(int(foldRuns(settings).size())),
+                        std::move(skipped)};
+            skipped.push_back(dir.string() + " holds a cluster fold of other data or settings (" +
+                              d->path + ": " + d->was + " there, " + d->now + " now)");
+        } catch (const std::exception& e) {
+            skipped.push_back(dir.string() + " holds a cluster fold that cannot be read (" +
+                              e.what() + ")");
+        }
+    }
+}
+
 DiscoveryReport loadDiscoveryFolder(const fs::path& dir, const Dataset& dataset) {
     const DiscoveryFiles files{dir};
     DiscoveryReport report = loadReport(files.report());
@@ -120,6 +148,11 @@ void DiscoveryTask::start(DiscoveryRequest request) {
         outcome.dir = request.dir;
         try {
             const GroundTruth* truth = request.truth ? &*request.truth : nullptr;
+            if (request.cluster) {
+                runOnCluster(request, callbacks, stop, post, outcome);
+                post.last([this, outcome = std::move(outcome)] { emit finished(outcome); });
+                return;
+            }
             outcome.report = runDiscovery(*request.dataset, request.settings, request.dir,
                                           request.resume, truth, callbacks, stop);
             // A finished discovery always ends retrained; anything short of it was stopped.
@@ -129,6 +162,39 @@ void DiscoveryTask::start(DiscoveryRequest request) {
         }
         post.last([this, outcome = std::move(outcome)] { emit finished(outcome); });
     });
+}
+
+void DiscoveryTask::runOnCluster(const DiscoveryRequest& request,
+                                 const DiscoveryCallbacks& callbacks, std::stop_token stop,
+                                 const BackgroundWork::Post& post, DiscoveryOutcome& outcome) {
+    const Dataset& dataset = *request.dataset;
+    FoldSpec spec;
+    SlurmFold fold;
+    if (request.resume) {
+        spec = loadFoldSpec(request.dir);
+        checkFoldData(spec, dataset, request.dir);
+        fold = loadSlurmFold(request.dir);
+    } else {
+        spec = foldSpecOf(dataset, request.settings);
+        fold = submitSlurmFold(spec, request.cluster->options, request.dir, request.cluster->cli);
+        post([this, job = QString::fromStdString(fold.jobs().back())] {
+            emit clusterSubmitted(job);
+        });
+    }
+    const std::optional<DiscoveryReport> report = finishSlurmFold(
+        dataset, spec, request.dir, fold, request.truth ? &*request.truth : nullptr, callbacks,
+        [&](const SlurmProgress& p) {
+            for (int run : p.finished) {
+                if (std::optional<RunResult> r = loadRunResult(spec, request.dir, run))
+                    post([this, run, r = std::move(*r)] { emit runFinished(run, r); });
+            }
+            post([this, p] { emit clusterProgress(p); });
+        },
+        stop);
+    for (const std::string& job : fold.jobs())
+        outcome.jobs += (outcome.jobs.isEmpty() ? "" : " ") + QString::fromStdString(job);
+    outcome.stopped = !report;
+    if (report) outcome.report = *report;
 }
 
 void DiscoveryTask::requestStop() { work_.requestStop(); }

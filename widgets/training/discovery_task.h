@@ -13,6 +13,7 @@
 #include "core/data/demonstration.h"
 #include "core/data/ground_truth.h"
 #include "core/discovery/discovery.h"
+#include "core/discovery/slurm.h"
 #include "widgets/shell/background_work.h"
 
 namespace sb {
@@ -38,12 +39,26 @@ DiscoveryFolder chooseDiscoveryFolder(const std::filesystem::path& base, const D
 // InputError/CheckpointError/std::invalid_argument whose message names the file at fault.
 DiscoveryReport loadDiscoveryFolder(const std::filesystem::path& dir, const Dataset& dataset);
 
+// `base` when it holds nothing yet (fresh) or a fold already submitted to Slurm with the same
+// demos, channels and settings (resume: watch it); otherwise a new sibling, like
+// chooseDiscoveryFolder. A folder of a local discovery is passed over: its runs are not tasks.
+DiscoveryFolder chooseClusterFolder(const std::filesystem::path& base, const Dataset& dataset,
+                                    const FoldSettings& settings);
+
+// A discovery whose runs are Slurm tasks (slurm.h) rather than worker threads.
+struct ClusterRequest {
+    SlurmOptions options;       // of a new submission
+    std::filesystem::path cli;  // the skillbench-cli the tasks run
+};
+
 struct DiscoveryRequest {
     std::shared_ptr<const Dataset> dataset;  // already narrowed to the chosen channels
     FoldSettings settings;
     std::filesystem::path dir;
     bool resume = false;
     std::optional<GroundTruth> truth;  // feeds the metrics only
+    // Set: the fold runs on the cluster; with `resume`, the one already submitted in `dir`.
+    std::optional<ClusterRequest> cluster;
 };
 
 struct DiscoveryOutcome {
@@ -51,6 +66,7 @@ struct DiscoveryOutcome {
     DiscoveryReport report;
     bool stopped = false;  // ended by a stop request: the report holds the finished runs only
     QString error;         // non-empty when the discovery failed
+    QString jobs;          // a cluster fold's Slurm job ids ("12 15"); empty for a local one
 };
 
 class DiscoveryTask : public QObject {
@@ -78,9 +94,17 @@ signals:
     void runFinished(int run, const sb::RunResult& result);
     void retrainProgress(const sb::TrainProgress& progress);
     void message(const QString& text);
+    // A cluster fold: submitted (its first job id), and each look at the queue.
+    void clusterSubmitted(const QString& job);
+    void clusterProgress(const sb::SlurmProgress& progress);
     void finished(const sb::DiscoveryOutcome& outcome);
 
 private:
+    // The worker's part of a cluster fold: submit (or pick up), watch, merge.
+    void runOnCluster(const DiscoveryRequest& request, const DiscoveryCallbacks& callbacks,
+                      std::stop_token stop, const BackgroundWork::Post& post,
+                      DiscoveryOutcome& outcome);
+
     BackgroundWork work_{this};
 };
 

@@ -31,6 +31,9 @@ TrainingController::TrainingController(ProjectHost& host, SkillsController& skil
     connect(panel_, &TrainingPanel::logMessage, this,
             [this](LogView::Level level, const QString& text) { host_.log(level, text); });
     connect(panel_, &TrainingPanel::discoveryFinished, this, &TrainingController::finishDiscovery);
+    connect(panel_, &TrainingPanel::clusterSubmitted, this, [this](const std::filesystem::path& dir) {
+        host_.changeProject([&](Project& p) { p.clusterDiscoveryDir = dir; });
+    });
 }
 
 void TrainingController::setDataset(std::shared_ptr<const Dataset> dataset) {
@@ -86,11 +89,16 @@ void TrainingController::stopForNewProject() {
 }
 
 void TrainingController::finishDiscovery(const DiscoveryOutcome& outcome) {
+    // A cluster fold that failed is forgotten (Start tries its failed tasks again); one only
+    // stopped being watched is still the project's.
+    if (!outcome.error.isEmpty() && outcome.dir == host_.project().clusterDiscoveryDir)
+        host_.changeProject([](Project& p) { p.clusterDiscoveryDir.clear(); });
     if (!outcome.error.isEmpty() || outcome.stopped) return;
     labeling_.stop();
     const int dropped = static_cast<int>(host_.project().proposals.size());
     host_.changeProject([&](Project& p) {
         p.discoveryDir = outcome.dir;
+        if (p.clusterDiscoveryDir == outcome.dir) p.clusterDiscoveryDir.clear();
         // Proposals name skill ids only, which the new skills reuse for other things.
         p.proposals.clear();
     });
@@ -113,6 +121,15 @@ void TrainingController::finishDiscovery(const DiscoveryOutcome& outcome) {
 }
 
 void TrainingController::loadDiscovery() {
+    loadFinishedDiscovery();
+    const std::filesystem::path& cluster = host_.project().clusterDiscoveryDir;
+    if (!cluster.empty() && host_.dataset() && panel_->watchCluster(cluster))
+        host_.log(LogView::Level::Info,
+                  tr("Watching the discovery submitted to the cluster in %1 again.")
+                      .arg(toQString(cluster)));
+}
+
+void TrainingController::loadFinishedDiscovery() {
     const std::filesystem::path& dir = host_.project().discoveryDir;
     if (dir.empty() || !host_.dataset()) return;
     try {

@@ -33,7 +33,8 @@ public:
     // After an import: the data's ground truth, and for the data of a new project (not of an
     // opened one) no discovery folder yet.
     void dataImported(bool forProject);
-    // The project's discovered skills (when it has a discovery folder) into the Skills dock.
+    // The project's discovered skills (when it has a discovery folder) into the Skills dock, and
+    // watching the fold it submitted to a cluster (when one is not merged yet).
     void loadDiscovery();
     // Asks (through the prompt) whether to stop a running discovery; true means "go ahead".
     bool confirmStop();
@@ -44,6 +45,7 @@ public:
 
 private:
     std::filesystem::path discoveryBase() const;
+    void loadFinishedDiscovery();
     void finishDiscovery(const DiscoveryOutcome& outcome);
 
     ProjectHost& host_;

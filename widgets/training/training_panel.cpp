@@ -1,7 +1,10 @@
 // The Training dock: discovery settings, Start/Cancel, progress bars and the live loss chart.
 #include "widgets/training/training_panel.h"
 
+#include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -54,6 +57,17 @@ TrainingPanel::TrainingPanel(QWidget* parent)
         chart_->setRunState(run, LossChart::RunState::Running, job);
     });
     connect(task_, &DiscoveryTask::finished, this, &TrainingPanel::onFinished);
+    connect(task_, &DiscoveryTask::clusterProgress, progress_, &TrainingProgress::clusterProgress);
+    connect(task_, &DiscoveryTask::clusterSubmitted, this, [this](const QString& job) {
+        emit logMessage(LogView::Level::Info,
+                        tr("Submitted %n run(s) as Slurm job %1; the tasks' logs go to %2.",
+                           nullptr, static_cast<int>(keys_.size()))
+                            .arg(job, toQString(dir_ / "logs")));
+        showStatus(tr("Slurm job %1 trains the runs; results in %2. Closing the window leaves "
+                      "it running: the project watches it again when reopened.")
+                       .arg(job, toQString(dir_)));
+        emit clusterSubmitted(dir_);
+    });
     connect(task_, &DiscoveryTask::message, this,
             [this](const QString& text) { emit logMessage(LogView::Level::Info, text); });
 
@@ -94,9 +108,14 @@ QWidget* TrainingPanel::createSettings() {
     iterations_->setSingleStep(1000);
 
     createAdvanced();
+    runOn_ = new QComboBox(this);
+    runOn_->setObjectName(QStringLiteral("runOnBox"));
+    runOn_->addItems({tr("this computer"), tr("Slurm cluster")});
+    runOn_->setToolTip(tr("Train the runs here, or as the tasks of a Slurm job array"));
 
     auto* form = new QFormLayout;
     form->setContentsMargins(0, 0, 0, 0);
+    form->addRow(tr("Run on:"), runOn_);
     form->addRow(tr("Channels:"), channels_);
     form->addRow(tr("Sizes (K):"), sizes_);
     form->addRow(tr("Seeds:"), seeds_);
@@ -105,6 +124,7 @@ QWidget* TrainingPanel::createSettings() {
     auto* fieldsLayout = new QVBoxLayout(fields);
     fieldsLayout->setContentsMargins(0, 0, 4, 0);
     fieldsLayout->addLayout(form);
+    fieldsLayout->addWidget(createCluster());
     fieldsLayout->addWidget(advancedToggle_, 0, Qt::AlignLeft);
     fieldsLayout->addWidget(advanced_);
     fieldsLayout->addStretch(1);
@@ -162,6 +182,88 @@ void TrainingPanel::createAdvanced() {
         advancedToggle_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
         advanced_->setVisible(open);
     });
+}
+
+QWidget* TrainingPanel::createCluster() {
+    cluster_ = new QWidget(this);
+    cluster_->setObjectName(QStringLiteral("clusterSettings"));
+    auto line = [this](const char* name, const QString& placeholder, const QString& tip) {
+        auto* edit = new QLineEdit(cluster_);
+        edit->setObjectName(QString::fromLatin1(name));
+        edit->setPlaceholderText(placeholder);
+        edit->setToolTip(tip);
+        return edit;
+    };
+    partition_ = line("partitionEdit", tr("the cluster's default"), tr("sbatch --partition"));
+    arrayParallelism_ = spin(cluster_, "arrayParallelismSpin", 0, 1'000'000, 0);
+    arrayParallelism_->setSpecialValueText(tr("no cap"));
+    arrayParallelism_->setToolTip(tr("At most this many tasks run at once (--array=…%N)"));
+    timeLimit_ = line("timeLimitEdit", tr("the partition's, e.g. 01:00:00"),
+                      tr("sbatch --time, per task; a task is warned a minute before it"));
+    memory_ = line("memoryEdit", tr("the partition's, e.g. 4G"), tr("sbatch --mem, per task"));
+    sbatchArgs_ = line("sbatchArgsEdit", QStringLiteral("--qos=normal --account=lab"),
+                       tr("More sbatch options, separated by spaces"));
+    sharedFolder_ = line("sharedFolderEdit", tr("the project's discovery folder"),
+                         tr("A folder every node of the cluster can read and write: the fold's "
+                            "files, the tasks' results and logs go there"));
+    auto* browse = new QToolButton(cluster_);
+    browse->setText(QStringLiteral("…"));
+    browse->setToolTip(tr("Choose the shared folder"));
+    connect(browse, &QToolButton::clicked, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Shared folder"),
+                                                              sharedFolder_->text());
+        if (!dir.isEmpty()) sharedFolder_->setText(dir);
+    });
+    auto* folderRow = new QHBoxLayout;
+    folderRow->setSpacing(2);
+    folderRow->addWidget(sharedFolder_, 1);
+    folderRow->addWidget(browse);
+
+    auto* form = new QFormLayout(cluster_);
+    form->setContentsMargins(12, 0, 0, 4);
+    form->addRow(tr("Partition:"), partition_);
+    form->addRow(tr("Tasks at once:"), arrayParallelism_);
+    form->addRow(tr("Time limit:"), timeLimit_);
+    form->addRow(tr("Memory:"), memory_);
+    form->addRow(tr("sbatch options:"), sbatchArgs_);
+    form->addRow(tr("Shared folder:"), folderRow);
+    cluster_->hide();
+    connect(runOn_, &QComboBox::currentIndexChanged, this, [this] {
+        cluster_->setVisible(onCluster());
+        setRunning(isRunning());
+    });
+    return cluster_;
+}
+
+bool TrainingPanel::onCluster() const { return runOn_->currentIndex() == 1; }
+
+SlurmOptions TrainingPanel::slurmOptions() const {
+    SlurmOptions o;
+    o.partition = partition_->text().trimmed().toStdString();
+    o.arrayParallelism = arrayParallelism_->value();
+    o.timeLimit = timeLimit_->text().trimmed().toStdString();
+    o.memory = memory_->text().trimmed().toStdString();
+    for (const QString& arg : sbatchArgs_->text().split(QLatin1Char(' '), Qt::SkipEmptyParts))
+        o.sbatchArgs.push_back(arg.toStdString());
+    return o;
+}
+
+bool TrainingPanel::prepareCluster(DiscoveryRequest& request, QString& error) const {
+    const SlurmOptions options = slurmOptions();
+    if (const std::string e = validateSlurmOptions(options); !e.empty()) {
+        error = tr("Slurm: %1.").arg(toQString(e));
+        return false;
+    }
+    const std::filesystem::path cli =
+        !clusterProgram_.empty()
+            ? clusterProgram_
+            : toPath(QCoreApplication::applicationDirPath()) / "skillbench-cli";
+    if (!std::filesystem::exists(cli)) {
+        error = tr("The cluster's tasks run skillbench-cli, which is not at %1.").arg(toQString(cli));
+        return false;
+    }
+    request.cluster = ClusterRequest{options, cli};
+    return true;
 }
 
 QLayout* TrainingPanel::createButtons() {
@@ -299,13 +401,25 @@ QString TrainingPanel::sizesWarning(const FoldSettings& settings) const {
 
 void TrainingPanel::setRunning(bool running) {
     for (QWidget* field :
-         std::initializer_list<QWidget*>{channels_, sizes_, seeds_, iterations_, jobs_, batch_,
-                                         learningRate_, latent_, firstSeed_})
+         std::initializer_list<QWidget*>{runOn_, cluster_, channels_, sizes_, seeds_, iterations_,
+                                         batch_, learningRate_, latent_, firstSeed_})
         field->setEnabled(!running);
+    jobs_->setEnabled(!running && !onCluster());  // the cluster decides where tasks run
     QString error;
     foldSettings(&error);
     start_->setEnabled(!running && dataset_ && error.isEmpty());
     cancel_->setEnabled(running);
+}
+
+std::optional<GroundTruth> TrainingPanel::groundTruth() {
+    if (truth_.empty()) return std::nullopt;
+    try {
+        return loadGroundTruth(truth_);
+    } catch (const std::exception& e) {
+        emit logMessage(LogView::Level::Warning,
+                        tr("No clustering metrics: %1").arg(toQString(std::string(e.what()))));
+        return std::nullopt;
+    }
 }
 
 bool TrainingPanel::start() {
@@ -318,54 +432,105 @@ bool TrainingPanel::start() {
         const std::string e = validateFoldSettings(settings, int(dataset_->demos.size()));
         if (!e.empty()) error = tr("Settings: %1.").arg(toQString(e));
     }
+    DiscoveryRequest request;
+    if (error.isEmpty() && onCluster()) prepareCluster(request, error);
     if (!error.isEmpty()) {
         showStatus(error, true);
         return false;
     }
-    DiscoveryRequest request;
     request.dataset = channels == dataset_->channels
                           ? dataset_
                           : std::make_shared<const Dataset>(selectChannels(*dataset_, channels));
     request.settings = settings;
-    if (!truth_.empty()) {
-        try {
-            request.truth = loadGroundTruth(truth_);
-        } catch (const std::exception& e) {
-            emit logMessage(LogView::Level::Warning,
-                            tr("No clustering metrics: %1").arg(toQString(std::string(e.what()))));
-        }
-    }
-    const std::filesystem::path base = !dir_.empty() ? dir_ : folderFn_ ? folderFn_() : dir_;
+    request.truth = groundTruth();
+    const QString shared = sharedFolder_->text().trimmed();
+    const std::filesystem::path base = onCluster() && !shared.isEmpty() ? toPath(shared)
+                                       : !dir_.empty()                  ? dir_
+                                       : folderFn_                      ? folderFn_()
+                                                                        : dir_;
     if (base.empty()) {
         showStatus(tr("There is no folder to write the discovery to."), true);
         return false;
     }
-    const DiscoveryFolder folder = chooseDiscoveryFolder(base, *request.dataset, settings);
+    const DiscoveryFolder folder = onCluster()
+                                       ? chooseClusterFolder(base, *request.dataset, settings)
+                                       : chooseDiscoveryFolder(base, *request.dataset, settings);
     request.dir = folder.dir;
     request.resume = folder.resume;
-    dir_ = folder.dir;
     for (const std::string& why : folder.skipped)
         emit logMessage(LogView::Level::Info, tr("Not continued: %1.").arg(toQString(why)));
+    begin(std::move(request), folder);
+    return true;
+}
 
+bool TrainingPanel::watchCluster(const std::filesystem::path& dir) {
+    if (isRunning() || !dataset_) return false;
+    DiscoveryRequest request;
+    try {
+        const FoldSpec spec = loadFoldSpec(dir);
+        const SlurmFold fold = loadSlurmFold(dir);
+        request.dataset = std::make_shared<const Dataset>(selectChannels(*dataset_, spec.channels));
+        checkFoldData(spec, *request.dataset, dir);
+        showSettings(spec.settings, spec.channels);
+        runOn_->setCurrentIndex(1);
+        partition_->setText(toQString(fold.options.partition));
+        arrayParallelism_->setValue(fold.options.arrayParallelism);
+        timeLimit_->setText(toQString(fold.options.timeLimit));
+        memory_->setText(toQString(fold.options.memory));
+        QStringList args;
+        for (const std::string& a : fold.options.sbatchArgs) args << toQString(a);
+        sbatchArgs_->setText(args.join(QLatin1Char(' ')));
+        sharedFolder_->setText(toQString(dir));
+        request.settings = spec.settings;
+        request.cluster = ClusterRequest{fold.options, {}};
+    } catch (const std::exception& e) {
+        showStatus(tr("The cluster fold in %1 is not watched: %2")
+                       .arg(toQString(dir), toQString(std::string(e.what()))),
+                   true);
+        return false;
+    }
+    request.truth = groundTruth();
+    request.dir = dir;
+    request.resume = true;
+    const int runs = int(foldRuns(request.settings).size());
+    begin(std::move(request), DiscoveryFolder{dir, true, FoldFolder{dir}.resultsOnDisk(runs), {}});
+    return true;
+}
+
+void TrainingPanel::begin(DiscoveryRequest request, const DiscoveryFolder& folder) {
+    dir_ = folder.dir;
+    const FoldSettings& settings = request.settings;
     keys_ = foldRuns(settings);
     const int runs = static_cast<int>(keys_.size());
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const bool cluster = request.cluster.has_value();
+    clusterRun_ = cluster;
     progress_->begin(keys_, settings.train.iterations, folder.finishedRuns,
-                     settings.jobs > 0 ? settings.jobs : cores);
+                     cluster ? 0 : settings.jobs > 0 ? settings.jobs : cores);
     chart_->reset(runs, settings.train.iterations);
     const QString where = toQString(dir_);
-    emit logMessage(
-        LogView::Level::Info,
-        folder.resume
-            ? tr("Continuing the discovery in %1: %2 of %3 runs are done.")
-                  .arg(where)
-                  .arg(folder.finishedRuns)
-                  .arg(runs)
-            : tr("Discovering skills: %n run(s), results in %1.", nullptr, runs).arg(where));
-    showStatus(tr("Training in %1").arg(where));
+    QString text;
+    if (cluster && folder.resume)
+        text = tr("Watching the cluster fold in %1: %2 of %3 runs are done.")
+                   .arg(where)
+                   .arg(folder.finishedRuns)
+                   .arg(runs);
+    else if (cluster)
+        text = tr("Submitting %n run(s) to Slurm; the fold's files go to %1.", nullptr, runs)
+                   .arg(where);
+    else if (folder.resume)
+        text = tr("Continuing the discovery in %1: %2 of %3 runs are done.")
+                   .arg(where)
+                   .arg(folder.finishedRuns)
+                   .arg(runs);
+    else
+        text = tr("Discovering skills: %n run(s), results in %1.", nullptr, runs).arg(where);
+    emit logMessage(LogView::Level::Info, text);
+    showStatus(cluster ? text : tr("Training in %1").arg(where));
+    cancel_->setToolTip(cluster ? tr("Stop watching; the cluster's jobs keep running")
+                                : tr("Stop; finished runs are kept, and Start continues from them"));
     task_->start(std::move(request));
     setRunning(true);
-    return true;
 }
 
 void TrainingPanel::onRunProgress(int run, const TrainProgress& progress) {
@@ -386,6 +551,8 @@ void TrainingPanel::onRunFinished(int run, const RunResult& result) {
                             .arg(toQString(result.failure)));
         return;
     }
+    if (chart_->pointCount(run, LossChart::Kind::Total) == 0)  // trained elsewhere (a cluster)
+        for (const LossPoint& p : result.curve) chart_->addPoint(run, p.iteration, p.total, p.vq);
     chart_->setRunState(run, LossChart::RunState::Finished);
     emit logMessage(LogView::Level::Info,
                     tr("Run K = %1, seed %2: total loss %3, %4 of %1 codes used (%5 s).")
@@ -415,7 +582,10 @@ void TrainingPanel::stopAndWait() {
     task_->stopAndWait();
     setRunning(false);
     progress_->end(tr("Stopped"), false);
-    showStatus(stoppedText(progress_->finishedRuns()));
+    showStatus(clusterRun_ ? tr("Stopped watching the cluster fold in %1; its jobs keep running. "
+                                "Start, or reopening the project, watches it again.")
+                                 .arg(toQString(dir_))
+                           : stoppedText(progress_->finishedRuns()));
 }
 
 void TrainingPanel::onFinished(const DiscoveryOutcome& outcome) {
@@ -428,7 +598,12 @@ void TrainingPanel::onFinished(const DiscoveryOutcome& outcome) {
     } else if (outcome.stopped) {
         const int runs = static_cast<int>(outcome.report.runs.size());
         progress_->end(tr("Stopped"), false);
-        const QString text = stoppedText(runs);
+        const QString text =
+            outcome.jobs.isEmpty()
+                ? stoppedText(runs)
+                : tr("Stopped watching the cluster fold in %1; its jobs keep running (scancel %2 "
+                     "cancels them). Start, or reopening the project, watches it again.")
+                      .arg(where, outcome.jobs);
         showStatus(text);
         emit logMessage(LogView::Level::Info, text);
     } else {
@@ -455,7 +630,7 @@ void TrainingPanel::markSelected(const DiscoveryReport& report) {
 
 void TrainingPanel::showReport(const DiscoveryReport& report, const std::filesystem::path& dir) {
     if (isRunning()) return;
-    showSettings(report);
+    showSettings(report.settings, report.channels);
     keys_ = foldRuns(report.settings);
     chart_->reset(static_cast<int>(keys_.size()), report.settings.train.iterations);
     for (const RunResult& r : report.runs) {
@@ -486,8 +661,7 @@ void TrainingPanel::showReport(const DiscoveryReport& report, const std::filesys
 }
 
 // The fields as the saved discovery was run, so Start with them continues it.
-void TrainingPanel::showSettings(const DiscoveryReport& report) {
-    const FoldSettings& s = report.settings;
+void TrainingPanel::showSettings(const FoldSettings& s, const std::vector<std::string>& channels) {
     QStringList sizes;
     for (int size : s.sizes) sizes << QString::number(size);
     sizes_->setText(sizes.join(QLatin1Char(',')));
@@ -499,8 +673,7 @@ void TrainingPanel::showSettings(const DiscoveryReport& report) {
     latent_->setValue(s.model.latent);
     for (int i = 0; i < channels_->count(); ++i) {
         const std::string name = channels_->item(i)->text().toStdString();
-        const bool used = std::find(report.channels.begin(), report.channels.end(), name) !=
-                          report.channels.end();
+        const bool used = std::find(channels.begin(), channels.end(), name) != channels.end();
         channels_->item(i)->setCheckState(used ? Qt::Checked : Qt::Unchecked);
     }
 }

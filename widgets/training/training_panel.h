@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/data/demonstration.h"
+#include "core/data/ground_truth.h"
 #include "core/discovery/fold.h"
+#include "core/discovery/slurm.h"
 #include "widgets/shell/log_view.h"
 
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLayout;
@@ -26,8 +30,10 @@ namespace sb {
 class DiscoveryTask;
 class LossChart;
 class TrainingProgress;
+struct DiscoveryFolder;
 struct DiscoveryOutcome;
 struct DiscoveryReport;
+struct DiscoveryRequest;
 
 class TrainingPanel : public QWidget {
     Q_OBJECT
@@ -51,6 +57,12 @@ public:
     // curves of its runs (the selected one highlighted) and a summary in the status. Ignored
     // while a discovery runs.
     void showReport(const DiscoveryReport& report, const std::filesystem::path& dir);
+    // A fold submitted to the cluster and not merged yet (a reopened project): its settings into
+    // the fields, and watching it again (it merges once every run is done). False, with the
+    // reason in the status, when `dir` holds no such fold of this data.
+    bool watchCluster(const std::filesystem::path& dir);
+    // The skillbench-cli the cluster tasks run (default: the one next to this program).
+    void setClusterProgram(const std::filesystem::path& cli) { clusterProgram_ = cli; }
 
     // Validates the fields and starts on a worker thread; false (with the reason shown) if not.
     bool start();
@@ -73,6 +85,10 @@ public:
     QSpinBox* iterationsSpin() const { return iterations_; }
     QSpinBox* jobsSpin() const { return jobs_; }
     QSpinBox* latentSpin() const { return latent_; }
+    QComboBox* runOnBox() const { return runOn_; }
+    QLineEdit* partitionEdit() const { return partition_; }
+    QSpinBox* arrayParallelismSpin() const { return arrayParallelism_; }
+    QLineEdit* sharedFolderEdit() const { return sharedFolder_; }
     QProgressBar* overallBar() const;
     const std::vector<QProgressBar*>& jobBars() const;
     LossChart* lossChart() const { return chart_; }
@@ -81,10 +97,17 @@ signals:
     void logMessage(sb::LogView::Level level, const QString& text);
     // After every start: finished, stopped (report with the finished runs only) or failed.
     void discoveryFinished(const sb::DiscoveryOutcome& outcome);
+    // The fold in `dir` was submitted to the cluster: the project remembers it till it merges.
+    void clusterSubmitted(const std::filesystem::path& dir);
 
 private:
     QWidget* createSettings();
     void createAdvanced();
+    QWidget* createCluster();
+    bool onCluster() const;
+    SlurmOptions slurmOptions() const;
+    // Where and how the next start trains: a folder, and the cluster part of the request.
+    bool prepareCluster(DiscoveryRequest& request, QString& error) const;
     QLayout* createButtons();
     QWidget* createProgress();
     void fillChannels();
@@ -94,11 +117,13 @@ private:
     QString sizesWarning(const FoldSettings& settings) const;
     void setRunning(bool running);
     void showStatus(const QString& text, bool error = false);
+    std::optional<GroundTruth> groundTruth();  // of truth_; a warning in the log when unreadable
     void onRunProgress(int run, const TrainProgress& progress);
     void onRunFinished(int run, const RunResult& result);
     void onFinished(const DiscoveryOutcome& outcome);
     QString stoppedText(int finished) const;
-    void showSettings(const DiscoveryReport& report);
+    void showSettings(const FoldSettings& settings, const std::vector<std::string>& channels);
+    void begin(DiscoveryRequest request, const DiscoveryFolder& folder);
     void markSelected(const DiscoveryReport& report);
 
     std::shared_ptr<const Dataset> dataset_;
@@ -122,6 +147,16 @@ private:
     QDoubleSpinBox* learningRate_ = nullptr;
     QSpinBox* latent_ = nullptr;
     QSpinBox* firstSeed_ = nullptr;
+    QComboBox* runOn_ = nullptr;
+    QWidget* cluster_ = nullptr;
+    QLineEdit* partition_ = nullptr;
+    QSpinBox* arrayParallelism_ = nullptr;
+    QLineEdit* timeLimit_ = nullptr;
+    QLineEdit* memory_ = nullptr;
+    QLineEdit* sbatchArgs_ = nullptr;
+    QLineEdit* sharedFolder_ = nullptr;
+    std::filesystem::path clusterProgram_;
+    bool clusterRun_ = false;  // the running (or last) discovery is a cluster fold
     QPushButton* start_ = nullptr;
     QPushButton* cancel_ = nullptr;
     QLabel* status_ = nullptr;

@@ -54,6 +54,7 @@ void TrainingProgress::begin(const std::vector<RunKey>& keys, int iterations, in
     retrainIteration_ = 0;
     retrainBudget_ = retrainIterations(iterations);
     retraining_ = false;
+    cluster_ = jobs == 0;
     doneAtStart_ = static_cast<long long>(finishedRuns_) * iterationsPerRun_;
     clock_.start();
 
@@ -64,7 +65,7 @@ void TrainingProgress::begin(const std::vector<RunKey>& keys, int iterations, in
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     for (int j = 0; j < rows; ++j) {
-        auto* label = new QLabel(tr("Job %1: waiting").arg(j + 1), jobsBox_);
+        auto* label = new QLabel(cluster_ ? tr("Cluster: submitting …") : tr("Job %1: waiting").arg(j + 1), jobsBox_);
         auto* bar = new QProgressBar(jobsBox_);
         bar->setObjectName(QStringLiteral("jobProgress%1").arg(j));
         bar->setRange(0, std::max(1, iterationsPerRun_));
@@ -118,12 +119,23 @@ void TrainingProgress::runFinished(int run) {
     ++finishedRuns_;
     runIteration_[size_t(run)] = iterationsPerRun_;
     const int job = jobOfRun_[size_t(run)];
-    if (job >= 0 && job < static_cast<int>(runOfJob_.size())) {
+    if (!cluster_ && job >= 0 && job < static_cast<int>(runOfJob_.size())) {
         runOfJob_[size_t(job)] = -1;
         jobLabels_[size_t(job)]->setText(tr("Job %1: waiting").arg(job + 1));
         jobBars_[size_t(job)]->setValue(0);
     }
     updateOverall();
+}
+
+void TrainingProgress::clusterProgress(const SlurmProgress& p) {
+    if (jobLabels_.empty() || retraining_) return;
+    QString text = tr("Cluster: %1 running, %2 waiting").arg(p.running).arg(p.pending);
+    if (p.retrying > 0) text += tr(", %n resubmitted", nullptr, p.retrying);
+    if (p.failed > 0) text += tr(", %n failed", nullptr, p.failed);
+    jobLabels_.front()->setText(text);
+    jobBars_.front()->setRange(0, std::max(1, p.total));
+    jobBars_.front()->setValue(p.running);
+    jobBars_.front()->setFormat(tr("%v of %m running"));
 }
 
 void TrainingProgress::retrainProgress(const TrainProgress& progress) {
@@ -134,6 +146,7 @@ void TrainingProgress::retrainProgress(const TrainProgress& progress) {
             jobLabels_[j]->setText(j == 0 ? tr("Self-supervised model")
                                           : tr("Job %1: done").arg(j + 1));
             jobBars_[j]->setValue(0);
+            jobBars_[j]->setFormat(QStringLiteral("%v / %m"));
         }
     }
     retrainIteration_ = progress.iteration;
@@ -159,7 +172,8 @@ void TrainingProgress::updateOverall() {
     overall_->setFormat(
         retraining_
             ? tr("Self-supervised retraining · ETA %1").arg(eta)
-            : tr("Run %1/%2 · ETA %3").arg(std::min(finishedRuns_ + 1, runs)).arg(runs).arg(eta));
+        : cluster_ ? tr("%1/%2 runs done · ETA %3").arg(finishedRuns_).arg(runs).arg(eta)
+                   : tr("Run %1/%2 · ETA %3").arg(std::min(finishedRuns_ + 1, runs)).arg(runs).arg(eta));
 }
 
 void TrainingProgress::end(const QString& text, bool done) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/discovery/fold.h"
+#include "core/discovery/slurm.h"
 
 class QLabel;
 class QProgressBar;
@@ -20,8 +21,11 @@ public:
     explicit TrainingProgress(QWidget* parent = nullptr);
 
     // A fold of `keys` runs of `iterations` each, `finished` of them done before this start
-    // (resumed from disk), trained by `jobs` workers; the self-supervised retraining follows.
+    // (resumed from disk), trained by `jobs` workers, or by cluster tasks when `jobs` is 0; the
+    // self-supervised retraining follows.
     void begin(const std::vector<RunKey>& keys, int iterations, int finished, int jobs);
+    // A look at the cluster's queue: the one row says what runs and waits there.
+    void clusterProgress(const SlurmProgress& progress);
     void runProgress(int run, const TrainProgress& progress);
     void runFinished(int run);
     void retrainProgress(const TrainProgress& progress);
@@ -54,6 +58,7 @@ private:
     int retrainIteration_ = 0;
     int retrainBudget_ = 0;
     bool retraining_ = false;
+    bool cluster_ = false;
     long long doneAtStart_ = 0;  // iterations of the runs resumed from disk
     QElapsedTimer clock_;
 
