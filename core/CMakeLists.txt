@@ -46,16 +46,24 @@ sb_core_module(discovery data model project util)
 
 # render: headless snapshots through OSMesa, opened at run time with dlopen (never linked, so
 # its gl* symbols cannot take the place of the GUI's libGL ones; docs/architecture.md, platform
-# pitfalls), images through OpenCV (Debian ships only the split -dev packages, no CMake config).
+# pitfalls), images through OpenCV (Debian ships only the split -dev packages, no CMake config),
+# files through libpng and libjpeg: OpenCV's imgcodecs pulls in GDAL and ~120 more libraries,
+# 0.1 s at every program start (image_codec.h). Tests may still read images with it
+# (sb_opencv_imgcodecs).
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 add_library(sb_opencv INTERFACE)
 target_include_directories(sb_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 foreach(module core imgproc imgcodecs)
     find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
-    target_link_libraries(sb_opencv INTERFACE ${OPENCV_${module}_LIBRARY})
 endforeach()
-sb_core_module(render data discovery model robot sim util sb_opencv ${CMAKE_DL_LIBS})
+target_link_libraries(sb_opencv INTERFACE ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY})
+add_library(sb_opencv_imgcodecs INTERFACE)
+target_link_libraries(sb_opencv_imgcodecs INTERFACE sb_opencv ${OPENCV_imgcodecs_LIBRARY})
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+sb_core_module(render data discovery model robot sim util sb_opencv PNG::PNG JPEG::JPEG
+               ${CMAKE_DL_LIBS})
 
 # vlm: HTTP through libcurl.
 find_package(CURL REQUIRED)

@@ -305,5 +305,36 @@
             <numerusform>Saved discovery: %n skills found with K = %1 over %2 runs; results in %3.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Submitted %n run(s) as Slurm job %1; the tasks&apos; logs go to %2.</source>
+        <translation>
+            <numerusform>Submitted %n run as Slurm job %1; the task&apos;s log goes to %2.</numerusform>
+            <numerusform>Submitted %n runs as Slurm job %1; the tasks&apos; logs go to %2.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Submitting %n run(s) to Slurm; the fold&apos;s files go to %1.</source>
+        <translation>
+            <numerusform>Submitting %n run to Slurm; the fold&apos;s files go to %1.</numerusform>
+            <numerusform>Submitting %n runs to Slurm; the fold&apos;s files go to %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>sb::TrainingProgress</name>
+    <message numerus="yes">
+        <source>, %n resubmitted</source>
+        <translation>
+            <numerusform>, %n resubmitted</numerusform>
+            <numerusform>, %n resubmitted</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n failed</source>
+        <translation>
+            <numerusform>, %n failed</numerusform>
+            <numerusform>, %n failed</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

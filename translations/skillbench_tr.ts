@@ -2297,6 +2297,10 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>The discovered skills were not loaded: %1</source>
         <translation>Keşfedilen beceriler yüklenemedi: %1</translation>
     </message>
+    <message>
+        <source>Watching the discovery submitted to the cluster in %1 again.</source>
+        <translation>%1 içinde kümeye gönderilen keşif yeniden izleniyor.</translation>
+    </message>
 </context>
 <context>
     <name>sb::TrainingPanel</name>
@@ -2486,6 +2490,142 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
         <source>Run K = %1, seed %2 failed and takes no part in the selection: %3</source>
         <translation>K = %1, tohum %2 çalışması başarısız oldu ve seçime katılmıyor: %3</translation>
     </message>
+    <message numerus="yes">
+        <source>Submitted %n run(s) as Slurm job %1; the tasks&apos; logs go to %2.</source>
+        <translation>
+            <numerusform>%n eğitim Slurm işi %1 olarak gönderildi; görevlerin günlükleri %2 içine yazılıyor.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Slurm job %1 trains the runs; results in %2. Closing the window leaves it running: the project watches it again when reopened.</source>
+        <translation>Slurm işi %1 eğitimleri yürütüyor; sonuçlar %2 içinde. Pencereyi kapatmak işi durdurmaz: proje yeniden açıldığında onu tekrar izler.</translation>
+    </message>
+    <message>
+        <source>this computer</source>
+        <translation>bu bilgisayar</translation>
+    </message>
+    <message>
+        <source>Slurm cluster</source>
+        <translation>Slurm kümesi</translation>
+    </message>
+    <message>
+        <source>Train the runs here, or as the tasks of a Slurm job array</source>
+        <translation>Eğitimleri burada ya da bir Slurm iş dizisinin görevleri olarak yürüt</translation>
+    </message>
+    <message>
+        <source>Run on:</source>
+        <translation>Çalıştırma yeri:</translation>
+    </message>
+    <message>
+        <source>the cluster&apos;s default</source>
+        <translation>kümenin varsayılanı</translation>
+    </message>
+    <message>
+        <source>sbatch --partition</source>
+        <translation>sbatch --partition</translation>
+    </message>
+    <message>
+        <source>no cap</source>
+        <translation>sınırsız</translation>
+    </message>
+    <message>
+        <source>At most this many tasks run at once (--array=…%N)</source>
+        <translation>Aynı anda en çok bu kadar görev çalışır (--array=…%N)</translation>
+    </message>
+    <message>
+        <source>the partition&apos;s, e.g. 01:00:00</source>
+        <translation>bölümünki, ör. 01:00:00</translation>
+    </message>
+    <message>
+        <source>sbatch --time, per task; a task is warned a minute before it</source>
+        <translation>sbatch --time, görev başına; görev bundan bir dakika önce uyarılır</translation>
+    </message>
+    <message>
+        <source>the partition&apos;s, e.g. 4G</source>
+        <translation>bölümünki, ör. 4G</translation>
+    </message>
+    <message>
+        <source>sbatch --mem, per task</source>
+        <translation>sbatch --mem, görev başına</translation>
+    </message>
+    <message>
+        <source>More sbatch options, separated by spaces</source>
+        <translation>Boşlukla ayrılmış ek sbatch seçenekleri</translation>
+    </message>
+    <message>
+        <source>the project&apos;s discovery folder</source>
+        <translation>projenin keşif klasörü</translation>
+    </message>
+    <message>
+        <source>A folder every node of the cluster can read and write: the fold&apos;s files, the tasks&apos; results and logs go there</source>
+        <translation>Kümenin her düğümünün okuyup yazabildiği bir klasör: katlamanın dosyaları, görevlerin sonuçları ve günlükleri oraya yazılır</translation>
+    </message>
+    <message>
+        <source>Choose the shared folder</source>
+        <translation>Paylaşılan klasörü seç</translation>
+    </message>
+    <message>
+        <source>Shared folder</source>
+        <translation>Paylaşılan klasör</translation>
+    </message>
+    <message>
+        <source>Partition:</source>
+        <translation>Bölüm:</translation>
+    </message>
+    <message>
+        <source>Tasks at once:</source>
+        <translation>Aynı anda görev:</translation>
+    </message>
+    <message>
+        <source>Time limit:</source>
+        <translation>Süre sınırı:</translation>
+    </message>
+    <message>
+        <source>Memory:</source>
+        <translation>Bellek:</translation>
+    </message>
+    <message>
+        <source>sbatch options:</source>
+        <translation>sbatch seçenekleri:</translation>
+    </message>
+    <message>
+        <source>Shared folder:</source>
+        <translation>Paylaşılan klasör:</translation>
+    </message>
+    <message>
+        <source>Slurm: %1.</source>
+        <translation>Slurm: %1.</translation>
+    </message>
+    <message>
+        <source>The cluster&apos;s tasks run skillbench-cli, which is not at %1.</source>
+        <translation>Kümenin görevleri skillbench-cli çalıştırır, ancak %1 konumunda yok.</translation>
+    </message>
+    <message>
+        <source>The cluster fold in %1 is not watched: %2</source>
+        <translation>%1 içindeki küme katlaması izlenmiyor: %2</translation>
+    </message>
+    <message>
+        <source>Watching the cluster fold in %1: %2 of %3 runs are done.</source>
+        <translation>%1 içindeki küme katlaması izleniyor: %3 eğitimin %2 tanesi bitti.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Submitting %n run(s) to Slurm; the fold&apos;s files go to %1.</source>
+        <translation>
+            <numerusform>%n eğitim Slurm&apos;e gönderiliyor; katlamanın dosyaları %1 içine yazılıyor.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Stop watching; the cluster&apos;s jobs keep running</source>
+        <translation>İzlemeyi bırak; kümedeki işler çalışmaya devam eder</translation>
+    </message>
+    <message>
+        <source>Stopped watching the cluster fold in %1; its jobs keep running. Start, or reopening the project, watches it again.</source>
+        <translation>%1 içindeki küme katlamasını izleme bırakıldı; işleri çalışmaya devam ediyor. Başlat ya da projeyi yeniden açmak onu tekrar izler.</translation>
+    </message>
+    <message>
+        <source>Stopped watching the cluster fold in %1; its jobs keep running (scancel %2 cancels them). Start, or reopening the project, watches it again.</source>
+        <translation>%1 içindeki küme katlamasını izleme bırakıldı; işleri çalışmaya devam ediyor (scancel %2 onları iptal eder). Başlat ya da projeyi yeniden açmak onu tekrar izler.</translation>
+    </message>
 </context>
 <context>
     <name>sb::TrainingProgress</name>
@@ -2520,6 +2660,34 @@ Biten koşular saklanır; Başlat onlardan devam eder.</translation>
     <message>
         <source>Run %1/%2 · ETA %3</source>
         <translation>Koşu %1/%2 · kalan süre %3</translation>
+    </message>
+    <message>
+        <source>Cluster: submitting …</source>
+        <translation>Küme: gönderiliyor …</translation>
+    </message>
+    <message>
+        <source>Cluster: %1 running, %2 waiting</source>
+        <translation>Küme: %1 çalışıyor, %2 bekliyor</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n resubmitted</source>
+        <translation>
+            <numerusform>, %n yeniden gönderildi</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n failed</source>
+        <translation>
+            <numerusform>, %n başarısız</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%v of %m running</source>
+        <translation>%m görevden %v tanesi çalışıyor</translation>
+    </message>
+    <message>
+        <source>%1/%2 runs done · ETA %3</source>
+        <translation>%1/%2 eğitim bitti · kalan %3</translation>
     </message>
 </context>
 </TS>

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string_view>
 
+#include "core/render/image_codec.h"
 #include "core/render/kitchen_replay.h"
 #include "core/render/offscreen_renderer.h"
 #include "core/util/resources.h"
@@ -321,11 +321,7 @@ std::string renderPlanningImage(const KitchenScene& scene, const WorldState& sta
     const cv::Mat image = renderer.render(
         description, camera,
         RenderOptions{options.imageWidth, options.imageHeight, options.supersample});
-    std::vector<uchar> bytes;
-    if (!cv::imencode(".png", image, bytes)) {
-        throw RenderError("could not encode the planning image as PNG");
-    }
-    return std::string(bytes.begin(), bytes.end());
+    return pngBytes(image);
 }
 
 LlmPlanResult planWithLlm(const KitchenScene& scene, const WorldState& state,

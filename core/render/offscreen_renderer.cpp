@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
 #include "core/util/atomic_file.h"
+#include "core/render/image_codec.h"
 #include "core/render/osmesa_context.h"
 
 namespace sb {
@@ -82,9 +82,9 @@ void writeImage(const cv::Mat& image, const std::filesystem::path& file) {
         throw RenderError("cannot write image " + file.string() +
                           ": the extension must be .png, .jpg or .jpeg");
     }
-    std::vector<std::uint8_t> encoded;
     try {
-        if (!cv::imencode(ext, image, encoded)) throw RenderError("encoding failed");
+        const std::vector<std::uint8_t> encoded =
+            encodeImage(image, ext == ".png" ? ImageFormat::Png : ImageFormat::Jpeg);
         AtomicWriteOptions noBackup;  // an image is output, not a document the user edits
         noBackup.keepBackup = false;
         writeFileAtomically(

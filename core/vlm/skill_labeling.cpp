@@ -2,9 +2,9 @@
 #include "core/vlm/skill_labeling.h"
 
 #include <ctime>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/project/label_schema.h"
+#include "core/render/image_codec.h"
 #include "core/render/kitchen_replay.h"
 #include "core/render/offscreen_renderer.h"
 #include "core/sim/demonstrator.h"
@@ -13,13 +13,6 @@
 
 namespace sb {
 namespace {
-
-std::string pngBytes(const cv::Mat& image) {
-    std::vector<uchar> bytes;
-    if (!cv::imencode(".png", image, bytes))
-        throw RenderError("could not encode the snapshot as PNG");
-    return std::string(bytes.begin(), bytes.end());
-}
 
 LabelProposal offlineProposal(const KitchenScene& scene, const EeTrajectory& played) {
     const OfflineLabel offline = labelOffline(scene, played);

@@ -53,6 +53,7 @@ std::string jobOf(const std::filesystem::path& out) {
 }
 
 TEST(SlurmCli, AFoldThroughTheArrayEqualsTheLocalFold) {
+    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -86,6 +87,7 @@ TEST(SlurmCli, AFoldThroughTheArrayEqualsTheLocalFold) {
 }
 
 TEST(SlurmCli, ACancelledTaskIsResubmittedAfterNoWaitAndResume) {
+    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -108,6 +110,7 @@ TEST(SlurmCli, ACancelledTaskIsResubmittedAfterNoWaitAndResume) {
 }
 
 TEST(SlurmCli, ATaskThatFailsEveryTimeIsReportedWithItsLog) {
+    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -125,6 +128,7 @@ TEST(SlurmCli, ATaskThatFailsEveryTimeIsReportedWithItsLog) {
 }
 
 TEST(SlurmCli, BadInputIsAClearErrorAndWritesNothing) {
+    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);

@@ -36,6 +36,10 @@ inline int freePort() {
     return ntohs(address.sin_port);
 }
 
+// slurmd starts tasks as their user, so the daemons run as root; elsewhere the tests that need
+// a cluster say so and skip (CI runs as root).
+inline bool slurmClusterPossible() { return ::geteuid() == 0; }
+
 class SlurmCluster {
 public:
     SlurmCluster() {

@@ -85,6 +85,7 @@ private:
 };
 
 void TrainingClusterTest::initTestCase() {
+    if (!sb::test::slurmClusterPossible()) QSKIP("the Slurm test cluster runs as root");
     QVERIFY(temp_.isValid());
     QStandardPaths::setTestModeEnabled(true);
     QSettings::setDefaultFormat(QSettings::IniFormat);

@@ -108,10 +108,7 @@ QWidget* TrainingPanel::createSettings() {
     iterations_->setSingleStep(1000);
 
     createAdvanced();
-    runOn_ = new QComboBox(this);
-    runOn_->setObjectName(QStringLiteral("runOnBox"));
-    runOn_->addItems({tr("this computer"), tr("Slurm cluster")});
-    runOn_->setToolTip(tr("Train the runs here, or as the tasks of a Slurm job array"));
+    QWidget* cluster = createCluster();
 
     auto* form = new QFormLayout;
     form->setContentsMargins(0, 0, 0, 0);
@@ -124,7 +121,7 @@ QWidget* TrainingPanel::createSettings() {
     auto* fieldsLayout = new QVBoxLayout(fields);
     fieldsLayout->setContentsMargins(0, 0, 4, 0);
     fieldsLayout->addLayout(form);
-    fieldsLayout->addWidget(createCluster());
+    fieldsLayout->addWidget(cluster);
     fieldsLayout->addWidget(advancedToggle_, 0, Qt::AlignLeft);
     fieldsLayout->addWidget(advanced_);
     fieldsLayout->addStretch(1);
@@ -185,6 +182,10 @@ void TrainingPanel::createAdvanced() {
 }
 
 QWidget* TrainingPanel::createCluster() {
+    runOn_ = new QComboBox(this);
+    runOn_->setObjectName(QStringLiteral("runOnBox"));
+    runOn_->addItems({tr("this computer"), tr("Slurm cluster")});
+    runOn_->setToolTip(tr("Train the runs here, or as the tasks of a Slurm job array"));
     cluster_ = new QWidget(this);
     cluster_->setObjectName(QStringLiteral("clusterSettings"));
     auto line = [this](const char* name, const QString& placeholder, const QString& tip) {

@@ -103,7 +103,7 @@ signals:
 private:
     QWidget* createSettings();
     void createAdvanced();
-    QWidget* createCluster();
+    QWidget* createCluster();  // the Run on choice and the Slurm fields it shows
     bool onCluster() const;
     SlurmOptions slurmOptions() const;
     // Where and how the next start trains: a folder, and the cluster part of the request.
