@@ -2,7 +2,8 @@
 // skillbench-cli on the default kitchen (10 skills x 4 demos, K = 10, default settings):
 // the local fold with --jobs 2, then the fold as a job array on a one-node test cluster
 // (tests/support/slurm_cluster.h, 2 CPUs) with --array-parallelism 2. Runs as root (the
-// cluster's daemons). `seeds` is the fold's run count; the counter `same_report` is 1 when both
+// cluster's daemons). `seeds` is the fold's run count, `iterations` each run's (10,000 is the
+// default: about 1.5 s a run here); the counter `same_report` is 1 when both
 // report.json files agree in everything but the seconds and the software, truth metrics
 // included (perfect count, selection, skill count).
 #include <benchmark/benchmark.h>
@@ -47,7 +48,8 @@ void BM_SlurmFold(benchmark::State& state) {
     const std::vector<std::string> fold = {
         SKILLBENCH_CLI, "discover", "--data", (dir / "kitchen").string(), "--truth",
         (dir / "kitchen" / "labels.json").string(), "--sizes", "10", "--seeds",
-        std::to_string(state.range(0)), "--poll", "0.5"};
+        std::to_string(state.range(0)), "--iterations", std::to_string(state.range(1)),
+        "--poll", "0.5"};
     auto into = [&](const char* out, std::vector<std::string> more) {
         std::vector<std::string> argv = fold;
         argv.insert(argv.end(), more.begin(), more.end());
@@ -71,7 +73,13 @@ void BM_SlurmFold(benchmark::State& state) {
     state.counters["slurm_over_local"] = slurm / local;
     state.counters["same_report"] = same ? 1 : 0;
 }
-BENCHMARK(BM_SlurmFold)->Arg(40)->Arg(100)->ArgName("seeds")->Iterations(1)->UseManualTime()
+BENCHMARK(BM_SlurmFold)
+    ->Args({40, 10000})
+    ->Args({100, 10000})
+    ->Args({40, 30000})
+    ->ArgNames({"seeds", "iterations"})
+    ->Iterations(1)
+    ->UseManualTime()
     ->Unit(benchmark::kSecond);
 
 }  // namespace
