@@ -25,6 +25,9 @@ struct Project {
     // The folder of the last finished skill discovery (report.json, selected.model, ...);
     // empty when none. Stored relative to the file like datasetSource.
     std::filesystem::path discoveryDir;
+    // The folder of a discovery submitted to a Slurm cluster and not merged yet (its fold.json,
+    // slurm.json); empty when none. Reopening the project watches it again.
+    std::filesystem::path clusterDiscoveryDir;
     nlohmann::json models = nlohmann::json::array();
     nlohmann::json skills = nlohmann::json::array();
     nlohmann::json labels = nlohmann::json::array();
@@ -32,6 +35,17 @@ struct Project {
     // Machine label suggestions not yet accepted; optional in the file, so version 1 holds it.
     std::vector<LabelProposal> proposals;
 };
+
+// The project file's "dataset" block: where the demonstrations are and how they were read. A
+// fold.json (a discovery fold run on a cluster) holds the same block. Paths are stored relative
+// to baseDir when near it.
+struct DatasetBlock {
+    std::filesystem::path source;
+    ImportOptions options;
+};
+nlohmann::json datasetBlockToJson(const DatasetBlock& block, const std::filesystem::path& baseDir);
+// Reads doc["dataset"]; errors name `file` and the field ("dataset.options.resample").
+DatasetBlock datasetBlockFromJson(const nlohmann::json& doc, const std::filesystem::path& file);
 
 // Throws InputError naming the file (and the field) for unreadable, corrupt or newer files.
 Project loadProject(const std::filesystem::path& file);
