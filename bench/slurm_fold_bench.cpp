@@ -16,19 +16,9 @@
 #include "core/sim/demonstrator.h"
 #include "core/util/program.h"
 #include "tests/support/slurm_cluster.h"
+#include "tests/support/without_seconds.h"
 
 namespace {
-
-nlohmann::json withoutSeconds(nlohmann::json j) {
-    if (j.is_object()) {
-        j.erase("seconds");
-        j.erase("software");
-        for (auto& [key, value] : j.items()) value = withoutSeconds(value);
-    } else if (j.is_array()) {
-        for (auto& value : j) value = withoutSeconds(value);
-    }
-    return j;
-}
 
 double secondsOf(const std::vector<std::string>& argv) {
     const auto start = std::chrono::steady_clock::now();
@@ -64,9 +54,9 @@ void BM_SlurmFold(benchmark::State& state) {
         local = secondsOf(into("local", {"--jobs", "2"}));
         slurm = secondsOf(into("slurm", {"--slurm", "--array-parallelism", "2"}));
         state.SetIterationTime(slurm);
-        same = same && withoutSeconds(nlohmann::json::parse(
+        same = same && sb::test::withoutSeconds(nlohmann::json::parse(
                            sb::test::readFile(dir / "local" / "report.json"))) ==
-                           withoutSeconds(nlohmann::json::parse(
+                           sb::test::withoutSeconds(nlohmann::json::parse(
                                sb::test::readFile(dir / "slurm" / "report.json")));
     }
     state.counters["local_s"] = local;

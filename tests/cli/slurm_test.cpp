@@ -11,6 +11,7 @@
 #include "tests/cli/cli_runner.h"
 #include "tests/cli/shape_demos.h"
 #include "tests/support/slurm_cluster.h"
+#include "tests/support/without_seconds.h"
 
 namespace sb::test {
 namespace {
@@ -26,18 +27,6 @@ std::vector<std::string> with(std::vector<std::string> args,
                               const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
     return args;
-}
-
-// report.json without what differs from one run to the next of the same computation.
-nlohmann::json withoutSeconds(nlohmann::json j) {
-    if (j.is_object()) {
-        j.erase("seconds");
-        j.erase("software");
-        for (auto& [key, value] : j.items()) value = withoutSeconds(value);
-    } else if (j.is_array()) {
-        for (auto& value : j) value = withoutSeconds(value);
-    }
-    return j;
 }
 
 void expectSameModel(const std::filesystem::path& a, const std::filesystem::path& b) {

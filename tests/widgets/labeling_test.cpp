@@ -31,6 +31,7 @@
 #include "widgets/skills/skill_table_model.h"
 #include "widgets/skills/skills_controller.h"
 #include "widgets/skills/skills_panel.h"
+#include "tests/widgets/gui_test_setup.h"
 #include "tests/widgets/quiet_prompts.h"
 #include "widgets/training/training_panel.h"
 
@@ -72,12 +73,7 @@ private:
 
 void LabelingTest::initTestCase() {
     QVERIFY(temp_.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
-    sb::configureApplication();
-    sb::setLanguageSetting("en");
-    sb::installTranslations(*QCoreApplication::instance());
+    sb::test::setUpTestApplication(temp_.filePath("settings"));
     qputenv("USER", "labeler");
 
     // Skills for the dock: a tiny discovery (one size, one seed) of 10 skills x 2 demos.

@@ -32,6 +32,7 @@
 #include "core/sim/demonstrator.h"
 #include "tests/support/http_test_server.h"
 #include "tests/support/vlm_replies.h"
+#include "tests/widgets/gui_test_setup.h"
 #include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/data_controller.h"
 #include "widgets/labeling/labeling_controller.h"
@@ -105,12 +106,7 @@ private:
 
 void ProposalsTest::initTestCase() {
     QVERIFY(temp_.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
-    sb::configureApplication();
-    sb::setLanguageSetting("en");
-    sb::installTranslations(*QCoreApplication::instance());
+    sb::test::setUpTestApplication(temp_.filePath("settings"));
     qputenv("USER", "labeler");
     qunsetenv("OPENAI_API_KEY");
     sb::setVlmSettings({});

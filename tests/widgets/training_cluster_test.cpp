@@ -18,6 +18,7 @@
 
 #include "core/sim/demonstrator.h"
 #include "tests/support/slurm_cluster.h"
+#include "tests/widgets/gui_test_setup.h"
 #include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/data_controller.h"
 #include "widgets/shell/app_settings.h"
@@ -58,13 +59,6 @@ std::string firstJob(const fs::path& dir) {
     return sb::loadSlurmFold(dir).jobs().front();
 }
 
-QString saveShot(QWidget& widget, const QString& name, const QString& fallbackDir) {
-    QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
-    if (dir.isEmpty()) dir = fallbackDir;
-    const QString file = QDir(dir).filePath(name);
-    return widget.grab().save(file) ? file : QString();
-}
-
 }  // namespace
 
 class TrainingClusterTest : public QObject {
@@ -87,12 +81,7 @@ private:
 void TrainingClusterTest::initTestCase() {
     if (!sb::test::slurmClusterPossible()) QSKIP("the Slurm test cluster runs as root");
     QVERIFY(temp_.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
-    sb::configureApplication();
-    sb::setLanguageSetting("en");
-    sb::installTranslations(*QCoreApplication::instance());
+    sb::test::setUpTestApplication(temp_.filePath("settings"));
     data_ = temp_.filePath("kitchen");
     sb::writeKitchenDataset(data_.toStdString(), 2, 1);  // 10 skills x 2 demos
     cluster_ = std::make_unique<sb::test::SlurmCluster>();
@@ -132,7 +121,7 @@ void TrainingClusterTest::submitsStopsWatchingAndMergesAfterReopen() {
             return false;
         };
         QTRY_VERIFY_WITH_TIMEOUT(queueShown(), kTimeoutMs);
-        QVERIFY(!saveShot(*window, "training_cluster.png", temp_.path()).isEmpty());
+        QVERIFY(!sb::test::saveShot(*window, "training_cluster.png", temp_.path()).isEmpty());
 
         panel->cancel();  // stops watching; the jobs stay
         QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning(), kTimeoutMs);

@@ -23,6 +23,7 @@
 
 #include "core/discovery/discovery.h"
 #include "core/sim/demonstrator.h"
+#include "tests/widgets/gui_test_setup.h"
 #include "tests/widgets/quiet_prompts.h"
 #include "widgets/data/channel_plot.h"
 #include "widgets/data/data_controller.h"
@@ -71,13 +72,6 @@ void setTinySettings(sb::TrainingPanel& panel, int iterations) {
     panel.jobsSpin()->setValue(1);
 }
 
-QString saveShot(QWidget& widget, const QString& name, const QString& fallbackDir) {
-    QString dir = qEnvironmentVariable("SKILLBENCH_SCREENSHOT_DIR");
-    if (dir.isEmpty()) dir = fallbackDir;
-    const QString file = QDir(dir).filePath(name);
-    return widget.grab().save(file) ? file : QString();
-}
-
 }  // namespace
 
 class TrainingTest : public QObject {
@@ -104,12 +98,7 @@ private:
 
 void TrainingTest::initTestCase() {
     QVERIFY(temp_.isValid());
-    QStandardPaths::setTestModeEnabled(true);  // unsaved projects discover into a test folder
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, temp_.filePath("settings"));
-    sb::configureApplication();
-    sb::setLanguageSetting("en");
-    sb::installTranslations(*QCoreApplication::instance());
+    sb::test::setUpTestApplication(temp_.filePath("settings"));
     data_ = temp_.filePath("kitchen");
     sb::writeKitchenDataset(data_.toStdString(), 2, 1);  // 10 skills x 2 demos
 }
@@ -182,7 +171,7 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     QCOMPARE(panel->jobBars().size(), size_t(1));
     QTRY_VERIFY(panel->lossChart()->pointCount(0, sb::LossChart::Kind::Total) > 0);
     QVERIFY(panel->overallBar()->format().contains("ETA"));
-    const QString runningShot = saveShot(*window_, "training_running.png", temp_.path());
+    const QString runningShot = sb::test::saveShot(*window_, "training_running.png", temp_.path());
     QVERIFY(!runningShot.isEmpty());
 
     // Cancel once a run is finished: idle again, the finished runs on disk. (How fast a fold
@@ -250,7 +239,7 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     top->trigger();
     const sb::Camera camera = window_->robotView()->panel()->view()->camera();
     QVERIFY((camera.eye - camera.center).normalized().z() > 0.9);
-    QVERIFY(!saveShot(*window_, "skills_selected.png", temp_.path()).isEmpty());
+    QVERIFY(!sb::test::saveShot(*window_, "skills_selected.png", temp_.path()).isEmpty());
 
     // Picking other demos leaves the skill.
     const int other = members.front() == 0 ? 1 : 0;
@@ -282,7 +271,7 @@ void TrainingTest::discoversCancelsResumesAndReopens() {
     for (int run = 0; run < 4; ++run)
         QVERIFY(again->lossChart()->pointCount(run, sb::LossChart::Kind::Total) > 0);
     QVERIFY(again->overallBar()->format().contains("4 of 4 runs"));
-    QVERIFY(!saveShot(reopened, "training_reopened.png", temp_.path()).isEmpty());
+    QVERIFY(!sb::test::saveShot(reopened, "training_reopened.png", temp_.path()).isEmpty());
     reopened.skills()->panel()->selectSkill(rows - 1);
     QVERIFY(reopened.data()->panel()->plot()->band().has_value());
 
