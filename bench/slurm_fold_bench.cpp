@@ -3,7 +3,7 @@
 // the local fold with --jobs 2, then the fold as a job array on a one-node test cluster
 // (tests/support/slurm_cluster.h, 2 CPUs) with --array-parallelism 2. Runs as root (the
 // cluster's daemons). `seeds` is the fold's run count, `iterations` each run's (10,000 is the
-// default: about 1.5 s a run here); the counter `same_report` is 1 when both
+// default: about 1.5 s a run here), `per_task` the runs one array task trains; the counter `same_report` is 1 when both
 // report.json files agree in everything but the seconds and the software, truth metrics
 // included (perfect count, selection, skill count).
 #include <benchmark/benchmark.h>
@@ -52,7 +52,8 @@ void BM_SlurmFold(benchmark::State& state) {
         std::filesystem::remove_all(dir / "local");
         std::filesystem::remove_all(dir / "slurm");
         local = secondsOf(into("local", {"--jobs", "2"}));
-        slurm = secondsOf(into("slurm", {"--slurm", "--array-parallelism", "2"}));
+        slurm = secondsOf(into("slurm", {"--slurm", "--array-parallelism", "2", "--runs-per-task",
+                                         std::to_string(state.range(2))}));
         state.SetIterationTime(slurm);
         same = same && sb::test::withoutSeconds(nlohmann::json::parse(
                            sb::test::readFile(dir / "local" / "report.json"))) ==
@@ -64,10 +65,12 @@ void BM_SlurmFold(benchmark::State& state) {
     state.counters["same_report"] = same ? 1 : 0;
 }
 BENCHMARK(BM_SlurmFold)
-    ->Args({40, 10000})
-    ->Args({100, 10000})
-    ->Args({40, 30000})
-    ->ArgNames({"seeds", "iterations"})
+    ->Args({40, 10000, 1})
+    ->Args({100, 10000, 1})
+    ->Args({40, 30000, 1})
+    ->Args({40, 10000, 2})
+    ->Args({40, 10000, 4})
+    ->ArgNames({"seeds", "iterations", "per_task"})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);

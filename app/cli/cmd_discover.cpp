@@ -110,6 +110,7 @@ CommandSpec discoverSpec() {
     spec.options.push_back({"sbatch-arg", "ARG", "one more sbatch option, e.g. --sbatch-arg=--qos=high",
                             true});
     spec.options.push_back({"retries", "R", "resubmissions of a failed task (default 2)"});
+    spec.options.push_back({"runs-per-task", "M", "runs one array task trains in turn (default 1)"});
     spec.options.push_back({"no-wait", "", "submit and return; --resume later merges"});
     spec.options.push_back({"poll", "S", "seconds between looks at the Slurm queue (default 5)"});
     spec.options.push_back({"out", "DIR", "the discovery folder (created if missing)"});
@@ -230,6 +231,7 @@ SlurmOptions slurmOptionsFrom(const ParsedArgs& args) {
     o.memory = args.valueOr("mem", "");
     o.sbatchArgs = args.values("sbatch-arg");
     o.retries = args.intValue("retries", o.retries, 0, 100);
+    o.runsPerTask = args.intValue("runs-per-task", 1, 1, 100000);
     if (const std::string e = validateSlurmOptions(o); !e.empty()) throw UsageError(e);
     return o;
 }

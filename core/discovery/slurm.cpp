@@ -47,7 +47,7 @@ ProgramRun runSlurm(const std::vector<std::string>& argv) {
 json optionsJson(const SlurmOptions& o) {
     return {{"partition", o.partition}, {"arrayParallelism", o.arrayParallelism},
             {"timeLimit", o.timeLimit}, {"memory", o.memory},
-            {"sbatchArgs", o.sbatchArgs}, {"retries", o.retries}};
+            {"sbatchArgs", o.sbatchArgs}, {"retries", o.retries}, {"runsPerTask", o.runsPerTask}};
 }
 
 }  // namespace
@@ -55,6 +55,7 @@ json optionsJson(const SlurmOptions& o) {
 std::string validateSlurmOptions(const SlurmOptions& o) {
     if (o.arrayParallelism < 0) return "array parallelism must not be negative";
     if (o.retries < 0) return "retries must not be negative";
+    if (o.runsPerTask < 1) return "runs per task must be at least 1";
     static const std::regex time(R"((\d+-)?\d+(:\d\d){0,2})");
     if (!o.timeLimit.empty() && !std::regex_match(o.timeLimit, time))
         return "time limit '" + o.timeLimit + "' is not a Slurm time (MM, HH:MM:SS, D-HH:MM:SS)";
@@ -73,11 +74,12 @@ fs::path taskLog(const fs::path& dir, const std::string& job, int index) {
 std::string sbatchScript(const SlurmOptions& o, const fs::path& dir, const fs::path& cli,
                          int runs) {
     const fs::path abs = fs::absolute(dir);
+    const int tasks = taskCount(runs, o);
     std::string s = "#!/bin/bash\n"
                     "# One skill-discovery run per task: written by skillbench-cli discover --slurm.\n"
                     "#SBATCH --job-name=skillbench-discover\n"
                     "#SBATCH --array=" +
-                    (runs == 1 ? std::string("0") : "0-" + std::to_string(runs - 1)) +
+                    (tasks == 1 ? std::string("0") : "0-" + std::to_string(tasks - 1)) +
                     (o.arrayParallelism > 0 ? "%" + std::to_string(o.arrayParallelism) : "") +
                     "\n"
                     "#SBATCH --ntasks=1\n"
@@ -90,9 +92,21 @@ std::string sbatchScript(const SlurmOptions& o, const fs::path& dir, const fs::p
     if (!o.timeLimit.empty()) s += "#SBATCH --time=" + o.timeLimit + "\n";
     if (!o.memory.empty()) s += "#SBATCH --mem=" + o.memory + "\n";
     for (const std::string& a : o.sbatchArgs) s += "#SBATCH " + a + "\n";
-    s += "exec " + shellWord(fs::absolute(cli).string()) +
-         " discover --run-index \"$SLURM_ARRAY_TASK_ID\" --out " + shellWord(abs.string()) + "\n";
-    return s;
+    const std::string run = shellWord(fs::absolute(cli).string()) + " discover --run-index ";
+    const std::string out = " --out " + shellWord(abs.string());
+    if (o.runsPerTask == 1) return s + "exec " + run + "\"$SLURM_ARRAY_TASK_ID\"" + out + "\n";
+    const std::string m = std::to_string(o.runsPerTask);
+    return s + "first=$((SLURM_ARRAY_TASK_ID * " + m + "))\n" +
+           "for ((i = first; i < first + " + m + " && i < " + std::to_string(runs) +
+           "; i++)); do\n    " + run + "\"$i\"" + out + " || exit $?\ndone\n";
+}
+
+int taskCount(int runs, const SlurmOptions& o) {
+    return (runs + o.runsPerTask - 1) / o.runsPerTask;
+}
+
+std::pair<int, int> taskRuns(int task, int runs, const SlurmOptions& o) {
+    return {task * o.runsPerTask, std::min(runs, (task + 1) * o.runsPerTask) - 1};
 }
 
 std::vector<std::string> SlurmFold::jobs() const {
@@ -123,6 +137,7 @@ SlurmFold loadSlurmFold(const fs::path& dir) {
     fold.options.memory = o.text("memory");
     fold.options.sbatchArgs = o.texts("sbatchArgs");
     fold.options.retries = o.count("retries");
+    if (o.has("runsPerTask")) fold.options.runsPerTask = std::max(1, o.count("runsPerTask"));
     const json& tasks = f.array("tasks");
     for (size_t i = 0; i < tasks.size(); ++i) {
         const json& t = tasks[i];
@@ -159,9 +174,10 @@ SlurmFold submitSlurmFold(const FoldSpec& spec, const SlurmOptions& options, con
     const int runs = int(foldRuns(spec.settings).size());
     writeFoldSpec(spec, dir);
     writeFileAtomically(sbatchScriptFile(dir), sbatchScript(options, dir, cli, runs));
-    SlurmFold fold{options, std::vector<SlurmTask>(size_t(runs))};
-    std::vector<int> all(static_cast<size_t>(runs));
-    for (int i = 0; i < runs; ++i) all[size_t(i)] = i;
+    const int tasks = taskCount(runs, options);
+    SlurmFold fold{options, std::vector<SlurmTask>(size_t(tasks))};
+    std::vector<int> all(static_cast<size_t>(tasks));
+    for (int i = 0; i < tasks; ++i) all[size_t(i)] = i;
     try {
         submitTasks(fold, dir, all);
     } catch (const SlurmError&) {
@@ -200,52 +216,62 @@ std::vector<std::pair<int, std::string>> queuedTasks(const std::vector<std::stri
 SlurmWatch watchSlurmFold(const FoldSpec& spec, const fs::path& dir, SlurmFold& fold,
                           const std::function<void(const SlurmProgress&)>& progress,
                           std::stop_token stop, std::chrono::milliseconds poll) {
-    const int total = int(fold.tasks.size());
-    std::vector<bool> done(size_t(total), false), seen(done);
-    std::vector<int> resubmitted(size_t(total), 0);
+    const int runs = int(foldRuns(spec.settings).size());
+    const int tasks = int(fold.tasks.size());
+    std::vector<bool> done(size_t(runs), false), seen(done);
+    std::vector<int> resubmitted(size_t(tasks), 0);
     const Clock::time_point start = Clock::now();
     int doneAtStart = -1;
     for (;;) {
         SlurmProgress p;
-        p.total = total;
+        p.total = runs;
         // The queue first, then the result files: a task that ends in between is then seen
         // queued or done, never lost.
         const std::vector<std::pair<int, std::string>> inQueue = queuedTasks(fold.jobs());
-        for (int i = 0; i < total; ++i)
+        for (int i = 0; i < runs; ++i) {
             if (!done[size_t(i)]) done[size_t(i)] = loadRunResult(spec, dir, i).has_value();
-        for (int i = 0; i < total; ++i)
             if (done[size_t(i)] && !seen[size_t(i)]) p.finished.push_back(i);
+            p.done += done[size_t(i)] ? 1 : 0;
+        }
         seen = done;
+        const auto runsLeft = [&](int task) {
+            const auto [first, last] = taskRuns(task, runs, fold.options);
+            int left = 0;
+            for (int i = first; i <= last; ++i) left += done[size_t(i)] ? 0 : 1;
+            return left;
+        };
         std::set<int> queued;
-        for (const auto& [index, state] : inQueue) {
-            if (index < 0 || index >= total || done[size_t(index)]) continue;
-            queued.insert(index);
-            (state == "RUNNING" || state == "COMPLETING" ? p.running : p.pending) += 1;
+        for (const auto& [task, state] : inQueue) {
+            if (task < 0 || task >= tasks || runsLeft(task) == 0) continue;
+            queued.insert(task);
+            (state == "RUNNING" || state == "COMPLETING" ? p.running : p.pending) += runsLeft(task);
         }
         SlurmWatch watch;
         std::vector<int> lost;
-        for (int i = 0; i < total; ++i) {
-            if (done[size_t(i)]) {
-                ++p.done;
-            } else if (!queued.count(i)) {
-                const SlurmTask& t = fold.tasks[size_t(i)];
-                if (resubmitted[size_t(i)] < fold.options.retries)
-                    lost.push_back(i);
-                else
-                    watch.failed.push_back({i, t.attempts, taskLog(dir, t.job, i)});
+        int failedRuns = 0;
+        for (int t = 0; t < tasks; ++t) {
+            const int left = runsLeft(t);
+            if (left == 0 || queued.count(t)) continue;
+            if (resubmitted[size_t(t)] < fold.options.retries) {
+                lost.push_back(t);
+                p.retrying += left;
+                continue;
             }
+            const SlurmTask& task = fold.tasks[size_t(t)];
+            const auto [first, last] = taskRuns(t, runs, fold.options);
+            watch.failed.push_back({t, first, last, task.attempts, taskLog(dir, task.job, t)});
+            failedRuns += left;
         }
-        p.retrying = int(lost.size());
-        p.failed = int(watch.failed.size());
+        p.failed = failedRuns;
         if (doneAtStart < 0) doneAtStart = p.done;
         const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
         if (p.done > doneAtStart)
-            p.secondsLeft = elapsed / (p.done - doneAtStart) * (total - p.done);
+            p.secondsLeft = elapsed / (p.done - doneAtStart) * (runs - p.done);
         if (progress) progress(p);
-        watch.complete = p.done == total;
-        if (watch.complete || (lost.empty() && p.done + p.failed == total)) return watch;
+        watch.complete = p.done == runs;
+        if (watch.complete || (lost.empty() && p.done + p.failed == runs)) return watch;
         if (!lost.empty()) submitTasks(fold, dir, lost);
-        for (int i : lost) ++resubmitted[size_t(i)];
+        for (int t : lost) ++resubmitted[size_t(t)];
         const Clock::time_point next = Clock::now() + poll;
         while (Clock::now() < next) {
             if (stop.stop_requested()) return {};
@@ -272,11 +298,15 @@ std::optional<DiscoveryReport> finishSlurmFold(
     const SlurmWatch watch = watchSlurmFold(spec, dir, fold, progress, stop, poll);
     if (stop.stop_requested()) return std::nullopt;
     if (!watch.complete) {
+        const bool packed = fold.options.runsPerTask > 1;
         std::string what = std::to_string(watch.failed.size()) + " of " +
-                           std::to_string(fold.tasks.size()) + " runs failed on every try:";
+                           std::to_string(fold.tasks.size()) +
+                           (packed ? " tasks" : " runs") + " failed on every try:";
         for (const FailedTask& f : watch.failed)
-            what += "\n  run " + std::to_string(f.index) + " (" + std::to_string(f.attempts) +
-                    " tries), see " + f.log.string();
+            what += (packed ? "\n  task " + std::to_string(f.index) + " (runs " +
+                                  std::to_string(f.firstRun) + "-" + std::to_string(f.lastRun) + ", "
+                            : "\n  run " + std::to_string(f.index) + " (") +
+                    std::to_string(f.attempts) + " tries), see " + f.log.string();
         throw SlurmError(what);
     }
     DiscoveryReport report = mergeFoldTasks(dataset, dir, truth, callbacks, stop);

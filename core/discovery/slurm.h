@@ -30,7 +30,14 @@ struct SlurmOptions {
     std::string memory;                   // --mem per task, e.g. 2G; empty = partition's
     std::vector<std::string> sbatchArgs;  // more #SBATCH options, as given
     int retries = 2;                      // resubmissions of a task that failed or vanished
+    // Runs one array task trains one after the other: Slurm starts a task about once a second
+    // after one ends, which packing hides for short runs.
+    int runsPerTask = 1;
 };
+
+// The array tasks of a fold of `runs` runs, and the runs task `task` trains (first, last).
+int taskCount(int runs, const SlurmOptions& options);
+std::pair<int, int> taskRuns(int task, int runs, const SlurmOptions& options);
 
 // Empty when usable, else a sentence naming the option.
 std::string validateSlurmOptions(const SlurmOptions& options);
@@ -51,7 +58,7 @@ struct SlurmTask {
 };
 struct SlurmFold {
     SlurmOptions options;
-    std::vector<SlurmTask> tasks;  // one per run of the fold
+    std::vector<SlurmTask> tasks;  // one per array task (taskCount)
     std::vector<std::string> jobs() const;  // every job id, in submission order
 };
 void saveSlurmFold(const SlurmFold& fold, const std::filesystem::path& dir);  // atomic
@@ -79,7 +86,8 @@ struct SlurmProgress {
 // "slurm: 3/40 done, 2 running, 35 pending, about 80 s left"
 std::string slurmProgressText(const SlurmProgress& progress);
 struct FailedTask {
-    int index = 0;
+    int index = 0;  // the array task
+    int firstRun = 0, lastRun = 0;
     int attempts = 0;
     std::filesystem::path log;  // its last attempt's log
 };

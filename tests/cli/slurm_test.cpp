@@ -75,6 +75,25 @@ TEST(SlurmCli, AFoldThroughTheArrayEqualsTheLocalFold) {
     EXPECT_EQ(nlohmann::json::parse(readFile(dir / "slurm" / "runs" / "2.json"))["seed"], 1);
 }
 
+TEST(SlurmCli, RunsPackedIntoTasksGiveTheLocalFoldToo) {
+    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
+    const SlurmCluster cluster;
+    TempDir dir;
+    writeShapeDemos(dir);
+    ASSERT_EQ(runCli(with(fold(dir, "local"), {"--jobs", "2"})).exitCode, 0);
+    // 4 runs, 3 per task: task 0 trains runs 0-2, task 1 run 3.
+    const CliResult slurm = runCli(with(fold(dir, "slurm"), {"--slurm", "--runs-per-task", "3"}));
+    ASSERT_EQ(slurm.exitCode, 0) << slurm.out << slurm.err;
+    const std::string script = readFile(dir / "slurm" / "discover.sbatch");
+    EXPECT_TRUE(contains(script, "#SBATCH --array=0-1\n")) << script;
+    EXPECT_EQ(nlohmann::json::parse(readFile(dir / "slurm" / "slurm.json"))["tasks"].size(), 2u);
+    EXPECT_TRUE(contains(slurm.out, "slurm: 4/4 done")) << slurm.out;
+    EXPECT_EQ(withoutSeconds(nlohmann::json::parse(readFile(dir / "slurm" / "report.json"))),
+              withoutSeconds(nlohmann::json::parse(readFile(dir / "local" / "report.json"))));
+    EXPECT_TRUE(contains(readFile(dir / "slurm" / "logs" / (jobOf(dir / "slurm") + "_0.out")),
+                         "run 2 K=3 seed=1"));
+}
+
 TEST(SlurmCli, ACancelledTaskIsResubmittedAfterNoWaitAndResume) {
     if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
