@@ -42,7 +42,6 @@ std::string jobOf(const std::filesystem::path& out) {
 }
 
 TEST(SlurmCli, AFoldThroughTheArrayEqualsTheLocalFold) {
-    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -76,7 +75,6 @@ TEST(SlurmCli, AFoldThroughTheArrayEqualsTheLocalFold) {
 }
 
 TEST(SlurmCli, RunsPackedIntoTasksGiveTheLocalFoldToo) {
-    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -95,7 +93,6 @@ TEST(SlurmCli, RunsPackedIntoTasksGiveTheLocalFoldToo) {
 }
 
 TEST(SlurmCli, ACancelledTaskIsResubmittedAfterNoWaitAndResume) {
-    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -118,7 +115,6 @@ TEST(SlurmCli, ACancelledTaskIsResubmittedAfterNoWaitAndResume) {
 }
 
 TEST(SlurmCli, ATaskThatFailsEveryTimeIsReportedWithItsLog) {
-    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);
@@ -136,7 +132,6 @@ TEST(SlurmCli, ATaskThatFailsEveryTimeIsReportedWithItsLog) {
 }
 
 TEST(SlurmCli, BadInputIsAClearErrorAndWritesNothing) {
-    if (!slurmClusterPossible()) GTEST_SKIP() << "the Slurm test cluster runs as root";
     const SlurmCluster cluster;
     TempDir dir;
     writeShapeDemos(dir);

@@ -36,14 +36,12 @@ inline int freePort() {
     return ntohs(address.sin_port);
 }
 
-// slurmd starts tasks as their user, so the daemons run as root; elsewhere the tests that need
-// a cluster say so and skip (CI runs as root).
-inline bool slurmClusterPossible() { return ::geteuid() == 0; }
-
 class SlurmCluster {
 public:
     SlurmCluster() {
-        if (::geteuid() != 0) throw std::runtime_error("the Slurm test cluster runs as root");
+        if (::geteuid() != 0) throw std::runtime_error(
+            "the Slurm test cluster runs as root (slurmd starts tasks as their user); run the "
+            "tests as root, as CI does");
         const std::filesystem::path d = dir_.path();
         std::filesystem::create_directories(d / "munge");
         std::filesystem::permissions(d / "munge", std::filesystem::perms::owner_all);

@@ -79,7 +79,6 @@ private:
 };
 
 void TrainingClusterTest::initTestCase() {
-    if (!sb::test::slurmClusterPossible()) QSKIP("the Slurm test cluster runs as root");
     QVERIFY(temp_.isValid());
     sb::test::setUpTestApplication(temp_.filePath("settings"));
     data_ = temp_.filePath("kitchen");
